@@ -1,0 +1,20 @@
+"""softgrasp_rs: the set-of-cones soft-finger grasp model, with a Rust kernel.
+
+Implements "Incorporating contact area in soft finger grasp models" (the thesis): a soft
+fingertip touches a curved object over a contact patch, modelled as a set of Coulomb friction
+cones, one per patch point.
+
+Units: radians in the API (degrees only at the CLI and in printed tables), lengths in any
+consistent unit (the thesis uses cm), forces in newtons.
+
+- :mod:`softgrasp_rs.reference` -- readable NumPy reference of every thesis formula.
+- :func:`theta_max_closed_form` -- the thesis's θ_max closed forms, computed by the kernel.
+"""
+
+from __future__ import annotations
+
+from softgrasp_rs import reference
+from softgrasp_rs._api import theta_max_closed_form
+from softgrasp_rs._core import __version__
+
+__all__ = ["__version__", "reference", "theta_max_closed_form"]

@@ -1,0 +1,43 @@
+"""Python front of the Rust kernel: broadcasting, validation, then one call into ``_core``."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from softgrasp_rs import _core
+from softgrasp_rs._validate import non_negative, positive
+
+CLOSED_FORM_MODELS = ("centre", "top", "bottom")
+
+
+def theta_max_closed_form(
+    mu: ArrayLike,
+    arc_length: ArrayLike = 0.0,
+    radius: float = 3.0,
+    model: str = "bottom",
+    *,
+    asymmetric: bool = False,
+) -> NDArray[np.float64]:
+    """θ_max (radians) of the thesis's closed forms, computed by the Rust kernel.
+
+    Symmetric grasp: centre eq. 19 (atan μ), top eq. 21 (atan μ − s/2R), bottom eq. 22
+    (atan μ + s/2R). ``asymmetric=True``: eq. 31 (2 atan μ) and eq. 32 (2 atan μ + s/R).
+
+    Args:
+        mu: coefficient of static friction (>= 0), scalar or array.
+        arc_length: contact arc length s, same length unit as ``radius``; broadcasts with mu.
+        radius: object radius R > 0 (thesis: 3 cm).
+        model: ``"centre"``, ``"top"`` or ``"bottom"``.
+        asymmetric: use the one-finger-fixed grasp of section 8.
+    """
+    if model not in CLOSED_FORM_MODELS:
+        raise ValueError(f"unknown model {model!r}: expected one of {CLOSED_FORM_MODELS}")
+    mu_a = non_negative("mu", mu)
+    s_a = non_negative("arc_length", arc_length)
+    r = float(positive("radius", radius))
+    mu_b, s_b = np.broadcast_arrays(mu_a, s_a)
+    out = _core.theta_max_closed_form(
+        np.ascontiguousarray(mu_b.ravel()), np.ascontiguousarray(s_b.ravel()), r, model, asymmetric
+    )
+    return out.reshape(mu_b.shape)

@@ -1,0 +1,17 @@
+//! # softgrasp-core
+//!
+//! Pure-Rust kernel of `softgrasp_rs`: the *set-of-cones* soft-finger grasp model of
+//! "Incorporating contact area in soft finger grasp models" (the thesis).
+//!
+//! A soft fingertip touches a curved object over a contact *patch*. The thesis models the
+//! patch as a set of Coulomb friction cones, one per patch point, each along the local surface
+//! normal, and derives from it new force-closure limits (eq. 19–22, 31–32).
+//!
+//! Units: angles in radians, lengths in any consistent unit (the thesis uses cm), forces in
+//! newtons. Nothing in this crate depends on Python.
+
+pub mod error;
+pub mod theta_max;
+
+pub use error::{Error, Result};
+pub use theta_max::{ContactModel, theta_max_asymmetric, theta_max_symmetric};

@@ -1,0 +1,25 @@
+//! Thin PyO3 bindings of `softgrasp-core`: the `softgrasp_rs._core` extension module.
+//!
+//! This crate only converts (numpy ↔ slices, strings ↔ enums, core errors ↔ Python
+//! exceptions) and calls the core; all numerics live in `softgrasp-core`.
+
+mod convert;
+mod errors;
+mod theta_max;
+
+use pyo3::prelude::*;
+
+/// The compiled kernel of softgrasp_rs. Use the public API in `softgrasp_rs` instead.
+#[pymodule(gil_used = false)]
+mod _core {
+    #[pymodule_export]
+    use super::theta_max::theta_max_closed_form;
+
+    use super::*;
+
+    #[pymodule_init]
+    fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+        Ok(())
+    }
+}
