@@ -10,8 +10,14 @@
 //! Units: angles in radians, lengths in any consistent unit (the thesis uses cm), forces in
 //! newtons. Nothing in this crate depends on Python.
 
+pub mod closure;
+pub mod cone;
+pub mod equilibrium;
 pub mod error;
+pub mod patch;
+pub mod sweep;
 pub mod theta_max;
+pub mod wrench;
 
 pub use error::{Error, Result};
 pub use theta_max::{ContactModel, theta_max_asymmetric, theta_max_symmetric};

@@ -3,8 +3,12 @@
 //! This crate only converts (numpy ↔ slices, strings ↔ enums, core errors ↔ Python
 //! exceptions) and calls the core; all numerics live in `softgrasp-core`.
 
+mod closure;
 mod convert;
 mod errors;
+mod forces;
+mod patch;
+mod sweep;
 mod theta_max;
 
 use pyo3::prelude::*;

@@ -1,0 +1,1 @@
+//! Dense parallel sweeps over (theta, mu, s, R) grids and theta_max maps.

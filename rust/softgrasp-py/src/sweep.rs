@@ -1,0 +1,1 @@
+//! Bindings of softgrasp_core::sweep.
