@@ -1,1 +1,0 @@
-//! Dense parallel sweeps over (theta, mu, s, R) grids and theta_max maps.
