@@ -18,24 +18,16 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs._validate import non_negative, positive
+from softgrasp_rs.reference.cones import friction_half_angle
 
 __all__ = [
-    "friction_half_angle",
     "theta_max_asymmetric_bottom",
     "theta_max_asymmetric_centre",
     "theta_max_bottom",
     "theta_max_centre",
     "theta_max_top",
 ]
-
-
-def _mu(mu: ArrayLike) -> NDArray[np.float64]:
-    """μ as a float array: finite and ≥ 0 (a coefficient of static friction)."""
-    arr = finite("mu", as_float_array("mu", mu))
-    if np.any(arr < 0):
-        raise ValueError(f"mu (coefficient of static friction) must be >= 0, got min {arr.min()}")
-    return arr
 
 
 def _arc_over_radius(arc_length: ArrayLike, radius: ArrayLike) -> NDArray[np.float64]:
@@ -52,11 +44,6 @@ def _arc_over_radius(arc_length: ArrayLike, radius: ArrayLike) -> NDArray[np.flo
             f"(same unit as radius), got {worst:.6g}"
         )
     return s / r
-
-
-def friction_half_angle(mu: ArrayLike) -> NDArray[np.float64]:
-    """Half-angle of the Coulomb friction cone, α = atan μ (eq. 20), in radians."""
-    return np.arctan(_mu(mu))
 
 
 def theta_max_centre(mu: ArrayLike) -> NDArray[np.float64]:
