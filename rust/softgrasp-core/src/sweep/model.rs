@@ -1,0 +1,135 @@
+//! Per-cell force-closure models of a sweep: the thesis's closed forms (eq. 19, 21, 22)
+//! and, once the patch and closure kernels are in, the rigorous set-of-cones test.
+//!
+//! A model fills one *tile*: a fixed θ, a block of consecutive μ and every s. Each cell it
+//! writes is a pure function of the grid values at its indices, so the sweep's output does not
+//! depend on how cells are grouped into tiles, chunks or threads.
+
+use std::ops::Range;
+
+use crate::theta_max::ContactModel;
+
+use super::grid::Grid;
+
+/// A force-closure model the sweep engine can evaluate on tiles of a [`Grid`].
+pub trait SweepModel: Sync {
+    /// Per-thread working memory (patch points, wrench buffers, ...).
+    type Scratch: Send;
+
+    /// Fresh working memory for one worker thread.
+    fn scratch(&self) -> Self::Scratch;
+
+    /// Fills `out`, the C-ordered `(mus.len(), len s)` block of the output at θ index
+    /// `i_theta`, with the force-closure verdict of each cell.
+    fn fill_tile(
+        &self,
+        grid: &Grid,
+        i_theta: usize,
+        mus: Range<usize>,
+        scratch: &mut Self::Scratch,
+        out: &mut [bool],
+    );
+
+    /// Rough cost of one cell in nanoseconds; used only to size tiles and chunks.
+    fn cell_cost_ns(&self) -> f64;
+}
+
+/// The closed forms on a grid: a cell is in force closure iff `θ < θ_max(μ, s, R)` with
+/// θ_max of eq. 19 (centre, `atan μ`), 21 (top, `atan μ − s/2R`) or 22 (bottom,
+/// `atan μ + s/2R`), bit for bit as [`crate::theta_max_symmetric`] computes it.
+#[derive(Debug, Clone)]
+pub struct ClosedFormSweep {
+    model: ContactModel,
+    /// `atan μ` per μ index.
+    alpha: Vec<f64>,
+    /// `sign · s / (2R)` per s index (sign −1 top, 0 centre, +1 bottom).
+    offset: Vec<f64>,
+}
+
+impl ClosedFormSweep {
+    /// Precomputes `atan μ` and the arc term of `model` for every axis value of `grid`.
+    pub fn new(model: ContactModel, grid: &Grid) -> Self {
+        let sign = match model {
+            ContactModel::Centre => 0.0,
+            ContactModel::Top => -1.0,
+            ContactModel::Bottom => 1.0,
+        };
+        let alpha = grid.mu.iter().map(|m| m.atan()).collect();
+        let offset = grid
+            .arc_length
+            .iter()
+            .map(|s| sign * s / (2.0 * grid.radius))
+            .collect();
+        Self {
+            model,
+            alpha,
+            offset,
+        }
+    }
+
+    /// The contact model these closed forms belong to.
+    pub fn model(&self) -> ContactModel {
+        self.model
+    }
+}
+
+impl SweepModel for ClosedFormSweep {
+    type Scratch = ();
+
+    fn scratch(&self) -> Self::Scratch {}
+
+    fn fill_tile(
+        &self,
+        grid: &Grid,
+        i_theta: usize,
+        mus: Range<usize>,
+        _: &mut (),
+        out: &mut [bool],
+    ) {
+        let theta = grid.theta[i_theta];
+        let ns = self.offset.len();
+        for (row, &alpha) in out.chunks_exact_mut(ns).zip(&self.alpha[mus]) {
+            for (cell, &offset) in row.iter_mut().zip(&self.offset) {
+                *cell = theta < alpha + offset;
+            }
+        }
+    }
+
+    fn cell_cost_ns(&self) -> f64 {
+        0.5
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::theta_max_symmetric;
+
+    #[test]
+    fn closed_form_tile_matches_theta_max_symmetric() {
+        let grid = Grid::new(
+            vec![0.0, 0.3, 0.7, 0.8, 1.2],
+            vec![0.0, 0.1, 0.831, 1.1509],
+            vec![0.0, 0.399, 0.634, 2.0],
+            3.0,
+        )
+        .unwrap();
+        for model in [
+            ContactModel::Centre,
+            ContactModel::Top,
+            ContactModel::Bottom,
+        ] {
+            let m = ClosedFormSweep::new(model, &grid);
+            for (i, &theta) in grid.theta.iter().enumerate() {
+                let mut out = vec![false; 4 * 4];
+                m.fill_tile(&grid, i, 0..4, &mut (), &mut out);
+                for (j, &mu) in grid.mu.iter().enumerate() {
+                    for (k, &s) in grid.arc_length.iter().enumerate() {
+                        let t = theta_max_symmetric(model, mu, s, 3.0).unwrap();
+                        assert_eq!(out[j * 4 + k], theta < t, "{model:?} {theta} {mu} {s}");
+                    }
+                }
+            }
+        }
+    }
+}
