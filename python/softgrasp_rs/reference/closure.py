@@ -195,11 +195,17 @@ def nguyen_two_finger(
     """Nguyen's two-finger condition (section 2.3, figure 8 case i).
 
     Two point contacts with friction are in force closure iff the line between them lies
-    strictly inside both friction cones: each angle of :func:`nguyen_angles` < α = atan μ.
+    strictly inside both friction cones: each angle of :func:`nguyen_angles` < α = atan μ
+    (the fingers squeeze, as on any convex object). The hull test is symmetric under
+    w → −w, so the mirror case, both cones containing the line pointing *away* from the
+    other contact (an expanding grasp, each angle > π − α), is force closure too and is
+    included; it cannot occur with inward normals on a convex object.
     """
     alpha = friction_half_angle(mu)
     a1, a2 = nguyen_angles(p1, n1, p2, n2)
-    return (a1 < alpha) & (a2 < alpha)
+    squeeze = (a1 < alpha) & (a2 < alpha)
+    expand = (np.pi - a1 < alpha) & (np.pi - a2 < alpha)
+    return squeeze | expand
 
 
 def nguyen_set_of_cones(
