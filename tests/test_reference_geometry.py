@@ -365,6 +365,8 @@ def test_hull_test_in_other_dimensions() -> None:
     cross6 = np.vstack([np.eye(6), -np.eye(6)])
     assert ref.force_closure_hull(cross6)
     assert not ref.force_closure_hull(cross6[:-1])
+    assert ref.force_closure_hull(1e-12 * cross6)  # closure does not depend on scale
+    assert ref.force_closure_hull(1e12 * cross6)
     with pytest.raises(ValueError, match="2-D array"):
         ref.force_closure_hull([1.0, 2.0, 3.0])
     with pytest.raises(ValueError, match="finite"):
@@ -640,3 +642,18 @@ def test_sphere_patch_boundary(shape: str) -> None:
         np.testing.assert_allclose(b[[0, 15], :2], flat.points[[0, -1]], atol=1e-12)
     else:
         assert patch.axial_half_length == pytest.approx(big_r * np.sin(patch.half_angle))
+
+
+@pytest.mark.parametrize(("mu", "depth"), [(0.11687, 0.01), (0.8310, 0.04), (1.1509, 0.04)])
+def test_hull_of_the_set_of_cones_gives_the_bottom_point_model(mu: float, depth: float) -> None:
+    """The full convex-hull test (eq. 7) on every cone of both sampled arcs flips at eq. 22's
+    θ_max = atan μ + s/(2R): the set of cones adds no closure beyond the bottom cones."""
+    s = 2 * R * float(ref.arc_half_angle(R, 1.0, depth))
+    limit = float(ref.theta_max_bottom(mu, s, R))
+    for theta, expect in ((limit - 1e-6, True), (limit + 1e-6, False)):
+        lp, ln, rp, rn, _ = symmetric_patches(theta, mu, depth, 9)
+        w = ref.planar_primitive_wrenches(
+            np.vstack([lp, rp]), np.vstack([ln, rn]), mu, torque_scale=R
+        )
+        assert ref.force_closure_hull(w) == expect
+        assert lp_oracle(w) == expect

@@ -70,7 +70,7 @@ def separating_direction(wrenches: ArrayLike, tol: float = 1e-9) -> NDArray[np.f
     d = w.shape[1]
     norms = np.linalg.norm(w, axis=1)
     scale = norms.max(initial=0.0)
-    keep = norms > tol * max(scale, 1.0)
+    keep = norms > tol * scale  # relative: closure does not depend on the force scale
     u = w[keep] / norms[keep, np.newaxis]
     if len(u) == 0:
         return np.eye(d)[0]
