@@ -383,6 +383,19 @@ def test_eq_8_scenarios_of_figure_8() -> None:
     assert not ref.force_closure_hull(ref.eq8_wrench_matrix(-0.1, 2 * a + 0.1, -0.1, 2 * a + 0.1).T)
 
 
+def test_closure_inputs_are_checked() -> None:
+    with pytest.raises(ValueError, match=r"points1 must have shape \(k, 2\)"):
+        ref.nguyen_set_of_cones([1.0, 0.0], [[1.0, 0.0]], [[0.0, 0.0]], [[1.0, 0.0]], 0.5)
+    with pytest.raises(ValueError, match="distinct"):
+        ref.nguyen_two_finger([0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [-1.0, 0.0], 0.5)
+    with pytest.raises(ValueError, match=r"mu.*>= 0"):
+        ref.nguyen_two_finger([0.0, 0.0], [1.0, 0.0], [1.0, 0.0], [-1.0, 0.0], -0.5)
+    with pytest.raises(ValueError, match="theta must be finite"):
+        ref.eq8_wrench_matrix(0.1, np.nan, 0.1, 0.1)
+    with pytest.raises(ValueError, match=r"normals must have shape \(\.\.\., 2\)"):
+        ref.planar_primitive_wrenches([[0.0, 0.0]], [[1.0, 0.0, 0.0]], 0.5)
+
+
 def two_contacts(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
     points = rng.normal(size=(2, 2)) * 2
     normals = rng.normal(size=(2, 2))

@@ -149,8 +149,10 @@ def eq8_wrench_matrix(
     wrenches ``(f_x, f_y, τ)``; the grasp is in force closure iff ``G x = b`` has x ≥ 0 for
     every b, i.e. ``force_closure_hull(eq8_wrench_matrix(...).T)``.
     """
-    s = np.sin([theta1, theta2, theta3, theta4])
-    c = np.cos([theta1, theta2, theta3, theta4])
+    angles = finite("theta", as_float_array("theta", [theta1, theta2, theta3, theta4]))
+    if angles.shape != (4,):
+        raise ValueError(f"theta1..theta4 must be four scalars, got shape {angles.shape}")
+    s, c = np.sin(angles), np.cos(angles)
     return np.array(
         [
             [-s[0], s[1], -s[2], s[3]],
@@ -219,10 +221,21 @@ def nguyen_set_of_cones(
         points2, normals2: (k2, 2|3) the same for finger 2.
         mu: coefficient of static friction ≥ 0.
     """
-    p1 = np.asarray(points1, dtype=float)[:, np.newaxis]
-    q1 = np.asarray(normals1, dtype=float)[:, np.newaxis]
-    p2 = np.asarray(points2, dtype=float)[np.newaxis]
-    q2 = np.asarray(normals2, dtype=float)[np.newaxis]
+    arrays = {}
+    for name, value in (
+        ("points1", points1),
+        ("normals1", normals1),
+        ("points2", points2),
+        ("normals2", normals2),
+    ):
+        arr = finite(name, as_float_array(name, value))
+        if arr.ndim != 2 or arr.shape[1] not in (2, 3):
+            raise ValueError(f"{name} must have shape (k, 2) or (k, 3), got {arr.shape}")
+        arrays[name] = arr
+    p1 = arrays["points1"][:, np.newaxis]
+    q1 = arrays["normals1"][:, np.newaxis]
+    p2 = arrays["points2"][np.newaxis]
+    q2 = arrays["normals2"][np.newaxis]
     return bool(np.any(nguyen_two_finger(p1, q1, p2, q2, mu)))
 
 
