@@ -60,6 +60,9 @@ def separating_direction(wrenches: ArrayLike, tol: float = 1e-9) -> NDArray[np.f
        spanned by d − 1 independent wrenches; so try the normal v of every (d−1)-subset
        and return it (or −v) if every wrench lies on one side of it.
 
+    Cost: about C(k, d−1)·k dot products, meant for planar sets (d = 3) of up to a few
+    hundred wrenches; the Rust kernel is the fast path.
+
     Args:
         wrenches: (k, d) primitive wrenches.
         tol: tolerance on unit vectors: singular values below it count as rank loss, and

@@ -64,7 +64,9 @@ def arc_half_angle(
     """Half-angle β (radians) of the contact arc, seen from the object's centre.
 
     ``cos β = (R² + d² − r²) / (2 R d)`` with ``d = R + r − δ`` (module docstring). The
-    arc length is ``s = 2 R β``. ``depth = 0`` (touching) gives β = 0. Broadcasts.
+    arc length is ``s = 2 R β``. ``depth = 0`` (touching) gives β = 0. β grows with δ
+    while ``d² > R² − r²`` (for r < R: up to δ = R + r − √(R² − r²)), then shrinks again as
+    the fingertip sinks past its equator. Broadcasts.
 
     Args:
         object_radius: R > 0.
