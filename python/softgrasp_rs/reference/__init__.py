@@ -6,6 +6,7 @@ This module only hands names on: see the submodules for the formulas.
 
 from __future__ import annotations
 
+from softgrasp_rs.reference import experiment, forces  # noqa: F401  (eq. 23-30)
 from softgrasp_rs.reference.closure import (
     eq8_wrench_matrix,
     force_closure_hull,
