@@ -1,0 +1,58 @@
+"""``softgrasp reproduce``: every derived number of the thesis, recomputed from its raw data.
+
+:func:`reproduce` reads the raw CSVs (:mod:`softgrasp_rs.thesis_data`), recomputes through
+:mod:`softgrasp_rs.reference` (:mod:`.derive`), and compares with the printed values
+(:mod:`.thesis_values`, ``data/thesis_printed/``) under the verdict rule of :mod:`.records`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from softgrasp_rs import thesis_data
+from softgrasp_rs.reproduce import experiment_tables, force_tables, nguyen_tables
+from softgrasp_rs.reproduce.derive import derive
+from softgrasp_rs.reproduce.records import VERDICTS, Record, verdict
+
+__all__ = ["TABLE_ORDER", "VERDICTS", "Record", "reproduce", "verdict"]
+
+#: the groups in the order the thesis prints them
+TABLE_ORDER = (
+    "Table 3",
+    "Table 4",
+    "Table 5",
+    "Section 7.1",
+    "Table 6",
+    "Table 7",
+    "Section 7.3",
+    "Table 8",
+    "Table 9",
+    "Table 10",
+    "Appendix 6",
+    "Table 11",
+    "Table 13",
+    "Table 15",
+    "Appendix 8",
+    "Table 16",
+    "Table 17",
+    "Table 18",
+    "Table 19",
+    "Table 21",
+    "Table 23",
+)
+
+
+def reproduce(data_dir: str | Path | None = None) -> list[Record]:
+    """All comparison records, grouped in thesis order (default: the shipped data).
+
+    Raises:
+        ThesisDataError: a raw-data file is missing or malformed.
+    """
+    data = thesis_data.load(data_dir)
+    d = derive(data)
+    records = (
+        experiment_tables.records(d, data)
+        + force_tables.records(d, data)
+        + nguyen_tables.records(d)
+    )
+    return sorted(records, key=lambda r: TABLE_ORDER.index(r.table))

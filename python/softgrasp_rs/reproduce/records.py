@@ -1,0 +1,94 @@
+"""One comparison of a printed thesis number with its recomputation, and the verdict rule.
+
+Verdict rule (``u`` = one unit of the last digit the thesis prints, e.g. u = 0.001 for
+``0.390``, u = 1 for ``49``):
+
+- **match**: |recomputed − thesis| ≤ u/2, the recomputation being done from the raw CSVs
+  at full precision. The printed value is the recomputed one, correctly rounded.
+- **rounding**: not a match, but the *same formula* applied to the thesis's own printed,
+  rounded intermediate values (named in the note, e.g. μ = 0.8310 instead of
+  0.8310174…, or 0.3159 N instead of 0.31593… N) gives the printed value within u/2.
+  Such intermediates are only used when they are themselves reproduced from the raw data.
+- **mismatch**: anything else. The note says which convention comes closest.
+
+A tolerance of 1e-9·max(1, |thesis|) is added to u/2 for binary floating point only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+VERDICTS = ("match", "rounding", "mismatch")
+
+
+def last_digit_unit(printed: str) -> float:
+    """One unit of the last printed digit: ``"0.390"`` → 0.001, ``"49"`` → 1."""
+    text = printed.strip().lstrip("+-")
+    if "." not in text:
+        return 1.0
+    return 10.0 ** -len(text.split(".", 1)[1])
+
+
+def within_half_unit(printed: str, value: float | None) -> bool:
+    """Whether ``value`` rounds to ``printed`` (|value − printed| ≤ u/2, float slack)."""
+    if value is None or not math.isfinite(value):
+        return False
+    thesis = float(printed)
+    slack = 1e-9 * max(1.0, abs(thesis))
+    return abs(value - thesis) <= 0.5 * last_digit_unit(printed) + slack
+
+
+def verdict(printed: str, recomputed: float, from_printed: float | None = None) -> str:
+    """The verdict rule of this module's docstring."""
+    if within_half_unit(printed, recomputed):
+        return "match"
+    if within_half_unit(printed, from_printed):
+        return "rounding"
+    return "mismatch"
+
+
+@dataclass(frozen=True)
+class Record:
+    """A printed thesis number, its recomputation from the raw data, and the verdict.
+
+    ``from_printed`` is the same formula evaluated on the thesis's printed (rounded)
+    intermediates, when that is a meaningful alternative; see :func:`verdict`.
+    """
+
+    table: str
+    quantity: str
+    printed: str
+    recomputed: float
+    unit: str = ""
+    note: str = ""
+    line: int | None = None
+    from_printed: float | None = None
+
+    @property
+    def thesis(self) -> float:
+        return float(self.printed)
+
+    @property
+    def difference(self) -> float:
+        return self.recomputed - self.thesis
+
+    @property
+    def verdict(self) -> str:
+        return verdict(self.printed, self.recomputed, self.from_printed)
+
+    def as_dict(self) -> dict[str, object]:
+        """The JSON record: ``table, quantity, thesis, recomputed, verdict, note`` and more."""
+        return {
+            "table": self.table,
+            "quantity": self.quantity,
+            "thesis": self.thesis,
+            "thesis_printed": self.printed,
+            "recomputed": self.recomputed,
+            "difference": self.difference,
+            "unit": self.unit,
+            "verdict": self.verdict,
+            "note": self.note,
+            "thesis_line": self.line,
+            "from_printed_intermediates": self.from_printed,
+        }
