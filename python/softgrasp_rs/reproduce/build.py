@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import csv
+import io
 from collections.abc import Sequence
 from importlib import resources
+from typing import SupportsFloat
 
 import numpy as np
 
@@ -21,7 +23,7 @@ def scalar(
     table: str,
     key: str,
     quantity: str,
-    value: float,
+    value: SupportsFloat,
     unit: str,
     note: str = "",
     from_printed: float | None = None,
@@ -42,7 +44,7 @@ class Rows(list):
         self,
         key: str,
         quantity: str,
-        value: float,
+        value: SupportsFloat,
         unit: str,
         note: str = "",
         from_printed: float | None = None,
@@ -67,8 +69,7 @@ def gate(value: float, *intermediates: tuple[str, Sequence[float | None]]) -> fl
 def printed_table(file: str) -> list[dict[str, str]]:
     """Rows of ``data/thesis_printed/<file>`` (printed strings, for comparison only)."""
     path = resources.files("softgrasp_rs") / "data" / "thesis_printed" / file
-    with path.open(newline="", encoding="utf-8") as f:
-        return list(csv.DictReader(f))
+    return list(csv.DictReader(io.StringIO(path.read_text(encoding="utf-8"))))
 
 
 def column_records(

@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections import Counter
 
 from softgrasp_rs.reproduce import TABLE_ORDER, VERDICTS, Record, reproduce
-from softgrasp_rs.reproduce.records import last_digit_unit
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -53,10 +53,9 @@ def _selected(records: list[Record], tables: list[str] | None) -> list[Record]:
 
 
 def _value(x: float, printed: str) -> str:
-    """The recomputed value with two more digits than the thesis printed."""
-    unit = last_digit_unit(printed)
-    decimals = max(0, len(printed.split(".", 1)[1]) if "." in printed else 0) + 2
-    return f"{x:.{decimals}f}" if unit < 1 or abs(x) < 1e6 else f"{x:.6g}"
+    """The recomputed value with two more decimals than the thesis printed."""
+    decimals = len(printed.split(".", 1)[1]) if "." in printed else 0
+    return f"{x:.{decimals + 2}f}"
 
 
 def render_text(records: list[Record]) -> str:
@@ -93,8 +92,11 @@ def render_text(records: list[Record]) -> str:
 def run(args: argparse.Namespace) -> int:
     records = _selected(reproduce(args.data), args.table)
     if args.format == "json":
-        json.dump([r.as_dict() for r in records], sys.stdout, indent=1, ensure_ascii=False)
-        sys.stdout.write("\n")
+        text = json.dumps([r.as_dict() for r in records], indent=1, ensure_ascii=False)
     else:
-        print(render_text(records))
+        text = render_text(records)
+    try:
+        print(text)
+    except BrokenPipeError:  # e.g. `softgrasp reproduce | head`
+        sys.stdout = open(os.devnull, "w")  # silence the flush at exit
     return 0

@@ -7,7 +7,7 @@ import numpy as np
 from softgrasp_rs.reference import theta_max as tm
 from softgrasp_rs.reproduce.build import column_records, gate, printed, scalar
 from softgrasp_rs.reproduce.derive import SOFT, Derived, asymmetric_arc, theta_max_symmetric
-from softgrasp_rs.reproduce.records import Record
+from softgrasp_rs.reproduce.records import Record, within_half_unit
 
 DEG = "°"
 _EQ = {
@@ -29,8 +29,10 @@ def _symmetric_from_printed(tip: str, model: str, radius: float) -> float:
 
 
 def _implied_arc(tip: str, model: str, radius: float, key: str) -> str:
-    """The arc length the printed θ_max implies with the printed μ (for bottom/top)."""
-    if model == "centre":
+    """The arc length a non-reproduced printed θ_max implies with the printed μ."""
+    if model == "centre" or within_half_unit(
+        printed(key), _symmetric_from_printed(tip, model, radius)
+    ):
         return ""
     alpha = np.arctan(float(printed(f"t3.mu.{tip}")))
     sign = 1.0 if model == "bottom" else -1.0
