@@ -75,6 +75,8 @@ def test_known_findings(baseline):
         assert v[("Table 5", f"{tip} resultant force R")] == "match"
         assert v[("Table 5", f"{tip} normal force N")] == "match"
         assert v[("Section 7.1", f"{tip} centre-point normal force")] == "match"
+    assert v[("Table 3", "PLA coefficient of static friction")] == "rounding"
+    assert v[("Table 3", "30A coefficient of static friction")] == "match"
     assert v[("Section 7.1", "weight force of the 0.0255 kg cylinder")] == "mismatch"
     assert v[("Section 7.1", "15A max angle at the 30A normal force")] == "rounding"
     assert v[("Section 7.3", "30A centre-point θ_max")] == "rounding"

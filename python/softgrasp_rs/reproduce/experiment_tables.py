@@ -17,7 +17,19 @@ DEG = "°"
 
 def _mu_note(data: ThesisData, tip: str) -> str:
     tan_of_mean = np.tan(np.radians(np.mean(data.incline_angles_deg(tip))))
-    return f"eq. 23, mean of tan θ_i over the trials; tan(mean θ) would give {tan_of_mean:.5f}"
+    return (
+        f"eq. 23, mean of tan θ_i over the trials; tan(mean θ) would give {tan_of_mean:.5f}; "
+        f"with each tan θ_i rounded to 4 decimals first: {_mu_rounded_trials(data, tip):.6f}"
+    )
+
+
+def _mu_rounded_trials(data: ThesisData, tip: str) -> float:
+    """Table 10's μ with the per-trial tan θ_i rounded to 4 decimals before averaging.
+
+    The precision the thesis prints μ with; this intermediate rounding reproduces the
+    printed PLA 0.11687 (full precision gives 0.116885).
+    """
+    return float(np.mean(np.round(ex.mu_from_incline(np.radians(data.incline_angles_deg(tip))), 4)))
 
 
 def table10(d: Derived, data: ThesisData) -> list[Record]:
@@ -26,13 +38,13 @@ def table10(d: Derived, data: ThesisData) -> list[Record]:
         tip = row["fingertip"]
         line = 1413 + FINGERTIPS.index(tip)
         mean = d.incline_mean_deg[tip]
-        mu_note = _mu_note(data, tip)
         out.append(
             Record(
                 "Table 10", f"{tip} average angle", row["average_angle_deg"], mean, DEG, "", line
             )
         )
-        out.append(Record("Table 10", f"{tip} average μ", row["mu"], d.mu[tip], "", mu_note, line))
+        mu = (row["mu"], d.mu[tip], "", _mu_note(data, tip), line, _mu_rounded_trials(data, tip))
+        out.append(Record("Table 10", f"{tip} average μ", *mu))
     return out
 
 
@@ -40,7 +52,8 @@ def table3(d: Derived, data: ThesisData) -> list[Record]:
     rows = Rows("Table 3")
     for tip in FINGERTIPS:
         quantity = f"{tip} coefficient of static friction"
-        rows.add(f"t3.mu.{tip}", quantity, d.mu[tip], "", _mu_note(data, tip))
+        alt = _mu_rounded_trials(data, tip)
+        rows.add(f"t3.mu.{tip}", quantity, d.mu[tip], "", _mu_note(data, tip), alt)
     return rows
 
 

@@ -5,10 +5,12 @@ Verdict rule (``u`` = one unit of the last digit the thesis prints, e.g. u = 0.0
 
 - **match**: |recomputed − thesis| ≤ u/2, the recomputation being done from the raw CSVs
   at full precision. The printed value is the recomputed one, correctly rounded.
-- **rounding**: not a match, but the *same formula* applied to the thesis's own printed,
-  rounded intermediate values (named in the note, e.g. μ = 0.8310 instead of
-  0.8310174…, or 0.3159 N instead of 0.31593… N) gives the printed value within u/2.
-  Such intermediates are only used when they are themselves reproduced from the raw data.
+- **rounding**: not a match, but the *same formula* applied to rounded intermediate values
+  gives the printed value within u/2. The intermediates are named in the note; they are
+  either the thesis's own printed values (e.g. μ = 0.8310 instead of 0.831019…, 0.3159 N
+  instead of 0.31593… N, N = 0.251 N in the 29.9° claim), used only when they are
+  themselves reproduced from the raw data, or, for Table 10's μ, the per-trial tan θ_i
+  rounded to the 4 decimals the thesis prints μ with.
 - **mismatch**: anything else. The note says which convention comes closest.
 
 A tolerance of 1e-9·max(1, |thesis|) is added to u/2 for binary floating point only.
