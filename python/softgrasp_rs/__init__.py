@@ -16,5 +16,13 @@ from __future__ import annotations
 from softgrasp_rs import reference
 from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
+from softgrasp_rs.sweep import SweepResult, sweep, theta_max
 
-__all__ = ["__version__", "reference", "theta_max_closed_form"]
+__all__ = [
+    "SweepResult",
+    "__version__",
+    "reference",
+    "sweep",
+    "theta_max",
+    "theta_max_closed_form",
+]

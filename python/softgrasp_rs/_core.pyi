@@ -1,5 +1,7 @@
 """Type stubs of the compiled kernel ``softgrasp_rs._core``."""
 
+from collections.abc import Callable
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -12,3 +14,28 @@ def theta_max_closed_form(
     model: str,
     asymmetric: bool = False,
 ) -> NDArray[np.float64]: ...
+
+def sweep_into(
+    out: NDArray[np.bool_],
+    theta: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    n_points: int,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+    max_bytes: int = ...,
+) -> None: ...
+def theta_max_map_into(
+    out: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    tol: float,
+    n_points: int,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+    max_bytes: int = ...,
+) -> None: ...

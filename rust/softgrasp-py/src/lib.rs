@@ -17,6 +17,8 @@ use pyo3::prelude::*;
 #[pymodule(gil_used = false)]
 mod _core {
     #[pymodule_export]
+    use super::sweep::{sweep_into, theta_max_map_into};
+    #[pymodule_export]
     use super::theta_max::theta_max_closed_form;
 
     use super::*;

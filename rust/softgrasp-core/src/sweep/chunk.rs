@@ -22,6 +22,8 @@ pub const TILE_WORK_NS: f64 = 2.0e5;
 /// Target work of one chunk per thread, in nanoseconds (about 40 ms), so that progress
 /// callbacks and Ctrl-C are served many times a second.
 pub const CHUNK_WORK_NS: f64 = 4.0e7;
+/// Upper bound on the cells of one chunk (4 Mi), whatever the model's cost.
+pub const MAX_CHUNK_CELLS: usize = 1 << 22;
 /// Upper bound on `n_threads`.
 pub const MAX_THREADS: usize = 1024;
 
@@ -64,7 +66,9 @@ impl Plan {
         let mu_block = (tile_cells / ns.max(1)).clamp(1, nm.max(1));
         let blocks_per_theta = nm.div_ceil(mu_block);
         let tile_cost = cost * (mu_block * ns) as f64;
-        let per_chunk = (CHUNK_WORK_NS * n_threads.max(1) as f64 / tile_cost).max(1.0) as usize;
+        let per_chunk = (CHUNK_WORK_NS * n_threads.max(1) as f64 / tile_cost)
+            .min((MAX_CHUNK_CELLS / (mu_block * ns).max(1)) as f64)
+            .max(1.0) as usize;
         let n_tiles = nt * blocks_per_theta;
         Self {
             shape: [nt, nm, ns],

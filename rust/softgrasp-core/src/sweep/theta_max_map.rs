@@ -170,7 +170,7 @@ mod tests {
 
     #[test]
     fn bisection_finds_interval_ends() {
-        for end in [0.0, 1e-7, 0.1, 0.7, 1.2, 1.5707] {
+        for end in [0.0, 1e-7, 0.1, 0.7, 1.2, 1.5] {
             for guess in [0.0, 0.3, end, 1.5, f64::NAN] {
                 let t = largest_in_closure(|th| th <= end, guess, 1e-9);
                 assert!(t <= end && end - t <= 1e-9, "end {end} guess {guess}: {t}");

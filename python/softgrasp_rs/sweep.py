@@ -1,0 +1,391 @@
+"""Dense force-closure sweeps and θ_max maps of the thesis's symmetric two-finger grasp.
+
+The grasp (thesis chapter 4): a disk of radius R held by two fingers mirror-symmetrically at
+contact angle θ above the horizontal, each touching it over an arc of length s. For every
+cell of a grid θ × μ × s the kernel decides force closure under one contact model:
+
+- ``"centre"``, ``"top"``, ``"bottom"``: Nguyen's condition on one cone per arc, the closed
+  forms θ < θ_max with θ_max = atan μ (eq. 19), atan μ − s/2R (eq. 21), atan μ + s/2R (eq. 22);
+- ``"set_of_cones"``: the rigorous test, a Coulomb cone at each of ``n_points`` points of each
+  arc (ends included), force closure iff their wrenches positively span the planar wrench space.
+
+Units: radians (θ, θ_max), lengths in any unit consistent with ``radius`` (thesis: cm).
+
+:func:`sweep` fills the whole grid; :func:`theta_max` finds, for each (μ, s), the largest θ in
+force closure without filling the θ axis. Both run the Rust kernel on ``n_threads`` threads
+(default: all cores) in chunks; the output is bit-identical for any thread count. Between
+chunks the kernel calls ``progress(done, total)`` and checks Ctrl-C (KeyboardInterrupt).
+With ``scheduler=`` the grid is split across a Dask cluster (:mod:`softgrasp_rs.distributed`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from softgrasp_rs import _core
+from softgrasp_rs._validate import as_float_array
+
+__all__ = [
+    "DEFAULT_MAX_BYTES",
+    "DEFAULT_N_POINTS",
+    "DEFAULT_TOL",
+    "MODELS",
+    "GridTooLargeError",
+    "SweepResult",
+    "load_sweep",
+    "sweep",
+    "theta_max",
+]
+
+#: contact models understood by :func:`sweep` and :func:`theta_max`
+MODELS = ("centre", "top", "bottom", "set_of_cones")
+#: closed-form models (eq. 19, 21, 22)
+CLOSED_FORMS = ("centre", "top", "bottom")
+#: patch points per finger of the set-of-cones model (arc ends included)
+DEFAULT_N_POINTS = 8
+#: largest patch size accepted
+MAX_N_POINTS = 4096
+#: tolerance of bisected θ_max values, radians (≈ 6e-5 degrees)
+DEFAULT_TOL = 1e-6
+#: ceiling on the bytes of one output array (4 GiB)
+DEFAULT_MAX_BYTES = 4 << 30
+
+Progress = Callable[[int, int], object]
+
+
+class GridTooLargeError(ValueError, MemoryError):
+    """The requested output would exceed ``max_bytes``; raised before anything is allocated."""
+
+
+def _human(n: float) -> str:
+    for unit in ("B", "KiB", "MiB", "GiB", "TiB", "PiB"):
+        if n < 1024 or unit == "PiB":
+            return f"{n:.1f} {unit}"
+        n /= 1024
+    raise AssertionError  # pragma: no cover
+
+
+def check_size(shape: tuple[int, ...], bytes_per_cell: int, max_bytes: int) -> None:
+    """Raise :class:`GridTooLargeError` if an array of ``shape`` exceeds ``max_bytes``."""
+    n_bytes = math.prod(shape) * bytes_per_cell
+    if n_bytes > max_bytes:
+        raise GridTooLargeError(
+            f"an output of shape {shape} needs {_human(n_bytes)} ({n_bytes} bytes), above the "
+            f"limit of {_human(max_bytes)} (max_bytes); use coarser axes, split the grid or "
+            "raise max_bytes"
+        )
+
+
+def _axis(name: str, value: ArrayLike, *, increasing: bool = False) -> NDArray[np.float64]:
+    """A 1-D finite float64 axis (a scalar becomes a length-1 axis)."""
+    arr = as_float_array(name, value)
+    if arr.ndim == 0:
+        arr = arr.reshape(1)
+    if arr.ndim != 1:
+        raise ValueError(f"{name} must be a 1-D axis, got an array of shape {arr.shape}")
+    if arr.size == 0:
+        raise ValueError(f"{name} axis must not be empty")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} axis values must be finite (got NaN or inf)")
+    if increasing and np.any(np.diff(arr) <= 0):
+        i = int(np.argmax(np.diff(arr) <= 0))
+        raise ValueError(
+            f"{name} axis must be strictly increasing, got {arr[i]!r} then {arr[i + 1]!r} "
+            f"at index {i}"
+        )
+    return np.ascontiguousarray(arr)
+
+
+def _check_model(model: str) -> str:
+    if model not in MODELS:
+        raise ValueError(f"unknown model {model!r}: expected one of {MODELS}")
+    return model
+
+
+def _check_common(
+    mu: NDArray[np.float64], s: NDArray[np.float64], radius: float, n_points: int
+) -> tuple[float, int]:
+    r = float(radius)
+    if not math.isfinite(r) or r <= 0:
+        raise ValueError(f"radius must be finite and > 0, got {radius!r}")
+    if np.any(mu < 0):
+        raise ValueError(f"mu must be >= 0, got min {mu.min()}")
+    if np.any(s < 0) or np.any(s > 2 * math.pi * r):
+        raise ValueError(
+            f"arc_length must lie in [0, 2*pi*R] = [0, {2 * math.pi * r:.6g}] (same unit as "
+            f"radius), got range [{s.min()}, {s.max()}]"
+        )
+    if isinstance(n_points, bool) or not isinstance(n_points, (int, np.integer)):
+        raise TypeError(f"n_points must be an int, got {type(n_points).__name__}")
+    if not 2 <= int(n_points) <= MAX_N_POINTS:
+        raise ValueError(f"n_points must be in [2, {MAX_N_POINTS}], got {n_points}")
+    return r, int(n_points)
+
+
+def _check_threads(n_threads: int | None) -> int | None:
+    if n_threads is None:
+        return None
+    if isinstance(n_threads, bool) or not isinstance(n_threads, (int, np.integer)):
+        raise TypeError(f"n_threads must be an int or None, got {type(n_threads).__name__}")
+    if n_threads < 1:
+        raise ValueError(f"n_threads must be >= 1 (or None for all cores), got {n_threads}")
+    return int(n_threads)
+
+
+@dataclass(frozen=True)
+class SweepResult:
+    """A force-closure sweep: the verdicts and everything needed to interpret them.
+
+    Attributes:
+        force_closure: bool array of shape (len θ, len μ, len s); True = force closure.
+        theta: contact angles θ, radians (strictly increasing).
+        mu: friction coefficients μ.
+        arc_length: contact arc lengths s (unit of ``radius``).
+        radius: object radius R.
+        model: contact model name (see :data:`MODELS`).
+        n_points: patch points per finger (set-of-cones model).
+        complete: False if the sweep was interrupted; then only ``cells_done`` cells (in C
+            order, i.e. the first ``cells_done // (len μ · len s)`` θ rows) are filled.
+        cells_done: number of finished cells.
+    """
+
+    force_closure: NDArray[np.bool_]
+    theta: NDArray[np.float64]
+    mu: NDArray[np.float64]
+    arc_length: NDArray[np.float64]
+    radius: float
+    model: str
+    n_points: int = DEFAULT_N_POINTS
+    complete: bool = True
+    cells_done: int = field(default=-1)
+
+    def __post_init__(self) -> None:
+        if self.cells_done < 0:
+            object.__setattr__(self, "cells_done", int(self.force_closure.size))
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        """(len θ, len μ, len s)."""
+        return tuple(self.force_closure.shape)
+
+    def theta_max_on_axis(self) -> NDArray[np.float64]:
+        """For each (μ, s), the largest θ of the axis in force closure (NaN if none).
+
+        Resolution is the θ spacing; :func:`theta_max` is the precise search.
+        """
+        fc = self.force_closure
+        any_fc = fc.any(axis=0)
+        last = fc.shape[0] - 1 - np.argmax(fc[::-1], axis=0)
+        return np.where(any_fc, self.theta[last], np.nan)
+
+    def save(self, path: str | Path) -> Path:
+        """Write the arrays, axes and parameters to a compressed ``.npz`` file."""
+        path = Path(path)
+        np.savez_compressed(
+            path,
+            force_closure=self.force_closure,
+            theta=self.theta,
+            mu=self.mu,
+            arc_length=self.arc_length,
+            radius=np.float64(self.radius),
+            model=np.str_(self.model),
+            n_points=np.int64(self.n_points),
+            complete=np.bool_(self.complete),
+            cells_done=np.int64(self.cells_done),
+        )
+        return path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
+
+
+def load_sweep(path: str | Path) -> SweepResult:
+    """Read a file written by :meth:`SweepResult.save`."""
+    with np.load(path, allow_pickle=False) as f:
+        return SweepResult(
+            force_closure=f["force_closure"],
+            theta=f["theta"],
+            mu=f["mu"],
+            arc_length=f["arc_length"],
+            radius=float(f["radius"]),
+            model=str(f["model"]),
+            n_points=int(f["n_points"]),
+            complete=bool(f["complete"]),
+            cells_done=int(f["cells_done"]),
+        )
+
+
+class _Counter:
+    """Forwards progress to the user's callback and remembers how far the kernel got."""
+
+    def __init__(self, progress: Progress | None, offset: int = 0, total: int | None = None):
+        self.progress = progress
+        self.offset = offset
+        self.total = total
+        self.done = 0
+
+    def __call__(self, done: int, total: int) -> None:
+        self.done = done
+        if self.progress is not None:
+            self.progress(self.offset + done, self.total if self.total is not None else total)
+
+
+def sweep(
+    theta: ArrayLike,
+    mu: ArrayLike,
+    arc_length: ArrayLike,
+    radius: float = 3.0,
+    model: str = "set_of_cones",
+    n_points: int = DEFAULT_N_POINTS,
+    n_threads: int | None = None,
+    progress: Progress | None = None,
+    *,
+    scheduler: Any = None,
+    out: NDArray[np.bool_] | None = None,
+    max_bytes: int = DEFAULT_MAX_BYTES,
+) -> SweepResult:
+    """Force closure of the symmetric two-finger grasp on every cell of θ × μ × s.
+
+    Args:
+        theta: contact angles θ in radians, 1-D, strictly increasing, within [0, π/2].
+        mu: friction coefficients μ ≥ 0, 1-D (any order).
+        arc_length: contact arc lengths s, 0 ≤ s ≤ 2πR, 1-D (any order), unit of ``radius``.
+        radius: object radius R > 0 (thesis: 3 cm).
+        model: ``"centre"``, ``"top"``, ``"bottom"`` (closed forms) or ``"set_of_cones"``.
+        n_points: patch points per finger for ``"set_of_cones"`` (arc ends included).
+        n_threads: kernel threads; None = all cores. Results do not depend on it.
+        progress: called as ``progress(cells_done, cells_total)`` between chunks.
+        scheduler: a Dask scheduler address (``"tcp://host:port"``) or a
+            ``dask.distributed.Client``: split the grid across the cluster.
+        out: optional preallocated C-contiguous bool array of shape (len θ, len μ, len s)
+            (e.g. ``numpy.lib.format.open_memmap``): filled in place, so finished chunks
+            survive an interruption.
+        max_bytes: refuse (with :class:`GridTooLargeError`) an output larger than this.
+
+    Returns:
+        A :class:`SweepResult` whose ``force_closure`` has shape (len θ, len μ, len s).
+
+    Raises:
+        ValueError: bad axes or parameters (GridTooLargeError for oversized grids).
+        KeyboardInterrupt: Ctrl-C, or raised by ``progress``; the sweep stops between chunks.
+    """
+    model = _check_model(model)
+    th = _axis("theta", theta, increasing=True)
+    if th[0] < 0 or th[-1] > math.pi / 2:
+        raise ValueError(
+            f"theta must lie in [0, pi/2] radians (fingers above the centre line), got range "
+            f"[{th[0]}, {th[-1]}]"
+        )
+    m = _axis("mu", mu)
+    s = _axis("arc_length", arc_length)
+    r, n_points = _check_common(m, s, radius, n_points)
+    n_threads = _check_threads(n_threads)
+    shape = (th.size, m.size, s.size)
+    check_size(shape, 1, max_bytes)
+    if scheduler is not None:
+        if out is not None:
+            raise ValueError("out= is not supported with scheduler=; use sweep_to_zarr instead")
+        from softgrasp_rs.distributed import sweep_distributed
+
+        fc = sweep_distributed(
+            scheduler, th, m, s, r, model, n_points, n_threads=n_threads, progress=progress
+        )
+        return SweepResult(fc, th, m, s, r, model, n_points)
+    if out is None:
+        out = np.zeros(shape, dtype=np.bool_)
+    elif out.shape != shape or out.dtype != np.bool_ or not out.flags.c_contiguous:
+        raise ValueError(f"out must be a C-contiguous bool array of shape {shape}")
+    _core.sweep_into(out, th, m, s, r, model, n_points, n_threads, progress, max_bytes)
+    return SweepResult(out, th, m, s, r, model, n_points)
+
+
+def sweep_partial(
+    theta: ArrayLike,
+    mu: ArrayLike,
+    arc_length: ArrayLike,
+    radius: float = 3.0,
+    model: str = "set_of_cones",
+    n_points: int = DEFAULT_N_POINTS,
+    n_threads: int | None = None,
+    progress: Progress | None = None,
+    *,
+    max_bytes: int = DEFAULT_MAX_BYTES,
+) -> tuple[SweepResult, BaseException | None]:
+    """Like :func:`sweep` (local only), but an interruption returns what was finished.
+
+    Returns:
+        ``(result, interruption)``: on KeyboardInterrupt ``result.complete`` is False, its
+        ``cells_done`` first cells are filled, and the exception is returned for re-raising.
+    """
+    model = _check_model(model)
+    th = _axis("theta", theta, increasing=True)
+    m = _axis("mu", mu)
+    s = _axis("arc_length", arc_length)
+    check_size((th.size, m.size, s.size), 1, max_bytes)
+    out = np.zeros((th.size, m.size, s.size), dtype=np.bool_)
+    counter = _Counter(progress)
+    try:
+        res = sweep(
+            th, m, s, radius, model, n_points, n_threads, counter, out=out, max_bytes=max_bytes
+        )
+    except KeyboardInterrupt as exc:
+        r = float(radius)
+        return SweepResult(out, th, m, s, r, model, int(n_points), False, counter.done), exc
+    return res, None
+
+
+def theta_max(
+    mu: ArrayLike,
+    arc_length: ArrayLike,
+    radius: float = 3.0,
+    model: str = "set_of_cones",
+    tol: float = DEFAULT_TOL,
+    n_points: int = DEFAULT_N_POINTS,
+    n_threads: int | None = None,
+    progress: Progress | None = None,
+    *,
+    scheduler: Any = None,
+    max_bytes: int = DEFAULT_MAX_BYTES,
+) -> NDArray[np.float64]:
+    """θ_max (radians): for each (μ, s) the largest contact angle still in force closure.
+
+    Closed forms are exact (eq. 19, 21, 22; not clipped, so the top model may be negative).
+    ``"set_of_cones"`` brackets and bisects θ ∈ [0, π/2] with the rigorous test, assuming the
+    force-closure set in θ is an interval starting at 0 (checked on coarse scans in the tests);
+    the value returned is in force closure and within ``tol`` below the true limit; it is π/2
+    if π/2 is in force closure, and NaN where even θ = 0 is not (e.g. μ = 0).
+
+    Args:
+        mu: friction coefficients μ ≥ 0, 1-D (a scalar counts as a length-1 axis).
+        arc_length: arc lengths 0 ≤ s ≤ 2πR, 1-D, unit of ``radius``.
+        radius: object radius R > 0 (thesis: 3 cm).
+        model: one of :data:`MODELS`.
+        tol: bisection tolerance in radians (set-of-cones only), > 0.
+        n_points: patch points per finger (set-of-cones only).
+        n_threads, progress, scheduler, max_bytes: as in :func:`sweep`.
+
+    Returns:
+        float64 array of shape (len μ, len s), radians.
+    """
+    model = _check_model(model)
+    m = _axis("mu", mu)
+    s = _axis("arc_length", arc_length)
+    r, n_points = _check_common(m, s, radius, n_points)
+    n_threads = _check_threads(n_threads)
+    tol_f = float(tol)
+    if not math.isfinite(tol_f) or tol_f <= 0:
+        raise ValueError(f"tol must be finite and > 0 (radians), got {tol!r}")
+    check_size((m.size, s.size), 8, max_bytes)
+    if scheduler is not None:
+        from softgrasp_rs.distributed import theta_max_distributed
+
+        return theta_max_distributed(
+            scheduler, m, s, r, model, tol_f, n_points, n_threads=n_threads, progress=progress
+        )
+    out = np.full((m.size, s.size), np.nan)
+    _core.theta_max_map_into(out, m, s, r, model, tol_f, n_points, n_threads, progress, max_bytes)
+    return out
