@@ -16,9 +16,27 @@ from __future__ import annotations
 from softgrasp_rs import reference
 from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
+from softgrasp_rs.closure import (
+    FC_TOL,
+    closure_margin,
+    closure_margin_batch,
+    epsilon_quality,
+    epsilon_quality_batch,
+    force_closure,
+    force_closure_batch,
+    nguyen_two_contacts,
+)
 from softgrasp_rs.sweep import SweepResult, sweep, theta_max
 
 __all__ = [
+    "FC_TOL",
+    "closure_margin",
+    "closure_margin_batch",
+    "epsilon_quality",
+    "epsilon_quality_batch",
+    "force_closure",
+    "force_closure_batch",
+    "nguyen_two_contacts",
     "SweepResult",
     "__version__",
     "reference",

@@ -20,4 +20,8 @@ pub mod theta_max;
 pub mod wrench;
 
 pub use error::{Error, Result};
+pub use closure::{
+    FC_TOL, epsilon_planar, epsilon_spatial, force_closure_planar, force_closure_spatial,
+    nguyen_two_contacts,
+};
 pub use theta_max::{ContactModel, theta_max_asymmetric, theta_max_symmetric};

@@ -20,6 +20,11 @@ mod _core {
     use super::sweep::{sweep_into, theta_max_map_into};
     #[pymodule_export]
     use super::theta_max::theta_max_closed_form;
+    #[pymodule_export]
+    use super::closure::{
+        closure_margin, closure_margin_batch, closure_tolerance, epsilon_quality,
+        epsilon_quality_batch, force_closure, force_closure_batch, nguyen_two_contacts,
+    };
 
     use super::*;
 

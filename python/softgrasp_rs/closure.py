@@ -1,0 +1,129 @@
+"""Force closure of a grasp from its primitive wrenches: the rigorous test and ε quality.
+
+A grasp is in *force closure* when its contacts can resist any external wrench: the origin
+lies strictly inside the convex hull of the primitive wrenches (thesis eq. 7–8), i.e. the
+wrenches positively span the wrench space. Planar wrenches are rows ``(f_x, f_y, τ)``,
+spatial ones ``(f_x, f_y, f_z, τ_x, τ_y, τ_z)``; forces in newtons, torques in N·(length)
+or divided by a characteristic length -- any consistent torque scale.
+
+The kernel decides force closure with the scale-free tolerance :data:`FC_TOL`: every non-zero
+wrench is scaled to unit length, and the grasp is in force closure iff the largest
+origin-centred ball inside the hull of those unit wrenches (the *closure margin*,
+:func:`closure_margin`) has radius ``> FC_TOL``. Sets with the origin on the hull's boundary,
+flat (rank-deficient) sets and one-sided sets are never in force closure.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from softgrasp_rs import _core
+from softgrasp_rs._validate import as_float_array, finite
+
+FC_TOL: float = _core.closure_tolerance()
+"""Tolerance of the rigorous test on the closure margin (unit-free), see the module docs."""
+
+WRENCH_DIMS = (3, 6)
+
+
+def _wrench_set(value: ArrayLike, *, batched: bool) -> NDArray[np.float64]:
+    """Validate one wrench set (M, d) or a batch (B, M, d); d in (3, 6), M >= 1, finite."""
+    arr = finite("wrenches", as_float_array("wrenches", value))
+    ndim = 3 if batched else 2
+    shape = "(B, M, 3) or (B, M, 6)" if batched else "(M, 3) or (M, 6)"
+    if arr.ndim != ndim:
+        raise ValueError(f"wrenches must have shape {shape}, got an array of shape {arr.shape}")
+    if arr.shape[-1] not in WRENCH_DIMS:
+        raise ValueError(
+            f"wrenches must have shape {shape}: rows of 3 (planar f_x, f_y, τ) or 6 (spatial "
+            f"f, τ) entries, got {arr.shape[-1]}"
+        )
+    if arr.shape[-2] == 0:
+        raise ValueError("wrenches is an empty wrench set (M = 0): need at least one wrench")
+    return np.ascontiguousarray(arr)
+
+
+def force_closure(wrenches: ArrayLike) -> bool:
+    """Whether the primitive wrenches put the grasp in force closure (rigorous test).
+
+    Args:
+        wrenches: array of shape (M, 3) (planar ``f_x, f_y, τ``) or (M, 6) (spatial
+            ``f, τ``), e.g. the edges of every friction cone of the grasp.
+
+    Returns:
+        True iff the origin is strictly inside the hull with closure margin > :data:`FC_TOL`.
+
+    Raises:
+        ValueError: wrong shape, empty set, NaN or infinity. TypeError: non-numeric data.
+    """
+    return bool(_core.force_closure(_wrench_set(wrenches, batched=False)))
+
+
+def epsilon_quality(wrenches: ArrayLike) -> float:
+    """Ferrari–Canny ε: radius of the largest origin-centred ball inside the wrench hull.
+
+    Exact (the hull's smallest facet distance, to about 1e-13 relative to the largest
+    wrench), in the wrenches' own units; 0.0 when :func:`force_closure` is False.
+    """
+    return float(_core.epsilon_quality(_wrench_set(wrenches, batched=False)))
+
+
+def closure_margin(wrenches: ArrayLike) -> float:
+    """Unit-free closure margin: ε of the unit-scaled wrenches (0.0 if the origin is outside).
+
+    ``force_closure(w)`` is ``closure_margin(w) > FC_TOL`` (up to about 1e-13).
+    """
+    return float(_core.closure_margin(_wrench_set(wrenches, batched=False)))
+
+
+def force_closure_batch(wrenches: ArrayLike) -> NDArray[np.bool_]:
+    """:func:`force_closure` of each of B wrench sets of equal size, shape (B, M, d).
+
+    Runs in parallel in the kernel (same answers for any thread count).
+    """
+    return _core.force_closure_batch(_wrench_set(wrenches, batched=True))
+
+
+def epsilon_quality_batch(wrenches: ArrayLike) -> NDArray[np.float64]:
+    """:func:`epsilon_quality` of each of B wrench sets of equal size, shape (B, M, d)."""
+    return _core.epsilon_quality_batch(_wrench_set(wrenches, batched=True))
+
+
+def closure_margin_batch(wrenches: ArrayLike) -> NDArray[np.float64]:
+    """:func:`closure_margin` of each of B wrench sets of equal size, shape (B, M, d)."""
+    return _core.closure_margin_batch(_wrench_set(wrenches, batched=True))
+
+
+def _point(name: str, value: ArrayLike | Sequence[float]) -> tuple[float, float]:
+    arr = finite(name, as_float_array(name, value))
+    if arr.shape != (2,):
+        raise ValueError(f"{name} must be a 2-D point or vector (x, y), got shape {arr.shape}")
+    return float(arr[0]), float(arr[1])
+
+
+def nguyen_two_contacts(
+    p1: ArrayLike, n1: ArrayLike, p2: ArrayLike, n2: ArrayLike, mu: float
+) -> bool:
+    """Nguyen's planar two-contact condition (thesis figure 8 (i), eq. 7–8).
+
+    Two hard point contacts with friction are in force closure iff the segment joining them
+    lies strictly inside both friction cones (half-angle ``atan μ``).
+
+    Args:
+        p1, p2: contact points (x, y), any length unit.
+        n1, n2: inward surface normals at the contacts (need not be unit length, not zero).
+        mu: coefficient of static friction, >= 0.
+    """
+    a1, b1, a2, b2 = (_point(k, v) for k, v in (("p1", p1), ("n1", n1), ("p2", p2), ("n2", n2)))
+    mu_f = float(finite("mu", as_float_array("mu", mu)))
+    if mu_f < 0:
+        raise ValueError(f"mu must be >= 0, got {mu_f}")
+    for name, n in (("n1", b1), ("n2", b2)):
+        if n == (0.0, 0.0):
+            raise ValueError(f"{name} must be a non-zero normal vector")
+    if a1 == a2:
+        raise ValueError("p1 and p2 must be distinct contact points")
+    return bool(_core.nguyen_two_contacts(a1, b1, a2, b2, mu_f))

@@ -1,0 +1,244 @@
+//! The signed depth of the origin in the convex hull of a point set, bracketed.
+//!
+//! For a finite set `W ⊂ R^D` with hull `C`, the *depth* is
+//! `m(W) = min_{‖u‖=1} h(u)`, with the support function `h(u) = max_i u·w_i`.
+//! If the origin is inside `C`, `m` is the radius of the largest origin-centred ball in `C`
+//! (the Ferrari–Canny ε of `W`); if it is outside, `m = −dist(0, C)`; on the boundary `m = 0`.
+//!
+//! The algorithm is an expanding polytope (as in EPA of collision detection, in any `D`):
+//! a polytope `P ⊂ C` on points of `W` is grown by the support point of its facet closest to
+//! the origin. Every step gives rigorous bounds:
+//! * upper: `m ≤ h(n)` for every unit facet normal `n` tried (and for `±e_j`);
+//! * lower: if every facet offset of `P` is positive, `m ≥ min offset` (`P ⊂ C`).
+//!
+//! When `h(n) − offset ≤ tol` for the closest facet, the bracket is `tol` wide and `P`'s closest
+//! facet is (up to `tol`) a facet of `C`: the value is exact up to rounding. The loop stops early
+//! as soon as the bracket settles a threshold question, which is what makes the force-closure
+//! test fast.
+
+use nalgebra::SVector;
+
+use super::polytope::Polytope;
+
+/// Rigorous bounds `lo ≤ m(W) ≤ hi` on the depth.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Bracket {
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// When the depth loop may stop.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Stop {
+    /// Stop once `lo > above` (the answer to "is `m > above`?" is yes).
+    pub above: f64,
+    /// Stop once `hi ≤ below` (the answer to "is `m > below`?" is no).
+    pub below: f64,
+    /// Stop once `hi − lo ≤ tol` (converged).
+    pub tol: f64,
+}
+
+/// Scratch space reused across calls (no allocation once warmed up).
+#[derive(Debug, Default)]
+pub(crate) struct Workspace<const D: usize> {
+    pub pts: Vec<SVector<f64, D>>,
+    poly: Polytope<D>,
+}
+
+/// Index and value of `max_i u·w_i` (first index on ties).
+#[inline]
+fn support<const D: usize>(pts: &[SVector<f64, D>], u: &SVector<f64, D>) -> (u32, f64) {
+    let mut best = 0u32;
+    let mut best_h = f64::NEG_INFINITY;
+    for (i, p) in pts.iter().enumerate() {
+        let h = u.dot(p);
+        if h > best_h {
+            best_h = h;
+            best = i as u32;
+        }
+    }
+    (best, best_h)
+}
+
+/// Greedy well-spread simplex: each new vertex maximises the distance to the affine hull of the
+/// previous ones, searched first among `cand`, then among all points.
+///
+/// Returns the simplex, or the largest distance found when the set is flat (every point
+/// within that distance of a hyperplane).
+fn initial_simplex<const D: usize>(
+    pts: &[SVector<f64, D>],
+    cand: &[u32],
+    flat_tol: f64,
+    out: &mut [u32; 7],
+) -> Result<(), f64> {
+    let o = pts[cand[0] as usize];
+    out[0] = cand[0];
+    let mut q = [SVector::<f64, D>::zeros(); D];
+    let dist2 = |q: &[SVector<f64, D>], p: &SVector<f64, D>| {
+        let mut e = p - o;
+        for ql in q {
+            e -= ql * ql.dot(&e);
+        }
+        e
+    };
+    for j in 0..D {
+        let mut best: Option<(u32, SVector<f64, D>, f64)> = None;
+        for &i in cand {
+            let e = dist2(&q[..j], &pts[i as usize]);
+            let n = e.norm_squared();
+            if best.is_none_or(|b| n > b.2) {
+                best = Some((i, e, n));
+            }
+        }
+        // Candidates too close to flat: look at every point.
+        if best.is_none_or(|b| b.2.sqrt() <= 1e-3) {
+            for (i, p) in pts.iter().enumerate() {
+                let e = dist2(&q[..j], p);
+                let n = e.norm_squared();
+                if best.is_none_or(|b| n > b.2) {
+                    best = Some((i as u32, e, n));
+                }
+            }
+        }
+        let (i, mut e, n) = best.expect("at least one point");
+        let len = n.sqrt();
+        if len <= flat_tol {
+            return Err(len);
+        }
+        for ql in q.iter().take(j) {
+            e -= ql * ql.dot(&e);
+        }
+        q[j] = e / e.norm();
+        out[j + 1] = i;
+    }
+    Ok(())
+}
+
+/// Brackets the depth of the origin in `conv(ws.pts)`, stopping as `stop` allows.
+///
+/// The points must be finite, non-empty and scaled to norm ≤ 1 (the tolerances are absolute).
+pub(crate) fn depth<const D: usize>(ws: &mut Workspace<D>, stop: Stop) -> Bracket {
+    let pts = &ws.pts[..];
+    debug_assert!(!pts.is_empty() && D <= 6);
+    // One pass: extreme points along ±e_j give 2D candidates and 2D upper bounds.
+    let mut cand = [0u32; 12];
+    let mut hi = f64::INFINITY;
+    for j in 0..D {
+        let (mut imax, mut imin) = (0u32, 0u32);
+        let (mut vmax, mut vmin) = (f64::NEG_INFINITY, f64::INFINITY);
+        for (i, p) in pts.iter().enumerate() {
+            let v = p[j];
+            if v > vmax {
+                vmax = v;
+                imax = i as u32;
+            }
+            if v < vmin {
+                vmin = v;
+                imin = i as u32;
+            }
+        }
+        cand[2 * j] = imax;
+        cand[2 * j + 1] = imin;
+        hi = hi.min(vmax).min(-vmin);
+    }
+    let lo = f64::NEG_INFINITY;
+    if hi <= stop.below {
+        return Bracket { lo, hi };
+    }
+    let mut simplex = [0u32; 7];
+    if let Err(width) = initial_simplex(pts, &cand[..2 * D], stop.tol.max(stop.below), &mut simplex)
+    {
+        // Flat set: every point within `width` of a hyperplane, so m ≤ width.
+        return Bracket {
+            lo,
+            hi: hi.min(width),
+        };
+    }
+    let poly = &mut ws.poly;
+    if poly.reset_simplex(pts, &simplex[..=D]).is_err() {
+        return Bracket { lo, hi };
+    }
+    // Each step adds a new vertex, so there are at most |W| steps.
+    for _ in 0..pts.len() {
+        let f = poly.facets[poly.closest_facet()];
+        let lo = if f.offset >= 0.0 {
+            f.offset
+        } else {
+            f64::NEG_INFINITY
+        };
+        if lo > stop.above {
+            return Bracket { lo, hi };
+        }
+        let (p, h) = support(pts, &f.normal);
+        hi = hi.min(h);
+        if hi <= stop.below || h - f.offset <= stop.tol {
+            return Bracket { lo, hi };
+        }
+        if poly.add_point(pts, p, 0.5 * stop.tol).is_err() {
+            return Bracket { lo, hi };
+        }
+    }
+    let f = poly.facets[poly.closest_facet()];
+    Bracket {
+        lo: if f.offset >= 0.0 {
+            f.offset
+        } else {
+            f64::NEG_INFINITY
+        },
+        hi,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector3;
+
+    const EXACT: Stop = Stop {
+        above: f64::INFINITY,
+        below: f64::NEG_INFINITY,
+        tol: 1e-13,
+    };
+
+    fn run(pts: &[Vector3<f64>]) -> Bracket {
+        let mut ws = Workspace::<3>::default();
+        ws.pts.extend_from_slice(pts);
+        depth(&mut ws, EXACT)
+    }
+
+    #[test]
+    fn cube_depth_is_half_its_side() {
+        let mut pts = Vec::new();
+        for i in 0..8 {
+            let c = |b: i32| if i & b != 0 { 0.5 } else { -0.5 };
+            pts.push(Vector3::new(c(1), c(2), c(4)));
+        }
+        let b = run(&pts);
+        assert!(
+            (b.lo - 0.5).abs() < 1e-13 && (b.hi - 0.5).abs() < 1e-13,
+            "{b:?}"
+        );
+    }
+
+    #[test]
+    fn shifted_cube_depth() {
+        let mut pts = Vec::new();
+        for i in 0..8 {
+            let c = |b: i32, s: f64| if i & b != 0 { 0.5 + s } else { -0.5 + s };
+            pts.push(Vector3::new(c(1, 0.2), c(2, -0.1), c(4, 0.05)));
+        }
+        let b = run(&pts);
+        assert!((b.lo - 0.3).abs() < 1e-13, "{b:?}");
+    }
+
+    #[test]
+    fn outside_gives_negative_upper_bound() {
+        let pts = [
+            Vector3::new(1.0, 0.1, 0.0),
+            Vector3::new(1.0, -0.1, 0.2),
+            Vector3::new(1.0, 0.0, -0.3),
+        ];
+        let b = run(&pts);
+        assert!(b.hi < 0.0 && b.lo == f64::NEG_INFINITY);
+    }
+}

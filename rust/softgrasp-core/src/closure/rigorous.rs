@@ -1,0 +1,341 @@
+//! The rigorous force-closure test and the Ferrari–Canny ε quality, planar and spatial.
+//!
+//! A grasp with primitive wrenches `W = {w_i}` is in force closure iff the origin lies strictly
+//! inside `conv(W)`, i.e. `W` positively spans the wrench space (thesis eq. 7–8). Both questions
+//! are answered by the bracketed depth of [`super::depth`], on the *direction-normalised*
+//! wrenches for force closure (scale-free, see [`FC_TOL`]) and on the raw wrenches for ε.
+
+use std::cell::RefCell;
+
+use nalgebra::{SVector, Vector3, Vector6};
+use rayon::prelude::*;
+
+use super::depth::{Stop, Workspace, depth};
+use crate::error::{Error, Result};
+
+/// Tolerance of the rigorous force-closure test.
+///
+/// Every non-zero wrench is first scaled to unit length (this never changes force closure,
+/// which only depends on directions), giving `ŵ_i = w_i/‖w_i‖`; zero wrenches are dropped.
+/// The *closure margin* `m̂` is the radius of the largest origin-centred ball inside
+/// `conv{ŵ_i}` (0 or negative if the origin is not inside). The grasp is reported in force
+/// closure iff `m̂ > FC_TOL`.
+///
+/// So the test is invariant under rotations of wrench space, under any positive scaling (of
+/// the whole set or of single wrenches) and under duplicates. A set whose hull has the origin on
+/// a facet (`m̂ = 0`), is flat, or is all on one side is never in force closure. `m̂` is
+/// a unit-free angle-like margin: every unit wrench can be tilted by less than `m̂` (in norm)
+/// without losing force closure. The decision is exact up to rounding (≈1e-14) outside the
+/// band `|m̂ − FC_TOL| ≤ 1e-13`.
+pub const FC_TOL: f64 = 1e-9;
+
+/// Convergence tolerance of the depth loop (on unit-scaled points).
+const DEPTH_TOL: f64 = 1e-13;
+
+thread_local! {
+    static WS3: RefCell<Workspace<3>> = RefCell::default();
+    static WS6: RefCell<Workspace<6>> = RefCell::default();
+}
+
+/// Loads the direction-normalised non-zero wrenches. `None` if any entry is not finite.
+fn load_directions<const D: usize>(
+    ws: &mut Workspace<D>,
+    rows: impl Iterator<Item = SVector<f64, D>>,
+) -> Option<()> {
+    ws.pts.clear();
+    for x in rows {
+        let n2 = x.norm_squared();
+        if n2.is_finite() && n2 > 1e-280 {
+            ws.pts.push(x / n2.sqrt());
+        } else {
+            // Zero, tiny or huge (or not finite): rescale by the largest entry first.
+            if x.iter().any(|v| !v.is_finite()) {
+                return None;
+            }
+            let a = x.amax();
+            if a == 0.0 {
+                continue;
+            }
+            let y = x / a;
+            ws.pts.push(y / y.norm());
+        }
+    }
+    Some(())
+}
+
+/// Loads the wrenches scaled by `1/max‖w_i‖`; returns that scale (0 if all zero).
+fn load_scaled<const D: usize>(
+    ws: &mut Workspace<D>,
+    rows: impl Iterator<Item = SVector<f64, D>> + Clone,
+) -> Option<f64> {
+    let mut a = 0.0_f64;
+    for x in rows.clone() {
+        if x.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+        a = a.max(x.amax());
+    }
+    if a == 0.0 {
+        return Some(0.0);
+    }
+    ws.pts.clear();
+    ws.pts.extend(rows.map(|x| x / a));
+    let s = ws.pts.iter().map(|p| p.norm()).fold(0.0_f64, f64::max);
+    for p in &mut ws.pts {
+        *p /= s;
+    }
+    Some(a * s)
+}
+
+fn fc_generic<const D: usize>(
+    ws: &mut Workspace<D>,
+    rows: impl Iterator<Item = SVector<f64, D>>,
+) -> bool {
+    if load_directions(ws, rows).is_none() || ws.pts.len() <= D {
+        return false;
+    }
+    let b = depth(
+        ws,
+        Stop {
+            above: FC_TOL,
+            below: FC_TOL,
+            tol: DEPTH_TOL,
+        },
+    );
+    b.lo > FC_TOL
+}
+
+fn margin_generic<const D: usize>(
+    ws: &mut Workspace<D>,
+    rows: impl Iterator<Item = SVector<f64, D>>,
+) -> f64 {
+    if load_directions(ws, rows).is_none() || ws.pts.len() <= D {
+        return 0.0;
+    }
+    let b = depth(
+        ws,
+        Stop {
+            above: f64::INFINITY,
+            below: 0.0,
+            tol: DEPTH_TOL,
+        },
+    );
+    b.lo.max(0.0)
+}
+
+fn epsilon_generic<const D: usize>(
+    ws: &mut Workspace<D>,
+    rows: impl Iterator<Item = SVector<f64, D>> + Clone,
+) -> f64 {
+    let Some(scale) = load_scaled(ws, rows.clone()) else {
+        return 0.0;
+    };
+    if scale == 0.0 {
+        return 0.0;
+    }
+    let b = depth(
+        ws,
+        Stop {
+            above: f64::INFINITY,
+            below: 0.0,
+            tol: DEPTH_TOL,
+        },
+    );
+    // With every ‖w_i‖ ≤ scale, the unit directions' hull holds the ball of radius ε/scale,
+    // so the closure margin is at least `b.lo` here: only a thin set needs the full test.
+    if b.lo > FC_TOL || (b.lo > 0.0 && fc_generic(ws, rows)) {
+        b.lo * scale
+    } else {
+        0.0
+    }
+}
+
+fn with3<R>(f: impl FnOnce(&mut Workspace<3>) -> R) -> R {
+    WS3.with(|ws| f(&mut ws.borrow_mut()))
+}
+
+fn with6<R>(f: impl FnOnce(&mut Workspace<6>) -> R) -> R {
+    WS6.with(|ws| f(&mut ws.borrow_mut()))
+}
+
+/// Rigorous planar force-closure test: do the wrenches `(f_x, f_y, τ)` positively span `R^3`?
+///
+/// # Arguments
+/// * `wrenches` – primitive wrenches, e.g. the edges of every friction cone of the grasp, each
+///   turned into `(f_x, f_y, τ)` about a reference point (any consistent torque scale).
+///
+/// # Returns
+/// `true` iff the closure margin exceeds [`FC_TOL`] (see there). Empty sets, sets with fewer than
+/// 4 non-zero wrenches and sets holding NaN or infinity give `false`.
+///
+/// Allocation-free after the first call on a thread (thread-local scratch), deterministic and
+/// thread-safe; cost is linear in the number of wrenches times a few hull steps.
+///
+/// # Example
+/// ```
+/// use nalgebra::Vector3;
+/// use softgrasp_core::force_closure_planar;
+/// // Two antipodal point contacts with friction on the unit disk (μ = 0.5).
+/// let w = [
+///     Vector3::new(1.0, 0.5, -0.5), Vector3::new(1.0, -0.5, 0.5),
+///     Vector3::new(-1.0, 0.5, 0.5), Vector3::new(-1.0, -0.5, -0.5),
+/// ];
+/// assert!(force_closure_planar(&w));
+/// assert!(!force_closure_planar(&w[..3]));
+/// ```
+pub fn force_closure_planar(wrenches: &[Vector3<f64>]) -> bool {
+    with3(|ws| fc_generic(ws, wrenches.iter().copied()))
+}
+
+/// Rigorous spatial force-closure test: do the wrenches `(f, τ)` positively span `R^6`?
+///
+/// Same semantics, tolerance and cost notes as [`force_closure_planar`]; at least 7 non-zero
+/// wrenches are needed.
+pub fn force_closure_spatial(wrenches: &[Vector6<f64>]) -> bool {
+    with6(|ws| fc_generic(ws, wrenches.iter().copied()))
+}
+
+/// Ferrari–Canny ε of planar wrenches: radius of the largest origin-centred ball inside
+/// `conv(W)`, in the wrenches' own units; `0` when [`force_closure_planar`] is `false`.
+///
+/// Exact (the minimum facet distance of the hull, to ≈1e-13 relative to the largest wrench),
+/// computed without building the whole hull.
+///
+/// # Example
+/// ```
+/// use nalgebra::Vector3;
+/// use softgrasp_core::epsilon_planar;
+/// let mut w = Vec::new();
+/// for s in [-1.0, 1.0] {
+///     w.push(Vector3::new(s, 0.0, 0.0));
+///     w.push(Vector3::new(0.0, s, 0.0));
+///     w.push(Vector3::new(0.0, 0.0, s));
+/// }
+/// assert!((epsilon_planar(&w) - 1.0 / 3f64.sqrt()).abs() < 1e-12);
+/// ```
+pub fn epsilon_planar(wrenches: &[Vector3<f64>]) -> f64 {
+    with3(|ws| epsilon_generic(ws, wrenches.iter().copied()))
+}
+
+/// Ferrari–Canny ε of spatial wrenches (6-D hull, exact); `0` when not in force closure.
+pub fn epsilon_spatial(wrenches: &[Vector6<f64>]) -> f64 {
+    with6(|ws| epsilon_generic(ws, wrenches.iter().copied()))
+}
+
+/// Closure margin `m̂` of planar wrenches (see [`FC_TOL`]): the depth of the origin in the hull of
+/// the unit-scaled wrenches, or `0` if the origin is not inside.
+pub fn closure_margin_planar(wrenches: &[Vector3<f64>]) -> f64 {
+    with3(|ws| margin_generic(ws, wrenches.iter().copied()))
+}
+
+/// Closure margin `m̂` of spatial wrenches (see [`FC_TOL`]).
+pub fn closure_margin_spatial(wrenches: &[Vector6<f64>]) -> f64 {
+    with6(|ws| margin_generic(ws, wrenches.iter().copied()))
+}
+
+/// What to compute for a flat wrench array.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ClosureQuery {
+    /// [`force_closure_planar`] / [`force_closure_spatial`] (1.0 or 0.0).
+    ForceClosure,
+    /// [`epsilon_planar`] / [`epsilon_spatial`].
+    Epsilon,
+    /// [`closure_margin_planar`] / [`closure_margin_spatial`].
+    Margin,
+}
+
+/// Checks a row-major wrench array of `len / dim` rows: `dim` is 3 or 6, at least one row,
+/// every entry finite.
+pub fn check_wrench_array(flat: &[f64], dim: usize) -> Result<()> {
+    if dim != 3 && dim != 6 {
+        return Err(Error::invalid(
+            "wrenches",
+            format!("rows must have 3 (planar f_x, f_y, τ) or 6 (spatial f, τ) entries, got {dim}"),
+        ));
+    }
+    if flat.is_empty() {
+        return Err(Error::invalid(
+            "wrenches",
+            "the wrench set is empty (need at least one row)",
+        ));
+    }
+    if !flat.len().is_multiple_of(dim) {
+        return Err(Error::invalid(
+            "wrenches",
+            format!("length {} is not a multiple of {dim}", flat.len()),
+        ));
+    }
+    if let Some(i) = flat.iter().position(|v| !v.is_finite()) {
+        return Err(Error::invalid(
+            "wrenches",
+            format!("must be finite, got {} in row {}", flat[i], i / dim),
+        ));
+    }
+    Ok(())
+}
+
+fn query_generic<const D: usize>(ws: &mut Workspace<D>, flat: &[f64], q: ClosureQuery) -> f64 {
+    let rows = flat
+        .chunks_exact(D)
+        .map(SVector::<f64, D>::from_column_slice);
+    match q {
+        ClosureQuery::ForceClosure => f64::from(u8::from(fc_generic(ws, rows))),
+        ClosureQuery::Epsilon => epsilon_generic(ws, rows),
+        ClosureQuery::Margin => margin_generic(ws, rows),
+    }
+}
+
+/// Evaluates `q` on one row-major wrench array (`dim` = 3 or 6), after [`check_wrench_array`].
+pub fn closure_query(flat: &[f64], dim: usize, q: ClosureQuery) -> Result<f64> {
+    check_wrench_array(flat, dim)?;
+    Ok(if dim == 3 {
+        with3(|ws| query_generic(ws, flat, q))
+    } else {
+        with6(|ws| query_generic(ws, flat, q))
+    })
+}
+
+/// Evaluates `q` on a batch of `flat.len() / (rows·dim)` wrench sets of `rows` rows each,
+/// in parallel (rayon; results are identical for any thread count), writing one value per set.
+pub fn closure_query_batch(
+    flat: &[f64],
+    rows: usize,
+    dim: usize,
+    q: ClosureQuery,
+    out: &mut [f64],
+) -> Result<()> {
+    if rows == 0 {
+        return Err(Error::invalid(
+            "wrenches",
+            "each wrench set is empty (need at least one row)",
+        ));
+    }
+    check_wrench_array(flat, dim)?;
+    let per = rows * dim;
+    if flat.len() != per * out.len() {
+        return Err(Error::invalid(
+            "wrenches",
+            format!(
+                "expected {} sets of {rows}×{dim}, got {} values",
+                out.len(),
+                flat.len()
+            ),
+        ));
+    }
+    let eval = |(set, o): (&[f64], &mut f64)| {
+        *o = if dim == 3 {
+            with3(|ws| query_generic(ws, set, q))
+        } else {
+            with6(|ws| query_generic(ws, set, q))
+        };
+    };
+    if out.len() < 64 {
+        flat.chunks_exact(per).zip(out.iter_mut()).for_each(eval);
+    } else {
+        flat.par_chunks_exact(per)
+            .zip(out.par_iter_mut())
+            .with_min_len(16)
+            .for_each(eval);
+    }
+    Ok(())
+}

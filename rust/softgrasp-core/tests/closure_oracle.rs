@@ -1,0 +1,178 @@
+//! The rigorous test and ε against a brute-force facet enumeration on tiny random sets.
+
+#[path = "closure_common/mod.rs"]
+mod common;
+
+use common::{brute_depth, directions};
+use nalgebra::{SVector, Vector3, Vector6};
+use proptest::prelude::*;
+use softgrasp_core::{
+    FC_TOL, epsilon_planar, epsilon_spatial, force_closure_planar, force_closure_spatial,
+};
+
+/// Outside this band around FC_TOL the answer must match the oracle exactly.
+const BAND: f64 = 1e-10;
+
+fn vecs<const D: usize>(
+    k: std::ops::Range<usize>,
+    bias: f64,
+) -> impl Strategy<Value = Vec<SVector<f64, D>>> {
+    prop::collection::vec(prop::collection::vec(-1.0..1.0f64, D), k).prop_map(move |rows| {
+        rows.into_iter()
+            .map(|r| {
+                let mut v = SVector::<f64, D>::from_column_slice(&r);
+                v[0] += bias;
+                v
+            })
+            .collect()
+    })
+}
+
+fn check<const D: usize>(w: &[SVector<f64, D>], fc: bool, eps: f64) -> Result<(), TestCaseError> {
+    let m = brute_depth(&directions(w)).unwrap_or(f64::NEG_INFINITY);
+    if (m - FC_TOL).abs() > BAND {
+        prop_assert_eq!(fc, m > FC_TOL, "margin {}", m);
+    }
+    if fc {
+        let e = brute_depth(w).unwrap();
+        let scale = w.iter().map(|p| p.norm()).fold(0.0, f64::max);
+        prop_assert!(
+            (eps - e).abs() <= 1e-11 * scale,
+            "eps {} vs brute {}",
+            eps,
+            e
+        );
+    } else {
+        prop_assert_eq!(eps, 0.0);
+    }
+    Ok(())
+}
+
+/// The four cone-edge wrenches (eq. 8) of two planar point contacts.
+fn two_contact_wrenches(p: [[f64; 2]; 2], n: [[f64; 2]; 2], mu: f64) -> Vec<Vector3<f64>> {
+    let mut w = Vec::new();
+    for (p, n) in p.iter().zip(&n) {
+        let len = n[0].hypot(n[1]);
+        let (nx, ny) = (n[0] / len, n[1] / len);
+        for s in [-1.0, 1.0] {
+            let (fx, fy) = (nx - s * mu * ny, ny + s * mu * nx);
+            w.push(Vector3::new(fx, fy, p[0] * fy - p[1] * fx));
+        }
+    }
+    w
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    #[test]
+    fn nguyen_matches_the_hull_test(
+        c in prop::collection::vec(-2.0..2.0f64, 8), mu in 0.01..2.0f64
+    ) {
+        let (p1, n1, p2, n2) = ([c[0], c[1]], [c[2], c[3]], [c[4], c[5]], [c[6], c[7]]);
+        prop_assume!(n1[0].hypot(n1[1]) > 0.1 && n2[0].hypot(n2[1]) > 0.1);
+        prop_assume!((p1[0] - p2[0]).hypot(p1[1] - p2[1]) > 0.1);
+        let w = two_contact_wrenches([p1, p2], [n1, n2], mu);
+        let m = brute_depth(&directions(&w)).unwrap_or(f64::NEG_INFINITY);
+        prop_assume!((m - FC_TOL).abs() > 1e-8);
+        let ng = softgrasp_core::closure::nguyen_two_contacts_xy(p1, n1, p2, n2, mu);
+        prop_assert_eq!(ng, force_closure_planar(&w));
+        prop_assert_eq!(ng, m > FC_TOL);
+    }
+
+    #[test]
+    fn planar_matches_facet_enumeration(w in vecs::<3>(3..11, 0.0)) {
+        let fc = force_closure_planar(&w);
+        check(&w, fc, epsilon_planar(&w))?;
+    }
+
+    #[test]
+    fn planar_biased_sets_match(w in vecs::<3>(4..11, 0.6)) {
+        let fc = force_closure_planar(&w);
+        check(&w, fc, epsilon_planar(&w))?;
+    }
+
+    #[test]
+    fn spatial_matches_facet_enumeration(w in vecs::<6>(7..11, 0.0)) {
+        let fc = force_closure_spatial(&w);
+        check(&w, fc, epsilon_spatial(&w))?;
+    }
+
+    #[test]
+    fn spatial_biased_sets_match(w in vecs::<6>(7..11, 0.3)) {
+        let fc = force_closure_spatial(&w);
+        check(&w, fc, epsilon_spatial(&w))?;
+    }
+}
+
+#[test]
+fn planar_two_point_contacts_agree_with_nguyen() {
+    // P1 of force_closure_baselines.md: contacts at ±a on a disk of radius 3, edges n ± μ t.
+    let r = 3.0;
+    for ia in 1..60 {
+        let a = f64::from(ia) * 1.5f64.to_radians();
+        for im in 1..40 {
+            let mu = f64::from(im) * 0.05;
+            let mut w = Vec::new();
+            for p in [
+                nalgebra::Vector2::new(-r * a.cos(), r * a.sin()),
+                nalgebra::Vector2::new(r * a.cos(), r * a.sin()),
+            ] {
+                let n = -p / r;
+                let t = nalgebra::Vector2::new(-n.y, n.x);
+                for s in [-1.0, 1.0] {
+                    let f = n + t * (s * mu);
+                    w.push(Vector3::new(f.x, f.y, p.x * f.y - p.y * f.x));
+                }
+            }
+            let p1 = nalgebra::Vector2::new(-r * a.cos(), r * a.sin());
+            let p2 = nalgebra::Vector2::new(r * a.cos(), r * a.sin());
+            let ng = softgrasp_core::nguyen_two_contacts(p1, -p1 / r, p2, -p2 / r, mu);
+            if (a - mu.atan()).abs() > 1e-6 {
+                assert_eq!(force_closure_planar(&w), ng, "a = {a}, mu = {mu}");
+                assert_eq!(ng, a < mu.atan());
+            }
+        }
+    }
+}
+
+#[test]
+fn spatial_hard_contacts_are_never_force_closure_but_soft_ones_can_be() {
+    // P3: two contacts in the z = 0 section of a cylinder (R = 3), 8-edge pyramids; soft adds ±γn.
+    let r = 3.0;
+    let (a, mu) = (0.3f64, 0.5f64);
+    let mut hard = Vec::new();
+    let mut soft = Vec::new();
+    for p in [
+        Vector3::new(-r * a.cos(), r * a.sin(), 0.0),
+        Vector3::new(r * a.cos(), r * a.sin(), 0.0),
+    ] {
+        let n = -p / r;
+        let z = Vector3::z();
+        let b = n.cross(&z);
+        for j in 0..8 {
+            let phi = f64::from(j) * std::f64::consts::TAU / 8.0;
+            let f = n + (z * phi.cos() + b * phi.sin()) * mu;
+            let w = Vector6::new(f.x, f.y, f.z, 0.0, 0.0, 0.0);
+            let t = p.cross(&f);
+            let w = Vector6::new(w[0], w[1], w[2], t.x, t.y, t.z);
+            hard.push(w);
+            soft.push(w);
+        }
+        let gamma = std::f64::consts::PI * 0.25 * mu;
+        for s in [-1.0, 1.0] {
+            soft.push(Vector6::new(
+                0.0,
+                0.0,
+                0.0,
+                s * gamma * n.x,
+                s * gamma * n.y,
+                s * gamma * n.z,
+            ));
+        }
+    }
+    assert!(!force_closure_spatial(&hard));
+    assert_eq!(epsilon_spatial(&hard), 0.0);
+    assert!(force_closure_spatial(&soft));
+    assert!(epsilon_spatial(&soft) > 0.0);
+}
