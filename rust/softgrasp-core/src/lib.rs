@@ -12,8 +12,10 @@
 
 pub mod closure;
 pub mod cone;
+pub mod convert;
 pub mod equilibrium;
 pub mod error;
+pub mod lp;
 pub mod patch;
 pub mod sweep;
 pub mod theta_max;
@@ -25,3 +27,12 @@ pub use closure::{
     nguyen_two_contacts,
 };
 pub use theta_max::{ContactModel, theta_max_asymmetric, theta_max_symmetric};
+pub use cone::{cone_edges, cone_edges_into, planar_cone_edges, tangent_basis};
+pub use patch::{
+    PlanarPatch, PressureProfile, SpatialPatch, convex_patch_planar, cylinder_patch_from_depth,
+    disk_patch_from_arc, disk_patch_from_depth, sphere_patch_from_depth,
+};
+pub use wrench::{
+    ContactKind, contact_wrenches_planar, contact_wrenches_spatial, set_of_cones_wrenches_planar,
+    set_of_cones_wrenches_spatial, symmetric_grasp_planar,
+};

@@ -1,0 +1,486 @@
+//! A small dense linear-programming solver: the two-phase simplex method.
+//!
+//! Solves
+//!
+//! ```text
+//! minimise    cᵀx
+//! subject to  A_eq x  = b_eq
+//!             A_le x ≤ b_le
+//!             x ≥ 0
+//! ```
+//!
+//! for the few-hundred-variable problems of grasp equilibrium (one variable per friction-cone
+//! edge). The tableau is dense; pivoting uses Dantzig's rule and falls back to Bland's rule
+//! (which cannot cycle) after a run of degenerate pivots. At the optimum the basic variables
+//! are recomputed from the *original* constraint matrix with an LU solve, so the returned
+//! point satisfies the constraints to rounding error rather than to the accumulated error of
+//! the tableau updates.
+//!
+//! Tolerances: a pivot element must exceed [`PIVOT_TOL`] in magnitude; a reduced cost counts
+//! as negative below `−`[`COST_TOL`]; the problem is declared infeasible when the phase-1
+//! optimum (the sum of the artificial variables) exceeds [`FEAS_TOL`] × (1 + ‖b‖∞).
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::error::{Error, Result};
+
+/// Smallest magnitude of a usable pivot element.
+pub const PIVOT_TOL: f64 = 1e-11;
+/// A reduced cost below `−COST_TOL` lets its column enter the basis.
+pub const COST_TOL: f64 = 1e-11;
+/// Relative tolerance of the phase-1 feasibility decision.
+pub const FEAS_TOL: f64 = 1e-9;
+/// Upper bound on simplex pivots (over both phases) before giving up.
+pub const MAX_PIVOTS: usize = 100_000;
+
+/// The outcome of [`LinearProgram::solve`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum LpOutcome {
+    /// An optimal vertex `x` with objective value `cᵀx`.
+    Optimal {
+        /// The optimal point (length = number of variables).
+        x: Vec<f64>,
+        /// `cᵀx`.
+        objective: f64,
+    },
+    /// No `x ≥ 0` satisfies the constraints.
+    Infeasible,
+    /// The objective is unbounded below on the feasible set.
+    Unbounded,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Relation {
+    Eq,
+    Le,
+}
+
+/// A linear program in the form `min cᵀx, A_eq x = b_eq, A_le x ≤ b_le, x ≥ 0`.
+///
+/// # Example
+/// ```
+/// use softgrasp_core::lp::{LinearProgram, LpOutcome};
+/// // min −x − y  s.t.  x + 2y ≤ 4,  3x + y ≤ 6
+/// let mut lp = LinearProgram::new(vec![-1.0, -1.0]);
+/// lp.add_le(vec![1.0, 2.0], 4.0).unwrap();
+/// lp.add_le(vec![3.0, 1.0], 6.0).unwrap();
+/// let LpOutcome::Optimal { x, objective } = lp.solve().unwrap() else { panic!() };
+/// assert!((objective + 2.8).abs() < 1e-12);
+/// assert!((x[0] - 1.6).abs() < 1e-12 && (x[1] - 1.2).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearProgram {
+    c: Vec<f64>,
+    rows: Vec<(Vec<f64>, Relation, f64)>,
+}
+
+impl LinearProgram {
+    /// A program with objective coefficients `c` (one per variable) and no constraints yet.
+    pub fn new(c: Vec<f64>) -> Self {
+        Self {
+            c,
+            rows: Vec::new(),
+        }
+    }
+
+    /// Number of variables.
+    pub fn n_variables(&self) -> usize {
+        self.c.len()
+    }
+
+    /// Number of constraints added so far.
+    pub fn n_constraints(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// Adds the equality `row · x = rhs`.
+    pub fn add_eq(&mut self, row: Vec<f64>, rhs: f64) -> Result<()> {
+        self.push(row, Relation::Eq, rhs)
+    }
+
+    /// Adds the inequality `row · x ≤ rhs`.
+    pub fn add_le(&mut self, row: Vec<f64>, rhs: f64) -> Result<()> {
+        self.push(row, Relation::Le, rhs)
+    }
+
+    fn push(&mut self, row: Vec<f64>, rel: Relation, rhs: f64) -> Result<()> {
+        if row.len() != self.c.len() {
+            return Err(Error::invalid(
+                "row",
+                format!(
+                    "has {} coefficients, the program has {} variables",
+                    row.len(),
+                    self.c.len()
+                ),
+            ));
+        }
+        if !rhs.is_finite() || row.iter().any(|v| !v.is_finite()) {
+            return Err(Error::invalid(
+                "row",
+                "coefficients and right-hand side must be finite",
+            ));
+        }
+        self.rows.push((row, rel, rhs));
+        Ok(())
+    }
+
+    /// Solves the program with the two-phase simplex method.
+    ///
+    /// # Returns
+    /// [`LpOutcome::Optimal`], [`LpOutcome::Infeasible`] or [`LpOutcome::Unbounded`]; an
+    /// error only for a non-finite objective or if [`MAX_PIVOTS`] is exceeded.
+    pub fn solve(&self) -> Result<LpOutcome> {
+        if self.c.iter().any(|v| !v.is_finite()) {
+            return Err(Error::invalid("c", "objective coefficients must be finite"));
+        }
+        Tableau::build(self).run(self)
+    }
+}
+
+/// Dense simplex tableau over the standardised columns `[x | slacks | artificials]`.
+struct Tableau {
+    m: usize,
+    n: usize,
+    n_cols: usize,
+    first_art: usize,
+    /// Row-major `m × (n_cols + 1)`; the last column is the right-hand side.
+    t: Vec<f64>,
+    /// Reduced-cost row (length `n_cols + 1`; last entry is −objective).
+    z: Vec<f64>,
+    basis: Vec<usize>,
+    /// Standardised original matrix (`m × n_cols`, column-major via nalgebra) and rhs.
+    a0: DMatrix<f64>,
+    b0: DVector<f64>,
+    pivots: usize,
+}
+
+impl Tableau {
+    fn build(lp: &LinearProgram) -> Self {
+        let m = lp.rows.len();
+        let n = lp.c.len();
+        let n_slack = lp.rows.iter().filter(|r| r.1 == Relation::Le).count();
+        // A row needs an artificial unless it is `≤` with rhs ≥ 0 (its slack starts basic).
+        let needs_art: Vec<bool> = lp
+            .rows
+            .iter()
+            .map(|(_, rel, b)| !(*rel == Relation::Le && *b >= 0.0))
+            .collect();
+        let n_art = needs_art.iter().filter(|&&x| x).count();
+        let first_art = n + n_slack;
+        let n_cols = first_art + n_art;
+        let w = n_cols + 1;
+        let mut t = vec![0.0; m * w];
+        let mut a0 = DMatrix::zeros(m, n_cols);
+        let mut b0 = DVector::zeros(m);
+        let mut basis = vec![0; m];
+        let (mut slack, mut art) = (n, first_art);
+        for (i, (row, rel, rhs)) in lp.rows.iter().enumerate() {
+            let sign = if *rhs < 0.0 { -1.0 } else { 1.0 };
+            for (j, &v) in row.iter().enumerate() {
+                t[i * w + j] = sign * v;
+            }
+            if *rel == Relation::Le {
+                t[i * w + slack] = sign;
+                if !needs_art[i] {
+                    basis[i] = slack;
+                }
+                slack += 1;
+            }
+            if needs_art[i] {
+                t[i * w + art] = 1.0;
+                basis[i] = art;
+                art += 1;
+            }
+            t[i * w + n_cols] = sign * rhs;
+            for j in 0..n_cols {
+                a0[(i, j)] = t[i * w + j];
+            }
+            b0[i] = t[i * w + n_cols];
+        }
+        // Phase-1 reduced costs: minimise the sum of artificials.
+        let mut z = vec![0.0; w];
+        for i in 0..m {
+            if basis[i] >= first_art {
+                for j in 0..w {
+                    z[j] -= t[i * w + j];
+                }
+            }
+        }
+        z[first_art..n_cols].fill(0.0);
+        Self {
+            m,
+            n,
+            n_cols,
+            first_art,
+            t,
+            z,
+            basis,
+            a0,
+            b0,
+            pivots: 0,
+        }
+    }
+
+    #[inline]
+    fn w(&self) -> usize {
+        self.n_cols + 1
+    }
+
+    fn pivot(&mut self, r: usize, c: usize) {
+        let w = self.w();
+        let p = self.t[r * w + c];
+        for j in 0..w {
+            self.t[r * w + j] /= p;
+        }
+        self.t[r * w + c] = 1.0;
+        for i in 0..self.m {
+            if i == r {
+                continue;
+            }
+            let f = self.t[i * w + c];
+            if f != 0.0 {
+                for j in 0..w {
+                    self.t[i * w + j] -= f * self.t[r * w + j];
+                }
+                self.t[i * w + c] = 0.0;
+            }
+        }
+        let f = self.z[c];
+        if f != 0.0 {
+            for j in 0..w {
+                self.z[j] -= f * self.t[r * w + j];
+            }
+            self.z[c] = 0.0;
+        }
+        self.basis[r] = c;
+        self.pivots += 1;
+    }
+
+    /// Runs simplex iterations on columns `< col_limit`. Returns `false` if unbounded.
+    fn iterate(&mut self, col_limit: usize) -> Result<bool> {
+        let w = self.w();
+        let mut degenerate_run = 0usize;
+        loop {
+            if self.pivots > MAX_PIVOTS {
+                return Err(Error::Geometry(format!(
+                    "linear program did not converge in {MAX_PIVOTS} pivots"
+                )));
+            }
+            let bland = degenerate_run > 50;
+            let mut enter = None;
+            let mut best = -COST_TOL;
+            for j in 0..col_limit {
+                let r = self.z[j];
+                if r < best {
+                    enter = Some(j);
+                    if bland {
+                        break;
+                    }
+                    best = r;
+                }
+            }
+            let Some(c) = enter else { return Ok(true) };
+            let mut leave: Option<(usize, f64)> = None;
+            for i in 0..self.m {
+                let a = self.t[i * w + c];
+                if a > PIVOT_TOL {
+                    let ratio = self.t[i * w + self.n_cols].max(0.0) / a;
+                    match leave {
+                        None => leave = Some((i, ratio)),
+                        Some((li, lr)) => {
+                            let tie = (ratio - lr).abs() <= 1e-14 * (1.0 + lr.abs());
+                            if ratio < lr && !tie || tie && self.basis[i] < self.basis[li] {
+                                leave = Some((i, ratio));
+                            }
+                        }
+                    }
+                }
+            }
+            let Some((r, ratio)) = leave else {
+                return Ok(false);
+            };
+            degenerate_run = if ratio == 0.0 { degenerate_run + 1 } else { 0 };
+            self.pivot(r, c);
+        }
+    }
+
+    fn run(mut self, lp: &LinearProgram) -> Result<LpOutcome> {
+        let w = self.w();
+        // Phase 1.
+        if self.first_art < self.n_cols {
+            self.iterate(self.first_art)?;
+            let infeas = -self.z[self.n_cols];
+            let scale = 1.0 + self.b0.amax();
+            if infeas > FEAS_TOL * scale {
+                return Ok(LpOutcome::Infeasible);
+            }
+            // Drive artificials (at level 0) out of the basis where possible.
+            for r in 0..self.m {
+                if self.basis[r] >= self.first_art {
+                    let col = (0..self.first_art)
+                        .filter(|&j| self.t[r * w + j].abs() > 1e-9)
+                        .max_by(|&a, &b| {
+                            self.t[r * w + a].abs().total_cmp(&self.t[r * w + b].abs())
+                        });
+                    if let Some(j) = col {
+                        self.pivot(r, j);
+                    } // else: a redundant row; its artificial stays basic at zero.
+                }
+            }
+        }
+        // Phase 2 reduced costs.
+        let mut cost = vec![0.0; self.n_cols];
+        cost[..self.n].copy_from_slice(&lp.c);
+        self.z = vec![0.0; w];
+        self.z[..self.n_cols].copy_from_slice(&cost);
+        for i in 0..self.m {
+            let cb = cost[self.basis[i]];
+            if cb != 0.0 {
+                for j in 0..w {
+                    self.z[j] -= cb * self.t[i * w + j];
+                }
+            }
+        }
+        if !self.iterate(self.first_art)? {
+            return Ok(LpOutcome::Unbounded);
+        }
+        let mut xs = vec![0.0; self.n_cols];
+        for i in 0..self.m {
+            xs[self.basis[i]] = self.t[i * w + self.n_cols].max(0.0);
+        }
+        self.refine(&mut xs);
+        let x: Vec<f64> = xs[..self.n].to_vec();
+        let objective = x.iter().zip(&lp.c).map(|(a, b)| a * b).sum();
+        Ok(LpOutcome::Optimal { x, objective })
+    }
+
+    /// Recomputes the basic variables from the original matrix: `B x_B = b`.
+    fn refine(&self, xs: &mut [f64]) {
+        if self.m == 0 {
+            return;
+        }
+        let mut bm = DMatrix::zeros(self.m, self.m);
+        for (k, &j) in self.basis.iter().enumerate() {
+            bm.set_column(k, &self.a0.column(j));
+        }
+        let Some(sol) = bm.lu().solve(&self.b0) else {
+            return;
+        };
+        let tol = 1e-9 * (1.0 + self.b0.amax());
+        if sol.iter().any(|v| !v.is_finite() || *v < -tol) {
+            return;
+        }
+        // Accept only if it does not worsen the residual.
+        let resid = |x: &[f64]| {
+            let v = DVector::from_column_slice(x);
+            (&self.a0 * v - &self.b0).amax()
+        };
+        let mut cand = xs.to_vec();
+        for (k, &j) in self.basis.iter().enumerate() {
+            cand[j] = sol[k].max(0.0);
+        }
+        if resid(&cand) <= resid(xs) {
+            xs.copy_from_slice(&cand);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn optimal(out: LpOutcome) -> (Vec<f64>, f64) {
+        match out {
+            LpOutcome::Optimal { x, objective } => (x, objective),
+            other => panic!("expected optimal, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn textbook_maximisation() {
+        // max 3x + 5y, x ≤ 4, 2y ≤ 12, 3x + 2y ≤ 18  → (2, 6), 36.
+        let mut lp = LinearProgram::new(vec![-3.0, -5.0]);
+        lp.add_le(vec![1.0, 0.0], 4.0).unwrap();
+        lp.add_le(vec![0.0, 2.0], 12.0).unwrap();
+        lp.add_le(vec![3.0, 2.0], 18.0).unwrap();
+        let (x, f) = optimal(lp.solve().unwrap());
+        assert!((f + 36.0).abs() < 1e-12);
+        assert!((x[0] - 2.0).abs() < 1e-12 && (x[1] - 6.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn equalities_and_negative_rhs() {
+        // min x + y, x − y = −1, x + y ≥ 3 (−x − y ≤ −3) → x = 1, y = 2.
+        let mut lp = LinearProgram::new(vec![1.0, 1.0]);
+        lp.add_eq(vec![1.0, -1.0], -1.0).unwrap();
+        lp.add_le(vec![-1.0, -1.0], -3.0).unwrap();
+        let (x, f) = optimal(lp.solve().unwrap());
+        assert!((f - 3.0).abs() < 1e-12, "{x:?}");
+        assert!((x[0] - x[1] + 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn infeasible_and_unbounded() {
+        let mut lp = LinearProgram::new(vec![1.0]);
+        lp.add_eq(vec![1.0], -1.0).unwrap();
+        assert_eq!(lp.solve().unwrap(), LpOutcome::Infeasible);
+        let mut lp = LinearProgram::new(vec![-1.0, 0.0]);
+        lp.add_le(vec![1.0, -1.0], 1.0).unwrap();
+        assert_eq!(lp.solve().unwrap(), LpOutcome::Unbounded);
+    }
+
+    #[test]
+    fn redundant_equalities() {
+        // The same equality twice, and a degenerate vertex.
+        let mut lp = LinearProgram::new(vec![1.0, 2.0, 0.0]);
+        lp.add_eq(vec![1.0, 1.0, 1.0], 1.0).unwrap();
+        lp.add_eq(vec![2.0, 2.0, 2.0], 2.0).unwrap();
+        lp.add_le(vec![0.0, 0.0, 1.0], 0.0).unwrap();
+        let (x, f) = optimal(lp.solve().unwrap());
+        assert!((f - 1.0).abs() < 1e-12, "{x:?}");
+    }
+
+    #[test]
+    fn bad_rows_are_rejected() {
+        let mut lp = LinearProgram::new(vec![1.0, 1.0]);
+        assert!(lp.add_eq(vec![1.0], 1.0).is_err());
+        assert!(lp.add_le(vec![1.0, f64::NAN], 1.0).is_err());
+        assert!(LinearProgram::new(vec![f64::INFINITY]).solve().is_err());
+    }
+
+    proptest! {
+        /// Weak duality on random bounded problems: min cᵀx, Ax ≤ b, x ≤ 1 with c ≥ 0
+        /// has optimum 0 at x = 0 when b ≥ 0; with c of any sign the optimum is
+        /// feasible and no worse than any feasible random point.
+        #[test]
+        fn optimum_beats_random_feasible_points(
+            c in proptest::collection::vec(-1.0f64..1.0, 4),
+            a in proptest::collection::vec(-1.0f64..1.0, 12),
+            probe in proptest::collection::vec(0.0f64..1.0, 4),
+        ) {
+            let mut lp = LinearProgram::new(c.clone());
+            let mut rows = Vec::new();
+            for k in 0..3 {
+                let row: Vec<f64> = a[4 * k..4 * k + 4].to_vec();
+                // rhs chosen so that `probe` is feasible.
+                let rhs: f64 = row.iter().zip(&probe).map(|(r, p)| r * p).sum::<f64>() + 0.1;
+                lp.add_le(row.clone(), rhs).unwrap();
+                rows.push((row, rhs));
+            }
+            for j in 0..4 {
+                let mut e = vec![0.0; 4];
+                e[j] = 1.0;
+                lp.add_le(e, 1.0).unwrap();
+            }
+            let (x, f) = optimal(lp.solve().unwrap());
+            let fp: f64 = c.iter().zip(&probe).map(|(a, b)| a * b).sum();
+            prop_assert!(f <= fp + 1e-9);
+            for (row, rhs) in rows {
+                let v: f64 = row.iter().zip(&x).map(|(a, b)| a * b).sum();
+                prop_assert!(v <= rhs + 1e-9);
+            }
+            prop_assert!(x.iter().all(|&v| (-1e-12..=1.0 + 1e-9).contains(&v)));
+        }
+    }
+}
