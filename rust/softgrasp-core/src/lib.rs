@@ -15,7 +15,6 @@ pub mod cone;
 pub mod convert;
 pub mod equilibrium;
 pub mod error;
-pub mod lp;
 pub mod patch;
 pub mod sweep;
 pub mod theta_max;

@@ -1,1 +1,454 @@
-//! Wrenches: contact models of Table 1, grasp maps (eq. 10–13, 33–36), set-of-cones wrench sets.
+//! Wrenches: the contact models of Table 1 and the set-of-cones wrench sets of section 4.
+//!
+//! A primitive wrench is a cone edge `f` applied at a contact point `p`, taken about a
+//! reference point `c` (the object's centre of mass by default):
+//! - planar rows `(f_x, f_y, τ/L)` with `τ = (p − c) × f = (p−c)_x f_y − (p−c)_y f_x`;
+//! - spatial rows `(f, (p − c) × f / L)`.
+//!
+//! `L` is the *torque scale* (default: the object's characteristic length, e.g. its radius),
+//! which makes torques commensurate with forces, so force-closure margins and ε qualities are
+//! unit-free. Edge forces have unit normal component (see [`crate::cone`]).
+//!
+//! Contact models (Table 1, [`ContactKind`]):
+//! - frictionless point: the normal alone (`f₁ ≥ 0`);
+//! - point with friction: the Coulomb cone's edges (the centre-point cone of eq. 19);
+//! - soft finger: the Coulomb cone plus torsion about the normal, `|f₄| ≤ γ f₃` (eq. 6), with
+//!   `γ` the torsional friction coefficient (a length, same unit as the geometry). Its exact
+//!   linearisation pairs every edge with both torsions, `(f_k, (p−c)×f_k/L ± γn/L)`: 2m wrenches.
+//!   [`ContactKind::SoftFingerDecoupled`] is the looser model common in grasp libraries: the
+//!   `m` edges plus two pure torques `(0, ±γn/L)` (it admits torsion without normal force).
+//!   In the plane the torsion acts about the in-plane normal, outside the `(f_x, f_y, τ_z)`
+//!   wrench space, so both soft-finger kinds reduce to the point with friction there.
+//!
+//! The set-of-cones model is a point with friction at every sample of a contact patch.
+
+use nalgebra::{Vector2, Vector3, Vector6};
+
+use crate::cone::{check_cone_edge_count, planar_cone_edges, tangent_basis};
+use crate::error::{Error, Result, check_finite, check_non_negative, check_positive};
+use crate::patch::{PlanarPatch, SpatialPatch, arc_half_angle, arc_sample_angle};
+
+/// The contact models of Table 1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ContactKind {
+    /// Frictionless point contact: the normal force only.
+    Frictionless,
+    /// Point contact with friction (hard finger): the Coulomb cone.
+    PointWithFriction,
+    /// Soft finger: Coulomb cone and torsion `|f₄| ≤ γ f₃` (eq. 6), exact linearisation.
+    SoftFinger {
+        /// Torsional friction coefficient γ ≥ 0 (length unit).
+        torsion: f64,
+    },
+    /// Soft finger with the torsion as two independent pure torques `±γn`.
+    SoftFingerDecoupled {
+        /// Torsional friction coefficient γ ≥ 0 (length unit).
+        torsion: f64,
+    },
+}
+
+impl ContactKind {
+    /// Parses `"frictionless"`, `"point_with_friction"` (alias `"hard"`), `"soft_finger"`
+    /// (alias `"soft"`) or `"soft_finger_decoupled"`, with torsion coefficient `torsion`.
+    pub fn parse(name: &str, torsion: f64) -> Option<Self> {
+        match name {
+            "frictionless" => Some(Self::Frictionless),
+            "point_with_friction" | "hard" => Some(Self::PointWithFriction),
+            "soft_finger" | "soft" => Some(Self::SoftFinger { torsion }),
+            "soft_finger_decoupled" => Some(Self::SoftFingerDecoupled { torsion }),
+            _ => None,
+        }
+    }
+
+    fn check(self) -> Result<()> {
+        match self {
+            Self::SoftFinger { torsion } | Self::SoftFingerDecoupled { torsion } => {
+                check_non_negative("torsion", torsion)
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+/// The planar wrench `(f_x, f_y, ((p − c) × f)/L)` of force `force` applied at `point`.
+#[inline]
+pub fn planar_wrench(
+    point: &Vector2<f64>,
+    force: &Vector2<f64>,
+    centre: &Vector2<f64>,
+    torque_scale: f64,
+) -> Vector3<f64> {
+    let r = point - centre;
+    Vector3::new(
+        force.x,
+        force.y,
+        (r.x * force.y - r.y * force.x) / torque_scale,
+    )
+}
+
+/// The spatial wrench `(f, ((p − c) × f)/L)` of force `force` applied at `point`.
+#[inline]
+pub fn spatial_wrench(
+    point: &Vector3<f64>,
+    force: &Vector3<f64>,
+    centre: &Vector3<f64>,
+    torque_scale: f64,
+) -> Vector6<f64> {
+    let t = (point - centre).cross(force) / torque_scale;
+    Vector6::new(force.x, force.y, force.z, t.x, t.y, t.z)
+}
+
+fn check_frame(mu: f64, torque_scale: f64, centre: &[f64]) -> Result<()> {
+    check_non_negative("mu", mu)?;
+    check_positive("torque_scale", torque_scale)?;
+    centre.iter().try_for_each(|&c| check_finite("centre", c))
+}
+
+fn check_contact<const D: usize>(point: &[f64; D], normal: &[f64; D]) -> Result<()> {
+    point.iter().try_for_each(|&c| check_finite("points", c))?;
+    normal
+        .iter()
+        .try_for_each(|&c| check_finite("normals", c))?;
+    let len2: f64 = normal.iter().map(|c| c * c).sum();
+    if (len2.sqrt() - 1.0).abs() > 1e-6 {
+        return Err(Error::invalid(
+            "normals",
+            format!("must be unit vectors, got one of length {}", len2.sqrt()),
+        ));
+    }
+    Ok(())
+}
+
+#[inline]
+fn push_planar_point(
+    p: &Vector2<f64>,
+    n: &Vector2<f64>,
+    kind: ContactKind,
+    mu: f64,
+    c: &Vector2<f64>,
+    l: f64,
+    out: &mut Vec<Vector3<f64>>,
+) {
+    match kind {
+        ContactKind::Frictionless => out.push(planar_wrench(p, n, c, l)),
+        _ => {
+            for f in planar_cone_edges(*n, mu) {
+                out.push(planar_wrench(p, &f, c, l));
+            }
+        }
+    }
+}
+
+/// Appends the planar primitive wrenches of one contact of kind `kind` to `out`: 1 for a
+/// frictionless point, the 2 cone edges otherwise (see the module docs for soft fingers).
+///
+/// # Arguments
+/// * `point`, `normal` – contact point and unit inward normal.
+/// * `kind`, `mu` – contact model and friction coefficient μ ≥ 0.
+/// * `centre`, `torque_scale` – reference point `c` and torque scale `L` > 0.
+///
+/// # Errors
+/// Non-finite input, μ < 0, `L ≤ 0`, a normal that is not of unit length.
+pub fn contact_wrenches_planar(
+    point: &Vector2<f64>,
+    normal: &Vector2<f64>,
+    kind: ContactKind,
+    mu: f64,
+    centre: &Vector2<f64>,
+    torque_scale: f64,
+    out: &mut Vec<Vector3<f64>>,
+) -> Result<()> {
+    check_frame(mu, torque_scale, centre.as_slice())?;
+    kind.check()?;
+    check_contact(&[point.x, point.y], &[normal.x, normal.y])?;
+    push_planar_point(point, normal, kind, mu, centre, torque_scale, out);
+    Ok(())
+}
+
+/// Appends the spatial primitive wrenches of one contact to `out`: 1 (frictionless), `m`
+/// (point with friction), `2m` (soft finger) or `m + 2` (decoupled soft finger).
+///
+/// # Errors
+/// As [`contact_wrenches_planar`], and `m < 3`, γ < 0.
+#[allow(clippy::too_many_arguments)]
+pub fn contact_wrenches_spatial(
+    point: &Vector3<f64>,
+    normal: &Vector3<f64>,
+    kind: ContactKind,
+    mu: f64,
+    m: usize,
+    centre: &Vector3<f64>,
+    torque_scale: f64,
+    out: &mut Vec<Vector6<f64>>,
+) -> Result<()> {
+    check_frame(mu, torque_scale, centre.as_slice())?;
+    check_cone_edge_count(m)?;
+    kind.check()?;
+    check_contact(
+        &[point.x, point.y, point.z],
+        &[normal.x, normal.y, normal.z],
+    )?;
+    push_spatial_point(point, normal, kind, mu, m, centre, torque_scale, out);
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn push_spatial_point(
+    p: &Vector3<f64>,
+    n: &Vector3<f64>,
+    kind: ContactKind,
+    mu: f64,
+    m: usize,
+    c: &Vector3<f64>,
+    l: f64,
+    out: &mut Vec<Vector6<f64>>,
+) {
+    if kind == ContactKind::Frictionless {
+        out.push(spatial_wrench(p, n, c, l));
+        return;
+    }
+    let (t1, t2) = tangent_basis(n);
+    let torsion = |g: f64| Vector6::new(0.0, 0.0, 0.0, n.x, n.y, n.z) * (g / l);
+    for k in 0..m {
+        let (s, co) = (2.0 * std::f64::consts::PI * k as f64 / m as f64).sin_cos();
+        let w = spatial_wrench(p, &(n + (t1 * co + t2 * s) * mu), c, l);
+        match kind {
+            ContactKind::SoftFinger { torsion: g } if g > 0.0 => {
+                out.push(w + torsion(g));
+                out.push(w - torsion(g));
+            }
+            _ => out.push(w),
+        }
+    }
+    if let ContactKind::SoftFingerDecoupled { torsion: g } = kind {
+        out.push(torsion(g));
+        out.push(-torsion(g));
+    }
+}
+
+/// Appends the set-of-cones wrenches of planar patches to `out`: the 2 cone edges
+/// `n ± μt` of every patch point, as planar wrenches about `centre` (patch by patch, point
+/// by point, `+μ` edge first). `out` is not cleared, so calls compose.
+///
+/// # Arguments
+/// * `patches` – the contact patches (e.g. both fingers' of a grasp).
+/// * `mu` – friction coefficient μ ≥ 0; `centre` – reference point `c`;
+///   `torque_scale` – `L` > 0 (default choice: the object radius).
+///
+/// # Example
+/// ```
+/// use nalgebra::Vector2;
+/// use softgrasp_core::patch::{PressureProfile, disk_patch_from_arc};
+/// use softgrasp_core::wrench::set_of_cones_wrenches_planar;
+/// let right = disk_patch_from_arc(3.0, 0.2, 1.0, 8, PressureProfile::Uniform).unwrap();
+/// let left = right.mirrored();
+/// let mut w = Vec::new();
+/// set_of_cones_wrenches_planar(&[&right, &left], 0.5, Vector2::zeros(), 3.0, &mut w).unwrap();
+/// assert_eq!(w.len(), 2 * 2 * 8);
+/// ```
+pub fn set_of_cones_wrenches_planar(
+    patches: &[&PlanarPatch],
+    mu: f64,
+    centre: Vector2<f64>,
+    torque_scale: f64,
+    out: &mut Vec<Vector3<f64>>,
+) -> Result<()> {
+    check_frame(mu, torque_scale, centre.as_slice())?;
+    out.reserve(patches.iter().map(|p| 2 * p.len()).sum());
+    for patch in patches {
+        if patch.points.len() != patch.normals.len() {
+            return Err(Error::invalid(
+                "patches",
+                "points and normals differ in length",
+            ));
+        }
+        for (p, n) in patch.points.iter().zip(&patch.normals) {
+            check_contact(&[p.x, p.y], &[n.x, n.y])?;
+            push_planar_point(
+                p,
+                n,
+                ContactKind::PointWithFriction,
+                mu,
+                &centre,
+                torque_scale,
+                out,
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Appends the set-of-cones wrenches of spatial patches to `out`: per patch point, the `m`
+/// cone edges, each paired with torsions `±γn` when `torsion` γ > 0 (then `2m` wrenches per
+/// point; see [`ContactKind::SoftFinger`]). `out` is not cleared.
+///
+/// # Errors
+/// Non-finite input, μ < 0, γ < 0, `m < 3`, `L ≤ 0`, non-unit normals.
+#[allow(clippy::too_many_arguments)]
+pub fn set_of_cones_wrenches_spatial(
+    patches: &[&SpatialPatch],
+    mu: f64,
+    m: usize,
+    torsion: f64,
+    centre: Vector3<f64>,
+    torque_scale: f64,
+    out: &mut Vec<Vector6<f64>>,
+) -> Result<()> {
+    check_frame(mu, torque_scale, centre.as_slice())?;
+    check_cone_edge_count(m)?;
+    let kind = ContactKind::SoftFinger { torsion };
+    kind.check()?;
+    let per_point = if torsion > 0.0 { 2 * m } else { m };
+    out.reserve(patches.iter().map(|p| per_point * p.len()).sum());
+    for patch in patches {
+        if patch.points.len() != patch.normals.len() {
+            return Err(Error::invalid(
+                "patches",
+                "points and normals differ in length",
+            ));
+        }
+        for (p, n) in patch.points.iter().zip(&patch.normals) {
+            check_contact(&[p.x, p.y, p.z], &[n.x, n.y, n.z])?;
+            push_spatial_point(p, n, kind, mu, m, &centre, torque_scale, out);
+        }
+    }
+    Ok(())
+}
+
+/// Clears `out` and fills it with the set-of-cones wrenches of the thesis's symmetric
+/// two-finger grasp of a disk (figure 19), about the disk's centre.
+///
+/// The right finger's arc is centred at polar angle `θ`, the left finger's at `π − θ`, both of
+/// length `s`, each sampled at `n_points` evenly spaced angles including the arc ends
+/// (`n_points = 1`: the centre-point model of eq. 19). Order: the right finger's points
+/// counter-clockwise, then the left finger's counter-clockwise, each point's `+μ` edge first;
+/// `4·n_points` wrenches in all. This is the per-cell kernel of the `(θ, s)` sweeps: it does
+/// not allocate once `out` has capacity.
+///
+/// # Arguments
+/// * `object_radius` – `R` > 0; `theta` – contact angle above the horizontal (radians).
+/// * `arc_length` – `s ∈ [0, 2πR]`; `n_points` ≥ 1; `mu` ≥ 0; `torque_scale` – `L` > 0.
+///
+/// # Example
+/// ```
+/// use softgrasp_core::wrench::symmetric_grasp_planar;
+/// let mut w = Vec::new();
+/// symmetric_grasp_planar(3.0, 0.3, 1.0, 16, 0.5, 3.0, &mut w).unwrap();
+/// assert_eq!(w.len(), 64);
+/// ```
+pub fn symmetric_grasp_planar(
+    object_radius: f64,
+    theta: f64,
+    arc_length: f64,
+    n_points: usize,
+    mu: f64,
+    torque_scale: f64,
+    out: &mut Vec<Vector3<f64>>,
+) -> Result<()> {
+    check_finite("theta", theta)?;
+    crate::patch::planar::check_n_points("n_points", n_points)?;
+    check_frame(mu, torque_scale, &[])?;
+    let beta = arc_half_angle(object_radius, arc_length)?;
+    out.clear();
+    out.reserve(4 * n_points);
+    let centre = Vector2::zeros();
+    for mid in [theta, std::f64::consts::PI - theta] {
+        for i in 0..n_points {
+            let (s, c) = arc_sample_angle(mid, beta, i, n_points).sin_cos();
+            let n = Vector2::new(-c, -s);
+            let p = n * -object_radius;
+            push_planar_point(
+                &p,
+                &n,
+                ContactKind::PointWithFriction,
+                mu,
+                &centre,
+                torque_scale,
+                out,
+            );
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::patch::{PressureProfile, disk_patch_from_arc};
+
+    #[test]
+    fn symmetric_grasp_equals_two_patches() {
+        let (r, theta, s, n, mu) = (3.0, 0.35, 1.3, 7, 0.6);
+        let mut fast = Vec::new();
+        symmetric_grasp_planar(r, theta, s, n, mu, r, &mut fast).unwrap();
+        let right = disk_patch_from_arc(r, theta, s, n, PressureProfile::Uniform).unwrap();
+        let left = disk_patch_from_arc(
+            r,
+            std::f64::consts::PI - theta,
+            s,
+            n,
+            PressureProfile::Uniform,
+        )
+        .unwrap();
+        let mut slow = Vec::new();
+        set_of_cones_wrenches_planar(&[&right, &left], mu, Vector2::zeros(), r, &mut slow).unwrap();
+        assert_eq!(fast.len(), slow.len());
+        for (a, b) in fast.iter().zip(&slow) {
+            assert!((a - b).norm() < 1e-13, "{a:?} vs {b:?}");
+        }
+    }
+
+    #[test]
+    fn disk_torques_are_plus_minus_mu() {
+        // On a disk about its centre, n ± μt has torque ∓μR: τ/L = ∓μ when L = R.
+        let mut w = Vec::new();
+        symmetric_grasp_planar(2.0, 0.1, 0.5, 3, 0.4, 2.0, &mut w).unwrap();
+        for pair in w.chunks(2) {
+            assert!((pair[0].z + 0.4).abs() < 1e-14 && (pair[1].z - 0.4).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn soft_finger_counts_and_torsion() {
+        let (p, n, c) = (Vector3::new(1.0, 0.0, 0.0), -Vector3::x(), Vector3::zeros());
+        let mut w = Vec::new();
+        let soft = ContactKind::SoftFinger { torsion: 0.2 };
+        contact_wrenches_spatial(&p, &n, soft, 0.5, 6, &c, 1.0, &mut w).unwrap();
+        assert_eq!(w.len(), 12);
+        // Torque about the normal through p is ±γ (the lever arm is along n).
+        for (k, x) in w.iter().enumerate() {
+            let tn = Vector3::new(x[3], x[4], x[5]).dot(&n);
+            assert!((tn - if k % 2 == 0 { 0.2 } else { -0.2 }).abs() < 1e-14);
+        }
+        w.clear();
+        let dec = ContactKind::SoftFingerDecoupled { torsion: 0.2 };
+        contact_wrenches_spatial(&p, &n, dec, 0.5, 6, &c, 1.0, &mut w).unwrap();
+        assert_eq!(w.len(), 8);
+        assert_eq!(w[7].fixed_rows::<3>(0).norm(), 0.0);
+        w.clear();
+        contact_wrenches_spatial(&p, &n, ContactKind::Frictionless, 0.5, 6, &c, 1.0, &mut w)
+            .unwrap();
+        assert_eq!(w, vec![Vector6::new(-1.0, 0.0, 0.0, 0.0, 0.0, 0.0)]);
+    }
+
+    #[test]
+    fn rejects_bad_input() {
+        let mut w = Vec::new();
+        assert!(symmetric_grasp_planar(3.0, 0.1, 1.0, 0, 0.5, 3.0, &mut w).is_err());
+        assert!(symmetric_grasp_planar(3.0, 0.1, 1.0, 3, -0.5, 3.0, &mut w).is_err());
+        assert!(symmetric_grasp_planar(3.0, 0.1, 1.0, 3, 0.5, 0.0, &mut w).is_err());
+        assert!(symmetric_grasp_planar(3.0, f64::NAN, 1.0, 3, 0.5, 3.0, &mut w).is_err());
+        assert!(symmetric_grasp_planar(3.0, 0.1, 19.0, 3, 0.5, 3.0, &mut w).is_err());
+        let (p, n) = (Vector2::new(1.0, 0.0), Vector2::new(-2.0, 0.0));
+        let pwf = ContactKind::PointWithFriction;
+        let c = Vector2::zeros();
+        assert!(contact_wrenches_planar(&p, &n, pwf, 0.5, &c, 1.0, &mut w).is_err());
+        let soft = ContactKind::SoftFinger { torsion: -1.0 };
+        let (p3, n3) = (Vector3::x(), -Vector3::x());
+        let c3 = Vector3::zeros();
+        assert!(
+            contact_wrenches_spatial(&p3, &n3, soft, 0.5, 4, &c3, 1.0, &mut Vec::new()).is_err()
+        );
+    }
+}

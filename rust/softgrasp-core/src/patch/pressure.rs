@@ -1,0 +1,191 @@
+//! Pressure profiles over a contact patch and the weights they give each patch point.
+//!
+//! A weight is the share of the patch's normal force carried by a sample, `w_i ∝ p(x_i)·A_i`,
+//! normalised to sum 1, with `p` the pressure profile and `A_i` the piece of the patch the
+//! sample stands for. Planar arc samples are evenly spaced in angle and stand for equal
+//! lengths, so there `w_i ∝ p(u_i)` (the convention of `softgrasp_rs.reference.patch`);
+//! spatial samples carry their cell's area (see [`super::spatial`]).
+//!
+//! Profiles (section 2.6 of the thesis):
+//! - [`PressureProfile::Uniform`]: constant pressure.
+//! - [`PressureProfile::Hertz`]: Hertz's semi-elliptic distribution (eq. 14–15),
+//!   `p(u) = p_max·√(1 − u²)` with `u` the patch coordinate running from −1 to 1 between the
+//!   patch ends (`p_max = 3F/(2πa²)` for two spheres, eq. 15; only the shape matters here since
+//!   weights are normalised). It vanishes at the ends. The patch is the *geometric* overlap of
+//!   the undeformed bodies.
+//! - [`PressureProfile::Winkler`]: Winkler's elastic foundation (eq. 16, `q = k·w`): the
+//!   fingertip's surface layer is a bed of springs normal to its surface, so the pressure is
+//!   proportional to the local overlap depth `w`: how far the object's surface point lies
+//!   inside the undeformed fingertip, i.e. its distance to the fingertip's boundary (for a
+//!   ball fingertip `w = r − |p − c|`; `δ` at the patch centre, 0 at its edge).
+//!
+//! A zero-size patch (all samples at one point) gets uniform weights. A planar patch whose
+//! samples all carry zero pressure (`n = 2` with Hertz or Winkler: just the two ends) is an
+//! error: use `n = 1` or `n ≥ 3`.
+
+use crate::error::{Error, Result};
+
+/// How the normal pressure is distributed over a contact patch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum PressureProfile {
+    /// Constant pressure over the patch.
+    #[default]
+    Uniform,
+    /// Hertz's semi-elliptic profile `√(1 − u²)` (eq. 14–15).
+    Hertz,
+    /// Winkler's foundation: proportional to the local overlap depth (eq. 16).
+    Winkler,
+}
+
+impl PressureProfile {
+    /// Parses `"uniform"`, `"hertz"` or `"winkler"`.
+    pub fn parse(name: &str) -> Option<Self> {
+        match name {
+            "uniform" => Some(Self::Uniform),
+            "hertz" => Some(Self::Hertz),
+            "winkler" => Some(Self::Winkler),
+            _ => None,
+        }
+    }
+
+    /// The lower-case name accepted by [`PressureProfile::parse`].
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Uniform => "uniform",
+            Self::Hertz => "hertz",
+            Self::Winkler => "winkler",
+        }
+    }
+
+    /// Relative pressure at a sample: `rho2` is its squared elliptic patch coordinate
+    /// (Hertz), `overlap` its local overlap depth (Winkler).
+    #[inline]
+    pub(crate) fn density(self, rho2: f64, overlap: impl FnOnce() -> f64) -> f64 {
+        match self {
+            Self::Uniform => 1.0,
+            Self::Hertz => (1.0 - rho2).max(0.0).sqrt(),
+            Self::Winkler => overlap().max(0.0),
+        }
+    }
+}
+
+/// Patch coordinate `u_i ∈ [−1, 1]` of sample `i` of `n` evenly spaced samples that include
+/// both ends (`n = 1` gives the centre, `u = 0`).
+#[inline]
+pub fn sample_coordinate(i: usize, n: usize) -> f64 {
+    if n <= 1 { 0.0 } else { -1.0 + 2.0 * i as f64 / (n - 1) as f64 }
+}
+
+/// The cell `[a, b] ⊂ [−1, 1]` of sample `i` of `n` (see [`sample_coordinate`]): the points
+/// closer to it than to its neighbours.
+#[inline]
+pub fn sample_cell(i: usize, n: usize) -> (f64, f64) {
+    if n <= 1 {
+        return (-1.0, 1.0);
+    }
+    let u = sample_coordinate(i, n);
+    let h = 1.0 / (n - 1) as f64;
+    ((u - h).max(-1.0), (u + h).min(1.0))
+}
+
+/// Composite Simpson rule of `f` on `[a, b]` with `2k` sub-intervals.
+pub(crate) fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, k: usize) -> f64 {
+    let m = 2 * k.max(1);
+    let h = (b - a) / m as f64;
+    let mut s = f(a) + f(b);
+    for j in 1..m {
+        s += f(a + j as f64 * h) * if j % 2 == 1 { 4.0 } else { 2.0 };
+    }
+    s * h / 3.0
+}
+
+/// Scales `w` to sum 1, or reports which profile left every sample without pressure.
+pub(crate) fn normalise(w: &mut [f64], profile: PressureProfile, name: &'static str) -> Result<()> {
+    let total: f64 = w.iter().sum();
+    if !(total > 0.0 && total.is_finite()) {
+        return Err(Error::invalid(
+            name,
+            format!(
+                "the {} pressure is zero at every sample (only the patch ends?): use 1 or >= 3 \
+                 samples",
+                profile.name()
+            ),
+        ));
+    }
+    w.iter_mut().for_each(|x| *x /= total);
+    Ok(())
+}
+
+/// Weights of `n` arc samples (see [`sample_coordinate`]) under `profile`, appended to `out`:
+/// `w_i ∝ p(u_i)`. `overlap(u)` is the local overlap depth at `u` (Winkler only);
+/// `zero_size` patches get uniform weights.
+pub(crate) fn arc_weights(
+    n: usize,
+    profile: PressureProfile,
+    zero_size: bool,
+    overlap: impl Fn(f64) -> f64,
+    out: &mut Vec<f64>,
+) -> Result<()> {
+    let profile = if zero_size { PressureProfile::Uniform } else { profile };
+    let start = out.len();
+    out.extend((0..n).map(|i| {
+        let u = sample_coordinate(i, n);
+        profile.density(u * u, || overlap(u))
+    }));
+    normalise(&mut out[start..], profile, "n_points")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cells_tile_the_patch() {
+        for n in 1..10 {
+            let total: f64 = (0..n).map(|i| sample_cell(i, n)).map(|(a, b)| b - a).sum();
+            assert!((total - 2.0).abs() < 1e-14, "n = {n}");
+            assert_eq!(sample_coordinate(0, n), if n == 1 { 0.0 } else { -1.0 });
+        }
+    }
+
+    #[test]
+    fn weights_sum_to_one_and_favour_the_centre() {
+        for profile in [PressureProfile::Uniform, PressureProfile::Hertz, PressureProfile::Winkler] {
+            let mut w = Vec::new();
+            arc_weights(9, profile, false, |u| 1.0 - u * u, &mut w).unwrap();
+            assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+            if profile == PressureProfile::Uniform {
+                assert!(w.iter().all(|&x| x == 1.0 / 9.0));
+            } else {
+                assert!(w[4] > w[1] && w[1] > w[0], "{profile:?}: {w:?}");
+                assert_eq!(w[0], 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn hertz_is_semi_elliptic() {
+        let mut w = Vec::new();
+        arc_weights(5, PressureProfile::Hertz, false, |_| 0.0, &mut w).unwrap();
+        let raw = [0.0, 0.75f64.sqrt(), 1.0, 0.75f64.sqrt(), 0.0];
+        let total: f64 = raw.iter().sum();
+        for (a, b) in w.iter().zip(raw) {
+            assert!((a - b / total).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn two_end_samples_without_pressure_are_an_error() {
+        let mut w = Vec::new();
+        assert!(arc_weights(2, PressureProfile::Hertz, false, |_| 0.0, &mut w).is_err());
+        w.clear();
+        arc_weights(2, PressureProfile::Hertz, true, |_| 0.0, &mut w).unwrap();
+        assert_eq!(w, vec![0.5, 0.5]);
+    }
+
+    #[test]
+    fn simpson_is_exact_for_cubics() {
+        let v = simpson(|x| x * x * x - 2.0 * x + 1.0, -1.0, 2.0, 1);
+        assert!((v - 3.75).abs() < 1e-13);
+    }
+}

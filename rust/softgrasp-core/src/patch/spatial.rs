@@ -1,0 +1,439 @@
+//! Spatial contact patches: a ball fingertip pressed into a sphere or into a cylinder's side
+//! (the thesis's real experiment, section 5), computed with parry3d.
+//!
+//! Conventions: the object is centred at the origin; a cylinder's axis is the z axis; the
+//! contact direction lies in the x–y cross-section at polar angle `θ`, `u = (cos θ, sin θ, 0)`,
+//! so the 3-D patches reduce to the planar ones in the `z = 0` section. The fingertip ball of
+//! radius `r` is centred at `(R + r − δ)u`; the patch is the part of the object's surface inside
+//! the undeformed fingertip. Normals are unit vectors pointing **into** the object. Weights are
+//! each sample's share of the normal force, `w_i ∝ p(x_i)·A_i` with `A_i` the area of the
+//! sample's cell (see [`super::pressure`]), summing to 1; for the uniform profile they are the
+//! cells' area fractions.
+
+use nalgebra::Vector3;
+use parry3d_f64::math::{Pose, Vector as PVector};
+use parry3d_f64::query::{self, PointQuery};
+use parry3d_f64::shape::{Ball, Cylinder, Shape};
+
+use super::planar::disk_indentation;
+use super::pressure::{PressureProfile, normalise, sample_cell, sample_coordinate, simpson};
+use crate::convert::{vector3_from_parry, vector3_to_parry};
+use crate::error::{Error, Result, check_finite, check_positive};
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// Sub-intervals (halved) of the Simpson rule for a cylinder cell's area.
+const CELL_SIMPSON: usize = 2;
+/// Sub-intervals (halved) of the Simpson rule for a cylinder patch's area.
+const AREA_SIMPSON: usize = 256;
+
+/// A spatial contact patch: sample points on the object's surface, inward unit normals,
+/// pressure weights (summing to 1) and the patch's area.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpatialPatch {
+    /// Sample points on the object's surface.
+    pub points: Vec<Vector3<f64>>,
+    /// Unit surface normals at `points`, pointing into the object.
+    pub normals: Vec<Vector3<f64>>,
+    /// Share of the patch's normal force carried by each point (sums to 1).
+    pub weights: Vec<f64>,
+    /// Area of the patch (length unit squared).
+    pub area: f64,
+}
+
+impl SpatialPatch {
+    /// Number of sample points.
+    pub fn len(&self) -> usize {
+        self.points.len()
+    }
+
+    /// `true` if the patch has no sample point.
+    pub fn is_empty(&self) -> bool {
+        self.points.is_empty()
+    }
+}
+
+/// A ball fingertip posed against an object, with parry's view of the contact checked.
+struct Indenter {
+    tip: Ball,
+    tip_pose: Pose,
+    tol: f64,
+}
+
+impl Indenter {
+    fn new(
+        object: &dyn Shape,
+        object_pose: &Pose,
+        finger_radius: f64,
+        u: Vector3<f64>,
+        centre_distance: f64,
+        depth: f64,
+        scale: f64,
+    ) -> Result<Self> {
+        let tip = Ball::new(finger_radius);
+        let tip_pose = Pose::from_translation(vector3_to_parry(&(u * centre_distance)));
+        let tol = 1e-9 * scale;
+        let c = query::contact(object_pose, object, &tip_pose, &tip, 0.0)
+            .map_err(|_| Error::Geometry("parry does not support this shape pair".into()))?
+            .ok_or_else(|| Error::Geometry("the fingertip does not touch the object".into()))?;
+        let n0 = -vector3_from_parry(c.normal1);
+        if ((-c.dist) - depth).abs() > tol || (n0 + u).norm() > 1e-9 {
+            return Err(Error::Geometry(format!(
+                "parry's contact (depth {}, normal {n0:?}) disagrees with the posed indentation {depth}",
+                -c.dist
+            )));
+        }
+        Ok(Self { tip, tip_pose, tol })
+    }
+
+    /// Distance from `p` to the fingertip (0 inside).
+    fn outside_by(&self, p: &Vector3<f64>) -> f64 {
+        self.tip
+            .distance_to_point(&self.tip_pose, vector3_to_parry(p), true)
+    }
+
+    /// Winkler overlap depth at `p`: its distance inside the fingertip's boundary.
+    fn overlap(&self, p: &Vector3<f64>) -> f64 {
+        // Round-off at the patch edge (exactly on the fingertip) is no overlap.
+        let w = -self.tip.distance_to_point(&self.tip_pose, vector3_to_parry(p), false);
+        if w > self.tol { w } else { 0.0 }
+    }
+
+    /// Checks that every sample is inside the fingertip (within tolerance).
+    fn check_inside(&self, points: &[Vector3<f64>]) -> Result<()> {
+        match points.iter().find(|p| self.outside_by(p) > self.tol) {
+            Some(p) => Err(Error::Geometry(format!(
+                "patch point {p:?} lies outside the fingertip"
+            ))),
+            None => Ok(()),
+        }
+    }
+
+    /// Checks that `p` is on the fingertip's boundary (within tolerance).
+    fn check_on_boundary(&self, p: &Vector3<f64>) -> Result<()> {
+        let d = self
+            .tip
+            .distance_to_point(&self.tip_pose, vector3_to_parry(p), false);
+        if d.abs() > self.tol {
+            return Err(Error::Geometry(format!(
+                "patch edge {p:?} is {d} off the fingertip"
+            )));
+        }
+        Ok(())
+    }
+}
+
+fn check_common(theta: f64, profile_rings: (&'static str, usize)) -> Result<()> {
+    check_finite("theta", theta)?;
+    if profile_rings.1 == 0 {
+        return Err(Error::invalid(profile_rings.0, "must be >= 1, got 0"));
+    }
+    Ok(())
+}
+
+/// Orthonormal frame `(u, e2, e3)` of a contact at polar angle `θ` in the x–y section.
+fn section_frame(theta: f64) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    let (s, c) = theta.sin_cos();
+    (
+        Vector3::new(c, s, 0.0),
+        Vector3::new(-s, c, 0.0),
+        Vector3::z(),
+    )
+}
+
+/// The spherical-cap patch of a ball fingertip pressed into a sphere.
+///
+/// The cap's half-angle α (about the object centre) is the circle–circle intersection
+/// `cos α = (R² + d² − r²)/(2Rd)`, `d = R + r − δ`; its area is `2πR²(1 − cos α)`. Samples:
+/// the cap centre, then `rings` rings at polar angles `α·k/rings` (`k = 1..rings`, the last on
+/// the cap's edge), each with `sectors` points at azimuths `2πj/sectors` measured from the
+/// x–y section's tangent `(−sin θ, cos θ, 0)` towards `+z`. `rings = 0` gives the centre only.
+///
+/// # Arguments
+/// * `object_radius` `R` > 0, `finger_radius` `r` > 0, `theta` polar angle of the contact
+///   in the x–y plane (radians), `depth` `δ ∈ (0, 2r]` with `δ < R + r`.
+/// * `rings` ≥ 0, `sectors` ≥ 1, `profile` – pressure profile of the weights (Hertz in the
+///   cap coordinate `a/α`, Winkler from parry point distances).
+///
+/// # Example
+/// ```
+/// use softgrasp_core::patch::{PressureProfile, sphere_patch_from_depth};
+/// let p = sphere_patch_from_depth(3.0, 1.0, 0.0, 0.2, 4, 8, PressureProfile::Uniform).unwrap();
+/// assert_eq!(p.len(), 1 + 4 * 8);
+/// ```
+pub fn sphere_patch_from_depth(
+    object_radius: f64,
+    finger_radius: f64,
+    theta: f64,
+    depth: f64,
+    rings: usize,
+    sectors: usize,
+    profile: PressureProfile,
+) -> Result<SpatialPatch> {
+    check_common(theta, ("sectors", sectors))?;
+    let geo = disk_indentation(object_radius, finger_radius, depth)?;
+    let alpha = geo.cos_half_angle.acos();
+    let (u, e2, e3) = section_frame(theta);
+    let object = Ball::new(object_radius);
+    let ind = Indenter::new(
+        &object,
+        &Pose::IDENTITY,
+        finger_radius,
+        u,
+        geo.centre_distance,
+        depth,
+        object_radius.max(finger_radius),
+    )?;
+
+    let rr = object_radius;
+    let at = |a: f64, psi: f64| -> Vector3<f64> {
+        let (sa, ca) = a.sin_cos();
+        let (sp, cp) = psi.sin_cos();
+        (u * ca + (e2 * cp + e3 * sp) * sa) * rr
+    };
+    let mut points = Vec::with_capacity(1 + rings * sectors);
+    let mut bands = Vec::with_capacity(1 + rings); // polar band [a0, a1] of each ring
+    let h = if rings == 0 {
+        alpha
+    } else {
+        alpha / rings as f64
+    };
+    points.push(at(0.0, 0.0));
+    bands.push((0.0, if rings == 0 { alpha } else { 0.5 * h }));
+    for k in 1..=rings {
+        let a = h * k as f64;
+        for j in 0..sectors {
+            points.push(at(a, 2.0 * PI * j as f64 / sectors as f64));
+        }
+        bands.push((a - 0.5 * h, (a + 0.5 * h).min(alpha)));
+    }
+    let normals = points.iter().map(|p| -p / rr).collect();
+
+    ind.check_inside(&points)?;
+    if rings > 0 && alpha < PI {
+        ind.check_on_boundary(points.last().expect("rings > 0"))?;
+    }
+
+    // Weight of a sample: its pressure times its cell's area (its band split among sectors).
+    let band_area = |(a0, a1): (f64, f64)| 2.0 * PI * rr * rr * (a0.cos() - a1.cos());
+    let mut weights = Vec::with_capacity(points.len());
+    weights.push(band_area(bands[0]) * profile.density(0.0, || ind.overlap(&points[0])));
+    for (k, &band) in bands.iter().enumerate().skip(1) {
+        let rho = h * k as f64 / alpha;
+        for q in &points[1 + (k - 1) * sectors..1 + k * sectors] {
+            let cell = band_area(band) / sectors as f64;
+            weights.push(cell * profile.density(rho * rho, || ind.overlap(q)));
+        }
+    }
+    normalise(&mut weights, profile, "rings")?;
+    let area = 2.0 * PI * rr * rr * (1.0 - geo.cos_half_angle);
+    Ok(SpatialPatch {
+        points,
+        normals,
+        weights,
+        area,
+    })
+}
+
+/// Extents of a ball fingertip's patch on a cylinder's side (closed forms).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CylinderPatchExtent {
+    /// Half-angle ψ_max of the patch around the axis: `cos ψ_max = (R² + d² − r²)/(2Rd)`.
+    pub half_angle: f64,
+    /// Half-extent along the axis at the patch centre: `√(r² − (d − R)²) = √(2rδ − δ²)`.
+    pub half_height: f64,
+}
+
+/// The patch of a ball fingertip pressed into the side of a cylinder (axis z) at mid-height.
+///
+/// A surface point at angle `θ + ψ` and height `z` is in the patch iff it lies within `r` of
+/// the fingertip centre: `|z| ≤ z_h(ψ) = √(r² − R² − d² + 2Rd cos ψ)`, `|ψ| ≤ ψ_max`. Samples
+/// form a deterministic grid of `n_angle` columns at `ψ_i = ψ_max sin(π/2 · u_i)` (`u_i`
+/// evenly spaced in [−1, 1], both ends included; this clusters columns towards the patch's
+/// ends, where it narrows), each with `n_axial` points at `z = z_h(ψ_i) v_j` (`v_j` evenly
+/// spaced in [−1, 1], ends included); the two end columns, where `z_h = 0`, are one point each.
+/// The area is `∫ 2R z_h(ψ) dψ` (Simpson, 512 sub-intervals in the clustered coordinate).
+///
+/// # Arguments
+/// * `object_radius` `R` > 0, `half_height` of the cylinder (must exceed the patch's axial
+///   half-extent), `finger_radius` `r` > 0, `theta` polar angle of the contact (radians),
+///   `depth` `δ ∈ (0, 2r]` with `δ < R + r` and the fingertip not enclosing the cross-section.
+/// * `n_angle` ≥ 1, `n_axial` ≥ 1 (both 1 ⇒ the centre point only), `profile` – pressure
+///   profile. Hertz: `√(1 − ρ²)`, `ρ² = s² + v²(1 − s²)` with `s = ψ/ψ_max`, `v = z/z_h(ψ)`:
+///   the semi-ellipsoid over the ellipse of the patch's extents, mapped to vanish on the
+///   patch's actual edge. Winkler: parry point distances.
+///
+/// # Example
+/// ```
+/// use softgrasp_core::patch::{PressureProfile, cylinder_patch_from_depth};
+/// let p = cylinder_patch_from_depth(3.0, 5.0, 1.0, 0.5, 0.2, 7, 5, PressureProfile::Hertz).unwrap();
+/// assert_eq!(p.len(), 2 + 5 * 5);
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn cylinder_patch_from_depth(
+    object_radius: f64,
+    half_height: f64,
+    finger_radius: f64,
+    theta: f64,
+    depth: f64,
+    n_angle: usize,
+    n_axial: usize,
+    profile: PressureProfile,
+) -> Result<SpatialPatch> {
+    check_common(theta, ("n_angle", n_angle))?;
+    check_common(theta, ("n_axial", n_axial))?;
+    check_positive("half_height", half_height)?;
+    let ext = cylinder_patch_extent(object_radius, finger_radius, depth)?;
+    if ext.half_height > half_height {
+        return Err(Error::invalid(
+            "half_height",
+            format!(
+                "the patch reaches {} along the axis, beyond the cylinder's half-height {half_height}",
+                ext.half_height
+            ),
+        ));
+    }
+    let (rr, r) = (object_radius, finger_radius);
+    let d = rr + r - depth;
+    let psi_max = ext.half_angle;
+    let zh = |psi: f64| {
+        (r * r - rr * rr - d * d + 2.0 * rr * d * psi.cos())
+            .max(0.0)
+            .sqrt()
+    };
+    let at = |psi: f64, z: f64| {
+        let (s, c) = (theta + psi).sin_cos();
+        Vector3::new(rr * c, rr * s, z)
+    };
+
+    let object = Cylinder::new(half_height, rr);
+    // parry's cylinder axis is y; turn it onto z.
+    let object_pose = Pose::rotation(PVector::new(FRAC_PI_2, 0.0, 0.0));
+    let (u, _, _) = section_frame(theta);
+    let ind = Indenter::new(&object, &object_pose, r, u, d, depth, rr.max(r))?;
+
+    // Clustered column coordinate t ∈ [−π/2, π/2], ψ = ψ_max sin t; dA = R ψ_max cos t dt dz.
+    let is_end = |i: usize| n_angle > 1 && (i == 0 || i == n_angle - 1);
+    let mut points = Vec::new();
+    let mut cells = Vec::new(); // ((t0, t1), (v0, v1)) of each point
+    let mut rho2 = Vec::new(); // squared elliptic patch coordinate of each point (Hertz)
+    for i in 0..n_angle {
+        let t = FRAC_PI_2 * sample_coordinate(i, n_angle);
+        let (t0, t1) = sample_cell(i, n_angle);
+        let tc = (FRAC_PI_2 * t0, FRAC_PI_2 * t1);
+        let s = t.sin();
+        let psi = psi_max * s;
+        if is_end(i) {
+            points.push(at(psi, 0.0));
+            cells.push((tc, (-1.0, 1.0)));
+            rho2.push(1.0);
+            continue;
+        }
+        for j in 0..n_axial {
+            let v = sample_coordinate(j, n_axial);
+            points.push(at(psi, zh(psi) * v));
+            cells.push((tc, sample_cell(j, n_axial)));
+            rho2.push(s * s + v * v * (1.0 - s * s));
+        }
+    }
+    let normals = points
+        .iter()
+        .map(|p| -Vector3::new(p.x, p.y, 0.0) / rr)
+        .collect();
+    ind.check_inside(&points)?;
+    if n_angle > 1 {
+        ind.check_on_boundary(&points[0])?;
+        ind.check_on_boundary(points.last().expect("n_angle > 1"))?;
+    }
+
+    // Weight of a sample: its pressure times its cell's area.
+    let cell_area = |((t0, t1), (v0, v1)): ((f64, f64), (f64, f64))| {
+        let column = |t: f64| rr * psi_max * t.cos() * zh(psi_max * t.sin()) * (v1 - v0);
+        simpson(column, t0, t1, CELL_SIMPSON)
+    };
+    let mut weights = Vec::with_capacity(points.len());
+    for ((q, &cell), &rho2) in points.iter().zip(&cells).zip(&rho2) {
+        weights.push(cell_area(cell) * profile.density(rho2, || ind.overlap(q)));
+    }
+    normalise(&mut weights, profile, "n_axial")?;
+    let area = simpson(
+        |t| 2.0 * rr * psi_max * t.cos() * zh(psi_max * t.sin()),
+        -FRAC_PI_2,
+        FRAC_PI_2,
+        AREA_SIMPSON,
+    );
+    Ok(SpatialPatch {
+        points,
+        normals,
+        weights,
+        area,
+    })
+}
+
+/// Closed-form extents of a ball fingertip's patch on a cylinder's side (see
+/// [`cylinder_patch_from_depth`]).
+///
+/// # Errors
+/// Bad `R`, `r`, `δ` (as for [`sphere_patch_from_depth`]), or a fingertip so deep that it
+/// encloses the whole cross-section (`ψ_max = π`).
+pub fn cylinder_patch_extent(
+    object_radius: f64,
+    finger_radius: f64,
+    depth: f64,
+) -> Result<CylinderPatchExtent> {
+    let geo = disk_indentation(object_radius, finger_radius, depth)?;
+    if geo.cos_half_angle <= -1.0 {
+        return Err(Error::Geometry(
+            "the fingertip encloses the cylinder's whole cross-section".into(),
+        ));
+    }
+    let gap = geo.centre_distance - object_radius;
+    Ok(CylinderPatchExtent {
+        half_angle: geo.cos_half_angle.acos(),
+        half_height: (finger_radius * finger_radius - gap * gap).max(0.0).sqrt(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sphere_cap_matches_closed_form() {
+        let (rr, r, delta) = (3.0, 1.0, 0.3);
+        let p =
+            sphere_patch_from_depth(rr, r, 0.7, delta, 6, 12, PressureProfile::Uniform).unwrap();
+        let d: f64 = rr + r - delta;
+        let cos_a = (rr * rr + d * d - r * r) / (2.0 * rr * d);
+        assert!((p.area - 2.0 * PI * rr * rr * (1.0 - cos_a)).abs() < 1e-12);
+        assert!((p.weights.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        for (pt, n) in p.points.iter().zip(&p.normals) {
+            assert!((pt.norm() - rr).abs() < 1e-12 && (n.norm() - 1.0).abs() < 1e-12);
+            assert!((pt + n * rr).norm() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn cylinder_patch_extents_match_closed_form() {
+        let (rr, r, delta) = (3.0, 1.0, 0.4);
+        let ext = cylinder_patch_extent(rr, r, delta).unwrap();
+        assert!((ext.half_height - (2.0 * r * delta - delta * delta).sqrt()).abs() < 1e-12);
+        let p = cylinder_patch_from_depth(rr, 5.0, r, 0.2, delta, 9, 7, PressureProfile::Winkler)
+            .unwrap();
+        let zmax = p.points.iter().map(|q| q.z.abs()).fold(0.0, f64::max);
+        assert!((zmax - ext.half_height).abs() < 1e-12);
+        assert!((p.weights.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        // Points lie on the cylinder's side.
+        for q in &p.points {
+            assert!(((q.x * q.x + q.y * q.y).sqrt() - rr).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn cylinder_cap_overlap_is_rejected() {
+        assert!(
+            cylinder_patch_from_depth(3.0, 0.1, 1.0, 0.0, 0.5, 3, 3, PressureProfile::Uniform)
+                .is_err()
+        );
+    }
+}
