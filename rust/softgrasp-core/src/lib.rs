@@ -15,6 +15,7 @@ pub mod cone;
 pub mod convert;
 pub mod equilibrium;
 pub mod error;
+pub mod lp;
 pub mod patch;
 pub mod sweep;
 pub mod theta_max;
