@@ -26,20 +26,24 @@ from softgrasp_rs.closure import (
     force_closure_batch,
     nguyen_two_contacts,
 )
+from softgrasp_rs.forces import contact_forces, min_normal_force, slip_angle
 from softgrasp_rs.sweep import SweepResult, sweep, theta_max
 
 __all__ = [
     "FC_TOL",
+    "SweepResult",
+    "__version__",
     "closure_margin",
     "closure_margin_batch",
+    "contact_forces",
     "epsilon_quality",
     "epsilon_quality_batch",
     "force_closure",
     "force_closure_batch",
+    "min_normal_force",
     "nguyen_two_contacts",
-    "SweepResult",
-    "__version__",
     "reference",
+    "slip_angle",
     "sweep",
     "theta_max",
     "theta_max_closed_form",

@@ -1,6 +1,7 @@
 """Type stubs of the compiled kernel ``softgrasp_rs._core``."""
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -39,6 +40,36 @@ def theta_max_map_into(
     progress: Callable[[int, int], object] | None = None,
     max_bytes: int = ...,
 ) -> None: ...
+def min_normal_force_array(
+    weight: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    theta: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    load_angle: float,
+    n_points: int,
+) -> NDArray[np.float64]: ...
+def slip_angle_array(
+    weight: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    normal_force: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    load_angle: float,
+    n_points: int,
+) -> NDArray[np.float64]: ...
+def contact_forces(
+    weight: float,
+    mu: float,
+    theta: float,
+    arc_length: float,
+    radius: float,
+    model: str,
+    load_angle: float,
+    n_points: int,
+) -> dict[str, Any] | None: ...
 
 # closure (rigorous force closure, Ferrari–Canny ε, Nguyen)
 def force_closure(wrenches: NDArray[np.float64]) -> bool: ...

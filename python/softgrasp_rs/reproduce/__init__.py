@@ -10,7 +10,12 @@ from __future__ import annotations
 from pathlib import Path
 
 from softgrasp_rs import thesis_data
-from softgrasp_rs.reproduce import experiment_tables, force_tables, nguyen_tables
+from softgrasp_rs.reproduce import (
+    experiment_tables,
+    force_tables,
+    forces_tables,
+    nguyen_tables,
+)
 from softgrasp_rs.reproduce.derive import derive
 from softgrasp_rs.reproduce.records import VERDICTS, Record, verdict
 
@@ -24,6 +29,8 @@ TABLE_ORDER = (
     "Section 7.1",
     "Table 6",
     "Table 7",
+    "Tables 5–7 (kernel)",
+    "Best model (fitted law)",
     "Section 7.3",
     "Table 8",
     "Table 9",
@@ -53,6 +60,7 @@ def reproduce(data_dir: str | Path | None = None) -> list[Record]:
     records = (
         experiment_tables.records(d, data)
         + force_tables.records(d, data)
+        + forces_tables.records(d, data)
         + nguyen_tables.records(d)
     )
     return sorted(records, key=lambda r: TABLE_ORDER.index(r.table))

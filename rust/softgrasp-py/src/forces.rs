@@ -1,1 +1,191 @@
-//! Bindings of softgrasp_core::forces.
+//! Bindings of `softgrasp_core::equilibrium`: least squeeze force, slip angle, contact forces.
+
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use softgrasp_core::equilibrium::{
+    CylinderGrasp, ForceModel, contact_forces as core_contact_forces, min_normal_force_batch,
+    slip_angle_batch,
+};
+
+use crate::convert::as_slice;
+use crate::errors::to_py_err;
+
+fn force_model(name: &str) -> PyResult<ForceModel> {
+    ForceModel::parse(name).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "unknown model {name:?}: expected one of {:?}",
+            ForceModel::NAMES
+        ))
+    })
+}
+
+/// Builds one grasp per cell from equal-length arrays.
+fn grasps(
+    weight: &[f64],
+    mu: &[f64],
+    arc_length: &[f64],
+    radius: f64,
+    load_angle: f64,
+    n_points: usize,
+) -> PyResult<Vec<CylinderGrasp>> {
+    let n = weight.len();
+    if mu.len() != n || arc_length.len() != n {
+        return Err(PyValueError::new_err(format!(
+            "weight, mu and arc_length must have the same length, got {n}, {} and {}",
+            mu.len(),
+            arc_length.len()
+        )));
+    }
+    Ok((0..n)
+        .map(|i| CylinderGrasp {
+            weight: weight[i],
+            load_angle,
+            mu: mu[i],
+            arc_length: arc_length[i],
+            radius,
+            n_points,
+        })
+        .collect())
+}
+
+/// Least squeeze force per finger (N) for each cell of equal-length 1-D arrays; +inf where
+/// nothing holds.
+#[pyfunction]
+#[pyo3(signature = (weight, mu, theta, arc_length, radius, model, load_angle, n_points))]
+#[allow(clippy::too_many_arguments)]
+pub fn min_normal_force_array<'py>(
+    py: Python<'py>,
+    weight: PyReadonlyArray1<'py, f64>,
+    mu: PyReadonlyArray1<'py, f64>,
+    theta: PyReadonlyArray1<'py, f64>,
+    arc_length: PyReadonlyArray1<'py, f64>,
+    radius: f64,
+    model: &str,
+    load_angle: f64,
+    n_points: usize,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let model = force_model(model)?;
+    let g = grasps(
+        as_slice("weight", &weight)?,
+        as_slice("mu", &mu)?,
+        as_slice("arc_length", &arc_length)?,
+        radius,
+        load_angle,
+        n_points,
+    )?;
+    let theta = as_slice("theta", &theta)?;
+    let out = py
+        .detach(|| min_normal_force_batch(model, &g, theta))
+        .map_err(to_py_err)?;
+    Ok(out.into_pyarray(py))
+}
+
+/// Slip angle (radians) for each cell; NaN where the squeeze holds at no admissible angle.
+#[pyfunction]
+#[pyo3(signature = (weight, mu, normal_force, arc_length, radius, model, load_angle, n_points))]
+#[allow(clippy::too_many_arguments)]
+pub fn slip_angle_array<'py>(
+    py: Python<'py>,
+    weight: PyReadonlyArray1<'py, f64>,
+    mu: PyReadonlyArray1<'py, f64>,
+    normal_force: PyReadonlyArray1<'py, f64>,
+    arc_length: PyReadonlyArray1<'py, f64>,
+    radius: f64,
+    model: &str,
+    load_angle: f64,
+    n_points: usize,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let model = force_model(model)?;
+    let g = grasps(
+        as_slice("weight", &weight)?,
+        as_slice("mu", &mu)?,
+        as_slice("arc_length", &arc_length)?,
+        radius,
+        load_angle,
+        n_points,
+    )?;
+    let nf = as_slice("normal_force", &normal_force)?;
+    let out = py
+        .detach(|| slip_angle_batch(model, &g, nf))
+        .map_err(to_py_err)?;
+    Ok(out
+        .into_iter()
+        .map(|t| t.unwrap_or(f64::NAN))
+        .collect::<Vec<_>>()
+        .into_pyarray(py))
+}
+
+/// Contact forces of the least-squeeze equilibrium as a dict of arrays, or None if nothing
+/// holds. Keys: min_squeeze, squeeze (2,), pressure (2,), points/normals/forces (2, n, 2),
+/// normal/tangential (2, n), mu (2,) (the cone μ used: tan(α − ω) for the resultant model).
+#[pyfunction]
+#[pyo3(signature = (weight, mu, theta, arc_length, radius, model, load_angle, n_points))]
+#[allow(clippy::too_many_arguments)]
+pub fn contact_forces<'py>(
+    py: Python<'py>,
+    weight: f64,
+    mu: f64,
+    theta: f64,
+    arc_length: f64,
+    radius: f64,
+    model: &str,
+    load_angle: f64,
+    n_points: usize,
+) -> PyResult<Option<Bound<'py, PyDict>>> {
+    let model = force_model(model)?;
+    let g = CylinderGrasp {
+        weight,
+        load_angle,
+        mu,
+        arc_length,
+        radius,
+        n_points,
+    };
+    let Some(out) = py
+        .detach(|| core_contact_forces(model, &g, theta))
+        .map_err(to_py_err)?
+    else {
+        return Ok(None);
+    };
+    let d = PyDict::new(py);
+    let m = out.fingers[0].points.len();
+    let pack = |rows: Vec<Vec<f64>>| -> PyResult<Bound<'py, PyArray2<f64>>> {
+        PyArray2::from_vec2(py, &rows).map_err(|e| PyValueError::new_err(e.to_string()))
+    };
+    let to3 = |flat: Vec<f64>| -> PyResult<Bound<'py, PyArray3<f64>>> {
+        PyArray1::from_vec(py, flat)
+            .reshape([2, m, 2])
+            .map_err(|e| PyValueError::new_err(e.to_string()))
+    };
+    d.set_item("min_squeeze", out.forces.min_squeeze)?;
+    d.set_item("squeeze", out.forces.squeeze.clone().into_pyarray(py))?;
+    d.set_item("pressure", out.forces.pressure.clone().into_pyarray(py))?;
+    d.set_item("normal", pack(out.forces.normal.clone())?)?;
+    d.set_item("tangential", pack(out.forces.tangential.clone())?)?;
+    let pts: Vec<f64> = out
+        .fingers
+        .iter()
+        .flat_map(|f| f.points.iter().flat_map(|p| [p.x, p.y]))
+        .collect();
+    let nrm: Vec<f64> = out
+        .fingers
+        .iter()
+        .flat_map(|f| f.normals.iter().flat_map(|p| [p.x, p.y]))
+        .collect();
+    let frc: Vec<f64> = out
+        .forces
+        .forces
+        .iter()
+        .flat_map(|f| f.iter().flat_map(|p| [p.x, p.y]))
+        .collect();
+    d.set_item("points", to3(pts)?)?;
+    d.set_item("normals", to3(nrm)?)?;
+    d.set_item("forces", to3(frc)?)?;
+    d.set_item(
+        "mu",
+        vec![out.fingers[0].mu, out.fingers[1].mu].into_pyarray(py),
+    )?;
+    Ok(Some(d))
+}

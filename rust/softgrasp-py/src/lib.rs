@@ -25,6 +25,8 @@ mod _core {
         closure_margin, closure_margin_batch, closure_tolerance, epsilon_quality,
         epsilon_quality_batch, force_closure, force_closure_batch, nguyen_two_contacts,
     };
+    #[pymodule_export]
+    use super::forces::{contact_forces, min_normal_force_array, slip_angle_array};
 
     use super::*;
 
