@@ -100,7 +100,9 @@ def _axis(name: str, value: ArrayLike, *, increasing: bool = False) -> NDArray[n
             f"{name} axis must be strictly increasing, got {arr[i]!r} then {arr[i + 1]!r} "
             f"at index {i}"
         )
-    return np.ascontiguousarray(arr)
+    # A fresh aligned C-contiguous copy (axes are small; arrays from pickles or memoryviews
+    # may be unaligned or read-only).
+    return np.array(arr, dtype=np.float64, order="C", copy=True)
 
 
 def _check_model(model: str) -> str:

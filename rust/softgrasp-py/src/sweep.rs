@@ -7,8 +7,8 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use softgrasp_core::ContactModel;
 use softgrasp_core::sweep::{
-    self, ClosedFormSweep, ClosedFormThetaMax, Grid, Plan, SweepModel, ThetaMaxModel,
-    check_output_size, resolve_threads, thread_pool,
+    self, ClosedFormSweep, ClosedFormThetaMax, Grid, Plan, SetOfCones, SetOfConesThetaMax,
+    SweepModel, ThetaMaxModel, check_output_size, resolve_threads, thread_pool,
 };
 
 use crate::convert::as_slice;
@@ -17,11 +17,15 @@ use crate::errors::to_py_err;
 /// The models a sweep understands.
 enum Model {
     Closed(ContactModel),
+    SetOfCones,
 }
 
 fn parse_model(name: &str) -> PyResult<Model> {
     if let Some(m) = ContactModel::parse(name) {
         return Ok(Model::Closed(m));
+    }
+    if name == "set_of_cones" {
+        return Ok(Model::SetOfCones);
     }
     Err(PyValueError::new_err(format!(
         "unknown model {name:?}: expected one of 'centre', 'top', 'bottom', 'set_of_cones'"
@@ -80,7 +84,7 @@ pub fn sweep_into<'py>(
     max_bytes: u64,
 ) -> PyResult<()> {
     let model = parse_model(model)?;
-    let _ = n_points;
+    let cones = SetOfCones::new(n_points).map_err(to_py_err)?;
     let grid = Grid::new(
         as_slice("theta", &theta)?.to_vec(),
         as_slice("mu", &mu)?.to_vec(),
@@ -110,6 +114,7 @@ pub fn sweep_into<'py>(
             slice,
             progress.as_ref(),
         ),
+        Model::SetOfCones => run_sweep(py, &cones, &grid, threads, slice, progress.as_ref()),
     }
 }
 
@@ -157,7 +162,7 @@ pub fn theta_max_map_into<'py>(
     max_bytes: u64,
 ) -> PyResult<()> {
     let model = parse_model(model)?;
-    let _ = n_points;
+    let cones = SetOfCones::new(n_points).map_err(to_py_err)?;
     let mu = as_slice("mu", &mu)?;
     let s = as_slice("arc_length", &arc_length)?;
     sweep::theta_max_map::check_map_axes(mu, s, radius, tol).map_err(to_py_err)?;
@@ -186,5 +191,9 @@ pub fn theta_max_map_into<'py>(
             slice,
             progress.as_ref(),
         ),
+        Model::SetOfCones => {
+            let model = SetOfConesThetaMax { model: cones, tol };
+            run_map(py, &model, mu, s, radius, threads, slice, progress.as_ref())
+        }
     }
 }

@@ -1,0 +1,277 @@
+"""Sweeps in blocks: on a Dask distributed cluster, and/or written block by block to Zarr.
+
+A sweep's output ``(len θ, len μ, len s)`` is cut along θ into blocks (a θ_max map along μ);
+each block is an ordinary kernel call on a sub-grid. Every cell is a pure function of its
+axis values, so the gathered result equals the single-machine one bit for bit.
+
+``scheduler`` is a scheduler address (``"tcp://host:port"``, a client is opened and closed
+for the call) or a ``dask.distributed.Client``. Dask is the optional extra ``dask``; each task
+uses ``n_threads`` kernel threads (default 1: Dask's workers provide the parallelism).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["sweep_blocks", "sweep_distributed", "theta_max_distributed"]
+
+#: target cells of one block (4 Mi: 4 MiB of bools)
+BLOCK_CELLS = 1 << 22
+
+Progress = Callable[[int, int], object]
+
+
+def _sweep_block(
+    theta: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    n_points: int,
+    n_threads: int | None,
+) -> NDArray[np.bool_]:
+    """One block, run on a worker."""
+    from softgrasp_rs.sweep import sweep
+
+    return sweep(theta, mu, arc_length, radius, model, n_points, n_threads).force_closure
+
+
+def _theta_max_block(
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    tol: float,
+    n_points: int,
+    n_threads: int | None,
+) -> NDArray[np.float64]:
+    from softgrasp_rs.sweep import theta_max
+
+    return theta_max(mu, arc_length, radius, model, tol, n_points, n_threads)
+
+
+@contextmanager
+def _client(scheduler: Any) -> Iterator[Any]:
+    """A ``dask.distributed.Client`` for ``scheduler`` (closed afterwards if opened here)."""
+    try:
+        from dask.distributed import Client
+    except ModuleNotFoundError:
+        raise ValueError(
+            "scheduler= needs dask.distributed: pip install 'softgrasp_rs[dask]'"
+        ) from None
+    if isinstance(scheduler, str):
+        client = Client(scheduler)
+        try:
+            yield client
+        finally:
+            client.close()
+    elif isinstance(scheduler, Client):
+        yield scheduler
+    else:
+        raise TypeError(
+            "scheduler must be an address like 'tcp://host:port' or a dask.distributed.Client, "
+            f"got {type(scheduler).__name__}"
+        )
+
+
+def _blocks(n: int, per_block: int) -> list[tuple[int, int]]:
+    per_block = max(1, per_block)
+    return [(a, min(n, a + per_block)) for a in range(0, n, per_block)]
+
+
+def _n_workers(client: Any) -> int:
+    try:
+        return max(1, len(client.scheduler_info().get("workers", {})))
+    except Exception:  # pragma: no cover - scheduler_info is best effort
+        return 1
+
+
+def sweep_blocks(
+    theta: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    n_points: int,
+    out: NDArray[np.bool_],
+    *,
+    scheduler: Any = None,
+    n_threads: int | None = None,
+    progress: Progress | None = None,
+    zarr_array: Any = None,
+) -> int:
+    """Fill ``out`` (and ``zarr_array``, if given) block by block along θ.
+
+    Blocks run locally (``scheduler=None``) or as Dask tasks. A finished block is written to
+    ``out`` and to the Zarr array at once, so Ctrl-C loses only unfinished blocks.
+
+    Returns:
+        The number of cells of the longest finished prefix in C order (``out.size`` when
+        complete); less than that after Ctrl-C, which is not re-raised here.
+    """
+    shape = (theta.size, mu.size, arc_length.size)
+    row = mu.size * arc_length.size
+    total = math.prod(shape)
+    per_block = max(1, BLOCK_CELLS // max(1, row))
+    if zarr_array is not None:
+        per_block = int(zarr_array.chunks[0])
+    finished = np.zeros(theta.size, dtype=np.bool_)
+
+    def prefix() -> int:
+        return int(np.argmin(finished) if not finished.all() else theta.size) * row
+
+    def store(a: int, b: int, block: NDArray[np.bool_] | None) -> None:
+        if block is not None:
+            out[a:b] = block
+        if zarr_array is not None:
+            zarr_array[a:b] = out[a:b]
+        finished[a:b] = True
+
+    if scheduler is None:
+        from softgrasp_rs.sweep import sweep
+
+        try:
+            for a, b in _blocks(theta.size, per_block):
+
+                def sub(done: int, _total: int, a: int = a) -> None:
+                    if progress is not None:
+                        progress(a * row + done, total)
+
+                sweep(
+                    theta[a:b],
+                    mu,
+                    arc_length,
+                    radius,
+                    model,
+                    n_points,
+                    n_threads,
+                    sub,
+                    out=out[a:b],
+                )
+                store(a, b, None)  # the kernel filled out[a:b] in place
+        except KeyboardInterrupt:
+            return prefix()
+        return total
+
+    from dask.distributed import as_completed
+
+    with _client(scheduler) as client:
+        per_block = min(per_block, max(1, math.ceil(theta.size / (4 * _n_workers(client)))))
+        if zarr_array is not None:
+            per_block = int(zarr_array.chunks[0])
+        threads = 1 if n_threads is None else n_threads
+        ranges = {}
+        futures = []
+        for a, b in _blocks(theta.size, per_block):
+            f = client.submit(
+                _sweep_block,
+                theta[a:b],
+                mu,
+                arc_length,
+                radius,
+                model,
+                n_points,
+                threads,
+                pure=False,
+            )
+            ranges[f.key] = (a, b)
+            futures.append(f)
+        done = 0
+        try:
+            for f, block in as_completed(futures, with_results=True):
+                a, b = ranges[f.key]
+                store(a, b, block)
+                done += (b - a) * row
+                if progress is not None:
+                    progress(done, total)
+        except KeyboardInterrupt:
+            client.cancel(futures)
+            return prefix()
+    return total
+
+
+def sweep_distributed(
+    scheduler: Any,
+    theta: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    n_points: int,
+    *,
+    n_threads: int | None = None,
+    progress: Progress | None = None,
+) -> NDArray[np.bool_]:
+    """The force-closure array of :func:`softgrasp_rs.sweep` computed on a Dask cluster."""
+    out = np.zeros((theta.size, mu.size, arc_length.size), dtype=np.bool_)
+    done = sweep_blocks(
+        theta,
+        mu,
+        arc_length,
+        radius,
+        model,
+        n_points,
+        out,
+        scheduler=scheduler,
+        n_threads=n_threads,
+        progress=progress,
+    )
+    if done < out.size:
+        raise KeyboardInterrupt
+    return out
+
+
+def theta_max_distributed(
+    scheduler: Any,
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    tol: float,
+    n_points: int,
+    *,
+    n_threads: int | None = None,
+    progress: Progress | None = None,
+) -> NDArray[np.float64]:
+    """The θ_max map of :func:`softgrasp_rs.theta_max` computed on a Dask cluster (μ blocks)."""
+    from dask.distributed import as_completed
+
+    out = np.full((mu.size, arc_length.size), np.nan)
+    total = out.size
+    with _client(scheduler) as client:
+        per_block = max(1, math.ceil(mu.size / (4 * _n_workers(client))))
+        threads = 1 if n_threads is None else n_threads
+        ranges = {}
+        futures = []
+        for a, b in _blocks(mu.size, per_block):
+            f = client.submit(
+                _theta_max_block,
+                mu[a:b],
+                arc_length,
+                radius,
+                model,
+                tol,
+                n_points,
+                threads,
+                pure=False,
+            )
+            ranges[f.key] = (a, b)
+            futures.append(f)
+        done = 0
+        try:
+            for f, block in as_completed(futures, with_results=True):
+                a, b = ranges[f.key]
+                out[a:b] = block
+                done += block.size
+                if progress is not None:
+                    progress(done, total)
+        except KeyboardInterrupt:
+            client.cancel(futures)
+            raise
+    return out

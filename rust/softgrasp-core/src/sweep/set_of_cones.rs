@@ -1,0 +1,164 @@
+//! The rigorous set-of-cones model on a sweep: at each of `n_points` points of each finger's
+//! arc (ends included) a linearised Coulomb cone with edges `n ± μt`, and force closure iff the
+//! planar wrenches `(f_x, f_y, τ/R)` of all edges positively span the wrench space
+//! ([`force_closure_planar`], thesis eq. 7–8).
+//!
+//! The wrenches are exactly those of [`symmetric_grasp_planar`] (torque scale `L = R`), so a
+//! sweep cell equals the per-cell call `force_closure_planar(symmetric_grasp_planar(..))` bit
+//! for bit; but the patches depend on `(θ, s)` only, so a sweep builds them once per `(θ, s)`
+//! in each tile and forms only the edges per μ.
+
+use std::f64::consts::PI;
+use std::ops::Range;
+
+use nalgebra::{Vector2, Vector3};
+
+use crate::closure::force_closure_planar;
+use crate::error::{Error, Result};
+use crate::patch::{PressureProfile, disk_patch_from_arc};
+use crate::wrench::{set_of_cones_wrenches_planar, symmetric_grasp_planar};
+
+use super::grid::Grid;
+use super::model::SweepModel;
+use super::theta_max_map::{ThetaMaxModel, largest_in_closure};
+
+/// Default patch points per finger (arc ends included).
+pub const DEFAULT_N_POINTS: usize = 8;
+/// Largest accepted `n_points`.
+pub const MAX_N_POINTS: usize = 4096;
+
+/// The set-of-cones model of the symmetric grasp with `n_points` cones per finger.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SetOfCones {
+    n_points: usize,
+}
+
+impl SetOfCones {
+    /// # Arguments
+    /// * `n_points` – cones per finger, `1 ≤ n_points ≤ 4096` (1: the centre point only).
+    pub fn new(n_points: usize) -> Result<Self> {
+        if !(1..=MAX_N_POINTS).contains(&n_points) {
+            return Err(Error::invalid(
+                "n_points",
+                format!("must be in [1, {MAX_N_POINTS}], got {n_points}"),
+            ));
+        }
+        Ok(Self { n_points })
+    }
+
+    /// Cones per finger.
+    pub fn n_points(&self) -> usize {
+        self.n_points
+    }
+
+    /// The rigorous verdict of one cell (validated inputs), through the wrench kernel.
+    pub fn in_closure(
+        &self,
+        theta: f64,
+        mu: f64,
+        arc_length: f64,
+        radius: f64,
+        buf: &mut Vec<Vector3<f64>>,
+    ) -> bool {
+        symmetric_grasp_planar(radius, theta, arc_length, self.n_points, mu, radius, buf).is_ok()
+            && force_closure_planar(buf)
+    }
+
+    /// Cost estimate of one force-closure test in nanoseconds (chunk sizing only).
+    fn test_cost_ns(&self) -> f64 {
+        150.0 + 60.0 * self.n_points as f64
+    }
+}
+
+impl SweepModel for SetOfCones {
+    type Scratch = Vec<Vector3<f64>>;
+
+    fn scratch(&self) -> Self::Scratch {
+        Vec::with_capacity(4 * self.n_points)
+    }
+
+    fn fill_tile(
+        &self,
+        grid: &Grid,
+        i_theta: usize,
+        mus: Range<usize>,
+        wrenches: &mut Self::Scratch,
+        out: &mut [bool],
+    ) {
+        let (theta, r, ns) = (grid.theta[i_theta], grid.radius, grid.arc_length.len());
+        let uniform = PressureProfile::Uniform;
+        for (k, &s) in grid.arc_length.iter().enumerate() {
+            // Built once per (θ, s): the right finger's arc at θ, the left one's at π − θ.
+            let patches =
+                disk_patch_from_arc(r, theta, s, self.n_points, uniform).and_then(|right| {
+                    Ok((
+                        right,
+                        disk_patch_from_arc(r, PI - theta, s, self.n_points, uniform)?,
+                    ))
+                });
+            for (jj, &mu) in grid.mu[mus.clone()].iter().enumerate() {
+                out[jj * ns + k] = match &patches {
+                    Ok((right, left)) => {
+                        wrenches.clear();
+                        set_of_cones_wrenches_planar(
+                            &[right, left],
+                            mu,
+                            Vector2::zeros(),
+                            r,
+                            wrenches,
+                        )
+                        .is_ok()
+                            && force_closure_planar(wrenches)
+                    }
+                    Err(_) => false, // unreachable: the grid was validated
+                };
+            }
+        }
+    }
+
+    fn cell_cost_ns(&self) -> f64 {
+        self.test_cost_ns()
+    }
+}
+
+impl SetOfCones {
+    /// θ_max (radians) to within `tol`: bracketing and bisection ([`largest_in_closure`]) of
+    /// the rigorous test, from the bottom-point closed form `atan μ + s/2R` (eq. 22) as the
+    /// first guess. NaN if θ = 0 is not in closure (e.g. μ = 0).
+    pub fn theta_max_tol(
+        &self,
+        mu: f64,
+        s: f64,
+        r: f64,
+        tol: f64,
+        buf: &mut Vec<Vector3<f64>>,
+    ) -> f64 {
+        let guess = mu.atan() + s / (2.0 * r);
+        largest_in_closure(|theta| self.in_closure(theta, mu, s, r, buf), guess, tol)
+    }
+}
+
+/// The set-of-cones θ_max map model at a given tolerance.
+#[derive(Debug, Clone, Copy)]
+pub struct SetOfConesThetaMax {
+    /// The model.
+    pub model: SetOfCones,
+    /// Bisection tolerance in radians.
+    pub tol: f64,
+}
+
+impl ThetaMaxModel for SetOfConesThetaMax {
+    type Scratch = Vec<Vector3<f64>>;
+
+    fn scratch(&self) -> Self::Scratch {
+        Vec::with_capacity(4 * self.model.n_points)
+    }
+
+    fn theta_max(&self, mu: f64, s: f64, r: f64, buf: &mut Self::Scratch) -> f64 {
+        self.model.theta_max_tol(mu, s, r, self.tol, buf)
+    }
+
+    fn cell_cost_ns(&self) -> f64 {
+        8.0 * self.model.test_cost_ns()
+    }
+}

@@ -1,0 +1,157 @@
+//! Set-of-cones sweeps and θ_max maps: per-cell agreement with the wrench and closure kernels,
+//! bit-identical output for any thread count, and the interval assumption of the bisection.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use nalgebra::Vector2;
+use softgrasp_core::closure::force_closure_planar;
+use softgrasp_core::patch::{PressureProfile, disk_patch_from_arc};
+use softgrasp_core::sweep::{
+    Grid, SetOfCones, SetOfConesThetaMax, SweepOptions, sweep, theta_max_map,
+};
+use softgrasp_core::wrench::{set_of_cones_wrenches_planar, symmetric_grasp_planar};
+use softgrasp_core::{ContactModel, theta_max_symmetric};
+
+fn axis(n: usize, lo: f64, hi: f64) -> Vec<f64> {
+    (0..n)
+        .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+        .collect()
+}
+
+fn threads(n: usize) -> SweepOptions {
+    SweepOptions {
+        n_threads: Some(n),
+        ..Default::default()
+    }
+}
+
+fn per_cell(theta: f64, mu: f64, s: f64, r: f64, n: usize) -> bool {
+    let mut w = Vec::new();
+    symmetric_grasp_planar(r, theta, s, n, mu, r, &mut w).unwrap();
+    force_closure_planar(&w)
+}
+
+#[test]
+fn reused_patches_give_the_kernels_wrenches_bit_for_bit() {
+    for (theta, s, n, mu) in [(0.3, 0.4, 8, 0.8), (1.2, 1.0, 5, 0.05), (0.0, 0.0, 2, 1.5)] {
+        let mut fast = Vec::new();
+        symmetric_grasp_planar(3.0, theta, s, n, mu, 3.0, &mut fast).unwrap();
+        let right = disk_patch_from_arc(3.0, theta, s, n, PressureProfile::Uniform).unwrap();
+        let left = disk_patch_from_arc(3.0, PI - theta, s, n, PressureProfile::Uniform).unwrap();
+        let mut reused = Vec::new();
+        set_of_cones_wrenches_planar(&[&right, &left], mu, Vector2::zeros(), 3.0, &mut reused)
+            .unwrap();
+        assert_eq!(fast, reused);
+    }
+}
+
+#[test]
+fn sweep_equals_per_cell_kernel_calls() {
+    let g = Grid::new(
+        axis(31, 0.0, FRAC_PI_2),
+        axis(17, 0.0, 1.5),
+        axis(7, 0.0, 1.0),
+        3.0,
+    )
+    .unwrap();
+    let [nt, nm, ns] = g.shape();
+    for n in [2, 8] {
+        let fc = sweep(&SetOfCones::new(n).unwrap(), &g, &SweepOptions::default()).unwrap();
+        assert!(fc.iter().any(|&x| x) && fc.iter().any(|&x| !x));
+        for i in 0..nt {
+            for j in 0..nm {
+                for k in 0..ns {
+                    let want = per_cell(g.theta[i], g.mu[j], g.arc_length[k], 3.0, n);
+                    assert_eq!(fc[(i * nm + j) * ns + k], want, "cell {i} {j} {k}, n = {n}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn sweep_is_identical_for_one_two_and_four_threads() {
+    let g = Grid::new(
+        axis(46, 0.0, FRAC_PI_2),
+        axis(40, 0.0, 1.5),
+        axis(11, 0.0, 1.0),
+        3.0,
+    )
+    .unwrap();
+    let m = SetOfCones::new(8).unwrap();
+    let one = sweep(&m, &g, &threads(1)).unwrap();
+    assert_eq!(sweep(&m, &g, &threads(2)).unwrap(), one);
+    assert_eq!(sweep(&m, &g, &threads(4)).unwrap(), one);
+}
+
+#[test]
+fn force_closure_in_theta_is_an_interval_from_zero() {
+    // The bisection's assumption, on a coarse scan of the thesis's range (and beyond).
+    let g = Grid::new(
+        axis(181, 0.0, FRAC_PI_2),
+        axis(31, 0.0, 2.0),
+        axis(11, 0.0, 2.0),
+        3.0,
+    )
+    .unwrap();
+    let fc = sweep(&SetOfCones::new(8).unwrap(), &g, &SweepOptions::default()).unwrap();
+    let [nt, nm, ns] = g.shape();
+    for j in 0..nm {
+        for k in 0..ns {
+            let column: Vec<bool> = (0..nt).map(|i| fc[(i * nm + j) * ns + k]).collect();
+            let first_out = column.iter().position(|&x| !x).unwrap_or(nt);
+            assert!(
+                column[first_out..].iter().all(|&x| !x),
+                "mu {} s {}",
+                g.mu[j],
+                g.arc_length[k]
+            );
+            if g.mu[j] > 0.0 {
+                assert!(column[0], "theta = 0 holds for mu > 0");
+            }
+        }
+    }
+}
+
+#[test]
+fn theta_max_map_brackets_the_rigorous_limit() {
+    let mu = axis(23, 0.0, 1.5);
+    let s = axis(9, 0.0, 1.0);
+    let tol = 1e-7;
+    let model = SetOfConesThetaMax {
+        model: SetOfCones::new(8).unwrap(),
+        tol,
+    };
+    let map = theta_max_map(&model, &mu, &s, 3.0, &threads(1)).unwrap();
+    let map2 = theta_max_map(&model, &mu, &s, 3.0, &threads(2)).unwrap();
+    assert_eq!(
+        map.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+        map2.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+    );
+    for (j, &m) in mu.iter().enumerate() {
+        for (k, &a) in s.iter().enumerate() {
+            let t = map[j * s.len() + k];
+            if m == 0.0 {
+                assert!(t.is_nan(), "frictionless: never in force closure");
+                continue;
+            }
+            assert!(
+                per_cell(t, m, a, 3.0, 8),
+                "the returned angle is in force closure"
+            );
+            assert!(!per_cell(t + tol, m, a, 3.0, 8), "tol above it is not");
+            // The rigorous limit is the bottom-point closed form, eq. 22.
+            let bottom = theta_max_symmetric(ContactModel::Bottom, m, a, 3.0).unwrap();
+            assert!(
+                (t - bottom).abs() <= 2.0 * tol,
+                "mu {m} s {a}: {t} vs eq. 22 {bottom}"
+            );
+        }
+    }
+}
+
+#[test]
+fn bad_patch_size_is_refused() {
+    assert!(SetOfCones::new(0).is_err());
+    assert!(SetOfCones::new(5000).is_err());
+}

@@ -1,0 +1,115 @@
+"""``softgrasp sweep`` and ``softgrasp plot`` end to end on small grids."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import softgrasp_rs
+from softgrasp_rs.cli import main
+
+
+def test_sweep_cli_writes_npz_and_summary(tmp_path, capsys) -> None:
+    out = tmp_path / "s.npz"
+    status = main(
+        [
+            "sweep",
+            "--theta-deg",
+            "0 90 31",
+            "--mu",
+            "0.05 1.5 12",
+            "--arc-length",
+            "0 1 5",
+            "--out",
+            str(out),
+            "--no-progress",
+        ]
+    )
+    assert status == 0
+    text = capsys.readouterr().out
+    assert "30A" in text and "15A" in text and "PLA" in text and "set_of_cones" in text
+    with np.load(out) as f:
+        models = list(f["models"])
+        assert models == ["centre", "top", "bottom", "set_of_cones"]
+        assert f["force_closure"].shape == (4, 31, 12, 5)
+        assert f["theta_max"].shape == (4, 12, 5)
+        assert bool(f["complete"])
+        theta, mu, s = f["theta"], f["mu"], f["arc_length"]
+        np.testing.assert_allclose(theta[-1], np.pi / 2)
+        for i, m in enumerate(models):
+            direct = softgrasp_rs.sweep(theta, mu, s, model=m).force_closure
+            np.testing.assert_array_equal(f["force_closure"][i], direct)
+        np.testing.assert_allclose(np.degrees(f["fingertip_slip_angle"]), [6.4, 17.2, 24.5])
+        np.testing.assert_allclose(f["fingertip_mu"], [0.11687, 0.8310, 1.1509])
+
+
+def test_sweep_cli_zarr_equals_npz(tmp_path) -> None:
+    zarr = pytest.importorskip("zarr")
+    out, store = tmp_path / "s.npz", tmp_path / "s.zarr"
+    status = main(
+        [
+            "sweep",
+            "--theta-deg",
+            "0 90 19",
+            "--mu",
+            "0.1 1.2 7",
+            "--arc-length",
+            "0 1 3",
+            "--models",
+            "bottom,set_of_cones",
+            "--out",
+            str(out),
+            "--zarr",
+            str(store),
+            "--no-progress",
+        ]
+    )
+    assert status == 0
+    group = zarr.open_group(str(store), mode="r")
+    assert group.attrs["complete"] is True
+    with np.load(out) as f:
+        np.testing.assert_array_equal(group["bottom"][:], f["force_closure"][0])
+        np.testing.assert_array_equal(group["set_of_cones"][:], f["force_closure"][1])
+
+
+def test_sweep_cli_rejects_bad_axes(tmp_path, capsys) -> None:
+    status = main(["sweep", "--mu", "-1 1 5", "--out", str(tmp_path / "x.npz"), "--no-progress"])
+    assert status == 2
+    assert "mu must be >= 0" in capsys.readouterr().err
+    status = main(["sweep", "--models", "middle", "--out", str(tmp_path / "x.npz")])
+    assert status == 2
+    with pytest.raises(SystemExit):
+        main(["sweep", "--theta-deg", "0 90"])
+
+
+def test_plot_cli_writes_pngs(tmp_path) -> None:
+    pytest.importorskip("matplotlib")
+    out = tmp_path / "s.npz"
+    assert (
+        main(
+            [
+                "sweep",
+                "--theta-deg",
+                "0 90 31",
+                "--mu",
+                "0.05 1.5 15",
+                "--arc-length",
+                "0 1 5",
+                "--out",
+                str(out),
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
+    figs = tmp_path / "figs"
+    assert main(["plot", str(out), "--out-dir", str(figs)]) == 0
+    pngs = sorted(p.name for p in figs.glob("*.png"))
+    assert pngs == ["force_closure_region.png", "theta_max.png"]
+    for p in figs.glob("*.png"):
+        assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 10_000
+
+
+def test_plot_cli_missing_file(tmp_path, capsys) -> None:
+    assert main(["plot", str(tmp_path / "nope.npz")]) == 2
+    assert "nope.npz" in capsys.readouterr().err

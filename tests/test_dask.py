@@ -1,0 +1,55 @@
+"""The same sweep on a Dask LocalCluster (two worker processes) equals the local one exactly."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import softgrasp_rs
+from softgrasp_rs.sweep import MODELS
+
+distributed = pytest.importorskip("dask.distributed")
+
+THETA = np.linspace(0.0, np.pi / 2, 46)
+MU = np.linspace(0.05, 1.5, 30)
+S = np.linspace(0.0, 1.0, 11)
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    with distributed.LocalCluster(
+        n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None
+    ) as cluster:
+        yield cluster
+
+
+@pytest.fixture(scope="module")
+def client(cluster):
+    with distributed.Client(cluster) as client:
+        yield client
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_dask_sweep_equals_local(client, model: str) -> None:
+    local = softgrasp_rs.sweep(THETA, MU, S, model=model).force_closure
+    calls: list[tuple[int, int]] = []
+    remote = softgrasp_rs.sweep(
+        THETA, MU, S, model=model, scheduler=client, progress=lambda d, t: calls.append((d, t))
+    ).force_closure
+    assert remote.shape == local.shape and remote.dtype == np.bool_
+    assert np.array_equal(remote, local)
+    assert local.any() and not local.all()
+    assert calls[-1] == (local.size, local.size) and len(calls) > 1, "several blocks"
+
+
+def test_dask_by_address_and_theta_max(cluster) -> None:
+    address = cluster.scheduler_address
+    for model in ("bottom", "set_of_cones"):
+        local = softgrasp_rs.theta_max(MU, S, model=model)
+        remote = softgrasp_rs.theta_max(MU, S, model=model, scheduler=address)
+        assert remote.tobytes() == local.tobytes()
+
+
+def test_bad_scheduler_type() -> None:
+    with pytest.raises(TypeError, match="scheduler"):
+        softgrasp_rs.sweep(THETA, MU, S, model="centre", scheduler=42)
