@@ -1,0 +1,190 @@
+"""The rigorous set-of-cones sweep and θ_max map: against per-cell kernel calls, against an
+independent SciPy Qhull oracle, thread-count independence and prompt Ctrl-C."""
+
+from __future__ import annotations
+
+import os
+import signal
+import threading
+
+import numpy as np
+import pytest
+
+import softgrasp_rs
+from softgrasp_rs import _core, reference
+
+R = 3.0
+THETA = np.linspace(0.0, np.pi / 2, 16)
+MU = np.array([0.0, 0.05, 0.11687, 0.4, 0.8310, 1.1509, 1.5])
+S = np.array([0.0, 0.2, 0.399, 0.634, 1.0])
+
+
+def grasp_wrenches(theta: float, mu: float, s: float, n: int = 8) -> np.ndarray:
+    """The symmetric grasp's wrenches from the kernel's builder (bit for bit the sweep's)."""
+    build = getattr(_core, "symmetric_grasp_2d", None)
+    if build is None:
+        pytest.skip("the wrench kernel's Python binding is not in this build")
+    return build(R, theta, s, n, mu, R)
+
+
+def reference_wrenches(theta: float, mu: float, s: float, n: int = 8) -> np.ndarray:
+    """The same wrenches from the NumPy reference (arc ends included, torques over L = R)."""
+    beta = s / (2 * R)
+    u = np.linspace(-1.0, 1.0, n) if n > 1 else np.zeros(1)
+    phis = np.concatenate([theta + beta * u, np.pi - theta + beta * u])
+    points = R * np.stack([np.cos(phis), np.sin(phis)], axis=1)
+    return reference.planar_primitive_wrenches(points, -points / R, mu, torque_scale=R)
+
+
+def kernel_cell(theta: float, mu: float, s: float, n: int = 8) -> bool:
+    return softgrasp_rs.force_closure(grasp_wrenches(theta, mu, s, n))
+
+
+def qhull_cell(theta: float, mu: float, s: float, n: int = 8) -> bool:
+    """Oracle: the origin strictly inside the convex hull of the unit wrench directions."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    w = reference_wrenches(theta, mu, s, n)
+    w = w / np.linalg.norm(w, axis=1, keepdims=True)
+    try:
+        hull = ConvexHull(w)
+    except QhullError:
+        return False  # flat hull: not force closure
+    return bool(np.all(hull.equations[:, -1] < -1e-9))
+
+
+def test_theta_max_is_bracketed_by_kernel_calls() -> None:
+    tol = 1e-7
+    tmax = softgrasp_rs.theta_max(MU[1:], S, radius=R, tol=tol)
+    for j, m in enumerate(MU[1:]):
+        for k, s in enumerate(S):
+            assert kernel_cell(tmax[j, k], m, s)
+            assert not kernel_cell(tmax[j, k] + tol, m, s)
+
+
+def test_sweep_equals_per_cell_kernel_calls() -> None:
+    for n in (2, 8):
+        fc = softgrasp_rs.sweep(THETA, MU, S, radius=R, n_points=n).force_closure
+        assert fc.shape == (16, 7, 5)
+        want = np.array(
+            [[[kernel_cell(t, m, s, n) for s in S] for m in MU] for t in THETA], dtype=bool
+        )
+        np.testing.assert_array_equal(fc, want)
+        assert fc.any() and not fc.all()
+
+
+def test_sweep_equals_force_closure_of_reference_wrenches() -> None:
+    fc = softgrasp_rs.sweep(THETA, MU, S, radius=R).force_closure
+    bottom = reference.theta_max_bottom(MU[:, None], S[None, :], R)
+    for i, t in enumerate(THETA):
+        for j, m in enumerate(MU):
+            for k, s in enumerate(S):
+                if abs(t - bottom[j, k]) > 1e-9:  # rounding may differ exactly on the limit
+                    want = softgrasp_rs.force_closure(reference_wrenches(t, m, s))
+                    assert fc[i, j, k] == want, (t, m, s)
+
+
+def test_sweep_agrees_with_qhull_oracle_away_from_the_limit() -> None:
+    pytest.importorskip("scipy")
+    fc = softgrasp_rs.sweep(THETA, MU, S, radius=R).force_closure
+    bottom = reference.theta_max_bottom(MU[:, None], S[None, :], R)
+    checked = 0
+    for i, t in enumerate(THETA):
+        for j, m in enumerate(MU):
+            for k, s in enumerate(S):
+                if abs(t - bottom[j, k]) < 1e-6:
+                    continue  # on the boundary both answers are legitimately "not strictly"
+                assert fc[i, j, k] == qhull_cell(t, m, s), (t, m, s)
+                checked += 1
+    assert checked > 500
+
+
+def test_rigorous_limit_is_eq_22_and_map_is_bracketed() -> None:
+    tol = 1e-7
+    mu = MU[1:]
+    tmax = softgrasp_rs.theta_max(mu, S, radius=R, tol=tol)
+    assert tmax.shape == (6, 5)
+    np.testing.assert_allclose(tmax, reference.theta_max_bottom(mu[:, None], S, R), atol=2 * tol)
+    for j, m in enumerate(mu):
+        for k, s in enumerate(S):
+            assert softgrasp_rs.force_closure(reference_wrenches(tmax[j, k] - tol, m, s))
+            assert not softgrasp_rs.force_closure(reference_wrenches(tmax[j, k] + 2 * tol, m, s))
+    frictionless = softgrasp_rs.theta_max([0.0], S, radius=R)
+    assert np.all(np.isnan(frictionless)), "never in force closure without friction"
+
+
+def test_theta_max_of_the_sweep_axis_is_below_the_bisected_one() -> None:
+    theta = np.linspace(0, np.pi / 2, 181)
+    res = softgrasp_rs.sweep(theta, MU[1:], S)
+    on_axis = res.theta_max_on_axis()
+    exact = softgrasp_rs.theta_max(MU[1:], S)
+    assert np.all(on_axis <= exact) and np.all(exact - on_axis < theta[1])
+
+
+def test_identical_for_one_two_four_threads() -> None:
+    theta = np.linspace(0, np.pi / 2, 46)
+    mu = np.linspace(0.0, 1.5, 31)
+    s = np.linspace(0.0, 1.0, 9)
+    one = softgrasp_rs.sweep(theta, mu, s, n_threads=1).force_closure
+    for n in (2, 4):
+        assert np.array_equal(softgrasp_rs.sweep(theta, mu, s, n_threads=n).force_closure, one)
+    m1 = softgrasp_rs.theta_max(mu, s, n_threads=1)
+    for n in (2, 4):
+        assert softgrasp_rs.theta_max(mu, s, n_threads=n).tobytes() == m1.tobytes()
+
+
+# A rigorous grid of ~14.6 M cells: many seconds of work, many chunks.
+BIG = (np.linspace(0, np.pi / 2, 91), np.linspace(0.05, 1.5, 400), np.linspace(0.0, 1.0, 400))
+
+
+def test_sigint_stops_a_running_sweep_with_keyboard_interrupt() -> None:
+    seen: list[tuple[int, int]] = []
+    timer = threading.Timer(0.3, os.kill, args=(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            softgrasp_rs.sweep(*BIG, progress=lambda d, t: seen.append((d, t)))
+    finally:
+        timer.cancel()
+    done, total = seen[-1]
+    assert done < total, "stopped before completing"
+
+
+def test_sigint_stops_a_running_theta_max_map() -> None:
+    seen: list[int] = []
+    timer = threading.Timer(0.3, signal.raise_signal, args=(signal.SIGINT,))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            softgrasp_rs.theta_max(
+                np.linspace(0.05, 1.5, 2000),
+                np.linspace(0, 1, 2000),
+                progress=lambda d, t: seen.append(d),
+            )
+    finally:
+        timer.cancel()
+    assert seen[-1] < 2000 * 2000
+
+
+def test_progress_raising_stops_the_map() -> None:
+    calls: list[int] = []
+
+    def progress(done: int, total: int) -> None:
+        calls.append(done)
+        if done > 0:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        softgrasp_rs.theta_max(
+            np.linspace(0.05, 1.5, 500), np.linspace(0, 1, 500), progress=progress
+        )
+    assert len(calls) == 2 and calls[-1] < 250_000
+
+
+def test_bad_n_points() -> None:
+    with pytest.raises(ValueError, match="n_points"):
+        softgrasp_rs.sweep(THETA, MU, S, n_points=0)
+    with pytest.raises(ValueError, match="n_points"):
+        softgrasp_rs.theta_max(MU, S, n_points=100_000)
+    with pytest.raises(TypeError, match="n_points"):
+        softgrasp_rs.theta_max(MU, S, n_points=2.5)
