@@ -53,3 +53,29 @@ def test_dask_by_address_and_theta_max(cluster) -> None:
 def test_bad_scheduler_type() -> None:
     with pytest.raises(TypeError, match="scheduler"):
         softgrasp_rs.sweep(THETA, MU, S, model="centre", scheduler=42)
+
+
+def test_cli_sweep_with_scheduler_equals_local(cluster, tmp_path) -> None:
+    from softgrasp_rs.cli import main
+
+    axes = ["--theta-deg", "0 90 19", "--mu", "0.1 1.2 7", "--arc-length", "0 1 3"]
+    remote, local = tmp_path / "remote.npz", tmp_path / "local.npz"
+    assert (
+        main(
+            [
+                "sweep",
+                *axes,
+                "--out",
+                str(remote),
+                "--no-progress",
+                "--scheduler",
+                cluster.scheduler_address,
+            ]
+        )
+        == 0
+    )
+    assert main(["sweep", *axes, "--out", str(local), "--no-progress"]) == 0
+    with np.load(remote) as r, np.load(local) as lo:
+        assert bool(r["complete"])
+        np.testing.assert_array_equal(r["force_closure"], lo["force_closure"])
+        np.testing.assert_array_equal(r["theta_max"], lo["theta_max"])
