@@ -30,8 +30,12 @@ WRENCH_DIMS = (3, 6)
 
 
 def _wrench_set(value: ArrayLike, *, batched: bool) -> NDArray[np.float64]:
-    """Validate one wrench set (M, d) or a batch (B, M, d); d in (3, 6), M >= 1, finite."""
-    arr = finite("wrenches", as_float_array("wrenches", value))
+    """Validate one wrench set (M, d) or a batch (B, M, d); d in (3, 6), M >= 1.
+
+    NaN and infinity are rejected by the kernel (ValueError naming the row), in the same pass
+    that reads the data.
+    """
+    arr = as_float_array("wrenches", value)
     ndim = 3 if batched else 2
     shape = "(B, M, 3) or (B, M, 6)" if batched else "(M, 3) or (M, 6)"
     if arr.ndim != ndim:
@@ -66,7 +70,8 @@ def epsilon_quality(wrenches: ArrayLike) -> float:
     """Ferrari–Canny ε: radius of the largest origin-centred ball inside the wrench hull.
 
     Exact (the hull's smallest facet distance, to about 1e-13 relative to the largest
-    wrench), in the wrenches' own units; 0.0 when :func:`force_closure` is False.
+    wrench), in the wrenches' own units; 0.0 when :func:`force_closure` is False (and when
+    ε is below that resolution, e.g. when a single tiny wrench is essential).
     """
     return float(_core.epsilon_quality(_wrench_set(wrenches, batched=False)))
 

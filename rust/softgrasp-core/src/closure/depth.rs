@@ -41,8 +41,57 @@ pub(crate) struct Stop {
 /// Scratch space reused across calls (no allocation once warmed up).
 #[derive(Debug, Default)]
 pub(crate) struct Workspace<const D: usize> {
+    /// The points (scaled to norm ≤ √D at most).
     pub pts: Vec<SVector<f64, D>>,
+    /// Per coordinate: largest value, smallest value and their indices (see [`Extremes`]).
+    pub ext: Extremes<D>,
     poly: Polytope<D>,
+}
+
+/// Extreme points along `±e_j`: candidates for the first simplex and `2D` upper bounds.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Extremes<const D: usize> {
+    pub vmax: SVector<f64, D>,
+    pub vmin: SVector<f64, D>,
+    pub imax: [u32; D],
+    pub imin: [u32; D],
+}
+
+impl<const D: usize> Default for Extremes<D> {
+    fn default() -> Self {
+        Self {
+            vmax: SVector::repeat(f64::NEG_INFINITY),
+            vmin: SVector::repeat(f64::INFINITY),
+            imax: [0; D],
+            imin: [0; D],
+        }
+    }
+}
+
+impl<const D: usize> Extremes<D> {
+    /// Folds point `i` in.
+    #[inline(always)]
+    pub fn update(&mut self, i: usize, p: &SVector<f64, D>) {
+        for j in 0..D {
+            if p[j] > self.vmax[j] {
+                self.vmax[j] = p[j];
+                self.imax[j] = i as u32;
+            }
+            if p[j] < self.vmin[j] {
+                self.vmin[j] = p[j];
+                self.imin[j] = i as u32;
+            }
+        }
+    }
+
+    /// Extremes of a whole point set.
+    pub fn of(pts: &[SVector<f64, D>]) -> Self {
+        let mut e = Self::default();
+        for (i, p) in pts.iter().enumerate() {
+            e.update(i, p);
+        }
+        e
+    }
 }
 
 /// Index and value of `max_i u·w_i` (first index on ties).
@@ -120,26 +169,14 @@ fn initial_simplex<const D: usize>(
 pub(crate) fn depth<const D: usize>(ws: &mut Workspace<D>, stop: Stop) -> Bracket {
     let pts = &ws.pts[..];
     debug_assert!(!pts.is_empty() && D <= 6);
-    // One pass: extreme points along ±e_j give 2D candidates and 2D upper bounds.
+    // Extreme points along ±e_j (found while loading) give 2D candidates and upper bounds.
+    let ext = ws.ext;
     let mut cand = [0u32; 12];
     let mut hi = f64::INFINITY;
     for j in 0..D {
-        let (mut imax, mut imin) = (0u32, 0u32);
-        let (mut vmax, mut vmin) = (f64::NEG_INFINITY, f64::INFINITY);
-        for (i, p) in pts.iter().enumerate() {
-            let v = p[j];
-            if v > vmax {
-                vmax = v;
-                imax = i as u32;
-            }
-            if v < vmin {
-                vmin = v;
-                imin = i as u32;
-            }
-        }
-        cand[2 * j] = imax;
-        cand[2 * j + 1] = imin;
-        hi = hi.min(vmax).min(-vmin);
+        cand[2 * j] = ext.imax[j];
+        cand[2 * j + 1] = ext.imin[j];
+        hi = hi.min(ext.vmax[j]).min(-ext.vmin[j]);
     }
     let lo = f64::NEG_INFINITY;
     if hi <= stop.below {
@@ -203,6 +240,7 @@ mod tests {
     fn run(pts: &[Vector3<f64>]) -> Bracket {
         let mut ws = Workspace::<3>::default();
         ws.pts.extend_from_slice(pts);
+        ws.ext = Extremes::of(pts);
         depth(&mut ws, EXACT)
     }
 

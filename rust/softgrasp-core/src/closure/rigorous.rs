@@ -10,7 +10,7 @@ use std::cell::RefCell;
 use nalgebra::{SVector, Vector3, Vector6};
 use rayon::prelude::*;
 
-use super::depth::{Stop, Workspace, depth};
+use super::depth::{Extremes, Stop, Workspace, depth};
 use crate::error::{Error, Result};
 
 /// Tolerance of the rigorous force-closure test.
@@ -60,6 +60,7 @@ fn load_directions<const D: usize>(
             ws.pts.push(y / y.norm());
         }
     }
+    ws.ext = Extremes::of(&ws.pts);
     Some(())
 }
 
@@ -84,13 +85,76 @@ fn load_scaled<const D: usize>(
     for p in &mut ws.pts {
         *p /= s;
     }
+    ws.ext = Extremes::of(&ws.pts);
     Some(a * s)
+}
+
+/// Loads the wrenches scaled by `1/max_i ‖w_i‖_∞` (so every norm is ≤ √D); returns false
+/// if some entry is not finite or every wrench is zero.
+fn load_max_scaled<const D: usize>(
+    ws: &mut Workspace<D>,
+    rows: impl Iterator<Item = SVector<f64, D>>,
+) -> bool {
+    ws.pts.clear();
+    ws.pts.extend(rows);
+    // `v * 0` is NaN exactly when v is NaN or infinite.
+    let mut nan = SVector::<f64, D>::zeros();
+    let mut ext = Extremes::<D>::default();
+    for (i, x) in ws.pts.iter().enumerate() {
+        nan += x * 0.0;
+        ext.update(i, x);
+    }
+    let a = ext.vmax.max().max(-ext.vmin.min());
+    if nan.sum() != 0.0 || nan.sum().is_nan() || a == 0.0 {
+        return false;
+    }
+    let inv = 1.0 / a;
+    if inv.is_finite() {
+        for x in &mut ws.pts {
+            *x *= inv;
+        }
+        ext.vmax *= inv;
+        ext.vmin *= inv;
+    } else {
+        for x in &mut ws.pts {
+            *x /= a;
+        }
+        ext.vmax /= a;
+        ext.vmin /= a;
+    }
+    ws.ext = ext;
+    true
 }
 
 fn fc_generic<const D: usize>(
     ws: &mut Workspace<D>,
-    rows: impl Iterator<Item = SVector<f64, D>>,
+    rows: impl Iterator<Item = SVector<f64, D>> + Clone,
 ) -> bool {
+    // Fast pass on the wrenches scaled by their largest entry (norms ≤ √D): a ball of radius
+    // ρ in their hull puts a ball of radius ρ/√D in the hull of the unit directions, and a
+    // direction u with every u·w_i ≤ 0 is a certificate for the directions too.
+    if !load_max_scaled(ws, rows.clone()) {
+        return false;
+    }
+    if ws.pts.len() > D {
+        let sqrt_d = (D as f64).sqrt();
+        // A clear negative bound (not just rounding, nor a tiny wrench underflowed to 0).
+        let b = depth(
+            ws,
+            Stop {
+                above: FC_TOL * sqrt_d,
+                below: -DEPTH_TOL,
+                tol: DEPTH_TOL,
+            },
+        );
+        if b.lo > FC_TOL * sqrt_d {
+            return true;
+        }
+        if b.hi <= -DEPTH_TOL {
+            return false;
+        }
+    }
+    // Undecided (thin margin, or very different wrench sizes): decide on the directions.
     if load_directions(ws, rows).is_none() || ws.pts.len() <= D {
         return false;
     }
@@ -143,8 +207,9 @@ fn epsilon_generic<const D: usize>(
     );
     // With every ‖w_i‖ ≤ scale, the unit directions' hull holds the ball of radius ε/scale,
     // so the closure margin is at least `b.lo` here: only a thin set needs the full test.
-    if b.lo > FC_TOL || (b.lo > 0.0 && fc_generic(ws, rows)) {
-        b.lo * scale
+    // A clearly negative bound means not FC; otherwise thin sets take the full test.
+    if b.hi > -DEPTH_TOL && (b.lo > FC_TOL || fc_generic(ws, rows)) {
+        b.lo.max(0.0) * scale
     } else {
         0.0
     }
@@ -199,7 +264,8 @@ pub fn force_closure_spatial(wrenches: &[Vector6<f64>]) -> bool {
 /// `conv(W)`, in the wrenches' own units; `0` when [`force_closure_planar`] is `false`.
 ///
 /// Exact (the minimum facet distance of the hull, to ≈1e-13 relative to the largest wrench),
-/// computed without building the whole hull.
+/// computed without building the whole hull. A force-closure set whose ε is below that
+/// resolution (e.g. one tiny wrench is essential) gets `0`.
 ///
 /// # Example
 /// ```
@@ -265,7 +331,9 @@ pub fn check_wrench_array(flat: &[f64], dim: usize) -> Result<()> {
             format!("length {} is not a multiple of {dim}", flat.len()),
         ));
     }
-    if let Some(i) = flat.iter().position(|v| !v.is_finite()) {
+    // A branch-free fold (vectorises); the search runs only on failure.
+    let all_finite = flat.iter().fold(true, |acc, v| acc & v.is_finite());
+    if !all_finite && let Some(i) = flat.iter().position(|v| !v.is_finite()) {
         return Err(Error::invalid(
             "wrenches",
             format!("must be finite, got {} in row {}", flat[i], i / dim),

@@ -1,0 +1,193 @@
+"""Force-closure and ε speed: the Rust kernel vs SciPy Qhull vs HiGHS linprog, in one run.
+
+Run after a release build::
+
+    maturin develop --release
+    python benchmarks/bench_closure.py [--quick]
+
+Problems (geometry exactly as in the project's force_closure_baselines.md): R = 3, contacts at
+±θ on a disk, inward normals, cone edges n ± μ t, planar wrench (f_x, f_y, p_x f_y − p_y f_x).
+
+* P1: two point contacts, 4 × 3.
+* P2: each finger an arc of length s = 1 centred at θ, N = 8, 32, 128 samples by
+  ``linspace(θ − s/2R, θ + s/2R, N)`` (ends included), 2 edges each: 4N × 3.
+* P3 soft: the same contacts in the z = 0 section of a cylinder, 8-edge pyramids
+  n + μ(cos φ ẑ + sin φ (n × ẑ)), wrench (f, p × f), plus ±γ n torques (γ = π r² μ,
+  r = 0.5): 20 × 6.
+
+Each method runs on the same 64 random (θ, μ) cases. Reported: the median over repetitions
+of the time per test (µs). The kernel is timed per call (``force_closure``: includes the
+Python-call and validation overhead) and through the batch API (``force_closure_batch`` on one
+core, ``RAYON_NUM_THREADS=1`` is set below, so the kernel cost per set is visible). ε is compared
+with the Python facet-enumeration approach ``min(-ConvexHull(W).equations[:, -1])``.
+"""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("RAYON_NUM_THREADS", "1")
+
+import argparse
+import time
+from collections.abc import Callable, Sequence
+
+import numpy as np
+from scipy.optimize import linprog
+from scipy.spatial import ConvexHull, QhullError
+
+import softgrasp_rs as sg
+
+R = 3.0
+ARC = 1.0
+TIP = 0.5
+
+
+def planar_set(theta: float, mu: float, n: int) -> np.ndarray:
+    """P1 (n = 1) or P2 (n samples per finger)."""
+    if n == 1:
+        a = np.array([theta])
+    else:
+        half = ARC / (2 * R)
+        a = np.linspace(theta - half, theta + half, n)
+    rows = []
+    for side in (-1.0, 1.0):
+        p = R * np.stack([side * np.cos(a), np.sin(a)], axis=1)
+        nrm = -p / R
+        t = np.stack([-nrm[:, 1], nrm[:, 0]], axis=1)
+        for sign in (-1.0, 1.0):
+            f = nrm + sign * mu * t
+            rows.append(np.column_stack([f, p[:, 0] * f[:, 1] - p[:, 1] * f[:, 0]]))
+    return np.vstack(rows)
+
+
+def spatial_soft_set(theta: float, mu: float, m: int = 8) -> np.ndarray:
+    """P3 soft: 2 × (8 pyramid edges + ±γn) = 20 × 6."""
+    rows = []
+    z = np.array([0.0, 0.0, 1.0])
+    for side in (-1.0, 1.0):
+        p = np.array([side * R * np.cos(theta), R * np.sin(theta), 0.0])
+        n = -p / R
+        b = np.cross(n, z)
+        for j in range(m):
+            phi = 2 * np.pi * j / m
+            f = n + mu * (np.cos(phi) * z + np.sin(phi) * b)
+            rows.append(np.concatenate([f, np.cross(p, f)]))
+        gamma = np.pi * TIP**2 * mu
+        for s in (-1.0, 1.0):
+            rows.append(np.concatenate([np.zeros(3), s * gamma * n]))
+    return np.array(rows)
+
+
+def qhull_fc(w: np.ndarray) -> bool:
+    try:
+        return bool(np.all(ConvexHull(w).equations[:, -1] < -1e-9))
+    except QhullError:
+        return False
+
+
+def qhull_eps(w: np.ndarray) -> float:
+    """The Python facet-enumeration approach to Ferrari–Canny ε."""
+    try:
+        off = -ConvexHull(w).equations[:, -1]
+    except QhullError:
+        return 0.0
+    return float(max(off.min(), 0.0))
+
+
+def highs_fc(w: np.ndarray) -> bool:
+    """lp_maxt of force_closure_baselines.md: max t, Wᵀλ = 0, 1ᵀλ = 1, λ = t·1 + ν, ν ≥ 0."""
+    k, d = w.shape
+    if np.linalg.matrix_rank(w) < d:
+        return False
+    a_eq = np.zeros((d + 1, k + 1))
+    a_eq[:d, :k] = w.T
+    a_eq[:d, k] = w.sum(axis=0)
+    a_eq[d, :k] = 1.0
+    a_eq[d, k] = k
+    b_eq = np.zeros(d + 1)
+    b_eq[d] = 1.0
+    c = np.zeros(k + 1)
+    c[k] = -1.0
+    res = linprog(c, A_eq=a_eq, b_eq=b_eq, bounds=[(0, None)] * k + [(None, None)], method="highs")
+    return bool(res.status == 0 and -res.fun > 1e-9)
+
+
+def median_time(fn: Callable[[], object], n_calls: int, reps: int) -> float:
+    """Median over `reps` repetitions of the time of one of `n_calls` calls (seconds)."""
+    times = []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        fn()
+        times.append((time.perf_counter() - t0) / n_calls)
+    return float(np.median(times))
+
+
+def per_set(f: Callable[[np.ndarray], object], sets: Sequence[np.ndarray], loops: int):
+    def run() -> None:
+        for _ in range(loops):
+            for w in sets:
+                f(w)
+
+    return run, loops * len(sets)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="fewer repetitions")
+    ap.add_argument("--reps", type=int, default=None)
+    args = ap.parse_args(argv)
+    reps = args.reps or (3 if args.quick else 7)
+    rng = np.random.default_rng(2026)
+    cases = np.column_stack([rng.uniform(0.02, 1.5, 64), rng.uniform(0.05, 1.5, 64)])
+
+    problems = [("P1 2 point contacts", [planar_set(t, m, 1) for t, m in cases])]
+    for n in (8, 32, 128):
+        problems.append((f"P2 N={n}", [planar_set(t, m, n) for t, m in cases]))
+    problems.append(("P3 soft 20x6", [spatial_soft_set(t, m) for t, m in cases]))
+
+    print(f"softgrasp_rs {sg.__version__}; median of {reps} repetitions; 64 (θ, μ) cases each")
+    print("times in µs per test; ratio = baseline / kernel (batch API, 1 thread)\n")
+    head = (
+        f"{'problem':<22}{'W':>8}{'FC%':>5}{'kernel':>9}{'batch':>9}{'qhull':>9}{'highs':>9}"
+        f"{'×qhull':>8}{'×highs':>8} | {'ε kern':>8}{'ε batch':>8}{'ε qhull':>9}{'×':>7}"
+    )
+    print(head)
+    print("-" * len(head))
+    for name, sets in problems:
+        batch = np.stack(sets)
+        # Same answers first (outside a boundary band there must be no disagreement).
+        fc_k = sg.force_closure_batch(batch)
+        fc_q = np.array([qhull_fc(w) for w in sets])
+        eps_k = sg.epsilon_quality_batch(batch)
+        eps_q = np.array([qhull_eps(w) for w in sets])
+        agree = int(np.sum(fc_k == fc_q))
+        eps_err = float(np.max(np.abs(eps_k - eps_q)))
+
+        scale = max(1, 512 // batch.shape[1])
+        loop_k = max(1, 20 * scale)
+        t_kern = median_time(*per_set(sg.force_closure, sets, loop_k), reps=reps)
+        big = np.concatenate([batch] * 16)
+        t_batch = median_time(lambda b=big: sg.force_closure_batch(b), len(big), reps)
+        t_q = median_time(*per_set(qhull_fc, sets, 2), reps=reps)
+        t_h = median_time(*per_set(highs_fc, sets[:32], 1), reps=max(3, reps // 2))
+        t_ek = median_time(*per_set(sg.epsilon_quality, sets, loop_k // 2 or 1), reps=reps)
+        t_eb = median_time(lambda b=big: sg.epsilon_quality_batch(b), len(big), reps)
+        t_eq = median_time(*per_set(qhull_eps, sets, 2), reps=reps)
+        us = 1e6
+        print(
+            f"{name:<22}{f'{batch.shape[1]}x{batch.shape[2]}':>8}{100 * fc_k.mean():>5.0f}"
+            f"{t_kern * us:>9.2f}{t_batch * us:>9.3f}{t_q * us:>9.1f}{t_h * us:>9.1f}"
+            f"{t_q / t_batch:>8.0f}{t_h / t_batch:>8.0f} | {t_ek * us:>8.2f}{t_eb * us:>8.3f}"
+            f"{t_eq * us:>9.1f}{t_eq / t_eb:>7.0f}"
+        )
+        print(f"{'':<22}agreement with Qhull {agree}/64, max |ε − ε_qhull| = {eps_err:.1e}")
+    print(
+        "\nkernel = one Python call per set (incl. validation); batch = force_closure_batch "
+        "per set; ×qhull, ×highs and ε × use the batch time."
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
