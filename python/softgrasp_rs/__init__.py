@@ -31,14 +31,6 @@ from softgrasp_rs.sweep import SweepResult, sweep, theta_max
 
 __all__ = [
     "FC_TOL",
-    "closure_margin",
-    "closure_margin_batch",
-    "epsilon_quality",
-    "epsilon_quality_batch",
-    "force_closure",
-    "force_closure_batch",
-    "nguyen_two_contacts",
-    "FC_TOL",
     "SweepResult",
     "__version__",
     "closure_margin",
