@@ -27,24 +27,52 @@ from softgrasp_rs.closure import (
     nguyen_two_contacts,
 )
 from softgrasp_rs.forces import contact_forces, min_normal_force, slip_angle
+from softgrasp_rs.patch import (
+    PlanarPatch,
+    SpatialPatch,
+    contact_patch_2d,
+    contact_patch_arc,
+    contact_patch_cylinder,
+    contact_patch_sphere,
+    cylinder_patch_extent,
+)
 from softgrasp_rs.sweep import SweepResult, sweep, theta_max
+from softgrasp_rs.wrench import (
+    cone_edges,
+    contact_wrenches,
+    grasp_wrenches_2d,
+    set_of_cones_wrenches,
+    tangent_basis,
+)
 
 __all__ = [
     "FC_TOL",
+    "PlanarPatch",
+    "SpatialPatch",
     "SweepResult",
     "__version__",
     "closure_margin",
     "closure_margin_batch",
+    "cone_edges",
     "contact_forces",
+    "contact_patch_2d",
+    "contact_patch_arc",
+    "contact_patch_cylinder",
+    "contact_patch_sphere",
+    "contact_wrenches",
+    "cylinder_patch_extent",
     "epsilon_quality",
     "epsilon_quality_batch",
     "force_closure",
     "force_closure_batch",
+    "grasp_wrenches_2d",
     "min_normal_force",
     "nguyen_two_contacts",
     "reference",
+    "set_of_cones_wrenches",
     "slip_angle",
     "sweep",
+    "tangent_basis",
     "theta_max",
     "theta_max_closed_form",
 ]

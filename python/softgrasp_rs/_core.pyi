@@ -86,3 +86,74 @@ def nguyen_two_contacts(
     n2: tuple[float, float],
     mu: float,
 ) -> bool: ...
+
+# patch (contact patches with parry): (points, normals, weights, arc length or area)
+_PatchArrays = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]
+
+def contact_patch_2d(
+    object_radius: float,
+    finger_radius: float,
+    theta: float,
+    depth: float,
+    n_points: int,
+    profile: str = "uniform",
+) -> _PatchArrays: ...
+def contact_patch_arc(
+    object_radius: float, theta: float, arc_length: float, n_points: int, profile: str = "uniform"
+) -> _PatchArrays: ...
+def contact_patch_sphere(
+    object_radius: float,
+    finger_radius: float,
+    theta: float,
+    depth: float,
+    rings: int,
+    sectors: int,
+    profile: str = "uniform",
+) -> _PatchArrays: ...
+def contact_patch_cylinder(
+    object_radius: float,
+    half_height: float,
+    finger_radius: float,
+    theta: float,
+    depth: float,
+    n_angle: int,
+    n_axial: int,
+    profile: str = "uniform",
+) -> _PatchArrays: ...
+def cylinder_patch_extent(
+    object_radius: float, finger_radius: float, depth: float
+) -> tuple[float, float]: ...
+
+# wrench (cone edges, Table 1 contact models, set-of-cones wrench sets)
+def contact_wrenches_2d(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    mu: float,
+    model: str,
+    centre: tuple[float, float],
+    torque_scale: float,
+) -> NDArray[np.float64]: ...
+def contact_wrenches_3d(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    mu: float,
+    model: str,
+    torsion: float,
+    edges: int,
+    centre: tuple[float, float, float],
+    torque_scale: float,
+) -> NDArray[np.float64]: ...
+def symmetric_grasp_2d(
+    object_radius: float,
+    theta: float,
+    arc_length: float,
+    n_points: int,
+    mu: float,
+    torque_scale: float,
+) -> NDArray[np.float64]: ...
+def cone_edges_3d(
+    normal: tuple[float, float, float], mu: float, edges: int
+) -> NDArray[np.float64]: ...
+def tangent_basis(
+    normal: tuple[float, float, float],
+) -> tuple[tuple[float, float, float], tuple[float, float, float]]: ...

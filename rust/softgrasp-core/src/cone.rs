@@ -60,11 +60,23 @@ pub fn check_cone_edge_count(m: usize) -> Result<()> {
     Ok(())
 }
 
+/// Checks that `normal` is a finite unit vector (to 1e-6).
+pub fn check_unit_normal(normal: &Vector3<f64>) -> Result<()> {
+    let len = normal.norm();
+    if !len.is_finite() || (len - 1.0).abs() > 1e-6 {
+        return Err(Error::invalid(
+            "normal",
+            format!("must be a finite unit vector, got {normal:?} (length {len})"),
+        ));
+    }
+    Ok(())
+}
+
 /// Appends the `m` edges of the linearised spatial Coulomb cone at a contact with unit inward
 /// normal `normal` to `out` (no other allocation).
 ///
 /// # Errors
-/// `mu` not finite and ≥ 0, or `m < 3`.
+/// `mu` not finite and ≥ 0, `m < 3`, or `normal` not a finite unit vector.
 pub fn cone_edges_into(
     normal: &Vector3<f64>,
     mu: f64,
@@ -73,6 +85,7 @@ pub fn cone_edges_into(
 ) -> Result<()> {
     check_non_negative("mu", mu)?;
     check_cone_edge_count(m)?;
+    check_unit_normal(normal)?;
     let (t1, t2) = tangent_basis(normal);
     out.reserve(m);
     for k in 0..m {
@@ -137,6 +150,8 @@ mod tests {
         assert!(cone_edges(&Vector3::z(), -0.1, 4).is_err());
         assert!(cone_edges(&Vector3::z(), f64::NAN, 4).is_err());
         assert!(cone_edges(&Vector3::z(), 0.5, 2).is_err());
+        assert!(cone_edges(&(Vector3::z() * 2.0), 0.5, 4).is_err());
+        assert!(cone_edges(&Vector3::new(f64::NAN, 0.0, 1.0), 0.5, 4).is_err());
     }
 
     #[test]

@@ -10,6 +10,7 @@ mod forces;
 mod patch;
 mod sweep;
 mod theta_max;
+mod wrench;
 
 use pyo3::prelude::*;
 
@@ -27,6 +28,16 @@ mod _core {
     };
     #[pymodule_export]
     use super::forces::{contact_forces, min_normal_force_array, slip_angle_array};
+    #[pymodule_export]
+    use super::patch::{
+        contact_patch_2d, contact_patch_arc, contact_patch_cylinder, contact_patch_sphere,
+        cylinder_patch_extent,
+    };
+    #[pymodule_export]
+    use super::wrench::{
+        cone_edges_3d, contact_wrenches_2d, contact_wrenches_3d, symmetric_grasp_2d,
+        tangent_basis,
+    };
 
     use super::*;
 

@@ -73,7 +73,11 @@ impl PressureProfile {
 /// both ends (`n = 1` gives the centre, `u = 0`).
 #[inline]
 pub fn sample_coordinate(i: usize, n: usize) -> f64 {
-    if n <= 1 { 0.0 } else { -1.0 + 2.0 * i as f64 / (n - 1) as f64 }
+    if n <= 1 {
+        0.0
+    } else {
+        -1.0 + 2.0 * i as f64 / (n - 1) as f64
+    }
 }
 
 /// The cell `[a, b] ⊂ [−1, 1]` of sample `i` of `n` (see [`sample_coordinate`]): the points
@@ -126,7 +130,11 @@ pub(crate) fn arc_weights(
     overlap: impl Fn(f64) -> f64,
     out: &mut Vec<f64>,
 ) -> Result<()> {
-    let profile = if zero_size { PressureProfile::Uniform } else { profile };
+    let profile = if zero_size {
+        PressureProfile::Uniform
+    } else {
+        profile
+    };
     let start = out.len();
     out.extend((0..n).map(|i| {
         let u = sample_coordinate(i, n);
@@ -150,7 +158,11 @@ mod tests {
 
     #[test]
     fn weights_sum_to_one_and_favour_the_centre() {
-        for profile in [PressureProfile::Uniform, PressureProfile::Hertz, PressureProfile::Winkler] {
+        for profile in [
+            PressureProfile::Uniform,
+            PressureProfile::Hertz,
+            PressureProfile::Winkler,
+        ] {
             let mut w = Vec::new();
             arc_weights(9, profile, false, |u| 1.0 - u * u, &mut w).unwrap();
             assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-14);

@@ -77,7 +77,11 @@ impl Indenter {
             .map_err(|_| Error::Geometry("parry does not support this shape pair".into()))?
             .ok_or_else(|| Error::Geometry("the fingertip does not touch the object".into()))?;
         let n0 = -vector3_from_parry(c.normal1);
-        if ((-c.dist) - depth).abs() > tol || (n0 + u).norm() > 1e-9 {
+        // With the fingertip's centre on the object's surface (δ = r) parry's normal is
+        // arbitrary (the ball–convex degenerate case): only the depth is checked then.
+        let centre = vector3_to_parry(&(u * centre_distance));
+        let centre_on_surface = object.distance_to_point(object_pose, centre, false).abs() <= tol;
+        if ((-c.dist) - depth).abs() > tol || (!centre_on_surface && (n0 + u).norm() > 1e-9) {
             return Err(Error::Geometry(format!(
                 "parry's contact (depth {}, normal {n0:?}) disagrees with the posed indentation {depth}",
                 -c.dist
@@ -95,7 +99,9 @@ impl Indenter {
     /// Winkler overlap depth at `p`: its distance inside the fingertip's boundary.
     fn overlap(&self, p: &Vector3<f64>) -> f64 {
         // Round-off at the patch edge (exactly on the fingertip) is no overlap.
-        let w = -self.tip.distance_to_point(&self.tip_pose, vector3_to_parry(p), false);
+        let w = -self
+            .tip
+            .distance_to_point(&self.tip_pose, vector3_to_parry(p), false);
         if w > self.tol { w } else { 0.0 }
     }
 
@@ -427,6 +433,18 @@ mod tests {
         for q in &p.points {
             assert!(((q.x * q.x + q.y * q.y).sqrt() - rr).abs() < 1e-12);
         }
+    }
+
+    #[test]
+    fn fingertip_centre_on_the_surface_is_handled() {
+        // δ = r puts the ball's centre on the object's surface, where parry's contact normal
+        // is arbitrary; the patch is still the closed form.
+        let p = cylinder_patch_from_depth(3.0, 5.0, 1.0, 0.35, 1.0, 5, 3, PressureProfile::Uniform)
+            .unwrap();
+        let ext = cylinder_patch_extent(3.0, 1.0, 1.0).unwrap();
+        assert!((ext.half_height - 1.0).abs() < 1e-12);
+        assert!(p.points.iter().all(|q| q.z.abs() <= 1.0 + 1e-12));
+        sphere_patch_from_depth(3.0, 1.0, 0.35, 1.0, 2, 4, PressureProfile::Hertz).unwrap();
     }
 
     #[test]

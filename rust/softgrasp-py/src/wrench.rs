@@ -1,0 +1,176 @@
+//! Bindings of `softgrasp_core::{cone, wrench}`: friction-cone edges, the contact models of
+//! Table 1 and set-of-cones wrench sets, as `(M, 3)` / `(M, 6)` float64 arrays. The GIL is
+//! released during the work.
+
+use nalgebra::{Vector2, Vector3, Vector6};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use softgrasp_core::wrench::{
+    ContactKind, contact_wrenches_planar, contact_wrenches_spatial, symmetric_grasp_planar,
+};
+
+use crate::errors::to_py_err;
+
+fn kind(name: &str, torsion: f64) -> PyResult<ContactKind> {
+    ContactKind::parse(name, torsion).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "unknown contact model {name:?}: expected one of 'frictionless', \
+             'point_with_friction', 'soft_finger', 'soft_finger_decoupled'"
+        ))
+    })
+}
+
+/// Borrows an `(n, dim)` C-contiguous float64 array.
+fn rows<'a>(name: &str, a: &'a PyReadonlyArray2<'_, f64>, dim: usize) -> PyResult<&'a [f64]> {
+    if a.shape()[1] != dim {
+        return Err(PyValueError::new_err(format!(
+            "{name} must have shape (n, {dim}), got {:?}",
+            a.shape()
+        )));
+    }
+    a.as_slice()
+        .map_err(|_| PyValueError::new_err(format!("{name} must be a C-contiguous float64 array")))
+}
+
+fn pack<const D: usize>(py: Python<'_>, flat: Vec<f64>) -> Bound<'_, PyArray2<f64>> {
+    let m = flat.len() / D;
+    Array2::from_shape_vec((m, D), flat)
+        .expect("m × D")
+        .into_pyarray(py)
+}
+
+fn same_len(p: &[f64], n: &[f64]) -> PyResult<()> {
+    if p.len() != n.len() {
+        return Err(PyValueError::new_err(format!(
+            "points and normals must have the same number of rows, got {} and {}",
+            p.len(),
+            n.len()
+        )));
+    }
+    Ok(())
+}
+
+/// Planar primitive wrenches `(f_x, f_y, τ/L)` of contacts at `points` with inward unit
+/// `normals` (both `(n, 2)`) under contact model `model`.
+#[pyfunction]
+#[pyo3(signature = (points, normals, mu, model, centre, torque_scale))]
+pub fn contact_wrenches_2d<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    normals: PyReadonlyArray2<'py, f64>,
+    mu: f64,
+    model: &str,
+    centre: (f64, f64),
+    torque_scale: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let k = kind(model, 0.0)?;
+    let (p, n) = (rows("points", &points, 2)?, rows("normals", &normals, 2)?);
+    same_len(p, n)?;
+    let c = Vector2::new(centre.0, centre.1);
+    let out = py
+        .detach(|| {
+            let mut out: Vec<Vector3<f64>> = Vec::with_capacity(p.len());
+            for (pp, nn) in p.chunks_exact(2).zip(n.chunks_exact(2)) {
+                let (pp, nn) = (Vector2::new(pp[0], pp[1]), Vector2::new(nn[0], nn[1]));
+                contact_wrenches_planar(&pp, &nn, k, mu, &c, torque_scale, &mut out)?;
+            }
+            Ok(out
+                .iter()
+                .flat_map(|w| [w.x, w.y, w.z])
+                .collect::<Vec<f64>>())
+        })
+        .map_err(to_py_err)?;
+    Ok(pack::<3>(py, out))
+}
+
+/// Spatial primitive wrenches `(f, τ/L)` of contacts at `points` with inward unit `normals`
+/// (both `(n, 3)`) under contact model `model` (`edges` cone edges, torsion coefficient γ).
+#[pyfunction]
+#[pyo3(signature = (points, normals, mu, model, torsion, edges, centre, torque_scale))]
+#[allow(clippy::too_many_arguments)]
+pub fn contact_wrenches_3d<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    normals: PyReadonlyArray2<'py, f64>,
+    mu: f64,
+    model: &str,
+    torsion: f64,
+    edges: usize,
+    centre: (f64, f64, f64),
+    torque_scale: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let k = kind(model, torsion)?;
+    let (p, n) = (rows("points", &points, 3)?, rows("normals", &normals, 3)?);
+    same_len(p, n)?;
+    let c = Vector3::new(centre.0, centre.1, centre.2);
+    let out = py
+        .detach(|| {
+            let mut out: Vec<Vector6<f64>> = Vec::new();
+            for (pp, nn) in p.chunks_exact(3).zip(n.chunks_exact(3)) {
+                let pp = Vector3::new(pp[0], pp[1], pp[2]);
+                let nn = Vector3::new(nn[0], nn[1], nn[2]);
+                contact_wrenches_spatial(&pp, &nn, k, mu, edges, &c, torque_scale, &mut out)?;
+            }
+            Ok(out
+                .iter()
+                .flat_map(|w| w.iter().copied().collect::<Vec<f64>>())
+                .collect::<Vec<f64>>())
+        })
+        .map_err(to_py_err)?;
+    Ok(pack::<6>(py, out))
+}
+
+/// Set-of-cones wrenches `(4·n_points, 3)` of the thesis's symmetric two-finger grasp.
+#[pyfunction]
+#[pyo3(signature = (object_radius, theta, arc_length, n_points, mu, torque_scale))]
+pub fn symmetric_grasp_2d<'py>(
+    py: Python<'py>,
+    object_radius: f64,
+    theta: f64,
+    arc_length: f64,
+    n_points: usize,
+    mu: f64,
+    torque_scale: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let out = py
+        .detach(|| {
+            let mut w = Vec::new();
+            symmetric_grasp_planar(
+                object_radius,
+                theta,
+                arc_length,
+                n_points,
+                mu,
+                torque_scale,
+                &mut w,
+            )?;
+            Ok(w.iter().flat_map(|w| [w.x, w.y, w.z]).collect::<Vec<f64>>())
+        })
+        .map_err(to_py_err)?;
+    Ok(pack::<3>(py, out))
+}
+
+/// Edges of the linearised spatial Coulomb cone, `(m, 3)`.
+#[pyfunction]
+pub fn cone_edges_3d<'py>(
+    py: Python<'py>,
+    normal: (f64, f64, f64),
+    mu: f64,
+    edges: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let n = Vector3::new(normal.0, normal.1, normal.2);
+    let e = softgrasp_core::cone::cone_edges(&n, mu, edges).map_err(to_py_err)?;
+    Ok(pack::<3>(
+        py,
+        e.iter().flat_map(|f| [f.x, f.y, f.z]).collect(),
+    ))
+}
+
+/// Tangent basis `(t1, t2)` of a unit normal (the rule of `softgrasp_core::cone::tangent_basis`).
+#[pyfunction]
+pub fn tangent_basis(normal: (f64, f64, f64)) -> ((f64, f64, f64), (f64, f64, f64)) {
+    let (t1, t2) = softgrasp_core::cone::tangent_basis(&Vector3::new(normal.0, normal.1, normal.2));
+    ((t1.x, t1.y, t1.z), (t2.x, t2.y, t2.z))
+}

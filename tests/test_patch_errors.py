@@ -1,0 +1,131 @@
+"""Bad input to the patch and wrench API raises a clear ValueError/TypeError, never a panic."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import softgrasp_rs as sg
+from softgrasp_rs import _core
+
+NAN, INF = float("nan"), float("inf")
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "exc", "match"),
+    [
+        ({"object_radius": NAN}, ValueError, "object_radius must be finite"),
+        ({"object_radius": 0.0}, ValueError, "object_radius must be > 0"),
+        ({"finger_radius": -1.0}, ValueError, "finger_radius must be > 0"),
+        ({"theta": INF}, ValueError, "theta must be finite"),
+        ({"depth": 0.0}, ValueError, r"depth must be in \(0, 2r\]"),
+        ({"depth": -0.1}, ValueError, r"depth must be in \(0, 2r\]"),
+        ({"depth": 2.5}, ValueError, "beyond|cannot indent"),
+        ({"depth": NAN}, ValueError, "depth must be finite"),
+        ({"n_points": 0}, ValueError, "n_points must be >= 1"),
+        ({"n_points": -3}, ValueError, "n_points must be >= 1"),
+        ({"n_points": 2.0}, TypeError, "n_points must be an integer"),
+        ({"n_points": True}, TypeError, "n_points must be an integer"),
+        ({"theta": "0.1"}, TypeError, "theta must be a real number"),
+        ({"profile": "gauss"}, ValueError, "unknown profile"),
+    ],
+)
+def test_contact_patch_2d_errors(kwargs, exc, match):
+    args = {"object_radius": 3.0, "finger_radius": 1.0, "theta": 0.2, "depth": 0.3, "n_points": 5}
+    args.update(kwargs)
+    with pytest.raises(exc, match=match):
+        sg.contact_patch_2d(**args)
+
+
+def test_depth_past_the_object_centre_is_rejected_by_the_kernel():
+    # δ ≤ 2r but the fingertip centre would pass the object's centre (R + r − δ ≤ 0).
+    with pytest.raises(ValueError, match="R \\+ r"):
+        sg.contact_patch_2d(0.5, 1.0, 0.0, 1.6, 3)
+
+
+def test_compiled_functions_validate_too():
+    # The Rust core checks its inputs even when the Python layer is bypassed.
+    with pytest.raises(ValueError, match="depth"):
+        _core.contact_patch_2d(3.0, 1.0, 0.0, 5.0, 3, "uniform")
+    with pytest.raises(ValueError, match="n_points"):
+        _core.contact_patch_arc(3.0, 0.0, 1.0, 0, "uniform")
+    with pytest.raises(ValueError, match="mu"):
+        _core.symmetric_grasp_2d(3.0, 0.1, 1.0, 3, -1.0, 3.0)
+    with pytest.raises(ValueError, match="arc_length"):
+        _core.symmetric_grasp_2d(3.0, 0.1, 100.0, 3, 0.5, 3.0)
+    with pytest.raises(ValueError, match="theta"):
+        _core.symmetric_grasp_2d(3.0, NAN, 1.0, 3, 0.5, 3.0)
+    pts = np.array([[3.0, 0.0]])
+    with pytest.raises(ValueError, match="unit"):
+        _core.contact_wrenches_2d(
+            pts, np.array([[-2.0, 0.0]]), 0.5, "point_with_friction", (0, 0), 1.0
+        )
+    with pytest.raises(ValueError, match="points"):
+        _core.contact_wrenches_2d(
+            np.array([[NAN, 0.0]]), -pts / 3, 0.5, "frictionless", (0, 0), 1.0
+        )
+
+
+def test_arc_errors():
+    with pytest.raises(ValueError, match="circumference"):
+        sg.contact_patch_arc(3.0, 0.0, 2 * math.pi * 3.0 + 1e-6, 3)
+    with pytest.raises(ValueError, match="arc_length"):
+        sg.contact_patch_arc(3.0, 0.0, -0.5, 3)
+    with pytest.raises(ValueError, match="circumference"):
+        sg.grasp_wrenches_2d(0.1, 0.5, 19.0, radius=3.0)
+
+
+def test_spatial_errors():
+    with pytest.raises(ValueError, match="sectors must be >= 1"):
+        sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, rings=2, sectors=0)
+    with pytest.raises(ValueError, match="rings must be >= 0"):
+        sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, rings=-1)
+    with pytest.raises(ValueError, match="depth"):
+        sg.contact_patch_sphere(3.0, 1.0, 0.0, 2.1)
+    with pytest.raises(ValueError, match="n_axial must be >= 1"):
+        sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, n_axial=0)
+    with pytest.raises(ValueError, match="encloses"):
+        sg.contact_patch_cylinder(0.2, 1.0, 0.0, 1.1)
+
+
+def test_wrench_errors():
+    p = sg.contact_patch_arc(3.0, 0.2, 1.0, 3)
+    with pytest.raises(ValueError, match="mu"):
+        sg.set_of_cones_wrenches(p, -0.1)
+    with pytest.raises(ValueError, match="mu"):
+        sg.set_of_cones_wrenches(p, NAN)
+    with pytest.raises(ValueError, match="empty"):
+        sg.set_of_cones_wrenches([], 0.5)
+    with pytest.raises(TypeError, match="PlanarPatch"):
+        sg.set_of_cones_wrenches([np.zeros((3, 2))], 0.5)
+    s = sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, rings=1, sectors=3)
+    with pytest.raises(ValueError, match="all planar or all spatial"):
+        sg.set_of_cones_wrenches([p, s], 0.5)
+    with pytest.raises(ValueError, match="edges must be >= 3"):
+        sg.set_of_cones_wrenches(s, 0.5, edges=2)
+    with pytest.raises(ValueError, match="torsion"):
+        sg.set_of_cones_wrenches(s, 0.5, torsion=-0.1)
+    with pytest.raises(ValueError, match="torque_scale"):
+        sg.set_of_cones_wrenches(p, 0.5, torque_scale=0.0)
+    with pytest.raises(ValueError, match="unknown contact model"):
+        sg.contact_wrenches([[3.0, 0.0]], [[-1.0, 0.0]], 0.5, "sticky")
+    with pytest.raises(ValueError, match="unit vectors"):
+        sg.contact_wrenches([[3.0, 0.0]], [[-2.0, 0.0]], 0.5)
+    with pytest.raises(ValueError, match="same shape"):
+        sg.contact_wrenches([[3.0, 0.0]], [[-1.0, 0.0, 0.0]], 0.5)
+    with pytest.raises(ValueError, match="shape"):
+        sg.contact_wrenches(np.zeros((2, 4)), np.zeros((2, 4)), 0.5)
+    with pytest.raises(ValueError, match="finite"):
+        sg.contact_wrenches([[INF, 0.0]], [[-1.0, 0.0]], 0.5)
+    with pytest.raises(ValueError, match="characteristic length"):
+        sg.contact_wrenches([[0.0, 0.0]], [[-1.0, 0.0]], 0.5)
+    with pytest.raises(ValueError, match="unknown grasp model"):
+        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, model="middle")
+    with pytest.raises(ValueError, match="n_points must be >= 1"):
+        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, n_points=0)
+    with pytest.raises(ValueError, match="radius must be > 0"):
+        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, radius=-3.0)
+    with pytest.raises(ValueError, match="unit vectors"):
+        sg.cone_edges([0.0, 0.0, 0.0], 0.5)

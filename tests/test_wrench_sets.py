@@ -1,0 +1,168 @@
+"""Set-of-cones wrench sets of the kernel vs a NumPy construction in this file, Table 1's
+contact models, and force closure of the thesis's grasp vs eq. 19, 21, 22 (and Qhull)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.spatial import ConvexHull
+
+import softgrasp_rs as sg
+from softgrasp_rs.reference import cones as ref_cones
+
+
+def planar_rows(points, normals, mu, centre, scale):
+    """Rows (f_x, f_y, τ/L) of the edges n ± μt, t = n rotated +90°, +μ first."""
+    rows = []
+    for p, n in zip(points, normals, strict=True):
+        t = np.array([-n[1], n[0]])
+        for sign in (1.0, -1.0):
+            f = n + sign * mu * t
+            r = p - centre
+            rows.append([f[0], f[1], (r[0] * f[1] - r[1] * f[0]) / scale])
+    return np.array(rows)
+
+
+def basis(n):
+    """Tangent basis rule of the docs: axis of smallest |n_k|, Gram–Schmidt, t2 = n × t1."""
+    k = int(np.argmin(np.abs(n)))
+    e = np.eye(3)[k]
+    t1 = e - e.dot(n) * n
+    t1 /= np.linalg.norm(t1)
+    return t1, np.cross(n, t1)
+
+
+def spatial_rows(points, normals, mu, m, gamma, centre, scale):
+    rows = []
+    for p, n in zip(points, normals, strict=True):
+        t1, t2 = basis(n)
+        for k in range(m):
+            phi = 2 * math.pi * k / m
+            f = n + mu * (math.cos(phi) * t1 + math.sin(phi) * t2)
+            w = np.concatenate([f, np.cross(p - centre, f) / scale])
+            if gamma > 0:
+                rows.append(w + np.concatenate([np.zeros(3), gamma * n / scale]))
+                rows.append(w - np.concatenate([np.zeros(3), gamma * n / scale]))
+            else:
+                rows.append(w)
+    return np.array(rows)
+
+
+def test_planar_set_of_cones_matches_numpy():
+    right = sg.contact_patch_2d(3.0, 1.0, 0.4, 0.3, 6, profile="hertz")
+    left = right.mirrored()
+    centre = np.array([0.1, -0.2])
+    w = sg.set_of_cones_wrenches([right, left], 0.6, centre=centre, torque_scale=2.5)
+    pts = np.concatenate([right.points, left.points])
+    nrm = np.concatenate([right.normals, left.normals])
+    np.testing.assert_allclose(w, planar_rows(pts, nrm, 0.6, centre, 2.5), atol=1e-13)
+    # Default torque scale: the largest |p − c| (R = 3 about the disk's centre).
+    w0 = sg.set_of_cones_wrenches([right, left], 0.6)
+    np.testing.assert_allclose(w0, planar_rows(pts, nrm, 0.6, np.zeros(2), 3.0), atol=1e-13)
+
+
+@pytest.mark.parametrize("gamma", [0.0, 0.15])
+@pytest.mark.parametrize("m", [3, 8])
+def test_spatial_set_of_cones_matches_numpy(gamma, m):
+    a = sg.contact_patch_sphere(3.0, 1.0, 0.3, 0.2, rings=2, sectors=5)
+    b = sg.contact_patch_cylinder(3.0, 1.0, math.pi - 0.3, 0.2, n_angle=5, n_axial=3)
+    # Mixing a sphere and a cylinder patch is fine for the wrench construction.
+    w = sg.set_of_cones_wrenches([a, b], 0.4, edges=m, torsion=gamma, torque_scale=3.0)
+    pts = np.concatenate([a.points, b.points])
+    nrm = np.concatenate([a.normals, b.normals])
+    expected = spatial_rows(pts, nrm, 0.4, m, gamma, np.zeros(3), 3.0)
+    np.testing.assert_allclose(w, expected, atol=1e-12)
+
+
+def test_cone_edges_match_reference_and_the_friction_angle():
+    for n in ([0.0, 0.0, 1.0], [0.6, 0.0, -0.8], [1 / math.sqrt(3)] * 3):
+        e = sg.cone_edges(n, 0.7, edges=6)
+        np.testing.assert_allclose(e, ref_cones.cone_edges_3d(np.array(n), 0.7, 6), atol=1e-13)
+        t1, t2 = sg.tangent_basis(n)
+        r1, r2 = ref_cones.tangent_basis(np.array(n))
+        np.testing.assert_allclose(t1, r1, atol=1e-14)
+        np.testing.assert_allclose(t2, r2, atol=1e-14)
+    e2 = sg.cone_edges([0.0, -1.0], 0.5)
+    np.testing.assert_allclose(e2, ref_cones.cone_edges_2d(np.array([0.0, -1.0]), 0.5))
+    angles = np.arccos(e2 @ np.array([0.0, -1.0]) / np.linalg.norm(e2, axis=1))
+    np.testing.assert_allclose(angles, math.atan(0.5))
+
+
+def test_table_1_contact_models():
+    p, n = np.array([[3.0, 0.0, 0.0]]), np.array([[-1.0, 0.0, 0.0]])
+    fl = sg.contact_wrenches(p, n, 0.5, "frictionless")
+    np.testing.assert_allclose(fl, [[-1.0, 0, 0, 0, 0, 0]])
+    pwf = sg.contact_wrenches(p, n, 0.5, "point_with_friction", edges=4)
+    assert pwf.shape == (4, 6)
+    soft = sg.contact_wrenches(p, n, 0.5, "soft_finger", edges=4, torsion=0.2)
+    assert soft.shape == (8, 6)
+    # Torsion about the normal is ±γ/L at every edge (lever arm along n).
+    np.testing.assert_allclose(soft[:, 3:] @ n[0], np.tile([0.2 / 3, -0.2 / 3], 4), atol=1e-15)
+    dec = sg.contact_wrenches(p, n, 0.5, "soft_finger_decoupled", edges=4, torsion=0.2)
+    assert dec.shape == (6, 6)
+    np.testing.assert_allclose(dec[-2:, :3], 0.0)
+    # In the plane, soft fingers are points with friction.
+    p2, n2 = p[:, :2], n[:, :2]
+    np.testing.assert_array_equal(
+        sg.contact_wrenches(p2, n2, 0.5, "soft_finger", torsion=0.2),
+        sg.contact_wrenches(p2, n2, 0.5, "point_with_friction"),
+    )
+
+
+def test_symmetric_grasp_is_both_patches():
+    theta, s, n, mu = 0.45, 1.2, 9, 0.5
+    w = sg.grasp_wrenches_2d(theta, mu, s, radius=3.0, n_points=n)
+    right = sg.contact_patch_arc(3.0, theta, s, n)
+    left = sg.contact_patch_arc(3.0, math.pi - theta, s, n)
+    np.testing.assert_allclose(w, sg.set_of_cones_wrenches([right, left], mu), atol=1e-13)
+    assert sg.grasp_wrenches_2d(theta, mu, s, model="centre").shape == (4, 3)
+
+
+def qhull_strictly_inside(w: np.ndarray) -> bool:
+    u = w / np.linalg.norm(w, axis=1, keepdims=True)
+    hull = ConvexHull(u)
+    return bool(np.max(hull.equations[:, -1]) < -1e-9)
+
+
+@pytest.mark.parametrize("mu", [0.2, 0.5, 1.0])
+@pytest.mark.parametrize("s", [0.3, 1.0, 2.0])
+def test_grasp_models_follow_the_closed_forms(mu, s):
+    """θ_max: centre eq. 19 (atan μ), top eq. 21 (− s/2R), bottom and set of cones eq. 22
+    (+ s/2R). Checked 0.01 rad either side of each limit, and against Qhull."""
+    beta = s / 6.0
+    limits = {
+        "centre": math.atan(mu),
+        "top": math.atan(mu) - beta,
+        "bottom": math.atan(mu) + beta,
+        "set_of_cones": math.atan(mu) + beta,
+    }
+    for model, limit in limits.items():
+        for theta, expect in ((limit - 0.01, True), (limit + 0.01, False)):
+            if theta < 0 or theta > math.pi / 2:
+                continue
+            w = sg.grasp_wrenches_2d(theta, mu, s, n_points=17, model=model)
+            assert sg.force_closure(w) is expect, (model, theta)
+            assert qhull_strictly_inside(w) is expect, (model, theta)
+            assert (sg.epsilon_quality(w) > 0) is expect
+
+
+def test_frictionless_grasp_is_never_force_closure():
+    for theta in (0.0, 0.3):
+        w = sg.grasp_wrenches_2d(theta, 0.5, 1.0, model="frictionless")
+        assert w.shape == (2, 3)
+        assert not sg.force_closure(w)
+
+
+def test_worked_example():
+    """The README example: patch → wrenches → force closure → ε."""
+    right = sg.contact_patch_2d(3.0, 1.0, theta=0.55, depth=0.2, n_points=17)
+    left = right.mirrored()
+    w = sg.set_of_cones_wrenches([right, left], mu=0.5)
+    assert w.shape == (68, 3)
+    # θ = 0.55 > atan 0.5 = 0.464: the centre-point model says no, the set of cones says yes
+    # (bottom point at θ − s/2R = 0.55 − 0.162 = 0.388 < 0.464).
+    assert sg.force_closure(w)
+    assert not sg.force_closure(sg.grasp_wrenches_2d(0.55, 0.5, right.arc_length, model="centre"))
+    assert 0 < sg.epsilon_quality(w) < 1
