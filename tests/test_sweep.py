@@ -25,13 +25,23 @@ REFERENCE = {
 }
 
 
+S_ORDERS = {
+    "increasing": S,
+    "decreasing": S[::-1].copy(),
+    "shuffled": np.random.default_rng(1).permutation(S),
+    "repeats": np.array([0.5, 0.0, 0.5, 1.0, 0.25, 0.25]),
+}
+
+
+@pytest.mark.parametrize("order", S_ORDERS)
 @pytest.mark.parametrize("model", ["centre", "top", "bottom"])
-def test_sweep_equals_per_cell_kernel(model: str) -> None:
-    res = softgrasp_rs.sweep(THETA, MU, S, radius=R, model=model)
+def test_sweep_equals_per_cell_kernel(model: str, order: str) -> None:
+    s = S_ORDERS[order]
+    res = softgrasp_rs.sweep(THETA, MU, s, radius=R, model=model)
     assert isinstance(res, SweepResult)
-    assert res.force_closure.shape == (91, 59, 21)
+    assert res.force_closure.shape == (91, 59, s.size)
     assert res.force_closure.dtype == np.bool_ and res.force_closure.flags.c_contiguous
-    mu_g, s_g = np.meshgrid(MU, S, indexing="ij")
+    mu_g, s_g = np.meshgrid(MU, s, indexing="ij")
     limit = softgrasp_rs.theta_max_closed_form(mu_g, s_g, R, model)
     expected = THETA[:, None, None] < limit[None]
     np.testing.assert_array_equal(res.force_closure, expected)
