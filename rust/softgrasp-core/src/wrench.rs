@@ -324,7 +324,9 @@ pub fn set_of_cones_wrenches_spatial(
 /// (`n_points = 1`: the centre-point model of eq. 19). Order: the right finger's points
 /// counter-clockwise, then the left finger's counter-clockwise, each point's `+μ` edge first;
 /// `4·n_points` wrenches in all. This is the per-cell kernel of the `(θ, s)` sweeps: it does
-/// not allocate once `out` has capacity.
+/// not allocate once `out` has capacity. Its output is bit-for-bit that of
+/// [`set_of_cones_wrenches_planar`] on the two [`crate::patch::disk_patch_from_arc`] patches
+/// (centred at θ and π − θ) about the origin, so sweeps may reuse patches across μ.
 ///
 /// # Arguments
 /// * `object_radius` – `R` > 0; `theta` – contact angle above the horizontal (radians).
@@ -393,10 +395,7 @@ mod tests {
         .unwrap();
         let mut slow = Vec::new();
         set_of_cones_wrenches_planar(&[&right, &left], mu, Vector2::zeros(), r, &mut slow).unwrap();
-        assert_eq!(fast.len(), slow.len());
-        for (a, b) in fast.iter().zip(&slow) {
-            assert!((a - b).norm() < 1e-13, "{a:?} vs {b:?}");
-        }
+        assert_eq!(fast, slow, "bit-for-bit");
     }
 
     #[test]
