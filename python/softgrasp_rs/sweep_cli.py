@@ -243,7 +243,10 @@ def run(args: argparse.Namespace) -> int:
         f"R = {args.radius:g}, models: {', '.join(models)}"
     )
     rate = total_done / elapsed if elapsed > 0 else float("inf")
-    print(f"swept {total_done:,} cells in {elapsed:.2f} s ({rate:,.0f} cells/s)")
+    print(
+        f"swept {total_done:,} cells and the theta_max maps in {elapsed:.2f} s "
+        f"({rate:,.0f} cells/s)"
+    )
     if not complete:
         print(f"interrupted: partial results saved to {out} (complete=False)", file=sys.stderr)
         return 130
