@@ -129,3 +129,10 @@ def test_wrench_errors():
         sg.grasp_wrenches_2d(0.1, 0.5, 1.0, radius=-3.0)
     with pytest.raises(ValueError, match="unit vectors"):
         sg.cone_edges([0.0, 0.0, 0.0], 0.5)
+
+
+def test_too_many_samples_is_a_value_error():
+    with pytest.raises(ValueError, match="n_points must be <="):
+        sg.contact_patch_arc(3.0, 0.0, 1.0, 10**12)
+    with pytest.raises(ValueError, match="object_shape"):
+        sg.grasp_wrenches_3d(0.1, 0.5, 0.2, object_shape="cube")

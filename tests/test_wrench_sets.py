@@ -166,3 +166,31 @@ def test_worked_example():
     assert sg.force_closure(w)
     assert not sg.force_closure(sg.grasp_wrenches_2d(0.55, 0.5, right.arc_length, model="centre"))
     assert 0 < sg.epsilon_quality(w) < 1
+
+
+@pytest.mark.parametrize("mu", [0.3, 0.8])
+def test_spatial_cylinder_grasp_is_bounded_by_the_planar_limit(mu):
+    """Two ball fingertips on a cylinder's side. Projected onto (f_x, f_y, τ_z) the spatial
+    cones are planar cones (μ ≤ the planar one) at the patch's column angles, which span the
+    planar arc θ ± ψ_max: past the planar set-of-cones limit atan μ + ψ_max the spatial grasp
+    cannot be in force closure; well inside it, it is."""
+    depth = 0.3
+    psi_max, _ = sg.cylinder_patch_extent(3.0, 1.0, depth)
+    limit = math.atan(mu) + psi_max
+    inside = sg.grasp_wrenches_3d(limit - 0.05, mu, depth, n_angle=7, n_axial=5)
+    outside = sg.grasp_wrenches_3d(limit + 0.01, mu, depth, n_angle=7, n_axial=5)
+    assert inside.shape == (2 * (2 + 5 * 5) * 8, 6)
+    assert sg.force_closure(inside)
+    assert not sg.force_closure(outside)
+    # The same holds on a sphere, whose cap has the same angular half-width in the section.
+    assert sg.force_closure(sg.grasp_wrenches_3d(limit - 0.05, mu, depth, object_shape="sphere"))
+    assert not sg.force_closure(
+        sg.grasp_wrenches_3d(limit + 0.01, mu, depth, object_shape="sphere")
+    )
+
+
+def test_torsion_never_hurts_and_enlarges_epsilon():
+    w0 = sg.grasp_wrenches_3d(0.3, 0.5, 0.3, torsion=0.0)
+    w1 = sg.grasp_wrenches_3d(0.3, 0.5, 0.3, torsion=0.2)
+    assert w1.shape[0] == 2 * w0.shape[0]
+    assert sg.epsilon_quality(w1) >= sg.epsilon_quality(w0) > 0

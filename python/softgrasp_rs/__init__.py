@@ -41,6 +41,7 @@ from softgrasp_rs.wrench import (
     cone_edges,
     contact_wrenches,
     grasp_wrenches_2d,
+    grasp_wrenches_3d,
     set_of_cones_wrenches,
     tangent_basis,
 )
@@ -66,6 +67,7 @@ __all__ = [
     "force_closure",
     "force_closure_batch",
     "grasp_wrenches_2d",
+    "grasp_wrenches_3d",
     "min_normal_force",
     "nguyen_two_contacts",
     "reference",

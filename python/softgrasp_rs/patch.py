@@ -128,11 +128,17 @@ def _positive(name: str, value: object) -> float:
     return x
 
 
+#: Most samples a patch may have (the kernel's ``MAX_PATCH_SAMPLES``).
+MAX_PATCH_SAMPLES = 1 << 20
+
+
 def _count(name: str, value: object, minimum: int) -> int:
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
         raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
     if value < minimum:
         raise ValueError(f"{name} must be >= {minimum}, got {value}")
+    if value > MAX_PATCH_SAMPLES:
+        raise ValueError(f"{name} must be <= {MAX_PATCH_SAMPLES}, got {value}")
     return int(value)
 
 

@@ -33,7 +33,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, finite
-from softgrasp_rs.patch import PlanarPatch, SpatialPatch, _count, _number, _positive
+from softgrasp_rs.patch import (
+    PlanarPatch,
+    SpatialPatch,
+    _count,
+    _number,
+    _positive,
+    contact_patch_cylinder,
+    contact_patch_sphere,
+)
 
 __all__ = [
     "CONTACT_MODELS",
@@ -41,6 +49,7 @@ __all__ = [
     "cone_edges",
     "contact_wrenches",
     "grasp_wrenches_2d",
+    "grasp_wrenches_3d",
     "set_of_cones_wrenches",
     "tangent_basis",
 ]
@@ -281,3 +290,54 @@ def grasp_wrenches_2d(
     return _core.contact_wrenches_2d(
         np.ascontiguousarray(r * radial), np.ascontiguousarray(-radial), m, kind, (0.0, 0.0), scale
     )
+
+
+def grasp_wrenches_3d(
+    theta: float,
+    mu: float,
+    depth: float,
+    radius: float = 3.0,
+    finger_radius: float = 1.0,
+    object_shape: str = "cylinder",
+    *,
+    n_angle: int = 9,
+    n_axial: int = 5,
+    rings: int = 4,
+    sectors: int = 8,
+    edges: int = 8,
+    torsion: float = 0.0,
+    profile: str = "uniform",
+    torque_scale: float | None = None,
+) -> NDArray[np.float64]:
+    """Set-of-cones wrenches of the thesis's experiment: two ball fingertips pressed ``depth``
+    into a cylinder's side (axis z) or a sphere, at polar angles θ and π − θ in the x–y plane.
+
+    Args:
+        theta: contact angle above the horizontal, radians.
+        mu: coefficient of static friction ≥ 0.
+        depth: indentation δ of each fingertip, ``0 < δ ≤ 2r``.
+        radius: object radius R (thesis: 3 cm); finger_radius: r (thesis: 1 cm).
+        object_shape: ``"cylinder"`` (:func:`~softgrasp_rs.patch.contact_patch_cylinder`,
+            ``n_angle`` × ``n_axial`` samples) or ``"sphere"``
+            (:func:`~softgrasp_rs.patch.contact_patch_sphere`, ``rings`` × ``sectors``).
+        edges: m ≥ 3 edges per cone; torsion: γ ≥ 0 added at every patch point.
+        profile: pressure profile of the patches (weights do not enter the wrenches).
+        torque_scale: L > 0 (default: R).
+
+    Returns:
+        (M, 6) rows ``(f, τ/L)``, right finger first.
+    """
+    if object_shape == "cylinder":
+        patches = [
+            contact_patch_cylinder(radius, finger_radius, t, depth, n_angle, n_axial, profile)
+            for t in (theta, math.pi - _number("theta", theta))
+        ]
+    elif object_shape == "sphere":
+        patches = [
+            contact_patch_sphere(radius, finger_radius, t, depth, rings, sectors, profile)
+            for t in (theta, math.pi - _number("theta", theta))
+        ]
+    else:
+        raise ValueError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
+    scale = _positive("radius", radius) if torque_scale is None else torque_scale
+    return set_of_cones_wrenches(patches, mu, torque_scale=scale, edges=edges, torsion=torsion)

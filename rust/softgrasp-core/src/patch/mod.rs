@@ -18,7 +18,8 @@ pub mod spatial;
 
 pub use generic::convex_patch_planar;
 pub use planar::{
-    PlanarPatch, arc_half_angle, arc_sample_angle, disk_patch_from_arc, disk_patch_from_depth,
+    MAX_PATCH_SAMPLES, PlanarPatch, arc_half_angle, arc_sample_angle, disk_patch_from_arc,
+    disk_patch_from_depth,
 };
 pub use pressure::PressureProfile;
 pub use spatial::{

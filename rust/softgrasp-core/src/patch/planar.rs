@@ -65,13 +65,26 @@ pub(crate) fn unit(phi: f64) -> Vector2<f64> {
     Vector2::new(c, s)
 }
 
-/// Checks `n_points ≥ 1`.
+/// Most samples a patch may have (about 2²⁰): beyond, memory use and run time get silly.
+pub const MAX_PATCH_SAMPLES: usize = 1 << 20;
+
+/// Checks `1 ≤ n_points ≤` [`MAX_PATCH_SAMPLES`].
 pub(crate) fn check_n_points(name: &'static str, n: usize) -> Result<()> {
     if n == 0 {
         return Err(Error::invalid(
             name,
             "must be >= 1 (1 gives the centre point only), got 0",
         ));
+    }
+    check_sample_count(n)
+}
+
+/// Checks that a patch of `n` samples is not too large to build.
+pub(crate) fn check_sample_count(n: usize) -> Result<()> {
+    if n > MAX_PATCH_SAMPLES {
+        return Err(Error::TooLarge(format!(
+            "a patch of {n} samples (at most {MAX_PATCH_SAMPLES})"
+        )));
     }
     Ok(())
 }

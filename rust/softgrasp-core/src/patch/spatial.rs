@@ -15,7 +15,7 @@ use parry3d_f64::math::{Pose, Vector as PVector};
 use parry3d_f64::query::{self, PointQuery};
 use parry3d_f64::shape::{Ball, Cylinder, Shape};
 
-use super::planar::disk_indentation;
+use super::planar::{check_sample_count, disk_indentation};
 use super::pressure::{PressureProfile, normalise, sample_cell, sample_coordinate, simpson};
 use crate::convert::{vector3_from_parry, vector3_to_parry};
 use crate::error::{Error, Result, check_finite, check_positive};
@@ -177,6 +177,7 @@ pub fn sphere_patch_from_depth(
     profile: PressureProfile,
 ) -> Result<SpatialPatch> {
     check_common(theta, ("sectors", sectors))?;
+    check_sample_count(rings.saturating_mul(sectors).saturating_add(1))?;
     let geo = disk_indentation(object_radius, finger_radius, depth)?;
     let alpha = geo.cos_half_angle.acos();
     let (u, e2, e3) = section_frame(theta);
@@ -288,6 +289,7 @@ pub fn cylinder_patch_from_depth(
 ) -> Result<SpatialPatch> {
     check_common(theta, ("n_angle", n_angle))?;
     check_common(theta, ("n_axial", n_axial))?;
+    check_sample_count(n_angle.saturating_mul(n_axial))?;
     check_positive("half_height", half_height)?;
     let ext = cylinder_patch_extent(object_radius, finger_radius, depth)?;
     if ext.half_height > half_height {
@@ -445,6 +447,18 @@ mod tests {
         assert!((ext.half_height - 1.0).abs() < 1e-12);
         assert!(p.points.iter().all(|q| q.z.abs() <= 1.0 + 1e-12));
         sphere_patch_from_depth(3.0, 1.0, 0.35, 1.0, 2, 4, PressureProfile::Hertz).unwrap();
+    }
+
+    #[test]
+    fn huge_patches_are_refused() {
+        let u = PressureProfile::Uniform;
+        let big = matches!(
+            sphere_patch_from_depth(3.0, 1.0, 0.0, 0.2, 1 << 20, 1 << 20, u),
+            Err(Error::TooLarge(_))
+        );
+        assert!(big);
+        let big = cylinder_patch_from_depth(3.0, 5.0, 1.0, 0.0, 0.2, usize::MAX, 2, u);
+        assert!(matches!(big, Err(Error::TooLarge(_))));
     }
 
     #[test]
