@@ -246,3 +246,14 @@ def test_theta_max_accepts_unsorted_axes_and_scalars() -> None:
     got = softgrasp_rs.theta_max(mu, 0.4, model="bottom")
     assert got.shape == (3, 1)
     np.testing.assert_allclose(got[:, 0], np.arctan(mu) + 0.4 / 6, atol=1e-15)
+
+
+def test_read_only_or_misshapen_out_is_refused() -> None:
+    out = np.zeros((91, 59, 21), dtype=bool)
+    out.flags.writeable = False
+    with pytest.raises(ValueError, match="writeable"):
+        softgrasp_rs.sweep(THETA, MU, S, model="top", out=out)
+    with pytest.raises(ValueError, match="shape"):
+        softgrasp_rs.sweep(THETA, MU, S, model="top", out=np.zeros((91, 59, 20), dtype=bool))
+    with pytest.raises(ValueError, match="bool"):
+        softgrasp_rs.sweep(THETA, MU, S, model="top", out=np.zeros((91, 59, 21)))

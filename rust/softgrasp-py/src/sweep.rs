@@ -101,7 +101,11 @@ pub fn sweep_into<'py>(
         )));
     }
     let threads = resolve_threads(n_threads).map_err(to_py_err)?;
-    let mut guard = out.readwrite();
+    let mut guard = out.try_readwrite().map_err(|e| {
+        PyValueError::new_err(format!(
+            "out must be a writeable array not shared with the inputs: {e}"
+        ))
+    })?;
     let slice = guard
         .as_slice_mut()
         .map_err(|_| PyValueError::new_err("out must be a C-contiguous writeable bool array"))?;
@@ -176,7 +180,11 @@ pub fn theta_max_map_into<'py>(
         )));
     }
     let threads = resolve_threads(n_threads).map_err(to_py_err)?;
-    let mut guard = out.readwrite();
+    let mut guard = out.try_readwrite().map_err(|e| {
+        PyValueError::new_err(format!(
+            "out must be a writeable array not shared with the inputs: {e}"
+        ))
+    })?;
     let slice = guard
         .as_slice_mut()
         .map_err(|_| PyValueError::new_err("out must be a C-contiguous writeable float64 array"))?;

@@ -132,7 +132,7 @@ impl SweepModel for ClosedFormSweep {
             // First rank (by increasing offset) in force closure: the verdict is monotone.
             let first = self
                 .sorted
-                .partition_point(|&offset| !(theta < alpha + offset));
+                .partition_point(|&offset| theta >= alpha + offset); // finite: = !(θ < α + o)
             match self.layout {
                 Layout::Increasing => {
                     row[..first].fill(false);
