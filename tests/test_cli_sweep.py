@@ -80,6 +80,9 @@ def test_sweep_cli_rejects_bad_axes(tmp_path, capsys) -> None:
     assert status == 2
     with pytest.raises(SystemExit):
         main(["sweep", "--theta-deg", "0 90"])
+    status = main(["sweep", "--mu", "0 1 100000", "--arc-length", "0 1 100000"])
+    assert status == 2
+    assert "GiB" in capsys.readouterr().err
 
 
 def test_plot_cli_writes_pngs(tmp_path) -> None:

@@ -24,7 +24,14 @@ from typing import Any
 
 import numpy as np
 
-from softgrasp_rs.sweep import DEFAULT_N_POINTS, MODELS, sweep_partial, theta_max
+from softgrasp_rs.sweep import (
+    DEFAULT_MAX_BYTES,
+    DEFAULT_N_POINTS,
+    MODELS,
+    check_size,
+    sweep_partial,
+    theta_max,
+)
 
 #: The thesis's fingertips: (name, μ from table 3, mean arc length s in cm from table 4
 #: (PLA: a hard point contact, s = 0), mean measured slip angle in degrees from table 4).
@@ -106,6 +113,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="ADDR",
         help="Dask scheduler address (tcp://host:port): run the sweep on that cluster",
     )
+    parser.add_argument(
+        "--max-gib",
+        type=float,
+        default=DEFAULT_MAX_BYTES / 2**30,
+        help="refuse grids whose arrays exceed this many GiB (default 4)",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
@@ -168,6 +181,9 @@ def run(args: argparse.Namespace) -> int:
     tol = math.radians(args.tol_deg)
     shape = (theta.size, mu.size, s.size)
     n_cells = math.prod(shape)
+    max_bytes = int(args.max_gib * 2**30)
+    check_size((len(models), *shape), 1, max_bytes)
+    check_size((len(models), mu.size, s.size), 8, max_bytes)
     fc = np.zeros((len(models), *shape), dtype=np.bool_)
     tmax = np.full((len(models), mu.size, s.size), np.nan)
     cells_done = np.zeros(len(models), dtype=np.int64)
