@@ -10,6 +10,8 @@ cell of a grid θ × μ × s the kernel decides force closure under one contact 
   arc (ends included), force closure iff their wrenches positively span the planar wrench space.
 
 Units: radians (θ, θ_max), lengths in any unit consistent with ``radius`` (thesis: cm).
+The radius is a scalar, not an axis: force closure depends on s and R only through s/R (the
+arc's half-angle s/2R), so a sweep over R is a sweep over s; call once per R if needed.
 
 :func:`sweep` fills the whole grid; :func:`theta_max` finds, for each (μ, s), the largest θ in
 force closure without filling the θ axis. Both run the Rust kernel on ``n_threads`` threads
