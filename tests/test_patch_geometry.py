@@ -139,3 +139,16 @@ def test_scale_invariance(scale, theta, depth):
     np.testing.assert_allclose(a.points * scale, b.points, rtol=1e-9, atol=1e-12 * scale)
     np.testing.assert_allclose(a.weights, b.weights, atol=1e-9)
     assert b.arc_length == pytest.approx(a.arc_length * scale, rel=1e-10)
+
+
+@pytest.mark.parametrize("profile", PROFILES)
+@pytest.mark.parametrize("n", [1, 3, 6])
+def test_vanishingly_small_patches_still_have_weights(profile, n):
+    # Overlap depths of a 1e-170 arc round to zero: uniform weights, not an error.
+    p = sg.contact_patch_arc(3.0, 0.2, 5.6e-173, n, profile=profile)
+    np.testing.assert_allclose(p.weights.sum(), 1.0)
+    q = sg.contact_patch_2d(3.0, 1.0, 0.2, 1e-12, n, profile=profile)
+    np.testing.assert_allclose(q.weights.sum(), 1.0)
+    assert q.arc_length > 0
+    with pytest.raises(ValueError, match="resolution"):
+        sg.contact_patch_2d(3.0, 1.0, 0.2, 1e-300, n, profile=profile)

@@ -180,13 +180,12 @@ def test_spatial_cylinder_grasp_is_bounded_by_the_planar_limit(mu):
     inside = sg.grasp_wrenches_3d(limit - 0.05, mu, depth, n_angle=7, n_axial=5)
     outside = sg.grasp_wrenches_3d(limit + 0.01, mu, depth, n_angle=7, n_axial=5)
     assert inside.shape == (2 * (2 + 5 * 5) * 8, 6)
-    assert sg.force_closure(inside)
-    assert not sg.force_closure(outside)
     # The same holds on a sphere, whose cap has the same angular half-width in the section.
-    assert sg.force_closure(sg.grasp_wrenches_3d(limit - 0.05, mu, depth, object_shape="sphere"))
-    assert not sg.force_closure(
-        sg.grasp_wrenches_3d(limit + 0.01, mu, depth, object_shape="sphere")
-    )
+    in_sphere = sg.grasp_wrenches_3d(limit - 0.05, mu, depth, object_shape="sphere")
+    out_sphere = sg.grasp_wrenches_3d(limit + 0.01, mu, depth, object_shape="sphere")
+    for w, expect in ((inside, True), (outside, False), (in_sphere, True), (out_sphere, False)):
+        assert qhull_strictly_inside(w) is expect  # the oracle
+        assert sg.force_closure(w) is expect  # the kernel
 
 
 def test_torsion_never_hurts_and_enlarges_epsilon():

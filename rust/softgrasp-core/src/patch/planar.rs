@@ -168,9 +168,11 @@ pub fn disk_patch_from_arc(
     check_finite("theta", theta)?;
     check_n_points("n_points", n_points)?;
     let beta = arc_half_angle(object_radius, arc_length)?;
-    let cos_beta = beta.cos();
     disk_patch(object_radius, theta, beta, n_points, |w| {
-        let flat = |u: f64| object_radius * ((u * beta).cos() - cos_beta);
+        // cos(uβ) − cos β without cancellation for small arcs.
+        let flat = |u: f64| {
+            2.0 * object_radius * (0.5 * beta * (1.0 + u)).sin() * (0.5 * beta * (1.0 - u)).sin()
+        };
         arc_weights(n_points, profile, beta == 0.0, flat, w)
     })
 }
@@ -202,6 +204,15 @@ pub(crate) fn disk_indentation(
         ));
     }
     let d = object_radius + finger_radius - depth;
+    if d == object_radius + finger_radius {
+        return Err(Error::invalid(
+            "depth",
+            format!(
+                "{depth} is below the floating-point resolution of R + r = {}",
+                object_radius + finger_radius
+            ),
+        ));
+    }
     if d <= 0.0 {
         return Err(Error::invalid(
             "depth",

@@ -19,9 +19,10 @@
 //!   inside the undeformed fingertip, i.e. its distance to the fingertip's boundary (for a
 //!   ball fingertip `w = r − |p − c|`; `δ` at the patch centre, 0 at its edge).
 //!
-//! A zero-size patch (all samples at one point) gets uniform weights. A planar patch whose
-//! samples all carry zero pressure (`n = 2` with Hertz or Winkler: just the two ends) is an
-//! error: use `n = 1` or `n ≥ 3`.
+//! A zero-size patch (all samples at one point), or one so small that its overlap depths
+//! round to zero, gets uniform weights. A patch whose samples all lie on its edge (planar
+//! `n = 2`: just the two ends) carries no Hertz or Winkler pressure at all: an error (use
+//! `n = 1` or `n ≥ 3`).
 
 use crate::error::{Error, Result};
 
@@ -103,18 +104,33 @@ pub(crate) fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, k: usize) -> f64 {
     s * h / 3.0
 }
 
-/// Scales `w` to sum 1, or reports which profile left every sample without pressure.
-pub(crate) fn normalise(w: &mut [f64], profile: PressureProfile, name: &'static str) -> Result<()> {
+/// Scales `w` to sum 1. If every sample lies on the patch's edge (`all_on_edge`), a
+/// profile that vanishes there leaves no pressure at all: an error naming `name`. Otherwise
+/// an all-zero `w` can only come from overlap depths rounding to zero on a vanishingly small
+/// patch, which falls back to the weights `fallback(i)` (the uniform ones).
+pub(crate) fn normalise(
+    w: &mut [f64],
+    profile: PressureProfile,
+    name: &'static str,
+    all_on_edge: bool,
+    fallback: impl Fn(usize) -> f64,
+) -> Result<()> {
     let total: f64 = w.iter().sum();
     if !(total > 0.0 && total.is_finite()) {
-        return Err(Error::invalid(
-            name,
-            format!(
-                "the {} pressure is zero at every sample (only the patch ends?): use 1 or >= 3 \
-                 samples",
-                profile.name()
-            ),
-        ));
+        if all_on_edge {
+            return Err(Error::invalid(
+                name,
+                format!(
+                    "every sample is on the patch's edge, where the {} pressure is zero: use 1 \
+                     or >= 3 samples",
+                    profile.name()
+                ),
+            ));
+        }
+        w.iter_mut().enumerate().for_each(|(i, x)| *x = fallback(i));
+        let t: f64 = w.iter().sum();
+        w.iter_mut().for_each(|x| *x /= t);
+        return Ok(());
     }
     w.iter_mut().for_each(|x| *x /= total);
     Ok(())
@@ -140,7 +156,7 @@ pub(crate) fn arc_weights(
         let u = sample_coordinate(i, n);
         profile.density(u * u, || overlap(u))
     }));
-    normalise(&mut out[start..], profile, "n_points")
+    normalise(&mut out[start..], profile, "n_points", n == 2, |_| 1.0)
 }
 
 #[cfg(test)]
@@ -184,6 +200,16 @@ mod tests {
         for (a, b) in w.iter().zip(raw) {
             assert!((a - b / total).abs() < 1e-15);
         }
+    }
+
+    #[test]
+    fn vanishing_overlaps_fall_back_to_uniform() {
+        let mut w = Vec::new();
+        arc_weights(1, PressureProfile::Winkler, false, |_| 0.0, &mut w).unwrap();
+        assert_eq!(w, vec![1.0]);
+        w.clear();
+        arc_weights(4, PressureProfile::Winkler, false, |_| 0.0, &mut w).unwrap();
+        assert_eq!(w, vec![0.25; 4]);
     }
 
     #[test]

@@ -232,7 +232,13 @@ pub fn sphere_patch_from_depth(
             weights.push(cell * profile.density(rho * rho, || ind.overlap(q)));
         }
     }
-    normalise(&mut weights, profile, "rings")?;
+    let areas: Vec<f64> = std::iter::once(band_area(bands[0]))
+        .chain(
+            (1..=rings)
+                .flat_map(|k| std::iter::repeat_n(band_area(bands[k]) / sectors as f64, sectors)),
+        )
+        .collect();
+    normalise(&mut weights, profile, "rings", false, |i| areas[i])?;
     let area = 2.0 * PI * rr * rr * (1.0 - geo.cos_half_angle);
     Ok(SpatialPatch {
         points,
@@ -363,7 +369,10 @@ pub fn cylinder_patch_from_depth(
     for ((q, &cell), &rho2) in points.iter().zip(&cells).zip(&rho2) {
         weights.push(cell_area(cell) * profile.density(rho2, || ind.overlap(q)));
     }
-    normalise(&mut weights, profile, "n_axial")?;
+    let all_on_edge = n_angle == 2 || n_axial == 2;
+    normalise(&mut weights, profile, "n_axial", all_on_edge, |i| {
+        cell_area(cells[i])
+    })?;
     let area = simpson(
         |t| 2.0 * rr * psi_max * t.cos() * zh(psi_max * t.sin()),
         -FRAC_PI_2,
