@@ -11,7 +11,11 @@ from scipy.spatial import ConvexHull, QhullError
 
 import softgrasp_rs as sg
 
-finite = st.floats(-1.0, 1.0, allow_nan=False, allow_infinity=False)
+# Entries below 1e-150 are flushed to 0: rotating them would underflow (subnormal products),
+# so the rotated array would no longer be the rotation of the set and the property is moot.
+finite = st.floats(-1.0, 1.0, allow_nan=False, allow_infinity=False).map(
+    lambda x: 0.0 if abs(x) < 1e-150 else x
+)
 
 
 def wrench_sets(d: int, lo: int, hi: int) -> st.SearchStrategy[np.ndarray]:

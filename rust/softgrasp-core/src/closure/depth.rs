@@ -72,13 +72,15 @@ impl<const D: usize> Extremes<D> {
     /// Folds point `i` in.
     #[inline(always)]
     pub fn update(&mut self, i: usize, p: &SVector<f64, D>) {
+        let c = &p.data.0[0];
+        let (vmax, vmin) = (&mut self.vmax.data.0[0], &mut self.vmin.data.0[0]);
         for j in 0..D {
-            if p[j] > self.vmax[j] {
-                self.vmax[j] = p[j];
+            if c[j] > vmax[j] {
+                vmax[j] = c[j];
                 self.imax[j] = i as u32;
             }
-            if p[j] < self.vmin[j] {
-                self.vmin[j] = p[j];
+            if c[j] < vmin[j] {
+                vmin[j] = c[j];
                 self.imin[j] = i as u32;
             }
         }

@@ -32,6 +32,11 @@ pub const FC_TOL: f64 = 1e-9;
 /// Convergence tolerance of the depth loop (on unit-scaled points).
 const DEPTH_TOL: f64 = 1e-13;
 
+/// The fast pass on raw (scaled) wrenches is used only when every non-zero wrench is at least
+/// this fraction of the largest; wider ranges make hull facets needle-thin near the origin, so
+/// those sets are decided on the unit directions only.
+const WELL_SCALED: f64 = 1e-6;
+
 thread_local! {
     static WS3: RefCell<Workspace<3>> = RefCell::default();
     static WS6: RefCell<Workspace<6>> = RefCell::default();
@@ -89,68 +94,71 @@ fn load_scaled<const D: usize>(
     Some(a * s)
 }
 
-/// Loads the wrenches scaled by `1/max_i ‖w_i‖_∞` (so every norm is ≤ √D); returns false
-/// if some entry is not finite or every wrench is zero.
+/// Loads the wrenches scaled by `1/a`, `a = max_i ‖w_i‖_∞`; returns `(r_min, r_max, a)` with
+/// bounds on the norms of the non-zero scaled wrenches, or `None` if some entry is not finite, every wrench is zero,
+/// or the wrench sizes span more than 250 decades (precision could be lost).
 fn load_max_scaled<const D: usize>(
     ws: &mut Workspace<D>,
     rows: impl Iterator<Item = SVector<f64, D>>,
-) -> bool {
+) -> Option<(f64, f64, f64)> {
     ws.pts.clear();
     ws.pts.extend(rows);
-    // `v * 0` is NaN exactly when v is NaN or infinite.
-    let mut nan = SVector::<f64, D>::zeros();
-    let mut ext = Extremes::<D>::default();
-    for (i, x) in ws.pts.iter().enumerate() {
-        nan += x * 0.0;
-        ext.update(i, x);
+    // One pass: largest |entry|, NaN/inf (`v * 0` is NaN exactly then), and the smallest
+    // row maximum of the non-zero rows (to detect rows that would underflow when scaled).
+    let (mut a, mut nan, mut row_min) = (0.0_f64, 0.0_f64, f64::INFINITY);
+    for x in &ws.pts {
+        let c: [f64; D] = x.data.0[0];
+        let mut m = 0.0_f64;
+        for v in c {
+            nan += v * 0.0;
+            let av = v.abs();
+            m = if av > m { av } else { m };
+        }
+        a = if m > a { m } else { a };
+        row_min = if m > 0.0 && m < row_min { m } else { row_min };
     }
-    let a = ext.vmax.max().max(-ext.vmin.min());
-    if nan.sum() != 0.0 || nan.sum().is_nan() || a == 0.0 {
-        return false;
+    if nan != 0.0 || nan.is_nan() || a == 0.0 || a > row_min * 1e250 {
+        return None;
     }
     let inv = 1.0 / a;
-    if inv.is_finite() {
-        for x in &mut ws.pts {
-            *x *= inv;
-        }
-        ext.vmax *= inv;
-        ext.vmin *= inv;
-    } else {
-        for x in &mut ws.pts {
-            *x /= a;
-        }
-        ext.vmax /= a;
-        ext.vmin /= a;
+    if !inv.is_finite() {
+        return None;
+    }
+    let mut ext = Extremes::<D>::default();
+    for (i, x) in ws.pts.iter_mut().enumerate() {
+        *x *= inv;
+        ext.update(i, x);
     }
     ws.ext = ext;
-    true
+    // Every non-zero scaled row has ‖·‖_∞ ≥ row_min/a, so its norm is in [row_min/a, √D].
+    Some((row_min * inv, (D as f64).sqrt(), a))
 }
 
 fn fc_generic<const D: usize>(
     ws: &mut Workspace<D>,
     rows: impl Iterator<Item = SVector<f64, D>> + Clone,
 ) -> bool {
-    // Fast pass on the wrenches scaled by their largest entry (norms ≤ √D): a ball of radius
-    // ρ in their hull puts a ball of radius ρ/√D in the hull of the unit directions, and a
-    // direction u with every u·w_i ≤ 0 is a certificate for the directions too.
-    if !load_max_scaled(ws, rows.clone()) {
-        return false;
-    }
-    if ws.pts.len() > D {
-        let sqrt_d = (D as f64).sqrt();
-        // A clear negative bound (not just rounding, nor a tiny wrench underflowed to 0).
+    // Fast pass on the wrenches scaled by their largest entry, with norms in [r_min, r_max]:
+    // * a ball of radius ρ in their hull puts one of radius ρ/r_max in the directions' hull;
+    // * a direction u with every u·w_i ≤ δ has every u·ŵ_i ≤ δ/r_min.
+    // So both stops below settle "margin > FC_TOL" for the unit directions exactly.
+    if let Some((r_min, r_max, _)) = load_max_scaled(ws, rows.clone())
+        && ws.pts.len() > D
+        && r_min > WELL_SCALED
+    {
+        let (above, below) = (FC_TOL * r_max, FC_TOL * r_min);
         let b = depth(
             ws,
             Stop {
-                above: FC_TOL * sqrt_d,
-                below: -DEPTH_TOL,
+                above,
+                below,
                 tol: DEPTH_TOL,
             },
         );
-        if b.lo > FC_TOL * sqrt_d {
+        if b.lo > above {
             return true;
         }
-        if b.hi <= -DEPTH_TOL {
+        if b.hi <= below {
             return false;
         }
     }
@@ -191,6 +199,34 @@ fn epsilon_generic<const D: usize>(
     ws: &mut Workspace<D>,
     rows: impl Iterator<Item = SVector<f64, D>> + Clone,
 ) -> f64 {
+    let Some((r_min, r_max, a)) = load_max_scaled(ws, rows.clone()) else {
+        return epsilon_wide_range(ws, rows);
+    };
+    // The same certificates as in `fc_generic` settle force closure along the way.
+    let below = FC_TOL * r_min;
+    let b = depth(
+        ws,
+        Stop {
+            above: f64::INFINITY,
+            below,
+            tol: DEPTH_TOL,
+        },
+    );
+    if b.hi <= below {
+        return 0.0;
+    }
+    if b.lo > FC_TOL * r_max || fc_generic(ws, rows) {
+        b.lo.max(0.0) * a
+    } else {
+        0.0
+    }
+}
+
+/// ε for sets whose wrench sizes span hundreds of decades (or hold NaN / only zeros).
+fn epsilon_wide_range<const D: usize>(
+    ws: &mut Workspace<D>,
+    rows: impl Iterator<Item = SVector<f64, D>> + Clone,
+) -> f64 {
     let Some(scale) = load_scaled(ws, rows.clone()) else {
         return 0.0;
     };
@@ -205,9 +241,7 @@ fn epsilon_generic<const D: usize>(
             tol: DEPTH_TOL,
         },
     );
-    // With every ‖w_i‖ ≤ scale, the unit directions' hull holds the ball of radius ε/scale,
-    // so the closure margin is at least `b.lo` here: only a thin set needs the full test.
-    // A clearly negative bound means not FC; otherwise thin sets take the full test.
+    // Norms are ≤ 1 here, so a ball of radius `b.lo` lies in the directions' hull too.
     if b.hi > -DEPTH_TOL && (b.lo > FC_TOL || fc_generic(ws, rows)) {
         b.lo.max(0.0) * scale
     } else {
@@ -265,7 +299,9 @@ pub fn force_closure_spatial(wrenches: &[Vector6<f64>]) -> bool {
 ///
 /// Exact (the minimum facet distance of the hull, to ≈1e-13 relative to the largest wrench),
 /// computed without building the whole hull. A force-closure set whose ε is below that
-/// resolution (e.g. one tiny wrench is essential) gets `0`.
+/// resolution (e.g. one tiny wrench is essential) gets `0`. Known limit: when the wrench sizes
+/// span more than about six decades and the small wrenches shape the hull near the origin,
+/// its facets there are needle-thin and ε may be off by up to ~1e-9 of the largest wrench.
 ///
 /// # Example
 /// ```
