@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import resource
 import subprocess
 import sys
@@ -143,7 +144,10 @@ def main() -> None:
         child(args.child[0], *map(int, args.child[1:]))
         return
 
-    print(f"softgrasp_rs {sg.__version__}; cores: {len(__import__('os').sched_getaffinity(0))}")
+    print(
+        f"softgrasp_rs {sg.__version__}; cores: {len(os.sched_getaffinity(0))}; "
+        f"load average {os.getloadavg()[0]:.2f}"
+    )
     bw = bandwidth()
     print(f"\n1. memory bandwidth (numpy copy of 512 MiB): {bw / 1e9:.2f} GB/s")
 
@@ -178,8 +182,8 @@ def main() -> None:
     th, mu, s = grid(*small)
     cells = math.prod(small)
     print(f"\n3. rigorous set of cones (N = 8 per finger), kernel sweep on {small} = {cells} cells")
-    r1 = best(lambda: sg.sweep(th, mu, s, n_threads=1), repeat=2)
-    r2 = best(lambda: sg.sweep(th, mu, s, n_threads=2), repeat=2)
+    r1 = best(lambda: sg.sweep(th, mu, s, n_threads=1), repeat=5)
+    r2 = best(lambda: sg.sweep(th, mu, s, n_threads=2), repeat=5)
     rng = np.random.default_rng(0)
     n_q = 300 if not args.quick else 100
     picks = [(rng.choice(th), rng.choice(mu), rng.choice(s)) for _ in range(n_q)]
@@ -228,13 +232,14 @@ def main() -> None:
         f"   {t_map:.1f} s ({n * n / t_map / 1e3:.0f} kcells/s); "
         f"max |set_of_cones - eq. 22| = {np.nanmax(np.abs(tm - bottom)):.2e} rad"
     )
-    t1 = time.perf_counter()
-    sg.theta_max(mu_m[: n // 10], s_m, n_threads=1)
-    t_map1 = (time.perf_counter() - t1) * 10
+    part = mu_m[: n // 10]
+    m1 = best(lambda: sg.theta_max(part, s_m, n_threads=1))
+    m2 = best(lambda: sg.theta_max(part, s_m, n_threads=2))
     print(
-        f"   1 thread (10% of the map, scaled): {t_map1:.1f} s; 2 vs 1 thread: "
-        f"{t_map1 / t_map:.2f}x"
+        f"   on a tenth of it (best of 3): 1 thread {m1:.2f} s, 2 threads {m2:.2f} s, "
+        f"2 vs 1 thread: {m1 / m2:.2f}x"
     )
+    print(f"\nload average at the end: {os.getloadavg()[0]:.2f} (other processes share the cores)")
 
 
 if __name__ == "__main__":
