@@ -69,7 +69,11 @@ def _mu(mu: object) -> float:
 
 
 def _rows(name: str, value: ArrayLike, dims: tuple[int, ...]) -> NDArray[np.float64]:
-    arr = finite(name, as_float_array(name, value))
+    """(n, d) C-contiguous float64 rows, d in ``dims`` (finiteness is checked by the kernel)."""
+    if isinstance(value, np.ndarray) and value.dtype == np.float64:
+        arr = value
+    else:
+        arr = as_float_array(name, value)
     if arr.ndim == 1 and arr.shape[0] in dims:
         arr = arr[np.newaxis, :]
     if arr.ndim != 2 or arr.shape[1] not in dims:
@@ -90,7 +94,7 @@ def tangent_basis(normal: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.fl
     """The kernel's tangent basis ``(t₁, t₂)`` of a unit normal (3,): with ``e_k`` the axis of
     the smallest ``|n_k|`` (lowest k on ties), ``t₁ = normalise(e_k − (e_k·n)n)``,
     ``t₂ = n × t₁`` (same rule as :func:`softgrasp_rs.reference.cones.tangent_basis`)."""
-    n = _unit_normals(_rows("normal", normal, (3,)))[0]
+    n = _unit_normals(finite("normal", _rows("normal", normal, (3,))))[0]
     t1, t2 = _core.tangent_basis((float(n[0]), float(n[1]), float(n[2])))
     return np.array(t1), np.array(t2)
 
@@ -106,7 +110,7 @@ def cone_edges(normal: ArrayLike, mu: float, edges: int = 8) -> NDArray[np.float
     Returns:
         (2, 2) ``[n + μt, n − μt]`` for a planar normal, (m, 3) for a spatial one.
     """
-    n = _unit_normals(_rows("normal", normal, (2, 3)))[0]
+    n = _unit_normals(finite("normal", _rows("normal", normal, (2, 3))))[0]
     m = _mu(mu)
     if n.shape[0] == 2:
         t = np.array([-n[1], n[0]])
@@ -129,7 +133,10 @@ def _torque_scale(
 ) -> float:
     if torque_scale is not None:
         return _positive("torque_scale", torque_scale)
-    reach = float(np.max(np.linalg.norm(points - c, axis=1))) if len(points) else 0.0
+    d = points - c
+    reach = math.sqrt(float(np.max(np.einsum("ij,ij->i", d, d)))) if len(points) else 0.0
+    if not math.isfinite(reach):
+        raise ValueError("points and centre must be finite (got NaN or inf)")
     if reach <= 0.0:
         raise ValueError(
             "torque_scale: every contact is at the reference point, so there is no "
@@ -168,8 +175,9 @@ def contact_wrenches(
     """
     if model not in CONTACT_MODELS:
         raise ValueError(f"unknown contact model {model!r}: expected one of {CONTACT_MODELS}")
+    # Finite entries and unit normals are checked by the kernel (ValueError naming them).
     p = _rows("points", points, (2, 3))
-    n = _unit_normals(_rows("normals", normals, (2, 3)))
+    n = _rows("normals", normals, (2, 3))
     if p.shape != n.shape:
         raise ValueError(
             f"points and normals must have the same shape, got {p.shape} and {n.shape}"
