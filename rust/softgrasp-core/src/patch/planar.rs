@@ -244,7 +244,9 @@ pub(crate) fn disk_indentation(
 /// # Arguments
 /// * `object_radius` – `R` > 0; `finger_radius` – `r` > 0 (thesis: 1 cm, a 20 mm fingertip).
 /// * `theta` – polar angle of the contact centre (radians).
-/// * `depth` – indentation `δ ∈ (0, 2r]`, and `δ < R + r`.
+/// * `depth` – indentation `δ ∈ (0, 2r]`, and `δ < R + r`. A fingertip larger than the
+///   object can swallow it (`R + d ≤ r`): the patch is then the whole circle, whose two
+///   "ends" coincide at `θ ± π`.
 /// * `n_points` ≥ 1, `profile` – as in [`disk_patch_from_arc`].
 ///
 /// # Example
