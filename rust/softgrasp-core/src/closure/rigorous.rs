@@ -379,9 +379,11 @@ pub fn check_wrench_array(flat: &[f64], dim: usize) -> Result<()> {
 }
 
 fn query_generic<const D: usize>(ws: &mut Workspace<D>, flat: &[f64], q: ClosureQuery) -> f64 {
-    let rows = flat
-        .chunks_exact(D)
-        .map(SVector::<f64, D>::from_column_slice);
+    // Fixed-size copies (a slice-to-matrix copy would call memcpy for every row).
+    let rows = flat.chunks_exact(D).map(|c| {
+        let a: &[f64; D] = c.try_into().expect("chunks_exact yields D entries");
+        SVector::<f64, D>::from(*a)
+    });
     match q {
         ClosureQuery::ForceClosure => f64::from(u8::from(fc_generic(ws, rows))),
         ClosureQuery::Epsilon => epsilon_generic(ws, rows),
