@@ -116,3 +116,46 @@ def test_plot_cli_writes_pngs(tmp_path) -> None:
 def test_plot_cli_missing_file(tmp_path, capsys) -> None:
     assert main(["plot", str(tmp_path / "nope.npz")]) == 2
     assert "nope.npz" in capsys.readouterr().err
+
+
+def test_ctrl_c_keeps_finished_chunks_in_the_file(tmp_path) -> None:
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "partial.npz"
+    axes = ["--theta-deg", "0 90 91", "--mu", "0.05 1.5 400", "--arc-length", "0 1 400"]
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "softgrasp_rs.cli",
+            "sweep",
+            *axes,
+            "--models",
+            "set_of_cones",
+            "--out",
+            str(out),
+            "--no-progress",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    time.sleep(3.0)  # imports done, sweep of 14.6 M rigorous cells under way
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "partial results saved" in err
+    with np.load(out) as f:
+        assert not bool(f["complete"])
+        done = int(f["cells_done"][0])
+        assert 0 < done < 91 * 400 * 400, "stopped mid-way, with finished chunks"
+        rows = done // (400 * 400)
+        theta, mu, s = f["theta"], f["mu"], f["arc_length"]
+        if rows:
+            direct = softgrasp_rs.sweep(theta[:1], mu, s).force_closure
+            np.testing.assert_array_equal(f["force_closure"][0, :1], direct)
+        flat = f["force_closure"][0].reshape(-1)
+        assert not flat[done:].any(), "nothing written past the finished chunks"

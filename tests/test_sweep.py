@@ -115,8 +115,9 @@ def test_progress_raising_keyboard_interrupt_stops_between_chunks() -> None:
     mu = np.linspace(0.0, 1.5, 400)
     s = np.linspace(0.0, 1.0, 400)
     out = np.zeros((91, 400, 400), dtype=bool)
-    with pytest.raises(KeyboardInterrupt):
+    with pytest.raises(KeyboardInterrupt) as info:
         softgrasp_rs.sweep(theta, mu, s, model="bottom", progress=progress, out=out)
+    assert info.value.cells_done == calls[-1]
     assert len(calls) == 2
     done = calls[-1]
     assert 0 < done < out.size, "stopped before completing"

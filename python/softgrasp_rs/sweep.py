@@ -276,6 +276,8 @@ def sweep(
     Raises:
         ValueError: bad axes or parameters (GridTooLargeError for oversized grids).
         KeyboardInterrupt: Ctrl-C, or raised by ``progress``; the sweep stops between chunks.
+            Any exception leaving the kernel carries ``cells_done``: the first that many cells
+            (C order) of ``out`` are finished.
     """
     model = _check_model(model)
     th = _axis("theta", theta, increasing=True)
@@ -337,8 +339,10 @@ def sweep_partial(
             th, m, s, radius, model, n_points, n_threads, counter, out=out, max_bytes=max_bytes
         )
     except KeyboardInterrupt as exc:
+        # The kernel attaches the exact count of finished cells to the exception.
+        done = int(getattr(exc, "cells_done", counter.done))
         r = float(radius)
-        return SweepResult(out, th, m, s, r, model, int(n_points), False, counter.done), exc
+        return SweepResult(out, th, m, s, r, model, int(n_points), False, done), exc
     return res, None
 
 

@@ -32,18 +32,23 @@ fn parse_model(name: &str) -> PyResult<Model> {
     )))
 }
 
-/// Calls `progress(done, total)` if given, after checking for a pending Ctrl-C.
+/// Reports `progress(done, total)` (if given), then checks for a pending Ctrl-C; in this order
+/// so that a caller counting progress knows exactly which cells are finished when interrupted.
 fn between(
     py: Python<'_>,
     progress: Option<&Bound<'_, PyAny>>,
     done: usize,
     total: usize,
 ) -> PyResult<()> {
-    py.check_signals()?;
+    // Whatever stops us, tell the Python layer exactly how many cells are finished.
+    let tag = |e: PyErr| {
+        let _ = e.value(py).setattr("cells_done", done);
+        e
+    };
     if let Some(cb) = progress {
-        cb.call1((done, total))?;
+        cb.call1((done, total)).map_err(tag)?;
     }
-    Ok(())
+    py.check_signals().map_err(tag)
 }
 
 fn run_sweep<M: SweepModel>(
