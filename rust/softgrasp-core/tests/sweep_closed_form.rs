@@ -175,3 +175,44 @@ fn closed_form_map_is_exact_and_thread_independent() {
         }
     }
 }
+
+mod properties {
+    use proptest::prelude::*;
+
+    use super::*;
+
+    fn sorted_unique(mut v: Vec<f64>) -> Vec<f64> {
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        v
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        /// Any axes (θ sorted, μ and s in any order with repeats), any thread count: every
+        /// cell equals the closed form of its indices, and the plan covers each cell once.
+        #[test]
+        fn sweep_cells_are_pure_functions_of_their_indices(
+            theta in prop::collection::vec(0.0..std::f64::consts::FRAC_PI_2, 1..12),
+            mu in prop::collection::vec(0.0..3.0f64, 1..12),
+            s in prop::collection::vec(0.0..5.0f64, 1..12),
+            threads in 1usize..5,
+            model in 0usize..3,
+        ) {
+            let g = Grid::new(sorted_unique(theta), mu, s, 3.0).unwrap();
+            let model = MODELS[model];
+            let opts = SweepOptions { n_threads: Some(threads), ..Default::default() };
+            let fc = sweep(&ClosedFormSweep::new(model, &g), &g, &opts).unwrap();
+            let [nt, nm, ns] = g.shape();
+            for i in 0..nt {
+                for j in 0..nm {
+                    for k in 0..ns {
+                        let t = theta_max_symmetric(model, g.mu[j], g.arc_length[k], 3.0).unwrap();
+                        prop_assert_eq!(fc[(i * nm + j) * ns + k], g.theta[i] < t);
+                    }
+                }
+            }
+        }
+    }
+}
