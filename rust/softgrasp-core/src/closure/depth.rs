@@ -36,6 +36,8 @@ pub(crate) struct Stop {
     pub below: f64,
     /// Stop once `hi − lo ≤ tol` (converged).
     pub tol: f64,
+    /// Length scale of the points (largest entry, say); all thresholds above are absolute.
+    pub unit: f64,
 }
 
 /// Scratch space reused across calls (no allocation once warmed up).
@@ -120,6 +122,7 @@ fn initial_simplex<const D: usize>(
     pts: &[SVector<f64, D>],
     cand: &[u32],
     flat_tol: f64,
+    unit: f64,
     out: &mut [u32; 7],
 ) -> Result<(), f64> {
     let o = pts[cand[0] as usize];
@@ -142,7 +145,7 @@ fn initial_simplex<const D: usize>(
             }
         }
         // Candidates too close to flat: look at every point.
-        if best.is_none_or(|b| b.2.sqrt() <= 1e-3) {
+        if best.is_none_or(|b| b.2.sqrt() <= 1e-3 * unit) {
             for (i, p) in pts.iter().enumerate() {
                 let e = dist2(&q[..j], p);
                 let n = e.norm_squared();
@@ -185,8 +188,13 @@ pub(crate) fn depth<const D: usize>(ws: &mut Workspace<D>, stop: Stop) -> Bracke
         return Bracket { lo, hi };
     }
     let mut simplex = [0u32; 7];
-    if let Err(width) = initial_simplex(pts, &cand[..2 * D], stop.tol.max(stop.below), &mut simplex)
-    {
+    if let Err(width) = initial_simplex(
+        pts,
+        &cand[..2 * D],
+        stop.tol.max(stop.below),
+        stop.unit,
+        &mut simplex,
+    ) {
         // Flat set: every point within `width` of a hyperplane, so m ≤ width.
         return Bracket {
             lo,
@@ -194,7 +202,7 @@ pub(crate) fn depth<const D: usize>(ws: &mut Workspace<D>, stop: Stop) -> Bracke
         };
     }
     let poly = &mut ws.poly;
-    if poly.reset_simplex(pts, &simplex[..=D]).is_err() {
+    if poly.reset_simplex(pts, &simplex[..=D], stop.unit).is_err() {
         return Bracket { lo, hi };
     }
     // Each step adds a new vertex, so there are at most |W| steps.
@@ -237,6 +245,7 @@ mod tests {
         above: f64::INFINITY,
         below: f64::NEG_INFINITY,
         tol: 1e-13,
+        unit: 1.0,
     };
 
     fn run(pts: &[Vector3<f64>]) -> Bracket {

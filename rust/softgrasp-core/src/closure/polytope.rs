@@ -24,6 +24,8 @@ pub(crate) struct Polytope<const D: usize> {
     pub facets: Vec<Facet<D>>,
     ridges: Vec<[u32; D]>,
     interior: SVector<f64, D>,
+    /// Length scale of the points (the degeneracy thresholds are relative to it).
+    unit: f64,
 }
 
 impl<const D: usize> Default for Polytope<D> {
@@ -32,6 +34,7 @@ impl<const D: usize> Default for Polytope<D> {
             facets: Vec::new(),
             ridges: Vec::new(),
             interior: SVector::zeros(),
+            unit: 1.0,
         }
     }
 }
@@ -41,14 +44,17 @@ impl<const D: usize> Default for Polytope<D> {
 pub(crate) struct Degenerate;
 
 impl<const D: usize> Polytope<D> {
-    /// Resets to the simplex on `simplex` (D + 1 affinely independent point indices).
+    /// Resets to the simplex on `simplex` (D + 1 affinely independent point indices); `unit`
+    /// is the length scale of the points.
     pub fn reset_simplex(
         &mut self,
         pts: &[SVector<f64, D>],
         simplex: &[u32],
+        unit: f64,
     ) -> Result<(), Degenerate> {
         debug_assert_eq!(simplex.len(), D + 1);
         self.facets.clear();
+        self.unit = unit;
         self.interior = simplex
             .iter()
             .map(|&i| pts[i as usize])
@@ -146,9 +152,9 @@ impl<const D: usize> Polytope<D> {
     /// Hyperplane through `verts`, oriented away from the interior point.
     fn make_facet(&self, pts: &[SVector<f64, D>], verts: [u32; D]) -> Result<Facet<D>, Degenerate> {
         let o = pts[verts[0] as usize];
-        let mut normal = hyperplane_normal(pts, &verts)?;
+        let mut normal = hyperplane_normal(pts, &verts, self.unit)?;
         let side = normal.dot(&(o - self.interior));
-        if side.abs() <= DEGENERATE {
+        if side.abs() <= DEGENERATE * self.unit {
             return Err(Degenerate);
         }
         if side < 0.0 {
@@ -171,6 +177,7 @@ impl<const D: usize> Polytope<D> {
 fn hyperplane_normal<const D: usize>(
     pts: &[SVector<f64, D>],
     verts: &[u32; D],
+    unit: f64,
 ) -> Result<SVector<f64, D>, Degenerate> {
     let o = pts[verts[0] as usize];
     if D == 3 {
@@ -182,7 +189,7 @@ fn hyperplane_normal<const D: usize>(
         n[2] = a[0] * b[1] - a[1] * b[0];
         let len = n.norm();
         let scale = a.norm() * b.norm();
-        if len <= DEGENERATE * scale.max(DEGENERATE) || len == 0.0 {
+        if len <= DEGENERATE * scale.max(DEGENERATE * unit * unit) || len == 0.0 {
             return Err(Degenerate);
         }
         return Ok(n / len);
@@ -204,7 +211,7 @@ fn hyperplane_normal<const D: usize>(
                 }
             }
         }
-        if pv <= DEGENERATE {
+        if pv <= DEGENERATE * unit {
             return Err(Degenerate);
         }
         m.swap(r, pr);
@@ -255,7 +262,7 @@ mod tests {
             Vector3::new(-1.0, -1.0, -1.0),
         ];
         let mut p = Polytope::<3>::default();
-        p.reset_simplex(&pts, &[0, 1, 2, 3]).unwrap();
+        p.reset_simplex(&pts, &[0, 1, 2, 3], 1.0).unwrap();
         assert_eq!(p.facets.len(), 4);
         for f in &p.facets {
             assert!((f.normal.norm() - 1.0).abs() < 1e-15);
@@ -282,7 +289,7 @@ mod tests {
             Vector3::new(0.0, 0.0, -1.0),
         ];
         let mut p = Polytope::<3>::default();
-        p.reset_simplex(&pts, &[0, 1, 2, 3]).unwrap();
+        p.reset_simplex(&pts, &[0, 1, 2, 3], 1.0).unwrap();
         p.add_point(&pts, 4, 1e-12).unwrap();
         p.add_point(&pts, 5, 1e-12).unwrap();
         assert_eq!(p.facets.len(), 8);
@@ -302,7 +309,7 @@ mod tests {
         }
         // Simplex: +e0..+e5 and -e0 - ... (use -e0 as the seventh point).
         let mut p = Polytope::<6>::default();
-        p.reset_simplex(&pts, &[0, 2, 4, 6, 8, 10, 1]).unwrap();
+        p.reset_simplex(&pts, &[0, 2, 4, 6, 8, 10, 1], 1.0).unwrap();
         for i in [3u32, 5, 7, 9, 11] {
             p.add_point(&pts, i, 1e-12).unwrap();
         }

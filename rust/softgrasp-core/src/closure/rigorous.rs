@@ -94,19 +94,33 @@ fn load_scaled<const D: usize>(
     Some(a * s)
 }
 
-/// Loads the wrenches scaled by `1/a`, `a = max_i ‖w_i‖_∞`; returns `(r_min, r_max, a)` with
-/// bounds on the norms of the non-zero scaled wrenches, or `None` if some entry is not finite, every wrench is zero,
-/// or the wrench sizes span more than 250 decades (precision could be lost).
-fn load_max_scaled<const D: usize>(
+/// The wrenches as loaded by [`load_raw`]: bounds on the non-zero norms, in the units of the
+/// stored points, and the factor back to the caller's units.
+#[derive(Debug, Clone, Copy)]
+struct Loaded {
+    r_min: f64,
+    r_max: f64,
+    /// Length scale of the stored points (their largest entry).
+    unit: f64,
+    /// Stored point × `to_caller` = caller's wrench.
+    to_caller: f64,
+}
+
+/// Loads the wrenches in one pass (NaN/inf check, largest entry `a`, extreme points); they are
+/// rescaled by `1/a` only if `a` is far from 1 (so dot products cannot overflow or underflow).
+///
+/// `None` if some entry is not finite, every wrench is zero, or the wrench sizes span more than
+/// 250 decades (precision could be lost).
+fn load_raw<const D: usize>(
     ws: &mut Workspace<D>,
     rows: impl Iterator<Item = SVector<f64, D>>,
-) -> Option<(f64, f64, f64)> {
+) -> Option<Loaded> {
     ws.pts.clear();
     ws.pts.extend(rows);
-    // One pass: largest |entry|, NaN/inf (`v * 0` is NaN exactly then), and the smallest
-    // row maximum of the non-zero rows (to detect rows that would underflow when scaled).
+    // `v * 0` is NaN exactly when v is NaN or infinite.
     let (mut a, mut nan, mut row_min) = (0.0_f64, 0.0_f64, f64::INFINITY);
-    for x in &ws.pts {
+    let mut ext = Extremes::<D>::default();
+    for (i, x) in ws.pts.iter().enumerate() {
         let c: [f64; D] = x.data.0[0];
         let mut m = 0.0_f64;
         for v in c {
@@ -116,43 +130,61 @@ fn load_max_scaled<const D: usize>(
         }
         a = if m > a { m } else { a };
         row_min = if m > 0.0 && m < row_min { m } else { row_min };
+        ext.update(i, x);
     }
     if nan != 0.0 || nan.is_nan() || a == 0.0 || a > row_min * 1e250 {
         return None;
+    }
+    // Every non-zero row has ‖·‖_∞ ≥ row_min, so its norm is in [row_min, √D·a].
+    let sqrt_d = (D as f64).sqrt();
+    if (1e-100..=1e100).contains(&a) {
+        ws.ext = ext;
+        return Some(Loaded {
+            r_min: row_min,
+            r_max: sqrt_d * a,
+            unit: a,
+            to_caller: 1.0,
+        });
     }
     let inv = 1.0 / a;
     if !inv.is_finite() {
         return None;
     }
-    let mut ext = Extremes::<D>::default();
-    for (i, x) in ws.pts.iter_mut().enumerate() {
+    for x in &mut ws.pts {
         *x *= inv;
-        ext.update(i, x);
     }
+    ext.vmax *= inv;
+    ext.vmin *= inv;
     ws.ext = ext;
-    // Every non-zero scaled row has ‖·‖_∞ ≥ row_min/a, so its norm is in [row_min/a, √D].
-    Some((row_min * inv, (D as f64).sqrt(), a))
+    Some(Loaded {
+        r_min: row_min * inv,
+        r_max: sqrt_d,
+        unit: 1.0,
+        to_caller: a,
+    })
 }
 
 fn fc_generic<const D: usize>(
     ws: &mut Workspace<D>,
     rows: impl Iterator<Item = SVector<f64, D>> + Clone,
 ) -> bool {
-    // Fast pass on the wrenches scaled by their largest entry, with norms in [r_min, r_max]:
+    // Fast pass on the wrenches as given (norms in [r_min, r_max]; see `load_raw`):
     // * a ball of radius ρ in their hull puts one of radius ρ/r_max in the directions' hull;
     // * a direction u with every u·w_i ≤ δ has every u·ŵ_i ≤ δ/r_min.
     // So both stops below settle "margin > FC_TOL" for the unit directions exactly.
-    if let Some((r_min, r_max, _)) = load_max_scaled(ws, rows.clone())
+    if let Some(l) = load_raw(ws, rows.clone())
         && ws.pts.len() > D
-        && r_min > WELL_SCALED
+        && l.r_min > WELL_SCALED * l.unit
     {
-        let (above, below) = (FC_TOL * r_max, FC_TOL * r_min);
+        let (above, below) = (FC_TOL * l.r_max, FC_TOL * l.r_min);
+        let tol = DEPTH_TOL * l.unit;
         let b = depth(
             ws,
             Stop {
                 above,
                 below,
-                tol: DEPTH_TOL,
+                tol,
+                unit: l.unit,
             },
         );
         if b.lo > above {
@@ -172,6 +204,7 @@ fn fc_generic<const D: usize>(
             above: FC_TOL,
             below: FC_TOL,
             tol: DEPTH_TOL,
+            unit: 1.0,
         },
     );
     b.lo > FC_TOL
@@ -190,6 +223,7 @@ fn margin_generic<const D: usize>(
             above: f64::INFINITY,
             below: 0.0,
             tol: DEPTH_TOL,
+            unit: 1.0,
         },
     );
     b.lo.max(0.0)
@@ -199,24 +233,26 @@ fn epsilon_generic<const D: usize>(
     ws: &mut Workspace<D>,
     rows: impl Iterator<Item = SVector<f64, D>> + Clone,
 ) -> f64 {
-    let Some((r_min, r_max, a)) = load_max_scaled(ws, rows.clone()) else {
+    let Some(l) = load_raw(ws, rows.clone()) else {
         return epsilon_wide_range(ws, rows);
     };
     // The same certificates as in `fc_generic` settle force closure along the way.
-    let below = FC_TOL * r_min;
+    let below = FC_TOL * l.r_min;
+    let tol = DEPTH_TOL * l.unit;
     let b = depth(
         ws,
         Stop {
             above: f64::INFINITY,
             below,
-            tol: DEPTH_TOL,
+            tol,
+            unit: l.unit,
         },
     );
     if b.hi <= below {
         return 0.0;
     }
-    if b.lo > FC_TOL * r_max || fc_generic(ws, rows) {
-        b.lo.max(0.0) * a
+    if b.lo > FC_TOL * l.r_max || fc_generic(ws, rows) {
+        b.lo.max(0.0) * l.to_caller
     } else {
         0.0
     }
@@ -239,6 +275,7 @@ fn epsilon_wide_range<const D: usize>(
             above: f64::INFINITY,
             below: 0.0,
             tol: DEPTH_TOL,
+            unit: 1.0,
         },
     );
     // Norms are ≤ 1 here, so a ball of radius `b.lo` lies in the directions' hull too.
