@@ -47,6 +47,17 @@ def best(f, repeat: int = 3) -> float:
     return min(times)
 
 
+def best_pair(f1, f2, repeat: int = 5) -> tuple[float, float]:
+    """Best wall times of ``f1`` and ``f2`` run alternately (fairer on a shared machine)."""
+    t1, t2 = [], []
+    for _ in range(repeat):
+        for f, times in ((f1, t1), (f2, t2)):
+            t = time.perf_counter()
+            f()
+            times.append(time.perf_counter() - t)
+    return min(t1), min(t2)
+
+
 def bandwidth(n_bytes: int = 512 << 20) -> float:
     src = np.ones(n_bytes // 8)
     dst = np.empty_like(src)
@@ -156,8 +167,10 @@ def main() -> None:
     cells = math.prod(dims)
     print(f"\n2. closed form (eq. 22) on {dims[0]} x {dims[1]} x {dims[2]} = {cells:.3g} cells")
     t_np = best(lambda: numpy_closed_form(th, mu, s))
-    t_k1 = best(lambda: sg.sweep(th, mu, s, model="bottom", n_threads=1))
-    t_k2 = best(lambda: sg.sweep(th, mu, s, model="bottom", n_threads=2))
+    t_k1, t_k2 = best_pair(
+        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=1),
+        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=2),
+    )
     differ = int(
         np.count_nonzero(
             sg.sweep(th, mu, s, model="bottom").force_closure != numpy_closed_form(th, mu, s)
@@ -182,8 +195,9 @@ def main() -> None:
     th, mu, s = grid(*small)
     cells = math.prod(small)
     print(f"\n3. rigorous set of cones (N = 8 per finger), kernel sweep on {small} = {cells} cells")
-    r1 = best(lambda: sg.sweep(th, mu, s, n_threads=1), repeat=5)
-    r2 = best(lambda: sg.sweep(th, mu, s, n_threads=2), repeat=5)
+    r1, r2 = best_pair(
+        lambda: sg.sweep(th, mu, s, n_threads=1), lambda: sg.sweep(th, mu, s, n_threads=2)
+    )
     rng = np.random.default_rng(0)
     n_q = 300 if not args.quick else 100
     picks = [(rng.choice(th), rng.choice(mu), rng.choice(s)) for _ in range(n_q)]
@@ -233,10 +247,13 @@ def main() -> None:
         f"max |set_of_cones - eq. 22| = {np.nanmax(np.abs(tm - bottom)):.2e} rad"
     )
     part = mu_m[: n // 10]
-    m1 = best(lambda: sg.theta_max(part, s_m, n_threads=1))
-    m2 = best(lambda: sg.theta_max(part, s_m, n_threads=2))
+    m1, m2 = best_pair(
+        lambda: sg.theta_max(part, s_m, n_threads=1),
+        lambda: sg.theta_max(part, s_m, n_threads=2),
+        repeat=3,
+    )
     print(
-        f"   on a tenth of it (best of 3): 1 thread {m1:.2f} s, 2 threads {m2:.2f} s, "
+        f"   on a tenth of it (best of 3, alternating): 1 thread {m1:.2f} s, 2 threads {m2:.2f} s, "
         f"2 vs 1 thread: {m1 / m2:.2f}x"
     )
     print(f"\nload average at the end: {os.getloadavg()[0]:.2f} (other processes share the cores)")
