@@ -47,15 +47,26 @@ def best(f, repeat: int = 3) -> float:
     return min(times)
 
 
+CPU: dict[int, float] = {}
+
+
 def best_pair(f1, f2, repeat: int = 5) -> tuple[float, float]:
-    """Best wall times of ``f1`` and ``f2`` run alternately (fairer on a shared machine)."""
-    t1, t2 = [], []
+    """Best wall times of ``f1`` and ``f2`` run alternately (fairer on a shared machine).
+
+    The CPU time (all threads) of each best run is left in ``CPU[1]`` and ``CPU[2]``: on a
+    machine shared with other processes the wall-time ratio understates the speed-up, while
+    ``CPU[2] / CPU[1]`` shows the parallel overhead.
+    """
+    t1: list[tuple[float, float]] = []
+    t2: list[tuple[float, float]] = []
     for _ in range(repeat):
         for f, times in ((f1, t1), (f2, t2)):
-            t = time.perf_counter()
+            c, t = time.process_time(), time.perf_counter()
             f()
-            times.append(time.perf_counter() - t)
-    return min(t1), min(t2)
+            times.append((time.perf_counter() - t, time.process_time() - c))
+    (w1, c1), (w2, c2) = min(t1), min(t2)
+    CPU[1], CPU[2] = c1, c2
+    return w1, w2
 
 
 def bandwidth(n_bytes: int = 512 << 20) -> float:
@@ -177,13 +188,20 @@ def main() -> None:
         )
     )  # libm and NumPy may round atan differently in the last bit on exact ties
     print(f"   cells where kernel and NumPy differ: {differ}")
+    buf = np.ones(dims, dtype=bool)  # touched: no page faults
+    t_o1, t_o2 = best_pair(
+        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=1, out=buf),
+        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=2, out=buf),
+    )
     for name, t in [
         ("NumPy broadcast", t_np),
         ("kernel, 1 thread", t_k1),
         ("kernel, 2 threads", t_k2),
+        ("kernel, 1 thread, into a touched out=", t_o1),
+        ("kernel, 2 threads, into a touched out=", t_o2),
     ]:
         print(
-            f"   {name:<18} {t:7.3f} s  {cells / t / 1e9:6.2f} Gcells/s  "
+            f"   {name:<38} {t:7.3f} s  {cells / t / 1e9:6.2f} Gcells/s  "
             f"output {cells / t / 1e9:5.2f} GB/s = {cells / t / bw:5.1%} of bandwidth"
         )
     print(
@@ -223,6 +241,10 @@ def main() -> None:
         f"   ratio Qhull/kernel per cell: {t_q / (r1 / cells):.0f}x (1 thread), "
         f"{t_q / (r2 / cells):.0f}x (2 threads); 2 vs 1 thread: {r1 / r2:.2f}x"
     )
+    print(
+        f"   CPU time of those runs: 1 thread {CPU[1]:.3f} s, 2 threads {CPU[2]:.3f} s "
+        f"(2 threads busy {CPU[2] / r2:.2f} cores on average)"
+    )
 
     print("\n4. peak memory (fresh process each; RSS)")
     big = dims
@@ -254,7 +276,7 @@ def main() -> None:
     )
     print(
         f"   on a tenth of it (best of 3, alternating): 1 thread {m1:.2f} s, 2 threads {m2:.2f} s, "
-        f"2 vs 1 thread: {m1 / m2:.2f}x"
+        f"2 vs 1 thread: {m1 / m2:.2f}x (2 threads busy {CPU[2] / m2:.2f} cores on average)"
     )
     print(f"\nload average at the end: {os.getloadavg()[0]:.2f} (other processes share the cores)")
 
