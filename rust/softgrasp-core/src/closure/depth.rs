@@ -47,7 +47,7 @@ pub(crate) struct Workspace<const D: usize> {
     pub pts: Vec<SVector<f64, D>>,
     /// Per coordinate: largest value, smallest value and their indices (see [`Extremes`]).
     pub ext: Extremes<D>,
-    poly: Polytope<D>,
+    pub poly: Polytope<D>,
 }
 
 /// Extreme points along `±e_j`: candidates for the first simplex and `2D` upper bounds.
@@ -172,10 +172,18 @@ fn initial_simplex<const D: usize>(
 ///
 /// The points must be finite, non-empty and scaled to norm ≤ 1 (the tolerances are absolute).
 pub(crate) fn depth<const D: usize>(ws: &mut Workspace<D>, stop: Stop) -> Bracket {
-    let pts = &ws.pts[..];
+    depth_on(&mut ws.poly, &ws.pts, &ws.ext, stop)
+}
+
+/// [`depth`] on a borrowed point set `pts` with its [`Extremes`] `ext`, growing `poly`.
+pub(crate) fn depth_on<const D: usize>(
+    poly: &mut Polytope<D>,
+    pts: &[SVector<f64, D>],
+    ext: &Extremes<D>,
+    stop: Stop,
+) -> Bracket {
     debug_assert!(!pts.is_empty() && D <= 6);
     // Extreme points along ±e_j (found while loading) give 2D candidates and upper bounds.
-    let ext = ws.ext;
     let mut cand = [0u32; 12];
     let mut hi = f64::INFINITY;
     for j in 0..D {
@@ -201,7 +209,6 @@ pub(crate) fn depth<const D: usize>(ws: &mut Workspace<D>, stop: Stop) -> Bracke
             hi: hi.min(width),
         };
     }
-    let poly = &mut ws.poly;
     if poly.reset_simplex(pts, &simplex[..=D], stop.unit).is_err() {
         return Bracket { lo, hi };
     }

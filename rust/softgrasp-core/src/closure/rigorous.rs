@@ -10,7 +10,7 @@ use std::cell::RefCell;
 use nalgebra::{SVector, Vector3, Vector6};
 use rayon::prelude::*;
 
-use super::depth::{Extremes, Stop, Workspace, depth};
+use super::depth::{Extremes, Stop, Workspace, depth, depth_on};
 use crate::error::{Error, Result};
 
 /// Tolerance of the rigorous force-closure test.
@@ -43,12 +43,9 @@ thread_local! {
 }
 
 /// Loads the direction-normalised non-zero wrenches. `None` if any entry is not finite.
-fn load_directions<const D: usize>(
-    ws: &mut Workspace<D>,
-    rows: impl Iterator<Item = SVector<f64, D>>,
-) -> Option<()> {
+fn load_directions<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> Option<()> {
     ws.pts.clear();
-    for x in rows {
+    for x in w {
         let n2 = x.norm_squared();
         if n2.is_finite() && n2 > 1e-280 {
             ws.pts.push(x / n2.sqrt());
@@ -70,12 +67,9 @@ fn load_directions<const D: usize>(
 }
 
 /// Loads the wrenches scaled by `1/max‖w_i‖`; returns that scale (0 if all zero).
-fn load_scaled<const D: usize>(
-    ws: &mut Workspace<D>,
-    rows: impl Iterator<Item = SVector<f64, D>> + Clone,
-) -> Option<f64> {
+fn load_scaled<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> Option<f64> {
     let mut a = 0.0_f64;
-    for x in rows.clone() {
+    for x in w {
         if x.iter().any(|v| !v.is_finite()) {
             return None;
         }
@@ -85,7 +79,7 @@ fn load_scaled<const D: usize>(
         return Some(0.0);
     }
     ws.pts.clear();
-    ws.pts.extend(rows.map(|x| x / a));
+    ws.pts.extend(w.iter().map(|x| x / a));
     let s = ws.pts.iter().map(|p| p.norm()).fold(0.0_f64, f64::max);
     for p in &mut ws.pts {
         *p /= s;
@@ -94,33 +88,30 @@ fn load_scaled<const D: usize>(
     Some(a * s)
 }
 
-/// The wrenches as loaded by [`load_raw`]: bounds on the non-zero norms, in the units of the
-/// stored points, and the factor back to the caller's units.
+/// What [`load_raw`] found: bounds on the non-zero norms (in the units of the points used),
+/// the length scale of those points, the factor back to the caller's units, the extreme
+/// points, and whether the points used are a rescaled copy in the workspace.
 #[derive(Debug, Clone, Copy)]
-struct Loaded {
+struct Loaded<const D: usize> {
     r_min: f64,
     r_max: f64,
-    /// Length scale of the stored points (their largest entry).
     unit: f64,
-    /// Stored point × `to_caller` = caller's wrench.
     to_caller: f64,
+    ext: Extremes<D>,
+    copied: bool,
 }
 
-/// Loads the wrenches in one pass (NaN/inf check, largest entry `a`, extreme points); they are
-/// rescaled by `1/a` only if `a` is far from 1 (so dot products cannot overflow or underflow).
+/// One read-only pass over the wrenches (NaN/inf check, largest entry `a`, extreme points).
+/// They are used in place, unless `a` is far from 1 (dot products could overflow or
+/// underflow): then a copy scaled by `1/a` goes to the workspace.
 ///
 /// `None` if some entry is not finite, every wrench is zero, or the wrench sizes span more than
 /// 250 decades (precision could be lost).
-fn load_raw<const D: usize>(
-    ws: &mut Workspace<D>,
-    rows: impl Iterator<Item = SVector<f64, D>>,
-) -> Option<Loaded> {
-    ws.pts.clear();
-    ws.pts.extend(rows);
+fn load_raw<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> Option<Loaded<D>> {
     // `v * 0` is NaN exactly when v is NaN or infinite.
     let (mut a, mut nan, mut row_min) = (0.0_f64, 0.0_f64, f64::INFINITY);
     let mut ext = Extremes::<D>::default();
-    for (i, x) in ws.pts.iter().enumerate() {
+    for (i, x) in w.iter().enumerate() {
         let c: [f64; D] = x.data.0[0];
         let mut m = 0.0_f64;
         for v in c {
@@ -138,48 +129,59 @@ fn load_raw<const D: usize>(
     // Every non-zero row has ‖·‖_∞ ≥ row_min, so its norm is in [row_min, √D·a].
     let sqrt_d = (D as f64).sqrt();
     if (1e-100..=1e100).contains(&a) {
-        ws.ext = ext;
         return Some(Loaded {
             r_min: row_min,
             r_max: sqrt_d * a,
             unit: a,
             to_caller: 1.0,
+            ext,
+            copied: false,
         });
     }
     let inv = 1.0 / a;
     if !inv.is_finite() {
         return None;
     }
-    for x in &mut ws.pts {
-        *x *= inv;
-    }
+    ws.pts.clear();
+    ws.pts.extend(w.iter().map(|x| x * inv));
     ext.vmax *= inv;
     ext.vmin *= inv;
-    ws.ext = ext;
     Some(Loaded {
         r_min: row_min * inv,
         r_max: sqrt_d,
         unit: 1.0,
         to_caller: a,
+        ext,
+        copied: true,
     })
 }
 
-fn fc_generic<const D: usize>(
+/// Depth of the origin in the hull of the points [`load_raw`] settled on.
+fn depth_loaded<const D: usize>(
     ws: &mut Workspace<D>,
-    rows: impl Iterator<Item = SVector<f64, D>> + Clone,
-) -> bool {
+    w: &[SVector<f64, D>],
+    l: &Loaded<D>,
+    stop: Stop,
+) -> super::depth::Bracket {
+    let pts = if l.copied { &ws.pts[..] } else { w };
+    depth_on(&mut ws.poly, pts, &l.ext, stop)
+}
+
+fn fc_generic<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> bool {
     // Fast pass on the wrenches as given (norms in [r_min, r_max]; see `load_raw`):
     // * a ball of radius ρ in their hull puts one of radius ρ/r_max in the directions' hull;
     // * a direction u with every u·w_i ≤ δ has every u·ŵ_i ≤ δ/r_min.
     // So both stops below settle "margin > FC_TOL" for the unit directions exactly.
-    if let Some(l) = load_raw(ws, rows.clone())
-        && ws.pts.len() > D
+    if w.len() > D
+        && let Some(l) = load_raw(ws, w)
         && l.r_min > WELL_SCALED * l.unit
     {
         let (above, below) = (FC_TOL * l.r_max, FC_TOL * l.r_min);
         let tol = DEPTH_TOL * l.unit;
-        let b = depth(
+        let b = depth_loaded(
             ws,
+            w,
+            &l,
             Stop {
                 above,
                 below,
@@ -195,7 +197,7 @@ fn fc_generic<const D: usize>(
         }
     }
     // Undecided (thin margin, or very different wrench sizes): decide on the directions.
-    if load_directions(ws, rows).is_none() || ws.pts.len() <= D {
+    if load_directions(ws, w).is_none() || ws.pts.len() <= D {
         return false;
     }
     let b = depth(
@@ -210,11 +212,8 @@ fn fc_generic<const D: usize>(
     b.lo > FC_TOL
 }
 
-fn margin_generic<const D: usize>(
-    ws: &mut Workspace<D>,
-    rows: impl Iterator<Item = SVector<f64, D>>,
-) -> f64 {
-    if load_directions(ws, rows).is_none() || ws.pts.len() <= D {
+fn margin_generic<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> f64 {
+    if load_directions(ws, w).is_none() || ws.pts.len() <= D {
         return 0.0;
     }
     let b = depth(
@@ -229,18 +228,20 @@ fn margin_generic<const D: usize>(
     b.lo.max(0.0)
 }
 
-fn epsilon_generic<const D: usize>(
-    ws: &mut Workspace<D>,
-    rows: impl Iterator<Item = SVector<f64, D>> + Clone,
-) -> f64 {
-    let Some(l) = load_raw(ws, rows.clone()) else {
-        return epsilon_wide_range(ws, rows);
+fn epsilon_generic<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> f64 {
+    if w.len() <= D {
+        return 0.0;
+    }
+    let Some(l) = load_raw(ws, w) else {
+        return epsilon_wide_range(ws, w);
     };
     // The same certificates as in `fc_generic` settle force closure along the way.
     let below = FC_TOL * l.r_min;
     let tol = DEPTH_TOL * l.unit;
-    let b = depth(
+    let b = depth_loaded(
         ws,
+        w,
+        &l,
         Stop {
             above: f64::INFINITY,
             below,
@@ -251,7 +252,7 @@ fn epsilon_generic<const D: usize>(
     if b.hi <= below {
         return 0.0;
     }
-    if b.lo > FC_TOL * l.r_max || fc_generic(ws, rows) {
+    if b.lo > FC_TOL * l.r_max || fc_generic(ws, w) {
         b.lo.max(0.0) * l.to_caller
     } else {
         0.0
@@ -259,11 +260,8 @@ fn epsilon_generic<const D: usize>(
 }
 
 /// ε for sets whose wrench sizes span hundreds of decades (or hold NaN / only zeros).
-fn epsilon_wide_range<const D: usize>(
-    ws: &mut Workspace<D>,
-    rows: impl Iterator<Item = SVector<f64, D>> + Clone,
-) -> f64 {
-    let Some(scale) = load_scaled(ws, rows.clone()) else {
+fn epsilon_wide_range<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> f64 {
+    let Some(scale) = load_scaled(ws, w) else {
         return 0.0;
     };
     if scale == 0.0 {
@@ -279,7 +277,7 @@ fn epsilon_wide_range<const D: usize>(
         },
     );
     // Norms are ≤ 1 here, so a ball of radius `b.lo` lies in the directions' hull too.
-    if b.hi > -DEPTH_TOL && (b.lo > FC_TOL || fc_generic(ws, rows)) {
+    if b.hi > -DEPTH_TOL && (b.lo > FC_TOL || fc_generic(ws, w)) {
         b.lo.max(0.0) * scale
     } else {
         0.0
@@ -320,7 +318,7 @@ fn with6<R>(f: impl FnOnce(&mut Workspace<6>) -> R) -> R {
 /// assert!(!force_closure_planar(&w[..3]));
 /// ```
 pub fn force_closure_planar(wrenches: &[Vector3<f64>]) -> bool {
-    with3(|ws| fc_generic(ws, wrenches.iter().copied()))
+    with3(|ws| fc_generic(ws, wrenches))
 }
 
 /// Rigorous spatial force-closure test: do the wrenches `(f, τ)` positively span `R^6`?
@@ -328,7 +326,7 @@ pub fn force_closure_planar(wrenches: &[Vector3<f64>]) -> bool {
 /// Same semantics, tolerance and cost notes as [`force_closure_planar`]; at least 7 non-zero
 /// wrenches are needed.
 pub fn force_closure_spatial(wrenches: &[Vector6<f64>]) -> bool {
-    with6(|ws| fc_generic(ws, wrenches.iter().copied()))
+    with6(|ws| fc_generic(ws, wrenches))
 }
 
 /// Ferrari–Canny ε of planar wrenches: radius of the largest origin-centred ball inside
@@ -353,23 +351,23 @@ pub fn force_closure_spatial(wrenches: &[Vector6<f64>]) -> bool {
 /// assert!((epsilon_planar(&w) - 1.0 / 3f64.sqrt()).abs() < 1e-12);
 /// ```
 pub fn epsilon_planar(wrenches: &[Vector3<f64>]) -> f64 {
-    with3(|ws| epsilon_generic(ws, wrenches.iter().copied()))
+    with3(|ws| epsilon_generic(ws, wrenches))
 }
 
 /// Ferrari–Canny ε of spatial wrenches (6-D hull, exact); `0` when not in force closure.
 pub fn epsilon_spatial(wrenches: &[Vector6<f64>]) -> f64 {
-    with6(|ws| epsilon_generic(ws, wrenches.iter().copied()))
+    with6(|ws| epsilon_generic(ws, wrenches))
 }
 
 /// Closure margin `m̂` of planar wrenches (see [`FC_TOL`]): the depth of the origin in the hull of
 /// the unit-scaled wrenches, or `0` if the origin is not inside.
 pub fn closure_margin_planar(wrenches: &[Vector3<f64>]) -> f64 {
-    with3(|ws| margin_generic(ws, wrenches.iter().copied()))
+    with3(|ws| margin_generic(ws, wrenches))
 }
 
 /// Closure margin `m̂` of spatial wrenches (see [`FC_TOL`]).
 pub fn closure_margin_spatial(wrenches: &[Vector6<f64>]) -> f64 {
-    with6(|ws| margin_generic(ws, wrenches.iter().copied()))
+    with6(|ws| margin_generic(ws, wrenches))
 }
 
 /// What to compute for a flat wrench array.
@@ -416,15 +414,15 @@ pub fn check_wrench_array(flat: &[f64], dim: usize) -> Result<()> {
 }
 
 fn query_generic<const D: usize>(ws: &mut Workspace<D>, flat: &[f64], q: ClosureQuery) -> f64 {
-    // Fixed-size copies (a slice-to-matrix copy would call memcpy for every row).
-    let rows = flat.chunks_exact(D).map(|c| {
-        let a: &[f64; D] = c.try_into().expect("chunks_exact yields D entries");
-        SVector::<f64, D>::from(*a)
-    });
+    // A row-major (M, D) float64 array is exactly a slice of `SVector<f64, D>` (no copy; the
+    // callers check that the length is a multiple of D, and f64 alignment is all it needs).
+    let Ok(w) = bytemuck::try_cast_slice::<f64, SVector<f64, D>>(flat) else {
+        return 0.0;
+    };
     match q {
-        ClosureQuery::ForceClosure => f64::from(u8::from(fc_generic(ws, rows))),
-        ClosureQuery::Epsilon => epsilon_generic(ws, rows),
-        ClosureQuery::Margin => margin_generic(ws, rows),
+        ClosureQuery::ForceClosure => f64::from(u8::from(fc_generic(ws, w))),
+        ClosureQuery::Epsilon => epsilon_generic(ws, w),
+        ClosureQuery::Margin => margin_generic(ws, w),
     }
 }
 
