@@ -159,3 +159,22 @@ def test_ctrl_c_keeps_finished_chunks_in_the_file(tmp_path) -> None:
             np.testing.assert_array_equal(f["force_closure"][0, :1], direct)
         flat = f["force_closure"][0].reshape(-1)
         assert not flat[done:].any(), "nothing written past the finished chunks"
+
+
+def test_plot_without_matplotlib_says_how_to_get_it(tmp_path, monkeypatch, capsys) -> None:
+    import sys
+
+    res = softgrasp_rs.sweep(np.linspace(0, 1.5, 5), [0.5], [0.0, 0.4], model="bottom")
+    path = res.save(tmp_path / "one.npz")
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    monkeypatch.setitem(sys.modules, "matplotlib.pyplot", None)
+    assert main(["plot", str(path), "--out-dir", str(tmp_path)]) == 2
+    assert "softgrasp_rs[plot]" in capsys.readouterr().err
+
+
+def test_plot_reads_a_single_model_sweep_file(tmp_path) -> None:
+    pytest.importorskip("matplotlib")
+    res = softgrasp_rs.sweep(np.linspace(0, np.pi / 2, 19), np.linspace(0.1, 1.2, 6), [0.0, 0.4])
+    path = res.save(tmp_path / "soc.npz")
+    assert main(["plot", str(path), "--out-dir", str(tmp_path / "f")]) == 0
+    assert (tmp_path / "f" / "theta_max.png").stat().st_size > 10_000
