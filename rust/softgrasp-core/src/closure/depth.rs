@@ -43,7 +43,7 @@ pub(crate) struct Stop {
 /// Scratch space reused across calls (no allocation once warmed up).
 #[derive(Debug, Default)]
 pub(crate) struct Workspace<const D: usize> {
-    /// The points (scaled to norm ≤ √D at most).
+    /// Scratch copy of the points when they must be transformed (unit directions, rescaled).
     pub pts: Vec<SVector<f64, D>>,
     /// Per coordinate: largest value, smallest value and their indices (see [`Extremes`]).
     pub ext: Extremes<D>,
@@ -170,7 +170,8 @@ fn initial_simplex<const D: usize>(
 
 /// Brackets the depth of the origin in `conv(ws.pts)`, stopping as `stop` allows.
 ///
-/// The points must be finite, non-empty and scaled to norm ≤ 1 (the tolerances are absolute).
+/// The points must be finite and non-empty; every threshold in `stop` is absolute, and
+/// `stop.unit` is the length scale of the points (their largest entry).
 pub(crate) fn depth<const D: usize>(ws: &mut Workspace<D>, stop: Stop) -> Bracket {
     depth_on(&mut ws.poly, &ws.pts, &ws.ext, stop)
 }

@@ -7,7 +7,7 @@
 
 use nalgebra::SVector;
 
-/// Edges shorter than this (points are pre-scaled to norm ≤ 1) make a facet degenerate.
+/// Relative degeneracy threshold (times the length scale of the points, see `unit`).
 const DEGENERATE: f64 = 1e-14;
 
 /// One facet: `D` sorted vertex indices, outward unit normal, offset from the origin.
