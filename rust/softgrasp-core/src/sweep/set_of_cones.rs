@@ -159,6 +159,6 @@ impl ThetaMaxModel for SetOfConesThetaMax {
     }
 
     fn cell_cost_ns(&self) -> f64 {
-        8.0 * self.model.test_cost_ns()
+        3.0 * self.model.test_cost_ns()
     }
 }

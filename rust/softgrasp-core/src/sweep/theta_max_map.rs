@@ -55,8 +55,9 @@ impl ThetaMaxModel for ClosedFormThetaMax {
 /// The largest θ in `[0, π/2]` with `in_closure(θ)`, to within `tol`, assuming the set
 /// `{θ : in_closure(θ)}` is an interval starting at 0.
 ///
-/// `guess` (e.g. a closed form) only speeds the search up: a bracket `[lo, hi]` with
-/// `in_closure(lo)` and `!in_closure(hi)` is grown geometrically around it, then bisected
+/// `guess` (e.g. a closed form) only speeds the search up: `guess ∓ tol/2` are evaluated
+/// first (two evaluations settle a good guess); otherwise a bracket `[lo, hi]` with
+/// `in_closure(lo)` and `!in_closure(hi)` is grown geometrically from there, then bisected
 /// until `hi − lo ≤ tol`. Every bound is an actual evaluation of `in_closure`.
 ///
 /// # Returns
@@ -77,10 +78,19 @@ pub fn largest_in_closure(mut in_closure: impl FnMut(f64) -> bool, guess: f64, t
     } else {
         0.5 * top
     };
-    let mut step = 8.0 * tol;
+    // A good guess is settled by two evaluations, a tolerance apart around it.
+    let a = (guess - 0.5 * tol).max(0.0);
+    let b = (guess + 0.5 * tol).min(top);
     let (mut lo, mut hi);
-    if in_closure(guess) {
-        lo = guess;
+    let mut step = tol;
+    if in_closure(a) {
+        if b > a && !in_closure(b) {
+            return a;
+        }
+        if b >= top {
+            return top;
+        }
+        lo = b;
         loop {
             let next = (lo + step).min(top);
             if !in_closure(next) {
@@ -94,7 +104,10 @@ pub fn largest_in_closure(mut in_closure: impl FnMut(f64) -> bool, guess: f64, t
             step *= 4.0;
         }
     } else {
-        hi = guess;
+        if a <= 0.0 {
+            return f64::NAN;
+        }
+        hi = a;
         loop {
             let next = (hi - step).max(0.0);
             if in_closure(next) {
@@ -191,6 +204,6 @@ mod tests {
             0.8 + 1e-7,
             1e-6,
         );
-        assert!(calls <= 8, "{calls} evaluations");
+        assert!(calls <= 2, "{calls} evaluations");
     }
 }
