@@ -137,7 +137,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="fewer repetitions")
     ap.add_argument("--reps", type=int, default=None)
     args = ap.parse_args(argv)
-    reps = args.reps or (3 if args.quick else 7)
+    reps = args.reps or (3 if args.quick else 9)
     rng = np.random.default_rng(2026)
     cases = np.column_stack([rng.uniform(0.02, 1.5, 64), rng.uniform(0.05, 1.5, 64)])
 
@@ -166,14 +166,25 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         scale = max(1, 512 // batch.shape[1])
         loop_k = max(1, 20 * scale)
-        t_kern = median_time(*per_set(sg.force_closure, sets, loop_k), reps=reps)
         big = np.concatenate([batch] * 16)
-        t_batch = median_time(lambda b=big: sg.force_closure_batch(b), len(big), reps)
-        t_q = median_time(*per_set(qhull_fc, sets, 2), reps=reps)
-        t_h = median_time(*per_set(highs_fc, sets[:32], 1), reps=max(3, reps // 2))
-        t_ek = median_time(*per_set(sg.epsilon_quality, sets, loop_k // 2 or 1), reps=reps)
-        t_eb = median_time(lambda b=big: sg.epsilon_quality_batch(b), len(big), reps)
-        t_eq = median_time(*per_set(qhull_eps, sets, 2), reps=reps)
+        # Interleaved: every repetition times every method once, so that the machine's noise
+        # hits all of them alike; the figure per method is the median over repetitions.
+        timers = {
+            "kern": per_set(sg.force_closure, sets, loop_k),
+            "batch": (lambda b=big: sg.force_closure_batch(b), len(big)),
+            "qhull": per_set(qhull_fc, sets, 2),
+            "highs": per_set(highs_fc, sets[:16], 1),
+            "e_kern": per_set(sg.epsilon_quality, sets, max(1, loop_k // 2)),
+            "e_batch": (lambda b=big: sg.epsilon_quality_batch(b), len(big)),
+            "e_qhull": per_set(qhull_eps, sets, 2),
+        }
+        samples: dict[str, list[float]] = {k: [] for k in timers}
+        for _ in range(reps):
+            for key, (fn, n_calls) in timers.items():
+                samples[key].append(median_time(fn, n_calls, 1))
+        med = {k: float(np.median(v)) for k, v in samples.items()}
+        t_kern, t_batch, t_q, t_h = med["kern"], med["batch"], med["qhull"], med["highs"]
+        t_ek, t_eb, t_eq = med["e_kern"], med["e_batch"], med["e_qhull"]
         us = 1e6
         print(
             f"{name:<22}{f'{batch.shape[1]}x{batch.shape[2]}':>8}{100 * fc_k.mean():>5.0f}"
