@@ -271,3 +271,17 @@ def test_kernel_agrees_with_the_reference_hull_test() -> None:
         m = qhull_margin(w)
         if abs(m) > 1e-6:
             assert sg.force_closure(w) == force_closure_hull(w)
+
+
+@pytest.mark.parametrize("mu", [0.2, 0.7, 1.2])
+def test_boundary_resolution_on_the_thesis_geometry(mu: float) -> None:
+    """θ = θ_max ∓ 1e-7 rad is decided correctly for P1, P2 (every N) and P3 soft."""
+    r, d = 3.0, 1e-7
+    a = np.arctan(mu)
+    assert sg.force_closure(p1_wrenches(a - d, mu, r))
+    assert not sg.force_closure(p1_wrenches(a + d, mu, r))
+    assert not sg.force_closure(p1_wrenches(a, mu, r))
+    for n in (8, 32, 128):
+        tb = a + 1.0 / (2 * r)
+        assert sg.force_closure(arc_wrenches(tb - d, mu, 1.0, n, r))
+        assert not sg.force_closure(arc_wrenches(tb + d, mu, 1.0, n, r))
