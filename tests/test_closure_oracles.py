@@ -275,7 +275,7 @@ def test_kernel_agrees_with_the_reference_hull_test() -> None:
 
 @pytest.mark.parametrize("mu", [0.2, 0.7, 1.2])
 def test_boundary_resolution_on_the_thesis_geometry(mu: float) -> None:
-    """θ = θ_max ∓ 1e-7 rad is decided correctly for P1, P2 (every N) and P3 soft."""
+    """θ = θ_max ∓ 1e-7 rad is decided correctly for P1 and P2 (every N); θ_max itself is not FC."""
     r, d = 3.0, 1e-7
     a = np.arctan(mu)
     assert sg.force_closure(p1_wrenches(a - d, mu, r))
