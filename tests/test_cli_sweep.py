@@ -125,7 +125,8 @@ def test_ctrl_c_keeps_finished_chunks_in_the_file(tmp_path) -> None:
     import time
 
     out = tmp_path / "partial.npz"
-    axes = ["--theta-deg", "0 90 91", "--mu", "0.05 1.5 400", "--arc-length", "0 1 400"]
+    # 91 x 600 x 600 = 32.8 M rigorous cells on one thread: many seconds, many chunks.
+    axes = ["--theta-deg", "0 90 91", "--mu", "0.05 1.5 600", "--arc-length", "0 1 600"]
     proc = subprocess.Popen(
         [
             sys.executable,
@@ -135,6 +136,8 @@ def test_ctrl_c_keeps_finished_chunks_in_the_file(tmp_path) -> None:
             *axes,
             "--models",
             "set_of_cones",
+            "--threads",
+            "1",
             "--out",
             str(out),
             "--no-progress",
@@ -143,7 +146,7 @@ def test_ctrl_c_keeps_finished_chunks_in_the_file(tmp_path) -> None:
         stderr=subprocess.PIPE,
         text=True,
     )
-    time.sleep(3.0)  # imports done, sweep of 14.6 M rigorous cells under way
+    time.sleep(3.0)  # imports done, the sweep under way
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err
@@ -151,8 +154,8 @@ def test_ctrl_c_keeps_finished_chunks_in_the_file(tmp_path) -> None:
     with np.load(out) as f:
         assert not bool(f["complete"])
         done = int(f["cells_done"][0])
-        assert 0 < done < 91 * 400 * 400, "stopped mid-way, with finished chunks"
-        rows = done // (400 * 400)
+        assert 0 < done < 91 * 600 * 600, "stopped mid-way, with finished chunks"
+        rows = done // (600 * 600)
         theta, mu, s = f["theta"], f["mu"], f["arc_length"]
         if rows:
             direct = softgrasp_rs.sweep(theta[:1], mu, s).force_closure

@@ -143,7 +143,7 @@ def test_sigint_stops_a_running_sweep_with_keyboard_interrupt() -> None:
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            softgrasp_rs.sweep(*BIG, progress=lambda d, t: seen.append((d, t)))
+            softgrasp_rs.sweep(*BIG, n_threads=2, progress=lambda d, t: seen.append((d, t)))
     finally:
         timer.cancel()
     done, total = seen[-1]
@@ -159,6 +159,7 @@ def test_sigint_stops_a_running_theta_max_map() -> None:
             softgrasp_rs.theta_max(
                 np.linspace(0.05, 1.5, 2000),
                 np.linspace(0, 1, 2000),
+                n_threads=1,
                 progress=lambda d, t: seen.append(d),
             )
     finally:
