@@ -1,0 +1,780 @@
+"""Audit of the public API's error handling: bad input gives a ValueError/TypeError naming
+the argument, never a Rust panic (``pyo3_runtime.PanicException``), a hang, a silent NaN or an
+allocation of an absurd output.
+
+Cases marked ``xfail(strict=True, reason="BUG: ...")`` are known bugs, reported to the owners
+of the code: when one is fixed, its test starts passing and the strict xfail turns red, so the
+mark must then be removed.
+"""
+
+from __future__ import annotations
+
+import math
+import tracemalloc
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import softgrasp_rs as sg
+from softgrasp_rs import _core
+from softgrasp_rs import reference as ref
+from softgrasp_rs.sweep import MODELS, GridTooLargeError
+
+NAN, INF = float("nan"), float("inf")
+W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4)  # a planar grasp in force closure
+
+
+def bug(reason: str):
+    return pytest.mark.xfail(strict=True, reason=f"BUG: {reason}")
+
+
+def call(f):
+    """Run ``f``; re-raise a PanicException as a test failure with a clear message."""
+    try:
+        return f()
+    except (ValueError, TypeError):
+        raise
+    except BaseException as exc:
+        if type(exc).__name__ == "PanicException":
+            pytest.fail(f"Rust panic crossed into Python: {exc}")
+        raise
+
+
+# --- Table: every public callable, bad input -> (exception type, message naming the argument)
+
+P2D = {"object_radius": 3.0, "finger_radius": 1.0, "theta": 0.2, "depth": 0.3, "n_points": 5}
+
+
+def patch_2d(**kw):
+    return sg.contact_patch_2d(**{**P2D, **kw})
+
+
+CASES = [
+    # closure
+    ("fc NaN", lambda: sg.force_closure([[NAN, 0, 0], [1, 0, 0]]), ValueError, "wrenches.*finite"),
+    ("fc inf", lambda: sg.force_closure([[0, INF, 0], [1, 0, 0]]), ValueError, "wrenches.*finite"),
+    ("fc 1-D", lambda: sg.force_closure(np.zeros(3)), ValueError, r"wrenches must have shape"),
+    ("fc 3-D", lambda: sg.force_closure(np.zeros((2, 2, 3))), ValueError, "wrenches must have"),
+    ("fc d=4", lambda: sg.force_closure(np.zeros((5, 4))), ValueError, "wrenches.*got 4"),
+    ("fc empty", lambda: sg.force_closure(np.zeros((0, 3))), ValueError, "wrenches.*empty"),
+    ("fc str", lambda: sg.force_closure([["a", "b", "c"]]), TypeError, "wrenches.*real"),
+    ("fc object", lambda: sg.force_closure(np.array([[1, 2, None]])), TypeError, "wrenches"),
+    ("fc complex", lambda: sg.force_closure(np.ones((4, 3), complex)), TypeError, "wrenches"),
+    ("fc ragged", lambda: sg.force_closure([[1, 2, 3], [1, 2]]), TypeError, "wrenches"),
+    ("fc None", lambda: sg.force_closure(None), TypeError, "wrenches"),
+    ("eps NaN", lambda: sg.epsilon_quality(np.full((4, 6), NAN)), ValueError, "wrenches.*finite"),
+    ("eps empty", lambda: sg.epsilon_quality(np.zeros((0, 6))), ValueError, "wrenches.*empty"),
+    ("margin str", lambda: sg.closure_margin("abc"), TypeError, "wrenches"),
+    ("fc batch 2-D", lambda: sg.force_closure_batch(W2), ValueError, r"\(B, M, 3\)"),
+    ("fc batch inf", lambda: sg.force_closure_batch(np.full((2, 4, 3), INF)), ValueError, "finite"),
+    ("eps batch M=0", lambda: sg.epsilon_quality_batch(np.zeros((2, 0, 3))), ValueError, "empty"),
+    ("margin batch", lambda: sg.closure_margin_batch(np.zeros((2, 4, 5))), ValueError, "got 5"),
+    (
+        "nguyen mu<0",
+        lambda: sg.nguyen_two_contacts((0, 0), (1, 0), (1, 0), (-1, 0), -0.5),
+        ValueError,
+        "mu must be >= 0",
+    ),
+    (
+        "nguyen mu NaN",
+        lambda: sg.nguyen_two_contacts((0, 0), (1, 0), (1, 0), (-1, 0), NAN),
+        ValueError,
+        "mu must be finite",
+    ),
+    (
+        "nguyen 3-D point",
+        lambda: sg.nguyen_two_contacts((0, 0, 0), (1, 0), (1, 0), (-1, 0), 0.5),
+        ValueError,
+        "p1",
+    ),
+    (
+        "nguyen zero normal",
+        lambda: sg.nguyen_two_contacts((0, 0), (0, 0), (1, 0), (-1, 0), 0.5),
+        ValueError,
+        "n1",
+    ),
+    (
+        "nguyen same points",
+        lambda: sg.nguyen_two_contacts((1, 0), (1, 0), (1, 0), (-1, 0), 0.5),
+        ValueError,
+        "distinct",
+    ),
+    # patches
+    ("patch NaN R", lambda: patch_2d(object_radius=NAN), ValueError, "object_radius"),
+    ("patch r<0", lambda: patch_2d(finger_radius=-1.0), ValueError, "finger_radius"),
+    ("patch depth>2r", lambda: patch_2d(depth=2.5), ValueError, "depth"),
+    ("patch depth=0", lambda: patch_2d(depth=0.0), ValueError, "depth"),
+    ("patch depth>R+r", lambda: patch_2d(object_radius=0.5, depth=1.6), ValueError, "depth"),
+    ("patch n=0", lambda: patch_2d(n_points=0), ValueError, "n_points"),
+    ("patch n float", lambda: patch_2d(n_points=5.0), TypeError, "n_points"),
+    ("patch n huge", lambda: patch_2d(n_points=10**30), ValueError, "n_points"),
+    ("patch theta str", lambda: patch_2d(theta="0.2"), TypeError, "theta"),
+    ("patch theta cplx", lambda: patch_2d(theta=0.2j), TypeError, "theta"),
+    ("patch profile", lambda: patch_2d(profile="gauss"), ValueError, "profile"),
+    ("patch hertz n=2", lambda: patch_2d(n_points=2, profile="hertz"), ValueError, "n_points"),
+    ("arc s<0", lambda: sg.contact_patch_arc(3.0, 0.2, -1.0, 5), ValueError, "arc_length"),
+    ("arc s>2piR", lambda: sg.contact_patch_arc(3.0, 0.2, 100.0, 5), ValueError, "arc_length"),
+    ("sphere rings<0", lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, -1), ValueError, "rings"),
+    (
+        "sphere sectors=0",
+        lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, 2, 0),
+        ValueError,
+        "sectors",
+    ),
+    ("sphere depth", lambda: sg.contact_patch_sphere(3, 1, 0.2, 3.0), ValueError, "depth"),
+    (
+        "cylinder half_height",
+        lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, half_height=0.01),
+        ValueError,
+        "half_height",
+    ),
+    (
+        "cylinder n_axial",
+        lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, 9, 0),
+        ValueError,
+        "n_axial",
+    ),
+    ("extent depth NaN", lambda: sg.cylinder_patch_extent(3, 1, NAN), ValueError, "depth"),
+    # wrenches
+    ("cone NaN", lambda: sg.cone_edges([NAN, 1.0], 0.5), ValueError, "normal"),
+    ("cone non-unit", lambda: sg.cone_edges([2.0, 0.0], 0.5), ValueError, "unit"),
+    ("cone mu<0", lambda: sg.cone_edges([1.0, 0.0], -0.5), ValueError, "mu"),
+    ("cone mu inf", lambda: sg.cone_edges([1.0, 0.0], INF), ValueError, "mu"),
+    ("cone edges=2", lambda: sg.cone_edges([0, 0, 1.0], 0.5, 2), ValueError, "edges"),
+    ("cone 4-D", lambda: sg.cone_edges([1.0, 0, 0, 0], 0.5), ValueError, "normal"),
+    ("cone str", lambda: sg.cone_edges("abc", 0.5), TypeError, "normal"),
+    ("tangent zero", lambda: sg.tangent_basis([0.0, 0.0, 0.0]), ValueError, "unit"),
+    ("tangent 2-D", lambda: sg.tangent_basis([1.0, 0.0]), ValueError, "normal"),
+    ("cw NaN", lambda: sg.contact_wrenches([[NAN, 0]], [[-1, 0]], 0.5), ValueError, "finite"),
+    (
+        "cw shapes",
+        lambda: sg.contact_wrenches([[1, 0]], [[-1, 0, 0]], 0.5),
+        ValueError,
+        "points and normals",
+    ),
+    (
+        "cw model",
+        lambda: sg.contact_wrenches([[1, 0]], [[-1, 0]], 0.5, "hard"),
+        ValueError,
+        "model",
+    ),
+    ("cw non-unit", lambda: sg.contact_wrenches([[1, 0]], [[-2, 0]], 0.5), ValueError, "normals"),
+    (
+        "cw torsion<0",
+        lambda: sg.contact_wrenches([[1, 0, 0]], [[-1, 0, 0]], 0.5, "soft_finger", torsion=-1),
+        ValueError,
+        "torsion",
+    ),
+    (
+        "cw centre",
+        lambda: sg.contact_wrenches([[1, 0]], [[-1, 0]], 0.5, centre=[0, 0, 0]),
+        ValueError,
+        "centre",
+    ),
+    (
+        "cw no length",
+        lambda: sg.contact_wrenches([[0, 0]], [[-1, 0]], 0.5),
+        ValueError,
+        "torque_scale",
+    ),
+    ("soc empty", lambda: sg.set_of_cones_wrenches([], 0.5), ValueError, "patches"),
+    ("soc junk", lambda: sg.set_of_cones_wrenches([1, 2], 0.5), TypeError, "patches"),
+    ("g2d model", lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, model="x"), ValueError, "model"),
+    ("g2d n=0", lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=0), ValueError, "n_points"),
+    (
+        "g2d n float",
+        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=3.0),
+        TypeError,
+        "n_points",
+    ),
+    ("g2d mu<0", lambda: sg.grasp_wrenches_2d(0.2, -0.5, 0.5), ValueError, "mu"),
+    ("g2d theta NaN", lambda: sg.grasp_wrenches_2d(NAN, 0.5, 0.5), ValueError, "theta"),
+    ("g2d s>2piR", lambda: sg.grasp_wrenches_2d(0.2, 0.5, 20.0), ValueError, "arc_length"),
+    (
+        "g3d shape",
+        lambda: sg.grasp_wrenches_3d(0.2, 0.5, 0.3, object_shape="box"),
+        ValueError,
+        "object_shape",
+    ),
+    ("g3d depth", lambda: sg.grasp_wrenches_3d(0.2, 0.5, 5.0), ValueError, "depth"),
+    ("g3d theta str", lambda: sg.grasp_wrenches_3d("0.2", 0.5, 0.3), TypeError, "theta"),
+    # theta_max closed forms
+    ("cf model", lambda: sg.theta_max_closed_form(0.5, 0.1, 3.0, "x"), ValueError, "model"),
+    ("cf mu NaN", lambda: sg.theta_max_closed_form(NAN, 0.1), ValueError, "mu"),
+    ("cf mu<0", lambda: sg.theta_max_closed_form(-1.0, 0.1), ValueError, "mu"),
+    ("cf mu str", lambda: sg.theta_max_closed_form("a", 0.1), TypeError, "mu"),
+    (
+        "cf s>2piR",
+        lambda: sg.theta_max_closed_form(0.5, 100.0, 3.0, "top"),
+        ValueError,
+        "arc_length",
+    ),
+    ("cf R=0", lambda: sg.theta_max_closed_form(0.5, 0.1, 0.0), ValueError, "radius"),
+    # pyo3 names the argument in a note ("while processing 'asymmetric'"), which pytest matches
+    (
+        "cf asymmetric str",
+        lambda: sg.theta_max_closed_form(0.5, 0.1, asymmetric="yes"),
+        TypeError,
+        "asymmetric",
+    ),
+    # sweep and theta_max
+    ("sweep unsorted", lambda: sg.sweep([0.2, 0.1], [0.5], [0.1]), ValueError, "theta.*increasing"),
+    ("sweep repeated", lambda: sg.sweep([0.1, 0.1], [0.5], [0.1]), ValueError, "theta.*increasing"),
+    ("sweep theta>pi/2", lambda: sg.sweep([0.1, 2.0], [0.5], [0.1]), ValueError, "theta"),
+    ("sweep empty", lambda: sg.sweep([], [0.5], [0.1]), ValueError, "theta.*empty"),
+    ("sweep 2-D axis", lambda: sg.sweep([0.1], [[0.5]], [0.1]), ValueError, "mu"),
+    ("sweep model", lambda: sg.sweep([0.1], [0.5], [0.1], model="x"), ValueError, "model"),
+    ("sweep mu NaN", lambda: sg.sweep([0.1], [NAN], [0.1]), ValueError, "mu"),
+    ("sweep mu<0", lambda: sg.sweep([0.1], [-0.5], [0.1]), ValueError, "mu"),
+    ("sweep s<0", lambda: sg.sweep([0.1], [0.5], [-0.1]), ValueError, "arc_length"),
+    ("sweep n=1", lambda: sg.sweep([0.1], [0.5], [0.1], n_points=1), ValueError, "n_points"),
+    ("sweep n float", lambda: sg.sweep([0.1], [0.5], [0.1], n_points=8.0), TypeError, "n_points"),
+    ("sweep n huge", lambda: sg.sweep([0.1], [0.5], [0.1], n_points=10**6), ValueError, "n_points"),
+    ("sweep R NaN", lambda: sg.sweep([0.1], [0.5], [0.1], radius=NAN), ValueError, "radius"),
+    (
+        "sweep threads=0",
+        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads=0),
+        ValueError,
+        "n_threads",
+    ),
+    (
+        "sweep threads 2^40",
+        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads=2**40),
+        ValueError,
+        "n_threads",
+    ),
+    (
+        "sweep threads str",
+        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads="2"),
+        TypeError,
+        "n_threads",
+    ),
+    ("sweep axis str", lambda: sg.sweep(["a"], [0.5], [0.1]), TypeError, "theta"),
+    ("sweep axis complex", lambda: sg.sweep([0.1], [0.5j], [0.1]), TypeError, "mu"),
+    (
+        "sweep out shape",
+        lambda: sg.sweep([0.1], [0.5], [0.1], out=np.zeros((2, 1, 1), bool)),
+        ValueError,
+        "out",
+    ),
+    (
+        "sweep out read-only",
+        lambda: sg.sweep(
+            [0.1], [0.5], [0.1], out=np.broadcast_to(np.zeros((1, 1, 1), bool), (1, 1, 1))
+        ),
+        ValueError,
+        "out",
+    ),
+    ("tm tol=0", lambda: sg.theta_max([0.5], [0.1], tol=0.0), ValueError, "tol"),
+    ("tm tol NaN", lambda: sg.theta_max([0.5], [0.1], tol=NAN), ValueError, "tol"),
+    ("tm model", lambda: sg.theta_max([0.5], [0.1], model="resultant"), ValueError, "model"),
+    ("tm mu inf", lambda: sg.theta_max([INF], [0.1]), ValueError, "mu"),
+    # forces
+    ("mnf W NaN", lambda: sg.min_normal_force(NAN, 0.5, 0.2, 0.1, 3.0), ValueError, "weight"),
+    ("mnf mu<0", lambda: sg.min_normal_force(1, -0.5, 0.2, 0.1, 3.0), ValueError, "mu"),
+    ("mnf theta", lambda: sg.min_normal_force(1, 0.5, 2.0, 0.1, 3.0), ValueError, "theta"),
+    ("mnf theta 1e308", lambda: sg.min_normal_force(1, 0.5, 1e308, 0.1, 3.0), ValueError, "theta"),
+    ("mnf s", lambda: sg.min_normal_force(1, 0.5, 0.2, 100.0, 3.0), ValueError, "arc_length"),
+    ("mnf model", lambda: sg.min_normal_force(1, 0.5, 0.2, 0.1, 3.0, "x"), ValueError, "model"),
+    ("mnf model int", lambda: sg.min_normal_force(1, 0.5, 0.2, 0.1, 3.0, 3), TypeError, "model"),
+    (
+        "mnf n=0",
+        lambda: sg.min_normal_force(1, 0.5, 0.2, 0.1, 3.0, n_points=0),
+        ValueError,
+        "n_points",
+    ),
+    (
+        "mnf n float",
+        lambda: sg.min_normal_force(1, 0.5, 0.2, 0.1, 3.0, n_points=3.0),
+        TypeError,
+        "n_points",
+    ),
+    (
+        "mnf R array",
+        lambda: sg.min_normal_force(1, 0.5, 0.2, 0.1, [3.0, 3.0]),
+        ValueError,
+        "radius",
+    ),
+    (
+        "mnf broadcast",
+        lambda: sg.min_normal_force([1, 2], [0.5, 0.3, 0.2], 0.2, 0.1, 3.0),
+        ValueError,
+        "broadcast",
+    ),
+    (
+        "mnf load NaN",
+        lambda: sg.min_normal_force(1, 0.5, 0.2, 0.1, 3.0, load_angle=NAN),
+        ValueError,
+        "load_angle",
+    ),
+    ("mnf W str", lambda: sg.min_normal_force("1", 0.5, 0.2, 0.1, 3.0), TypeError, "weight"),
+    ("slip N NaN", lambda: sg.slip_angle(1, 0.5, NAN, 0.1, 3.0), ValueError, "normal_force"),
+    ("slip N=0", lambda: sg.slip_angle(1, 0.5, 0.0, 0.1, 3.0), ValueError, "normal_force"),
+    ("slip cannot hold", lambda: sg.slip_angle(1, 0.5, 0.01, 0.1, 3.0), ValueError, "cannot hold"),
+    (
+        "slip on_fail",
+        lambda: sg.slip_angle(1, 0.5, 1.0, 0.1, 3.0, on_fail="x"),
+        ValueError,
+        "on_fail",
+    ),
+    ("forces W NaN", lambda: sg.contact_forces(NAN, 0.5, 0.2, 0.1, 3.0), ValueError, "weight"),
+    ("forces W array", lambda: sg.contact_forces([1, 2], 0.5, 0.2, 0.1, 3.0), ValueError, "weight"),
+    (
+        "forces n=0",
+        lambda: sg.contact_forces(1, 0.5, 0.2, 0.1, 3.0, n_points=0),
+        ValueError,
+        "n_points",
+    ),
+    # the reference (a sample)
+    ("ref theta_max_centre", lambda: ref.theta_max_centre(-1.0), ValueError, "mu"),
+    ("ref theta_max_top R", lambda: ref.theta_max_top(0.5, 0.1, 0.0), ValueError, "radius"),
+    (
+        "ref theta_max_bottom s",
+        lambda: ref.theta_max_bottom(0.5, 100.0, 3.0),
+        ValueError,
+        "arc_length",
+    ),
+    ("ref hull NaN", lambda: ref.force_closure_hull(np.full((4, 3), NAN)), ValueError, "wrenches"),
+    ("ref hull str", lambda: ref.force_closure_hull([["a"] * 3]), TypeError, "wrenches"),
+    ("ref cone m=2", lambda: ref.cone_edges_3d([0, 0, 1.0], 0.5, 2), ValueError, "edges"),
+    ("ref tangent zero", lambda: ref.tangent_basis([0.0, 0.0, 0.0]), ValueError, "normal"),
+    ("ref patch depth", lambda: ref.contact_patch_2d(3, 1, 0.2, 2.5, 5), ValueError, "depth"),
+    ("ref patch n float", lambda: ref.contact_patch_2d(3, 1, 0.2, 0.3, 2.5), TypeError, "n_points"),
+    (
+        "ref hertz radius",
+        lambda: ref.hertz_contact_radius(-1.0, 1.0, 1.0),
+        ValueError,
+        "normal_force",
+    ),
+    ("ref incline", lambda: ref.experiment.mu_from_incline(2.0), ValueError, "angle"),
+    (
+        "ref grasp_map",
+        lambda: ref.grasp_map(np.eye(3)[None], np.zeros((1, 3)), "x"),
+        ValueError,
+        "model",
+    ),
+]
+
+
+@pytest.mark.parametrize(("label", "f", "exc", "match"), CASES, ids=[c[0] for c in CASES])
+def test_bad_input_is_a_clear_error(label, f, exc, match):
+    with pytest.raises(exc, match=match):
+        call(f)
+
+
+def test_every_public_callable_is_covered():
+    covered = " ".join(c[0] for c in CASES)
+    short = {
+        "force_closure": "fc",
+        "epsilon_quality": "eps",
+        "closure_margin": "margin",
+        "force_closure_batch": "fc batch",
+        "epsilon_quality_batch": "eps batch",
+        "closure_margin_batch": "margin batch",
+        "nguyen_two_contacts": "nguyen",
+        "contact_patch_2d": "patch",
+        "contact_patch_arc": "arc",
+        "contact_patch_sphere": "sphere",
+        "contact_patch_cylinder": "cylinder",
+        "cylinder_patch_extent": "extent",
+        "cone_edges": "cone",
+        "tangent_basis": "tangent",
+        "contact_wrenches": "cw",
+        "set_of_cones_wrenches": "soc",
+        "grasp_wrenches_2d": "g2d",
+        "grasp_wrenches_3d": "g3d",
+        "theta_max_closed_form": "cf",
+        "sweep": "sweep",
+        "theta_max": "tm",
+        "min_normal_force": "mnf",
+        "slip_angle": "slip",
+        "contact_forces": "forces",
+    }
+    public = [
+        n
+        for n in sg.__all__
+        if callable(getattr(sg, n)) and not isinstance(getattr(sg, n), type) and n != "reference"
+    ]
+    missing = [n for n in public if n not in short or short[n] not in covered]
+    assert not missing, f"public callables without an error case: {missing}"
+
+
+# --- absurd sizes are refused before anything is allocated
+
+
+@pytest.mark.parametrize(
+    "f",
+    [
+        lambda: sg.sweep(
+            np.linspace(0, 1, 10**4), np.linspace(0, 1, 10**4), np.linspace(0, 1, 10**5)
+        ),
+        lambda: sg.sweep([0.1, 0.2], [0.5] * 10**4, [0.1] * 10**4, max_bytes=10**6),
+        lambda: sg.theta_max(np.linspace(0, 1, 10**6), np.linspace(0, 1, 10**6)),
+    ],
+    ids=["sweep 9 TiB", "sweep over max_bytes", "theta_max 7 TiB"],
+)
+def test_oversized_grids_are_refused_up_front(f):
+    tracemalloc.start()
+    try:
+        with pytest.raises(GridTooLargeError, match="max_bytes"):
+            call(f)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 64 << 20, f"{peak} bytes allocated before refusing"
+
+
+def test_grid_too_large_is_a_value_error():
+    assert issubclass(GridTooLargeError, ValueError)
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_unordered_mu_and_s_axes_are_allowed_and_permute_the_result(model):
+    # Only θ must be increasing; μ and s may come in any order, with repeats (documented).
+    th = np.linspace(0.0, 1.5, 9)
+    mu, s = np.array([0.9, 0.2, 0.5, 0.5]), np.array([1.5, 0.0, 0.7, 0.0])
+    a = sg.sweep(th, mu, s, model=model, n_points=4).force_closure
+    i, j = np.argsort(mu, kind="stable"), np.argsort(s, kind="stable")
+    b = sg.sweep(th, mu[i], s[j], model=model, n_points=4).force_closure
+    np.testing.assert_array_equal(a[:, i][:, :, j], b)
+    assert a.any() and not a.all()
+
+
+# --- known bugs (xfail strict: the mark must go when the bug is fixed)
+
+
+@pytest.mark.parametrize("shape", ["sphere", "cylinder"])
+@bug(
+    "patch/spatial: depth = 2r is accepted (documented 0 < δ ≤ 2r) but the spatial patch has "
+    "NaN weights and area 0 (the planar patch falls back to uniform weights)"
+)
+def test_spatial_patch_at_full_depth_is_finite_or_refused(shape):
+    try:
+        if shape == "sphere":
+            p = call(lambda: sg.contact_patch_sphere(3.0, 1.0, 0.2, 2.0, 2, 4))
+        else:
+            p = call(lambda: sg.contact_patch_cylinder(3.0, 1.0, 0.2, 2.0, 3, 3))
+    except ValueError as exc:
+        assert "depth" in str(exc)
+        return
+    assert np.all(np.isfinite(p.weights)) and math.isclose(p.weights.sum(), 1.0)
+
+
+@bug(
+    "forces/equilibrium: min_normal_force is linear in W, but the set-of-cones models return "
+    "NaN for W > ~1e154 (the LP overflows) where W·N(1) is finite"
+)
+@pytest.mark.parametrize("model", ["set_of_cones", "set_of_cones_hertz", "set_of_cones_free"])
+def test_min_normal_force_is_linear_in_a_huge_weight(model):
+    w = 1e200
+    unit = sg.min_normal_force(1.0, 0.5, 0.2, 0.1, 3.0, model, n_points=5)
+    big = call(lambda: sg.min_normal_force(w, 0.5, 0.2, 0.1, 3.0, model, n_points=5))
+    assert math.isclose(big, w * unit, rel_tol=1e-6)
+
+
+@bug(
+    "forces/equilibrium: min_normal_force(1, mu=1e200, 0.2, 0.1, 3, 'set_of_cones') with the "
+    "default n_points=33 is inf ('nothing holds') although mu=1e160, mu=1e300 and any other "
+    "tried n_points give 0.0"
+)
+def test_min_normal_force_huge_mu_is_not_inf():
+    r = call(lambda: sg.min_normal_force(1.0, 1e200, 0.2, 0.1, 3.0, "set_of_cones", n_points=33))
+    assert math.isfinite(r)
+
+
+@bug(
+    "wrench/sweep: mu = 1e308 passes validation but R·mu overflows: grasp_wrenches_2d returns "
+    "-inf rows, and sweep/theta_max silently answer 'no force closure' (False / NaN) where "
+    "every smaller huge mu gives True / pi/2"
+)
+@pytest.mark.parametrize("what", ["wrenches", "sweep", "theta_max"])
+def test_huge_mu_is_refused_or_right(what):
+    mu = 1e308
+    try:
+        if what == "wrenches":
+            w = call(lambda: sg.grasp_wrenches_2d(0.1, mu, 0.1))
+            assert np.all(np.isfinite(w))
+        elif what == "sweep":
+            assert bool(
+                call(lambda: sg.sweep([0.1], [mu], [0.1], n_points=4)).force_closure[0, 0, 0]
+            )
+        else:
+            assert call(lambda: sg.theta_max([mu], [0.1], n_points=4))[0, 0] == pytest.approx(
+                math.pi / 2
+            )
+    except ValueError as exc:
+        assert "mu" in str(exc)
+
+
+@bug("patch: contact_patch_arc(1e308, 0, 1e308, 5) returns arc_length NaN (2πR overflows)")
+def test_arc_patch_at_huge_scale_is_finite_or_refused():
+    try:
+        p = call(lambda: sg.contact_patch_arc(1e308, 0.0, 1e308, 5))
+    except ValueError:
+        return
+    assert math.isfinite(p.arc_length)
+
+
+@bug("patch: contact_patch_cylinder(1e-300, 1e-300, 0, 1e-300) returns NaN points and area")
+def test_cylinder_patch_at_tiny_scale_is_finite_or_refused():
+    try:
+        p = call(lambda: sg.contact_patch_cylinder(1e-300, 1e-300, 0.0, 1e-300, 4, 5))
+    except ValueError:
+        return
+    assert np.all(np.isfinite(p.points)) and math.isfinite(p.area)
+
+
+@bug(
+    "closure: epsilon_quality is NaN for a finite wrench set in force closure when a row's "
+    "norm overflows (|(-1.49e308, 0, 1e308)| > DBL_MAX); force_closure and closure_margin "
+    "answer (True, 0.279) for the same set"
+)
+@pytest.mark.parametrize("batched", [False, True])
+def test_epsilon_quality_when_a_row_norm_overflows(batched):
+    w = np.array(
+        [
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [-1.49e308, 0.0, 1e308],
+            [1.0, 0.0, 0.0],
+            [0.0, 0.0, -1.0],
+        ]
+    )
+    assert sg.force_closure(w)
+    try:
+        eps = call(
+            lambda: sg.epsilon_quality_batch(w[None])[0] if batched else sg.epsilon_quality(w)
+        )
+    except ValueError as exc:
+        assert "wrenches" in str(exc)
+        return
+    assert math.isfinite(eps) and eps > 0.0
+
+
+@bug(
+    "closure/sweep: with the tolerance FC_TOL on the unit-scaled margin (≈ 1/(√2 μ) for one "
+    "cone per finger), theta_max('set_of_cones', s=0) falls short of atan μ (eq. 19) by about "
+    "2·FC_TOL·μ: 3e-6 rad at μ=1e3 (> tol=1e-6 promised), 0.02 rad at μ=1e7, and NaN ('not "
+    "even θ=0 holds') for μ > 7.1e8; force_closure of the 'centre' grasp is False there"
+)
+@pytest.mark.parametrize("mu", [1e4, 1e7, 1e9])
+def test_theta_max_for_large_mu(mu):
+    # s = 0: every patch point is the arc centre, so the set of cones is the centre model.
+    got = call(lambda: sg.theta_max([mu], [0.0], n_points=3, tol=1e-6))[0, 0]
+    assert math.atan(mu) - 1e-6 - 1e-12 <= got <= math.atan(mu)
+
+
+UNHELPFUL = [
+    ("theta_max tol str", lambda: sg.theta_max([0.5], [0.1], tol="x"), "tol"),
+    ("sweep max_bytes str", lambda: sg.sweep([0.1], [0.5], [0.1], max_bytes="big"), "max_bytes"),
+    ("sweep max_bytes 2^70", lambda: sg.sweep([0.1], [0.5], [0.1], max_bytes=2**70), "max_bytes"),
+    ("sweep progress int", lambda: sg.sweep([0.1], [0.5], [0.1], progress=3), "progress"),
+    ("sweep radius array", lambda: sg.sweep([0.1], [0.5], [0.1], radius=[3.0, 4.0]), "radius"),
+    ("closed form radius array", lambda: sg.theta_max_closed_form(0.5, 0.1, [3.0, 4.0]), "radius"),
+    (
+        "nguyen mu array",
+        lambda: sg.nguyen_two_contacts((0, 0), (1, 0), (1, 0), (-1, 0), [0.5, 0.5]),
+        "mu",
+    ),
+]
+
+
+@pytest.mark.parametrize(("label", "f", "name"), UNHELPFUL, ids=[u[0] for u in UNHELPFUL])
+@bug(
+    "sweep.py/_api.py/closure.py: the error is a bare Python/NumPy message that does not name "
+    'the argument (e.g. "could not convert string to float: \'x\'", "int too big to convert" '
+    'as OverflowError, "\'int\' object is not callable", "only 0-dimensional arrays can be '
+    'converted to Python scalars")'
+)
+def test_unhelpful_messages_name_the_argument(label, f, name):
+    with pytest.raises((ValueError, TypeError), match=name):
+        call(f)
+
+
+@bug("sweep.py: radius='3' (a string) is accepted by sweep/theta_max (float('3')), not a TypeError")
+@pytest.mark.parametrize("f", [sg.sweep, sg.theta_max], ids=["sweep", "theta_max"])
+def test_string_radius_is_refused(f):
+    args = ([0.1], [0.5], [0.1]) if f is sg.sweep else ([0.5], [0.1])
+    with pytest.raises(TypeError, match="radius"):
+        call(lambda: f(*args, radius="3", n_points=4))
+
+
+@bug(
+    "softgrasp-py errors.rs maps Error::TooLarge to a plain MemoryError: an over-cap patch size "
+    "(n_points=1e9 to min_normal_force/contact_forces, rings×sectors or n_angle×n_axial > 2^20) "
+    "is not a ValueError, while contact_patch_2d(n_points > 2^20) is (suggest a class deriving "
+    "from both, like sweep.GridTooLargeError)"
+)
+@pytest.mark.parametrize(
+    "f",
+    [
+        lambda: sg.min_normal_force(1.0, 0.5, 0.2, 0.1, 3.0, "set_of_cones", n_points=10**9),
+        lambda: sg.contact_forces(1.0, 0.5, 0.2, 0.1, 3.0, "set_of_cones", n_points=10**9),
+        lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, 2**19, 2**19),
+        lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, 2**11, 2**11),
+    ],
+    ids=["mnf", "forces", "sphere", "cylinder"],
+)
+def test_over_cap_patch_size_is_a_value_error(f):
+    with pytest.raises(ValueError, match=r"too large|n_points|rings|n_angle"):
+        call(f)
+
+
+@bug(
+    "wrench.py _torque_scale: contact_wrenches([[1e200, 1e200]], [[-1, 0]], 0.5) says 'points "
+    "and centre must be finite (got NaN or inf)' for finite input (|p|² overflows in the default "
+    "torque scale); with torque_scale=1.0 the same call succeeds"
+)
+def test_default_torque_scale_of_far_points():
+    try:
+        w = call(lambda: sg.contact_wrenches([[1e200, 1e200]], [[-1.0, 0.0]], 0.5))
+    except ValueError as exc:
+        assert "NaN or inf" not in str(exc), str(exc)
+        return
+    assert np.all(np.isfinite(w))
+
+
+@bug(
+    "softgrasp-core error messages format f64 with Display: an extreme value prints as a "
+    "300-digit decimal (contact_patch_2d(1e308, 1e308, 0.2, 1e308, 5): a 378-character message)"
+)
+def test_kernel_messages_stay_short_for_extreme_values():
+    with pytest.raises(ValueError) as info:
+        call(lambda: sg.contact_patch_2d(1e308, 1e308, 0.2, 1e308, 5))
+    assert len(str(info.value)) < 200, str(info.value)
+
+
+@bug(
+    "softgrasp-py: compiled tangent_basis/nguyen_two_contacts do not validate: "
+    "_core.tangent_basis((nan,0,0)) returns NaNs, _core.tangent_basis((0,0,0)) returns "
+    "((1,0,0),(0,0,0)), _core.nguyen_two_contacts with a zero or NaN normal returns False"
+)
+@pytest.mark.parametrize(
+    "f",
+    [
+        lambda: _core.tangent_basis((NAN, 0.0, 0.0)),
+        lambda: _core.tangent_basis((0.0, 0.0, 0.0)),
+        lambda: _core.nguyen_two_contacts((0, 0), (0, 0), (1, 0), (-1, 0), 0.5),
+        lambda: _core.nguyen_two_contacts((0, 0), (NAN, 0), (1, 0), (-1, 0), 0.5),
+    ],
+    ids=["tangent NaN", "tangent zero", "nguyen zero normal", "nguyen NaN normal"],
+)
+def test_compiled_functions_validate_normals(f):
+    with pytest.raises(ValueError, match=r"normal|n1"):
+        call(f)
+
+
+@bug("softgrasp-py: a negative count to a compiled function is an OverflowError, not ValueError")
+def test_compiled_negative_count_is_a_value_error():
+    with pytest.raises(ValueError, match="n_points"):
+        call(lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, -1))
+
+
+# --- hypothesis: random garbage floats never panic, and results have the promised type
+
+GARBAGE = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True, allow_subnormal=True),
+    st.sampled_from(
+        [0.0, -0.0, 1e308, -1e308, 5e-324, -5e-324, 2.2250738585072014e-308, 1.0, 0.5, 3.0]
+    ),
+)
+FAST = settings(
+    max_examples=300, deadline=None, database=None, suppress_health_check=list(HealthCheck)
+)
+
+
+def moderate(*xs: float) -> bool:
+    """All values zero or of magnitude in [1e-100, 1e100]: outside, known overflow bugs apply."""
+    return all(x == 0.0 or 1e-100 <= abs(x) <= 1e100 for x in xs)
+
+
+def attempt(f):
+    """``f()``, or None if it raised ValueError/TypeError; a panic or anything else fails."""
+    try:
+        return call(f)
+    except (ValueError, TypeError):
+        return None
+
+
+@FAST
+@given(st.integers(1, 8), st.sampled_from([3, 6]), st.data())
+def test_closure_on_garbage(m, d, data):
+    w = np.array(data.draw(st.lists(GARBAGE, min_size=m * d, max_size=m * d))).reshape(m, d)
+    fc = attempt(lambda: sg.force_closure(w))
+    eps = attempt(lambda: sg.epsilon_quality(w))
+    cm = attempt(lambda: sg.closure_margin(w))
+    finite = bool(np.all(np.isfinite(w)))
+    assert (fc is None) == (eps is None) == (cm is None) == (not finite)
+    if fc is None:
+        return
+    assert type(fc) is bool and type(eps) is float and type(cm) is float
+    assert 0.0 <= cm <= 1.0 + 1e-12
+    if np.all(np.abs(w) < 1e300):  # beyond: test_epsilon_quality_when_a_row_norm_overflows
+        assert math.isfinite(eps) and eps >= 0.0
+    if not fc:
+        assert eps == 0.0
+    if abs(cm - sg.FC_TOL) > 1e-12:
+        assert fc == (cm > sg.FC_TOL)
+    batch = np.stack([w, w])
+    np.testing.assert_array_equal(sg.force_closure_batch(batch), [fc, fc])
+    np.testing.assert_array_equal(sg.epsilon_quality_batch(batch), [eps, eps])  # NaN == NaN here
+
+
+@FAST
+@given(
+    GARBAGE,
+    GARBAGE,
+    GARBAGE,
+    GARBAGE,
+    st.integers(-2, 12),
+    st.sampled_from(sg.patch.PATCH_PROFILES),
+)
+def test_contact_patch_2d_on_garbage(big_r, small_r, theta, depth, n, profile):
+    p = attempt(lambda: sg.contact_patch_2d(big_r, small_r, theta, depth, n, profile))
+    if p is None:
+        return
+    assert isinstance(p, sg.PlanarPatch)
+    assert p.points.shape == p.normals.shape == (n, 2) and p.weights.shape == (n,)
+    if moderate(big_r, small_r, theta, depth):
+        for a in (p.points, p.normals, p.weights):
+            assert np.all(np.isfinite(a))
+        assert math.isfinite(p.arc_length) and p.arc_length >= 0.0
+        assert np.all(p.weights >= 0.0) and math.isclose(p.weights.sum(), 1.0, rel_tol=1e-9)
+
+
+@FAST
+@given(GARBAGE, GARBAGE, st.sampled_from(MODELS), st.floats(0.0, 1.6))
+def test_theta_max_and_sweep_on_garbage(mu, s, model, theta):
+    r = attempt(lambda: sg.theta_max([mu], [s], 3.0, model, tol=1e-3, n_points=3))
+    if r is not None:
+        assert r.shape == (1, 1) and r.dtype == np.float64
+        if model != "set_of_cones":
+            assert np.isfinite(r).all()
+        elif 1e-6 < mu < 1e8 and moderate(s):
+            # NaN means "not even θ = 0 holds": that needs μ = 0 (documented) or μ below the
+            # closure tolerance; μ > 7e8 is a known bug (test_theta_max_for_large_mu).
+            assert np.isfinite(r).all()
+    f = attempt(lambda: sg.sweep([0.0, min(theta, math.pi / 2)], [mu], [s], 3.0, model, n_points=3))
+    if f is not None:
+        assert f.force_closure.shape == (2, 1, 1) and f.force_closure.dtype == np.bool_
+
+
+@FAST
+@given(
+    GARBAGE,
+    GARBAGE,
+    GARBAGE,
+    GARBAGE,
+    GARBAGE,
+    st.sampled_from(sg.forces.FORCE_MODELS),
+    st.integers(-1, 9),
+)
+def test_min_normal_force_on_garbage(weight, mu, theta, s, radius, model, n):
+    r = attempt(lambda: sg.min_normal_force(weight, mu, theta, s, radius, model, n_points=n))
+    if r is None:
+        return
+    assert type(r) is float and not r < 0.0
+    if moderate(weight, mu, theta, s, radius) and (weight == 0 or abs(weight / radius) < 1e100):
+        assert not math.isnan(r), "NaN squeeze force (documented: a number, or inf)"
