@@ -152,3 +152,31 @@ fn spatial_rank_five_is_not_force_closure() {
     // Hull vertices ±2e_j (j < 5), ±e_6: facets x·(±½, …, ±½, ±1) = 1 at distance 2/3.
     assert!((epsilon_spatial(&w) - 2.0 / 3.0).abs() < 1e-12);
 }
+
+#[test]
+fn large_sets_use_the_unpacked_ridge_path_correctly() {
+    // 5000 small interior wrenches first, then the cross-polytope ±e_j (indices > 4096): the
+    // hull, hence ε = 1/√6, is the cross-polytope's.
+    let mut w: Vec<Vector6<f64>> = (0..5000)
+        .map(|k| {
+            let t = f64::from(k);
+            Vector6::new(
+                t.sin(),
+                (1.3 * t).cos(),
+                (0.7 * t).sin(),
+                (2.1 * t).cos(),
+                (0.3 * t).sin(),
+                t.cos(),
+            ) * 0.01
+        })
+        .collect();
+    for j in 0..6 {
+        for s in [-1.0, 1.0] {
+            let mut v = Vector6::zeros();
+            v[j] = s;
+            w.push(v);
+        }
+    }
+    assert!(force_closure_spatial(&w));
+    assert!((epsilon_spatial(&w) - 1.0 / 6f64.sqrt()).abs() < 1e-12);
+}

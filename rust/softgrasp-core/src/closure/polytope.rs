@@ -23,6 +23,7 @@ pub(crate) struct Facet<const D: usize> {
 pub(crate) struct Polytope<const D: usize> {
     pub facets: Vec<Facet<D>>,
     ridges: Vec<[u32; D]>,
+    keys: Vec<u64>,
     interior: SVector<f64, D>,
     /// Length scale of the points (the degeneracy thresholds are relative to it).
     unit: f64,
@@ -33,6 +34,7 @@ impl<const D: usize> Default for Polytope<D> {
         Self {
             facets: Vec::new(),
             ridges: Vec::new(),
+            keys: Vec::new(),
             interior: SVector::zeros(),
             unit: 1.0,
         }
@@ -123,10 +125,56 @@ impl<const D: usize> Polytope<D> {
         if self.ridges.is_empty() {
             return Err(Degenerate);
         }
+        // Sort the ridges to pair them up: as packed u64 keys when the indices fit (fast),
+        // else as arrays. A ridge seen once is on the horizon; twice, inside the visible region.
+        let bits = (64 / (D - 1)).min(32);
+        let packable = bits >= 32 || pts.len() < (1usize << bits);
+        let mut horizon = 0;
+        if packable {
+            self.keys.clear();
+            for r in &self.ridges {
+                self.keys.push(
+                    r[..D - 1]
+                        .iter()
+                        .fold(0u64, |k, &v| (k << bits) | u64::from(v)),
+                );
+            }
+            self.keys.sort_unstable();
+            let mask = if bits >= 64 {
+                u64::MAX
+            } else {
+                (1u64 << bits) - 1
+            };
+            let n = self.keys.len();
+            let mut start = 0;
+            while start < n {
+                let mut end = start + 1;
+                while end < n && self.keys[end] == self.keys[start] {
+                    end += 1;
+                }
+                match end - start {
+                    1 => {
+                        let mut key = self.keys[start];
+                        let mut verts = [p; D];
+                        for j in (0..D - 1).rev() {
+                            verts[j] = (key & mask) as u32;
+                            key >>= bits;
+                        }
+                        verts.sort_unstable();
+                        let f = self.make_facet(pts, verts)?;
+                        self.facets.push(f);
+                        horizon += 1;
+                    }
+                    2 => {}
+                    _ => return Err(Degenerate),
+                }
+                start = end;
+            }
+            return if horizon < D { Err(Degenerate) } else { Ok(()) };
+        }
         self.ridges.sort_unstable();
         let mut start = 0;
         let n = self.ridges.len();
-        let mut horizon = 0;
         while start < n {
             let mut end = start + 1;
             while end < n && self.ridges[end] == self.ridges[start] {
