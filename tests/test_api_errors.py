@@ -442,6 +442,28 @@ def test_unordered_mu_and_s_axes_are_allowed_and_permute_the_result(model):
     assert a.any() and not a.all()
 
 
+@pytest.mark.parametrize(
+    "layout",
+    [
+        lambda a: a.astype(">f8"),
+        lambda a: np.repeat(a, 2, axis=0)[::2],
+        np.asfortranarray,
+        lambda a: a.astype(np.float32).astype(np.float64),
+        lambda a: np.require(a, requirements="C").copy().view(np.ndarray),
+    ],
+    ids=["big-endian", "strided", "fortran", "via float32", "plain copy"],
+)
+def test_memory_layouts_give_the_same_answers(layout):
+    w = layout(W2)
+    assert sg.force_closure(w) == sg.force_closure(W2)
+    assert sg.epsilon_quality(w) == pytest.approx(sg.epsilon_quality(W2), rel=1e-6)
+    np.testing.assert_array_equal(sg.force_closure_batch(np.stack([w, w])), [True, True])
+    ro = np.array(w)
+    ro.flags.writeable = False
+    assert sg.closure_margin(ro) == pytest.approx(sg.closure_margin(W2), rel=1e-6)
+    assert sg.sweep(layout(np.array([[0.1, 0.2]]))[0], [0.5], [0.1]).force_closure.all()
+
+
 # --- known bugs (xfail strict: the mark must go when the bug is fixed)
 
 
@@ -506,6 +528,25 @@ def test_huge_mu_is_refused_or_right(what):
             )
     except ValueError as exc:
         assert "mu" in str(exc)
+
+
+@bug(
+    "patch (kernel and reference.arc_half_angle): cos β = (R² + d² − r²)/(2Rd) cancels for "
+    "shallow depths: contact_patch_2d(3, 1, 0.2, δ=1e-15) is accepted but returns s = 0 (true "
+    "7.7e-8), δ=1e-12 is off by 2.7e-4 relative; 1 − cos β = δ(2r − δ)/(2Rd) is exact"
+)
+@pytest.mark.parametrize("depth", [1e-15, 1e-12])
+def test_shallow_patch_arc_length(depth):
+    big_r, small_r = 3.0, 1.0
+    d = big_r + small_r - depth
+    one_minus_cos = depth * (2.0 * small_r - depth) / (2.0 * big_r * d)
+    exact = 2.0 * big_r * 2.0 * math.asin(math.sqrt(one_minus_cos / 2.0))
+    try:
+        p = call(lambda: sg.contact_patch_2d(big_r, small_r, 0.2, depth, 3))
+    except ValueError as exc:
+        assert "depth" in str(exc)
+        return
+    assert p.arc_length == pytest.approx(exact, rel=1e-6)
 
 
 @bug("patch: contact_patch_arc(1e308, 0, 1e308, 5) returns arc_length NaN (2πR overflows)")
