@@ -15,7 +15,6 @@ def theta_max_closed_form(
     model: str,
     asymmetric: bool = False,
 ) -> NDArray[np.float64]: ...
-
 def sweep_into(
     out: NDArray[np.bool_],
     theta: NDArray[np.float64],
