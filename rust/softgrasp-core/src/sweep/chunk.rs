@@ -17,8 +17,11 @@ use crate::error::{Error, Result};
 use super::grid::Grid;
 use super::model::SweepModel;
 
-/// Target work of one tile, in nanoseconds (about 0.2 ms).
-pub const TILE_WORK_NS: f64 = 2.0e5;
+/// Target work of one tile, in nanoseconds (about 2 ms: enough μ values per tile that a
+/// set-of-cones patch, built once per `(θ, s)` and tile, is reused across many of them).
+pub const TILE_WORK_NS: f64 = 2.0e6;
+/// Upper bound on the cells of one tile (64 Ki), so that a chunk holds many tiles.
+pub const MAX_TILE_CELLS: usize = 1 << 16;
 /// Target work of one chunk per thread, in nanoseconds (about 40 ms), so that progress
 /// callbacks and Ctrl-C are served many times a second.
 pub const CHUNK_WORK_NS: f64 = 4.0e7;
@@ -62,7 +65,7 @@ impl Plan {
     pub fn new(grid: &Grid, cell_cost_ns: f64, n_threads: usize) -> Self {
         let cost = cell_cost_ns.max(1e-3);
         let [nt, nm, ns] = grid.shape();
-        let tile_cells = (TILE_WORK_NS / cost).max(1.0) as usize;
+        let tile_cells = (TILE_WORK_NS / cost).clamp(1.0, MAX_TILE_CELLS as f64) as usize;
         let mu_block = (tile_cells / ns.max(1)).clamp(1, nm.max(1));
         let blocks_per_theta = nm.div_ceil(mu_block);
         let tile_cost = cost * (mu_block * ns) as f64;
@@ -229,11 +232,14 @@ mod tests {
         let g = grid(100, 2000, 2000);
         let plan = Plan::new(&g, 0.5, 2);
         let max = plan.chunks().map(|c| c.cells.len()).max().unwrap();
-        assert!(
-            max as f64 * 0.5 <= 2.0 * CHUNK_WORK_NS + 0.5 * 2.0 * TILE_WORK_NS,
-            "{max}"
-        );
+        assert!(max <= MAX_CHUNK_CELLS, "{max}");
         assert!(plan.chunks().count() > 1);
+        // Rigorous cells: tiles of many μ values, chunks of many tiles.
+        let g = grid(91, 146, 101);
+        let plan = Plan::new(&g, 630.0, 2);
+        assert!(plan.mu_block() >= 20, "{}", plan.mu_block());
+        let c = plan.chunks().next().unwrap();
+        assert!(c.tiles.len() >= 8, "{:?}", c.tiles);
     }
 
     #[test]
