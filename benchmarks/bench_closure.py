@@ -166,16 +166,25 @@ def main(argv: Sequence[str] | None = None) -> int:
 
         scale = max(1, 512 // batch.shape[1])
         loop_k = max(1, 20 * scale)
-        big = np.concatenate([batch] * 16)
+
+        def batched(f: Callable[[np.ndarray], object], b: np.ndarray = batch, k: int = 16):
+            """k calls on the same 64 sets (kept in cache, as for the other methods)."""
+
+            def run() -> None:
+                for _ in range(k):
+                    f(b)
+
+            return run, k * len(b)
+
         # Interleaved: every repetition times every method once, so that the machine's noise
         # hits all of them alike; the figure per method is the median over repetitions.
         timers = {
             "kern": per_set(sg.force_closure, sets, loop_k),
-            "batch": (lambda b=big: sg.force_closure_batch(b), len(big)),
+            "batch": batched(sg.force_closure_batch),
             "qhull": per_set(qhull_fc, sets, 2),
             "highs": per_set(highs_fc, sets[:16], 1),
             "e_kern": per_set(sg.epsilon_quality, sets, max(1, loop_k // 2)),
-            "e_batch": (lambda b=big: sg.epsilon_quality_batch(b), len(big)),
+            "e_batch": batched(sg.epsilon_quality_batch),
             "e_qhull": per_set(qhull_eps, sets, 2),
         }
         samples: dict[str, list[float]] = {k: [] for k in timers}

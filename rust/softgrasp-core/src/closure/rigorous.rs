@@ -37,6 +37,9 @@ const DEPTH_TOL: f64 = 1e-13;
 /// those sets are decided on the unit directions only.
 const WELL_SCALED: f64 = 1e-6;
 
+/// Batches smaller than this many values run on the calling thread.
+const PARALLEL_MIN_VALUES: usize = 1 << 17;
+
 thread_local! {
     static WS3: RefCell<Workspace<3>> = RefCell::default();
     static WS6: RefCell<Workspace<6>> = RefCell::default();
@@ -451,7 +454,12 @@ pub fn closure_query_batch(
             "each wrench set is empty (need at least one row)",
         ));
     }
-    check_wrench_array(flat, dim)?;
+    // Shape first; finiteness is checked per set right before it is used (one pass over
+    // memory instead of two), and the first bad set (lowest index) is reported.
+    if out.is_empty() {
+        return Ok(());
+    }
+    check_wrench_array(&flat[..flat.len().min(dim)], dim)?;
     let per = rows * dim;
     if flat.len() != per * out.len() {
         return Err(Error::invalid(
@@ -463,20 +471,44 @@ pub fn closure_query_batch(
             ),
         ));
     }
-    let eval = |(set, o): (&[f64], &mut f64)| {
+    let first_bad = std::sync::atomic::AtomicUsize::new(usize::MAX);
+    let eval = |(k, (set, o)): (usize, (&[f64], &mut f64))| {
+        if !set.iter().fold(true, |acc, v| acc & v.is_finite()) {
+            first_bad.fetch_min(k, std::sync::atomic::Ordering::Relaxed);
+            *o = f64::NAN;
+            return;
+        }
         *o = if dim == 3 {
             with3(|ws| query_generic(ws, set, q))
         } else {
             with6(|ws| query_generic(ws, set, q))
         };
     };
-    if out.len() < 64 {
-        flat.chunks_exact(per).zip(out.iter_mut()).for_each(eval);
+    // Threads only pay off for big batches (waking a worker costs tens of µs on a busy box).
+    if rayon::current_num_threads() == 1 || flat.len() < PARALLEL_MIN_VALUES {
+        flat.chunks_exact(per)
+            .zip(out.iter_mut())
+            .enumerate()
+            .for_each(eval);
     } else {
         flat.par_chunks_exact(per)
             .zip(out.par_iter_mut())
+            .enumerate()
             .with_min_len(16)
             .for_each(eval);
+    }
+    let bad = first_bad.into_inner();
+    if bad != usize::MAX {
+        let set = &flat[bad * per..(bad + 1) * per];
+        let i = set.iter().position(|v| !v.is_finite()).unwrap_or(0);
+        return Err(Error::invalid(
+            "wrenches",
+            format!(
+                "must be finite, got {} in set {bad}, row {}",
+                set[i],
+                i / dim
+            ),
+        ));
     }
     Ok(())
 }
