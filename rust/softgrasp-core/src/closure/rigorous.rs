@@ -473,16 +473,16 @@ pub fn closure_query_batch(
     }
     let first_bad = std::sync::atomic::AtomicUsize::new(usize::MAX);
     let eval = |(k, (set, o)): (usize, (&[f64], &mut f64))| {
-        if !set.iter().fold(true, |acc, v| acc & v.is_finite()) {
-            first_bad.fetch_min(k, std::sync::atomic::Ordering::Relaxed);
-            *o = f64::NAN;
-            return;
-        }
         *o = if dim == 3 {
             with3(|ws| query_generic(ws, set, q))
         } else {
             with6(|ws| query_generic(ws, set, q))
         };
+        // A non-finite entry always gives 0 (never FC), so only zeros need the check.
+        if *o == 0.0 && !set.iter().fold(true, |acc, v| acc & v.is_finite()) {
+            first_bad.fetch_min(k, std::sync::atomic::Ordering::Relaxed);
+            *o = f64::NAN;
+        }
     };
     // Threads only pay off for big batches (waking a worker costs tens of µs on a busy box).
     if rayon::current_num_threads() == 1 || flat.len() < PARALLEL_MIN_VALUES {
