@@ -468,10 +468,6 @@ def test_memory_layouts_give_the_same_answers(layout):
 
 
 @pytest.mark.parametrize("shape", ["sphere", "cylinder"])
-@bug(
-    "patch/spatial: depth = 2r is accepted (documented 0 < δ ≤ 2r) but the spatial patch has "
-    "NaN weights and area 0 (the planar patch falls back to uniform weights)"
-)
 def test_spatial_patch_at_full_depth_is_finite_or_refused(shape):
     try:
         if shape == "sphere":
@@ -484,10 +480,6 @@ def test_spatial_patch_at_full_depth_is_finite_or_refused(shape):
     assert np.all(np.isfinite(p.weights)) and math.isclose(p.weights.sum(), 1.0)
 
 
-@bug(
-    "forces/equilibrium: min_normal_force is linear in W, but the set-of-cones models return "
-    "NaN for W > ~1e154 (the LP overflows) where W·N(1) is finite"
-)
 @pytest.mark.parametrize("model", ["set_of_cones", "set_of_cones_hertz", "set_of_cones_free"])
 def test_min_normal_force_is_linear_in_a_huge_weight(model):
     w = 1e200
@@ -496,22 +488,25 @@ def test_min_normal_force_is_linear_in_a_huge_weight(model):
     assert math.isclose(big, w * unit, rel_tol=1e-6)
 
 
-@bug(
-    "forces/equilibrium: min_normal_force(1, mu=1e200, 0.2, 0.1, 3, 'set_of_cones') with the "
-    "default n_points=33 is inf ('nothing holds') although mu=1e160, mu=1e300 and any other "
-    "tried n_points give 0.0"
-)
 def test_min_normal_force_huge_mu_is_not_inf():
     r = call(lambda: sg.min_normal_force(1.0, 1e200, 0.2, 0.1, 3.0, "set_of_cones", n_points=33))
     assert math.isfinite(r)
 
 
-@bug(
-    "wrench/sweep: mu = 1e308 passes validation but R·mu overflows: grasp_wrenches_2d returns "
-    "-inf rows, and sweep/theta_max silently answer 'no force closure' (False / NaN) where "
-    "every smaller huge mu gives True / pi/2"
+HUGE_MU_BUG = bug(
+    "sweep: mu = 1e308 passes validation but R·mu overflows: sweep/theta_max silently answer "
+    "'no force closure' (False / NaN) where every smaller huge mu gives True / pi/2"
 )
-@pytest.mark.parametrize("what", ["wrenches", "sweep", "theta_max"])
+
+
+@pytest.mark.parametrize(
+    "what",
+    [
+        "wrenches",
+        pytest.param("sweep", marks=HUGE_MU_BUG),
+        pytest.param("theta_max", marks=HUGE_MU_BUG),
+    ],
+)
 def test_huge_mu_is_refused_or_right(what):
     mu = 1e308
     try:
@@ -530,11 +525,6 @@ def test_huge_mu_is_refused_or_right(what):
         assert "mu" in str(exc)
 
 
-@bug(
-    "patch (kernel and reference.arc_half_angle): cos β = (R² + d² − r²)/(2Rd) cancels for "
-    "shallow depths: contact_patch_2d(3, 1, 0.2, δ=1e-15) is accepted but returns s = 0 (true "
-    "7.7e-8), δ=1e-12 is off by 2.7e-4 relative; 1 − cos β = δ(2r − δ)/(2Rd) is exact"
-)
 @pytest.mark.parametrize("depth", [1e-15, 1e-12])
 def test_shallow_patch_arc_length(depth):
     big_r, small_r = 3.0, 1.0
@@ -549,7 +539,6 @@ def test_shallow_patch_arc_length(depth):
     assert p.arc_length == pytest.approx(exact, rel=1e-6)
 
 
-@bug("patch: contact_patch_arc(1e308, 0, 1e308, 5) returns arc_length NaN (2πR overflows)")
 def test_arc_patch_at_huge_scale_is_finite_or_refused():
     try:
         p = call(lambda: sg.contact_patch_arc(1e308, 0.0, 1e308, 5))
@@ -558,7 +547,6 @@ def test_arc_patch_at_huge_scale_is_finite_or_refused():
     assert math.isfinite(p.arc_length)
 
 
-@bug("patch: contact_patch_cylinder(1e-300, 1e-300, 0, 1e-300) returns NaN points and area")
 def test_cylinder_patch_at_tiny_scale_is_finite_or_refused():
     try:
         p = call(lambda: sg.contact_patch_cylinder(1e-300, 1e-300, 0.0, 1e-300, 4, 5))
@@ -613,7 +601,6 @@ UNHELPFUL = [
     ("sweep max_bytes 2^70", lambda: sg.sweep([0.1], [0.5], [0.1], max_bytes=2**70), "max_bytes"),
     ("sweep progress int", lambda: sg.sweep([0.1], [0.5], [0.1], progress=3), "progress"),
     ("sweep radius array", lambda: sg.sweep([0.1], [0.5], [0.1], radius=[3.0, 4.0]), "radius"),
-    ("closed form radius array", lambda: sg.theta_max_closed_form(0.5, 0.1, [3.0, 4.0]), "radius"),
     (
         "nguyen mu array",
         lambda: sg.nguyen_two_contacts((0, 0), (1, 0), (1, 0), (-1, 0), [0.5, 0.5]),
@@ -624,7 +611,7 @@ UNHELPFUL = [
 
 @pytest.mark.parametrize(("label", "f", "name"), UNHELPFUL, ids=[u[0] for u in UNHELPFUL])
 @bug(
-    "sweep.py/_api.py/closure.py: the error is a bare Python/NumPy message that does not name "
+    "sweep.py/closure.py: the error is a bare Python/NumPy message that does not name "
     'the argument (e.g. "could not convert string to float: \'x\'", "int too big to convert" '
     'as OverflowError, "\'int\' object is not callable", "only 0-dimensional arrays can be '
     'converted to Python scalars")'
@@ -632,6 +619,13 @@ UNHELPFUL = [
 def test_unhelpful_messages_name_the_argument(label, f, name):
     with pytest.raises((ValueError, TypeError), match=name):
         call(f)
+
+
+def test_closed_form_radius_must_be_a_single_number():
+    with pytest.raises(ValueError, match="radius must be a single number"):
+        call(lambda: sg.theta_max_closed_form(0.5, 0.1, [3.0, 4.0]))
+    with pytest.raises(TypeError, match="radius"):
+        call(lambda: sg.theta_max_closed_form(0.5, 0.1, "3"))
 
 
 @bug("sweep.py: radius='3' (a string) is accepted by sweep/theta_max (float('3')), not a TypeError")
@@ -642,12 +636,6 @@ def test_string_radius_is_refused(f):
         call(lambda: f(*args, radius="3", n_points=4))
 
 
-@bug(
-    "softgrasp-py errors.rs maps Error::TooLarge to a plain MemoryError: an over-cap patch size "
-    "(n_points=1e9 to min_normal_force/contact_forces, rings×sectors or n_angle×n_axial > 2^20) "
-    "is not a ValueError, while contact_patch_2d(n_points > 2^20) is (suggest a class deriving "
-    "from both, like sweep.GridTooLargeError)"
-)
 @pytest.mark.parametrize(
     "f",
     [
@@ -663,11 +651,6 @@ def test_over_cap_patch_size_is_a_value_error(f):
         call(f)
 
 
-@bug(
-    "wrench.py _torque_scale: contact_wrenches([[1e200, 1e200]], [[-1, 0]], 0.5) says 'points "
-    "and centre must be finite (got NaN or inf)' for finite input (|p|² overflows in the default "
-    "torque scale); with torque_scale=1.0 the same call succeeds"
-)
 def test_default_torque_scale_of_far_points():
     try:
         w = call(lambda: sg.contact_wrenches([[1e200, 1e200]], [[-1.0, 0.0]], 0.5))
@@ -677,28 +660,31 @@ def test_default_torque_scale_of_far_points():
     assert np.all(np.isfinite(w))
 
 
-@bug(
-    "softgrasp-core error messages format f64 with Display: an extreme value prints as a "
-    "300-digit decimal (contact_patch_2d(1e308, 1e308, 0.2, 1e308, 5): a 378-character message)"
-)
 def test_kernel_messages_stay_short_for_extreme_values():
     with pytest.raises(ValueError) as info:
         call(lambda: sg.contact_patch_2d(1e308, 1e308, 0.2, 1e308, 5))
     assert len(str(info.value)) < 200, str(info.value)
 
 
-@bug(
-    "softgrasp-py: compiled tangent_basis/nguyen_two_contacts do not validate: "
-    "_core.tangent_basis((nan,0,0)) returns NaNs, _core.tangent_basis((0,0,0)) returns "
-    "((1,0,0),(0,0,0)), _core.nguyen_two_contacts with a zero or NaN normal returns False"
+NGUYEN_BUG = bug(
+    "softgrasp-py: compiled nguyen_two_contacts does not validate: _core.nguyen_two_contacts "
+    "with a zero or NaN normal returns False"
 )
+
+
 @pytest.mark.parametrize(
     "f",
     [
         lambda: _core.tangent_basis((NAN, 0.0, 0.0)),
         lambda: _core.tangent_basis((0.0, 0.0, 0.0)),
-        lambda: _core.nguyen_two_contacts((0, 0), (0, 0), (1, 0), (-1, 0), 0.5),
-        lambda: _core.nguyen_two_contacts((0, 0), (NAN, 0), (1, 0), (-1, 0), 0.5),
+        pytest.param(
+            lambda: _core.nguyen_two_contacts((0, 0), (0, 0), (1, 0), (-1, 0), 0.5),
+            marks=NGUYEN_BUG,
+        ),
+        pytest.param(
+            lambda: _core.nguyen_two_contacts((0, 0), (NAN, 0), (1, 0), (-1, 0), 0.5),
+            marks=NGUYEN_BUG,
+        ),
     ],
     ids=["tangent NaN", "tangent zero", "nguyen zero normal", "nguyen NaN normal"],
 )

@@ -259,3 +259,28 @@ def test_maps_equal_per_cell_calls_and_scale_with_weight():
     assert np.isnan(forces.slip_angle_map([0.1], [0.0], [100.0], R, "centre")).all()
     with pytest.raises(ValueError, match="theta"):
         forces.squeeze_force_map([], mu, s, R)
+
+
+@pytest.mark.parametrize("model", ["set_of_cones", "set_of_cones_hertz", "set_of_cones_free"])
+def test_huge_weights_scale_linearly(model):
+    # The LP is solved at unit load and scaled back: W = 1e200 used to give NaN (|W|² overflowed).
+    unit = forces.min_normal_force(1.0, 0.5, 0.2, 0.1, R, model, n_points=5)
+    big = forces.min_normal_force(1e200, 0.5, 0.2, 0.1, R, model, n_points=5)
+    assert big == pytest.approx(1e200 * unit, rel=1e-9)
+    c = forces.contact_forces(1e200, 0.5, 0.2, 0.1, R, model, n_points=5)
+    assert c is not None and c.min_squeeze == pytest.approx(big, rel=1e-9)
+    for a in (c.normal, c.tangential, c.forces, c.squeeze):
+        assert np.all(np.isfinite(a))
+    # Equilibrium of the (scaled) point forces: they hold the weight W (eq. 28–30 frame).
+    total = c.forces.sum(axis=(0, 1))
+    assert total == pytest.approx([0.0, 1e200], rel=1e-9, abs=1e191)
+
+
+@pytest.mark.parametrize("n_points", [5, 33])
+def test_huge_friction_is_finite_and_never_needs_more_squeeze(n_points):
+    # More friction never needs more squeeze; mu = 1e200 used to answer inf ("nothing holds").
+    prev = math.inf
+    for mu in [1.0, 1e3, 1e6, 1e160, 1e200, 1e300]:
+        n = forces.min_normal_force(1.0, mu, 0.2, 0.1, R, "set_of_cones", n_points=n_points)
+        assert math.isfinite(n) and 0.0 <= n <= prev * (1 + 1e-9) + 1e-12, (mu, n)
+        prev = n

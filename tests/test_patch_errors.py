@@ -136,3 +136,37 @@ def test_too_many_samples_is_a_value_error():
         sg.contact_patch_arc(3.0, 0.0, 1.0, 10**12)
     with pytest.raises(ValueError, match="object_shape"):
         sg.grasp_wrenches_3d(0.1, 0.5, 0.2, object_shape="cube")
+
+
+def test_over_cap_patch_sizes_are_value_and_memory_errors():
+    # Error::TooLarge maps to TooLargeError(ValueError, MemoryError), naming the counts.
+    for f, name in [
+        (lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, 2**19, 2**19), "rings"),
+        (lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, 2**11, 2**11), "n_angle"),
+        (lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, 2**21, "uniform"), "n_points"),
+    ]:
+        with pytest.raises(ValueError, match=name) as info:
+            f()
+        assert isinstance(info.value, MemoryError) and "too large" in str(info.value)
+
+
+def test_kernel_messages_print_extreme_floats_short():
+    with pytest.raises(ValueError) as info:
+        _core.contact_patch_arc(3.0, 0.0, -1e300, 3, "uniform")
+    assert "-1e300" in str(info.value) and len(str(info.value)) < 120
+
+
+def test_patch_at_out_of_range_scales_is_finite_or_refused():
+    # 2πR overflows at R = 1e308, but s/R does not: the arc patch is finite.
+    p = sg.contact_patch_arc(1e308, 0.0, 1e308, 5, "winkler")
+    assert p.arc_length == 1e308 and np.all(np.isfinite(p.points))
+    assert math.isclose(p.weights.sum(), 1.0)
+    # A sphere patch whose area R²(1 − cos α) overflows is refused naming the scale.
+    with pytest.raises(ValueError, match="floating-point range"):
+        sg.contact_patch_sphere(1e200, 1e200, 0.0, 1e200, 2, 4)
+    # Lengths of 1e-300: squares underflow; the answer is finite or a clear ValueError.
+    try:
+        q = sg.contact_patch_cylinder(1e-300, 1e-300, 0.0, 1e-300, 4, 5)
+    except ValueError:
+        return
+    assert np.all(np.isfinite(q.points)) and np.all(np.isfinite(q.weights))

@@ -152,3 +152,17 @@ def test_vanishingly_small_patches_still_have_weights(profile, n):
     assert q.arc_length > 0
     with pytest.raises(ValueError, match="resolution"):
         sg.contact_patch_2d(3.0, 1.0, 0.2, 1e-300, n, profile=profile)
+
+
+@pytest.mark.parametrize("depth", [1e-15, 1e-12, 1e-8, 1e-4])
+def test_shallow_depth_arc_matches_the_exact_half_angle(depth):
+    # 1 − cos β = δ(2r − δ)/(2Rd) (the circle-circle intersection without cancellation);
+    # β = acos of the textbook form gave s = 0 at δ = 1e-15 and 2.7e-4 relative error at 1e-12.
+    big_r, small_r = 3.0, 1.0
+    d = big_r + small_r - depth
+    beta = 2.0 * math.asin(math.sqrt(depth * (2.0 * small_r - depth) / (4.0 * big_r * d)))
+    p = sg.contact_patch_2d(big_r, small_r, 0.2, depth, 3)
+    assert p.arc_length == pytest.approx(2.0 * big_r * beta, rel=1e-12)
+    assert float(ref_patch.arc_half_angle(big_r, small_r, depth)) == pytest.approx(beta, rel=1e-12)
+    # Small-angle limit β² ≈ δ(2r − δ)/(R d): an independent check of the formula.
+    assert beta == pytest.approx(math.sqrt(depth * (2 - depth) / (big_r * d)), rel=1e-3)

@@ -193,3 +193,33 @@ def test_torsion_never_hurts_and_enlarges_epsilon():
     w1 = sg.grasp_wrenches_3d(0.3, 0.5, 0.3, torsion=0.2)
     assert w1.shape[0] == 2 * w0.shape[0]
     assert sg.epsilon_quality(w1) >= sg.epsilon_quality(w0) > 0
+
+
+def test_overflowing_wrenches_are_refused_naming_mu():
+    # R·mu overflows for mu = 1e308: the rows would be ±inf.
+    with pytest.raises(ValueError, match="mu"):
+        sg.grasp_wrenches_2d(0.1, 1e308, 0.1)
+    with pytest.raises(ValueError, match="mu"):
+        sg.contact_wrenches([[3.0, 0.0]], [[-1.0, 0.0]], 1e308, torque_scale=1.0)
+    w = sg.grasp_wrenches_2d(0.1, 1e300, 0.1, n_points=3)
+    assert np.all(np.isfinite(w))
+
+
+def test_default_torque_scale_of_far_points_is_their_distance():
+    # |p|² overflows for |p| > 1e154; the default L = max |p − c| must not.
+    p = np.array([[1e200, 1e200], [0.0, -2e200]])
+    n = np.array([[-1.0, 0.0], [0.0, 1.0]])
+    w = sg.contact_wrenches(p, n, 0.5)
+    near = sg.contact_wrenches(p / 1e200, n, 0.5)
+    np.testing.assert_allclose(w, near, rtol=1e-12, atol=1e-15)  # L scales with the lengths
+    with pytest.raises(ValueError, match="finite"):
+        sg.contact_wrenches([[math.inf, 0.0]], [[-1.0, 0.0]], 0.5)
+
+
+def test_compiled_tangent_basis_validates_the_normal():
+    with pytest.raises(ValueError, match="normal"):
+        sg._core.tangent_basis((math.nan, 0.0, 0.0))
+    with pytest.raises(ValueError, match="unit"):
+        sg._core.tangent_basis((0.0, 0.0, 0.0))
+    t1, t2 = sg._core.tangent_basis((0.0, 0.0, 1.0))
+    assert np.dot(t1, t2) == 0.0 and np.cross(t1, t2) == pytest.approx([0.0, 0.0, 1.0])

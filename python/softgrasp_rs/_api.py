@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import non_negative, positive
+from softgrasp_rs._validate import non_negative, positive, scalar
 
 CLOSED_FORM_MODELS = ("centre", "top", "bottom")
 
@@ -27,7 +27,7 @@ def theta_max_closed_form(
     Args:
         mu: coefficient of static friction (>= 0), scalar or array.
         arc_length: contact arc length s, same length unit as ``radius``; broadcasts with mu.
-        radius: object radius R > 0 (thesis: 3 cm).
+        radius: object radius R > 0, a single number (thesis: 3 cm).
         model: ``"centre"``, ``"top"`` or ``"bottom"``.
         asymmetric: use the one-finger-fixed grasp of section 8.
     """
@@ -35,7 +35,7 @@ def theta_max_closed_form(
         raise ValueError(f"unknown model {model!r}: expected one of {CLOSED_FORM_MODELS}")
     mu_a = non_negative("mu", mu)
     s_a = non_negative("arc_length", arc_length)
-    r = float(positive("radius", radius))
+    r = float(positive("radius", scalar("radius", radius)))
     mu_b, s_b = np.broadcast_arrays(mu_a, s_a)
     out = _core.theta_max_closed_form(
         np.ascontiguousarray(mu_b.ravel()), np.ascontiguousarray(s_b.ravel()), r, model, asymmetric

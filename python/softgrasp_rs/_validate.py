@@ -42,3 +42,11 @@ def positive(name: str, value: ArrayLike) -> NDArray[np.float64]:
     if np.any(arr <= 0):
         raise ValueError(f"{name} must be > 0, got min {arr.min()}")
     return arr
+
+
+def scalar(name: str, value: ArrayLike) -> float:
+    """Return ``value`` as a Python float, rejecting arrays of one or more dimensions."""
+    arr = as_float_array(name, value)
+    if arr.ndim != 0:
+        raise ValueError(f"{name} must be a single number, got an array of shape {arr.shape}")
+    return float(arr)

@@ -257,7 +257,9 @@ def contact_patch_sphere(
     Args:
         object_radius: R > 0; finger_radius: r > 0.
         theta: polar angle of the contact in the x–y plane, radians.
-        depth: indentation δ, ``0 < δ ≤ 2r`` and ``δ < R + r``.
+        depth: indentation δ, ``0 < δ ≤ 2r`` and ``δ < R + r``. At ``δ = 2r`` with r < R the
+            fingertip touches the object at one point from inside: a zero-area patch with
+            uniform weights (as for the planar patch).
         rings: ≥ 0 (0: the centre point only); sectors: ≥ 1.
         profile: ``"uniform"``, ``"hertz"`` or ``"winkler"``.
     """

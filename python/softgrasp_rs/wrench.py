@@ -133,10 +133,17 @@ def _torque_scale(
 ) -> float:
     if torque_scale is not None:
         return _positive("torque_scale", torque_scale)
-    d = points - c
-    reach = math.sqrt(float(np.max(np.einsum("ij,ij->i", d, d)))) if len(points) else 0.0
-    if not math.isfinite(reach):
+    if not (np.all(np.isfinite(points)) and np.all(np.isfinite(c))):
         raise ValueError("points and centre must be finite (got NaN or inf)")
+    d = points - c
+    # max |p − c| without squaring (|p|² overflows for |p| > 1e154): scale by max |d_k|.
+    big = float(np.max(np.abs(d))) if len(points) else 0.0
+    reach = big * math.sqrt(float(np.max(np.einsum("ij,ij->i", d / big, d / big)))) if big else 0.0
+    if not math.isfinite(reach):
+        raise ValueError(
+            "points are too far from the centre: |p − c| overflows the floating-point range; "
+            "rescale the lengths or pass torque_scale"
+        )
     if reach <= 0.0:
         raise ValueError(
             "torque_scale: every contact is at the reference point, so there is no "

@@ -63,8 +63,10 @@ def arc_half_angle(
 ) -> NDArray[np.float64]:
     """Half-angle β (radians) of the contact arc, seen from the object's centre.
 
-    ``cos β = (R² + d² − r²) / (2 R d)`` with ``d = R + r − δ`` (module docstring). The
-    arc length is ``s = 2 R β``. ``depth = 0`` (touching) gives β = 0. β grows with δ
+    ``cos β = (R² + d² − r²) / (2 R d)`` with ``d = R + r − δ`` (module docstring),
+    evaluated as ``1 − cos β = δ (2r − δ) / (2 R d)`` and ``β = 2 asin √((1 − cos β)/2)``,
+    which does not cancel for shallow depths (the textbook form gives β = 0 for δ = 1e-15 R,
+    where β ≈ √(δ(2r − δ)/(R d)) ≈ 1.3e-8 at R = 3, r = 1). The arc length is ``s = 2 R β``. ``depth = 0`` (touching) gives β = 0. β grows with δ
     while ``d² > R² − r²`` (for r < R: up to δ = R + r − √(R² − r²)), then shrinks again as
     the fingertip sinks past its equator. Broadcasts.
 
@@ -75,8 +77,8 @@ def arc_half_angle(
     """
     big_r, small_r, delta = _geometry(object_radius, finger_radius, depth)
     d = big_r + small_r - delta
-    cos_beta = (big_r**2 + d**2 - small_r**2) / (2.0 * big_r * d)
-    return np.arccos(np.clip(cos_beta, -1.0, 1.0))
+    one_minus_cos = delta * (2.0 * small_r - delta) / (2.0 * big_r * d)
+    return 2.0 * np.arcsin(np.sqrt(np.clip(one_minus_cos / 2.0, 0.0, 1.0)))
 
 
 @dataclass(frozen=True)

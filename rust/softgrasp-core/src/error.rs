@@ -31,14 +31,39 @@ pub type Result<T> = std::result::Result<T, Error>;
 impl Error {
     /// Shorthand for [`Error::InvalidInput`].
     pub fn invalid(name: &'static str, message: impl Into<String>) -> Self {
-        Self::InvalidInput { name, message: message.into() }
+        Self::InvalidInput {
+            name,
+            message: message.into(),
+        }
+    }
+}
+
+/// Formats a float for an error message: the shortest round-trip decimal for moderate
+/// magnitudes, scientific notation beyond (`1e308`, not a 309-digit integer).
+///
+/// # Example
+/// ```
+/// use softgrasp_core::error::fmt_num;
+/// assert_eq!(fmt_num(0.25), "0.25");
+/// assert_eq!(fmt_num(1e308), "1e308");
+/// assert_eq!(fmt_num(-2.5e-300), "-2.5e-300");
+/// ```
+pub fn fmt_num(x: f64) -> String {
+    let a = x.abs();
+    if a == 0.0 || !a.is_finite() || (1e-4..1e16).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 
 /// Checks that `value` is finite and `>= 0`.
 pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() || value < 0.0 {
-        return Err(Error::invalid(name, format!("must be finite and >= 0, got {value}")));
+        return Err(Error::invalid(
+            name,
+            format!("must be finite and >= 0, got {}", fmt_num(value)),
+        ));
     }
     Ok(())
 }
@@ -46,7 +71,10 @@ pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
 /// Checks that `value` is finite and `> 0`.
 pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() || value <= 0.0 {
-        return Err(Error::invalid(name, format!("must be finite and > 0, got {value}")));
+        return Err(Error::invalid(
+            name,
+            format!("must be finite and > 0, got {}", fmt_num(value)),
+        ));
     }
     Ok(())
 }
@@ -54,7 +82,26 @@ pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
 /// Checks that `value` is finite.
 pub fn check_finite(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() {
-        return Err(Error::invalid(name, format!("must be finite, got {value}")));
+        return Err(Error::invalid(
+            name,
+            format!("must be finite, got {}", fmt_num(value)),
+        ));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_of_extreme_values_stay_short() {
+        for x in [1e308, -1e308, 5e-324, f64::MAX, f64::MIN_POSITIVE] {
+            let e = check_non_negative("x", -x.abs()).unwrap_err().to_string();
+            assert!(e.len() < 70, "{e}");
+        }
+        assert_eq!(fmt_num(3.0), "3");
+        assert_eq!(fmt_num(f64::NAN), "NaN");
+        assert_eq!(fmt_num(1.5e20), "1.5e20");
+    }
 }

@@ -82,6 +82,7 @@ pub fn contact_wrenches_2d<'py>(
                 .collect::<Vec<f64>>())
         })
         .map_err(to_py_err)?;
+    let out = finite_wrenches(out, mu)?;
     Ok(pack::<3>(py, out))
 }
 
@@ -119,6 +120,7 @@ pub fn contact_wrenches_3d<'py>(
                 .collect::<Vec<f64>>())
         })
         .map_err(to_py_err)?;
+    let out = finite_wrenches(out, mu)?;
     Ok(pack::<6>(py, out))
 }
 
@@ -149,6 +151,7 @@ pub fn symmetric_grasp_2d<'py>(
             Ok(w.iter().flat_map(|w| [w.x, w.y, w.z]).collect::<Vec<f64>>())
         })
         .map_err(to_py_err)?;
+    let out = finite_wrenches(out, mu)?;
     Ok(pack::<3>(py, out))
 }
 
@@ -168,9 +171,28 @@ pub fn cone_edges_3d<'py>(
     ))
 }
 
-/// Tangent basis `(t1, t2)` of a unit normal (the rule of `softgrasp_core::cone::tangent_basis`).
+/// A 3-vector as Python sees it.
+type Triple = (f64, f64, f64);
+
+/// Tangent basis `(t1, t2)` of a unit normal (the rule of `softgrasp_core::cone::tangent_basis`);
+/// ValueError naming `normal` unless it is a finite unit vector (to 1e-6).
 #[pyfunction]
-pub fn tangent_basis(normal: (f64, f64, f64)) -> ((f64, f64, f64), (f64, f64, f64)) {
-    let (t1, t2) = softgrasp_core::cone::tangent_basis(&Vector3::new(normal.0, normal.1, normal.2));
-    ((t1.x, t1.y, t1.z), (t2.x, t2.y, t2.z))
+pub fn tangent_basis(normal: Triple) -> PyResult<(Triple, Triple)> {
+    let n = Vector3::new(normal.0, normal.1, normal.2);
+    softgrasp_core::cone::check_unit_normal(&n).map_err(to_py_err)?;
+    let (t1, t2) = softgrasp_core::cone::tangent_basis(&n);
+    Ok(((t1.x, t1.y, t1.z), (t2.x, t2.y, t2.z)))
+}
+
+/// `flat`, or a ValueError naming `mu` if a wrench overflowed (finite inputs can give an
+/// infinite torque `|p − c|·μ/L` for μ near `f64::MAX`).
+fn finite_wrenches(flat: Vec<f64>, mu: f64) -> PyResult<Vec<f64>> {
+    if flat.iter().all(|x| x.is_finite()) {
+        return Ok(flat);
+    }
+    Err(PyValueError::new_err(format!(
+        "invalid mu: the wrenches overflow the floating-point range (mu = {}, or points far \
+         from the centre for the torque scale): use a smaller mu or rescale the lengths",
+        softgrasp_core::error::fmt_num(mu)
+    )))
 }

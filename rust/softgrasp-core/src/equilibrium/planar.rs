@@ -1,9 +1,11 @@
 //! Planar grasp equilibrium with a Coulomb cone at every contact point: the least squeeze
 //! force as a linear program (appendix 3's `G f + w = 0` with cone constraints).
 //!
-//! Each point force is written on its two cone edges, `f = a (ν + μτ) + b (ν − μτ)` with
-//! `a, b ≥ 0`, so that `n = a + b` and `t = μ(a − b)` satisfy Coulomb (eq. 4–5) exactly. The
-//! program is
+//! Each point force is written on its two unit cone edges, `f = a e₊ + b e₋` with
+//! `e± = (ν ± μτ)/√(1 + μ²)` and `a, b ≥ 0`, so that `n = (a + b)/√(1 + μ²)` and
+//! `t = μ(a − b)/√(1 + μ²)` satisfy Coulomb (eq. 4–5) exactly. Unit edges keep the program
+//! well scaled for any μ (with `ν ± μτ`, μ = 1e200 made phase 1 fail). With prescribed
+//! pressures the rows `a + b = w P` then hold `P = P_k √(1 + μ²)`. The program is
 //!
 //! ```text
 //! minimise   N*
@@ -175,12 +177,18 @@ pub fn least_squeeze(fingers: &[FingerContact], load: &Load) -> Result<Option<Co
     check_finite("load", load.force.x)?;
     check_finite("load", load.force.y)?;
     check_finite("load", load.torque)?;
+    // The LP is solved at unit load and unit length, then scaled back (N* is linear in the
+    // load): hypot, not a sum of squares, so that huge loads or lengths do not overflow.
     let length = fingers
         .iter()
-        .flat_map(|f| f.points.iter().map(|p| p.norm()))
+        .flat_map(|f| f.points.iter().map(|p| p.x.hypot(p.y)))
         .fold(0.0, f64::max)
         .max(f64::MIN_POSITIVE);
-    let scale = load.force.norm().max(load.torque.abs() / length);
+    let scale = load
+        .force
+        .x
+        .hypot(load.force.y)
+        .max(load.torque.abs() / length);
     let zeros =
         |v: f64| -> Vec<Vec<f64>> { fingers.iter().map(|f| vec![v; f.points.len()]).collect() };
     if scale == 0.0 {
@@ -209,13 +217,16 @@ pub fn least_squeeze(fingers: &[FingerContact], load: &Load) -> Result<Option<Co
     let mut pressure_rows = Vec::new();
     let (mut col, mut pcol) = (0usize, n_edge);
     for f in fingers {
+        // Unit cone edges `(ν ± μτ)/√(1 + μ²)`, so that a huge μ keeps the LP well scaled;
+        // the normal force of a point is then `(a + b)·c`, its friction `(a − b)·s`.
+        let (c, s) = cone_cos_sin(f.mu);
         let mut sq = vec![0.0; nv];
         sq[s_var] = -1.0;
         for (i, (p, nu)) in f.points.iter().zip(&f.normals).enumerate() {
             let tau = Vector2::new(-nu.y, nu.x);
             let p = p / length;
             for (e, sign) in [(col, 1.0), (col + 1, -1.0)] {
-                let edge = nu + tau * (sign * f.mu);
+                let edge = nu * c + tau * (sign * s);
                 rows[0][e] = edge.x;
                 rows[1][e] = edge.y;
                 rows[2][e] = p.x * edge.y - p.y * edge.x;
@@ -268,12 +279,13 @@ pub fn least_squeeze(fingers: &[FingerContact], load: &Load) -> Result<Option<Co
     };
     let mut col = 0;
     for f in fingers {
+        let (c, s) = cone_cos_sin(f.mu);
         let (mut nn, mut tt, mut ff) = (Vec::new(), Vec::new(), Vec::new());
         let mut total = Vector2::zeros();
         for nu in &f.normals {
             let (a, b) = (x[col] * scale, x[col + 1] * scale);
             let tau = Vector2::new(-nu.y, nu.x);
-            let (n, t) = (a + b, f.mu * (a - b));
+            let (n, t) = ((a + b) * c, (a - b) * s);
             let force = nu * n + tau * t;
             total += force;
             nn.push(n);
@@ -288,6 +300,13 @@ pub fn least_squeeze(fingers: &[FingerContact], load: &Load) -> Result<Option<Co
         out.forces.push(ff);
     }
     Ok(Some(out))
+}
+
+/// `(cos α, sin α)` of the cone half-angle α = atan μ, as `(1, μ)/√(1 + μ²)` (exact for
+/// huge μ, where `cos(atan μ)` would round to `6e-17` instead of `1/μ`).
+fn cone_cos_sin(mu: f64) -> (f64, f64) {
+    let h = 1.0_f64.hypot(mu);
+    (1.0 / h, mu / h)
 }
 
 #[cfg(test)]
@@ -368,5 +387,34 @@ mod tests {
         assert!(least_squeeze(&[], &Load::weight(1.0, 0.0)).is_err());
         let f = point_finger(0.2, 0.5);
         assert!(least_squeeze(&[f], &Load::weight(f64::NAN, 0.0)).is_err());
+    }
+
+    #[test]
+    fn huge_loads_and_friction_stay_finite() {
+        let fingers = |mu: f64| {
+            [
+                point_finger(0.3, mu),
+                point_finger(std::f64::consts::PI - 0.3, mu),
+            ]
+        };
+        // N* is linear in the load: |load|² would overflow for W > 1e154.
+        let unit = least_squeeze(&fingers(0.8), &Load::weight(1.0, -FRAC_PI_2))
+            .unwrap()
+            .unwrap()
+            .min_squeeze;
+        let big = least_squeeze(&fingers(0.8), &Load::weight(1e200, -FRAC_PI_2))
+            .unwrap()
+            .unwrap();
+        assert!((big.min_squeeze / (1e200 * unit) - 1.0).abs() < 1e-9);
+        assert!(big.normal.iter().flatten().all(|n| n.is_finite()));
+        // Huge μ: eq. 30's (W/2)/(μ cos θ − sin θ), about 0.5/(0.955 μ).
+        for mu in [1e6, 1e200, 1e300] {
+            let out = least_squeeze(&fingers(mu), &Load::weight(1.0, -FRAC_PI_2))
+                .unwrap()
+                .expect("a huge friction holds the object");
+            let expect = 0.5 / (mu * 0.3f64.cos() - 0.3f64.sin());
+            assert!(out.min_squeeze.is_finite());
+            assert!((out.min_squeeze - expect).abs() <= 1e-9 * expect.max(1e-300) + 1e-12);
+        }
     }
 }

@@ -17,7 +17,7 @@ use parry2d_f64::shape::Ball;
 
 use super::pressure::{PressureProfile, arc_weights, sample_coordinate};
 use crate::convert::{vector2_from_parry, vector2_to_parry};
-use crate::error::{Error, Result, check_finite, check_positive};
+use crate::error::{Error, Result, check_finite, check_positive, fmt_num};
 
 /// A planar contact patch: sample points on the object's boundary with their inward unit
 /// normals and pressure weights (summing to 1).
@@ -76,14 +76,15 @@ pub(crate) fn check_n_points(name: &'static str, n: usize) -> Result<()> {
             "must be >= 1 (1 gives the centre point only), got 0",
         ));
     }
-    check_sample_count(n)
+    check_sample_count(name, n)
 }
 
-/// Checks that a patch of `n` samples is not too large to build.
-pub(crate) fn check_sample_count(n: usize) -> Result<()> {
+/// Checks that a patch of `n` samples is not too large to build; `what` names the
+/// arguments that set `n` (e.g. `"rings*sectors"`).
+pub(crate) fn check_sample_count(what: &str, n: usize) -> Result<()> {
     if n > MAX_PATCH_SAMPLES {
         return Err(Error::TooLarge(format!(
-            "a patch of {n} samples (at most {MAX_PATCH_SAMPLES})"
+            "{what}: a patch of {n} samples (at most {MAX_PATCH_SAMPLES})"
         )));
     }
     Ok(())
@@ -95,14 +96,19 @@ pub(crate) fn check_sample_count(n: usize) -> Result<()> {
 /// `R` not finite and positive, or `s` outside `[0, 2πR]`.
 pub fn arc_half_angle(object_radius: f64, arc_length: f64) -> Result<f64> {
     check_positive("object_radius", object_radius)?;
-    let full = 2.0 * std::f64::consts::PI * object_radius;
-    if !arc_length.is_finite() || !(0.0..=full).contains(&arc_length) {
+    // Compared as s/R ≤ 2π: 2πR itself overflows for R near f64::MAX.
+    let turns = arc_length / object_radius;
+    if !arc_length.is_finite() || arc_length < 0.0 || turns > 2.0 * std::f64::consts::PI {
         return Err(Error::invalid(
             "arc_length",
-            format!("must be finite and in [0, 2*pi*R] = [0, {full}], got {arc_length}"),
+            format!(
+                "must be finite and in [0, 2*pi*R] = [0, {}], got {}",
+                fmt_num(2.0 * std::f64::consts::PI * object_radius),
+                fmt_num(arc_length)
+            ),
         ));
     }
-    Ok(arc_length / (2.0 * object_radius))
+    Ok(0.5 * turns)
 }
 
 /// Polar angle of sample `i` of `n` on the arc `[θ − β, θ + β]` (both ends included).
@@ -115,6 +121,7 @@ fn disk_patch(
     object_radius: f64,
     theta: f64,
     half_angle: f64,
+    arc_length: f64,
     n_points: usize,
     weights: impl FnOnce(&mut Vec<f64>) -> Result<()>,
 ) -> Result<PlanarPatch> {
@@ -127,12 +134,40 @@ fn disk_patch(
     }
     let mut w = Vec::with_capacity(n_points);
     weights(&mut w)?;
-    Ok(PlanarPatch {
+    let patch = PlanarPatch {
         points,
         normals,
         weights: w,
-        arc_length: 2.0 * object_radius * half_angle,
-    })
+        arc_length,
+    };
+    finite_planar(patch, object_radius)
+}
+
+/// `patch`, or the out-of-range error if a length overflowed or underflowed into NaN/∞.
+fn finite_planar(patch: PlanarPatch, object_radius: f64) -> Result<PlanarPatch> {
+    let finite = patch.arc_length.is_finite()
+        && patch
+            .points
+            .iter()
+            .all(|p| p.x.is_finite() && p.y.is_finite())
+        && patch.weights.iter().all(|w| w.is_finite());
+    if !finite {
+        return Err(out_of_range(object_radius));
+    }
+    Ok(patch)
+}
+
+/// The error of a patch whose lengths leave the floating-point range (e.g. `2πR` or a
+/// squared length overflows): the scale, not the shape, is the problem.
+pub(crate) fn out_of_range(object_radius: f64) -> Error {
+    Error::invalid(
+        "object_radius",
+        format!(
+            "the patch's lengths are out of the floating-point range at this scale (R = {}): \
+             rescale all lengths (e.g. to cm)",
+            fmt_num(object_radius)
+        ),
+    )
 }
 
 /// The contact patch of given arc length on a disk (eq. 21–22's `s`).
@@ -168,11 +203,11 @@ pub fn disk_patch_from_arc(
     check_finite("theta", theta)?;
     check_n_points("n_points", n_points)?;
     let beta = arc_half_angle(object_radius, arc_length)?;
-    disk_patch(object_radius, theta, beta, n_points, |w| {
-        // cos(uβ) − cos β without cancellation for small arcs.
-        let flat = |u: f64| {
-            2.0 * object_radius * (0.5 * beta * (1.0 + u)).sin() * (0.5 * beta * (1.0 - u)).sin()
-        };
+    disk_patch(object_radius, theta, beta, arc_length, n_points, |w| {
+        // (cos(uβ) − cos β)/2 without cancellation for small arcs; the overlap depth is R
+        // times twice this, a constant factor the normalised weights do not need (and that
+        // would overflow for R near f64::MAX).
+        let flat = |u: f64| (0.5 * beta * (1.0 + u)).sin() * (0.5 * beta * (1.0 - u)).sin();
         arc_weights(n_points, profile, beta == 0.0, flat, w)
     })
 }
@@ -181,12 +216,17 @@ pub fn disk_patch_from_arc(
 pub(crate) struct DiskIndentation {
     /// Distance `d = R + r − δ` from the object centre to the fingertip centre.
     pub centre_distance: f64,
-    /// Cosine of the half-angle of the overlapped arc (circle–circle intersection), clamped.
-    pub cos_half_angle: f64,
+    /// `1 − cos β` of the half-angle β of the overlapped arc (circle–circle intersection),
+    /// `δ(2r − δ)/(2Rd)` without cancellation, clamped to `[0, 2]`.
+    pub one_minus_cos: f64,
+    /// The half-angle β itself, `2 asin √((1 − cos β)/2)` (accurate for shallow depths).
+    pub half_angle: f64,
 }
 
 /// Validates `R, r, δ` of an indentation and returns the circle–circle intersection geometry:
-/// `cos β = (R² + d² − r²)/(2Rd)` with `d = R + r − δ`.
+/// `cos β = (R² + d² − r²)/(2Rd)` with `d = R + r − δ`, evaluated as
+/// `1 − cos β = (r² − (d − R)²)/(2Rd) = δ(2r − δ)/(2Rd)`, which does not cancel for shallow
+/// depths (the textbook form loses all digits below `δ ≈ 1e-16 R`).
 pub(crate) fn disk_indentation(
     object_radius: f64,
     finger_radius: f64,
@@ -194,22 +234,36 @@ pub(crate) fn disk_indentation(
 ) -> Result<DiskIndentation> {
     check_positive("object_radius", object_radius)?;
     check_positive("finger_radius", finger_radius)?;
+    let sum = object_radius + finger_radius;
+    if !(2.0 * finger_radius).is_finite() || !sum.is_finite() {
+        return Err(Error::invalid(
+            "finger_radius",
+            format!(
+                "R + r and 2r must be finite: R = {}, r = {} are out of the floating-point range \
+                 (rescale the lengths)",
+                fmt_num(object_radius),
+                fmt_num(finger_radius)
+            ),
+        ));
+    }
     if !depth.is_finite() || depth <= 0.0 || depth > 2.0 * finger_radius {
         return Err(Error::invalid(
             "depth",
             format!(
-                "must be finite and in (0, 2r] = (0, {}] (r = finger_radius), got {depth}",
-                2.0 * finger_radius
+                "must be finite and in (0, 2r] = (0, {}] (r = finger_radius), got {}",
+                fmt_num(2.0 * finger_radius),
+                fmt_num(depth)
             ),
         ));
     }
-    let d = object_radius + finger_radius - depth;
-    if d == object_radius + finger_radius {
+    let d = sum - depth;
+    if d == sum {
         return Err(Error::invalid(
             "depth",
             format!(
-                "{depth} is below the floating-point resolution of R + r = {}",
-                object_radius + finger_radius
+                "{} is below the floating-point resolution of R + r = {}",
+                fmt_num(depth),
+                fmt_num(sum)
             ),
         ));
     }
@@ -217,16 +271,20 @@ pub(crate) fn disk_indentation(
         return Err(Error::invalid(
             "depth",
             format!(
-                "must be < R + r = {} so the fingertip centre stays off the object centre, got {depth}",
-                object_radius + finger_radius
+                "must be < R + r = {} so the fingertip centre stays off the object centre, got {}",
+                fmt_num(sum),
+                fmt_num(depth)
             ),
         ));
     }
-    let (rr, r) = (object_radius, finger_radius);
-    let cos_half_angle = ((rr * rr + d * d - r * r) / (2.0 * rr * d)).clamp(-1.0, 1.0);
+    // δ(2r − δ)/(2Rd), ordered so that neither factor pair overflows nor underflows early.
+    let one_minus_cos =
+        ((depth / object_radius) * ((2.0 * finger_radius - depth) / d) / 2.0).clamp(0.0, 2.0);
+    let half_angle = 2.0 * (0.5 * one_minus_cos).sqrt().min(1.0).asin();
     Ok(DiskIndentation {
         centre_distance: d,
-        cos_half_angle,
+        one_minus_cos,
+        half_angle,
     })
 }
 
@@ -266,6 +324,16 @@ pub fn disk_patch_from_depth(
     check_finite("theta", theta)?;
     check_n_points("n_points", n_points)?;
     let geo = disk_indentation(object_radius, finger_radius, depth)?;
+    if object_radius != 1.0 {
+        // The patch is scale-invariant: compute it for R = 1 and scale back, so that parry's
+        // queries and squared lengths stay in range at any scale (R = 1e-300 or 1e300).
+        let k = object_radius;
+        let mut unit =
+            disk_patch_from_depth(1.0, finger_radius / k, theta, depth / k, n_points, profile)?;
+        unit.points.iter_mut().for_each(|p| *p *= k);
+        unit.arc_length *= k;
+        return finite_planar(unit, object_radius);
+    }
     let scale = object_radius.max(finger_radius);
     let tol = 1e-9 * scale;
 
@@ -282,12 +350,15 @@ pub fn disk_patch_from_depth(
     let n0 = -vector2_from_parry(contact.normal1);
     if ((-contact.dist) - depth).abs() > tol || (n0 + u0).norm() > 1e-9 {
         return Err(Error::Geometry(format!(
-            "parry's contact (depth {}, normal {n0:?}) disagrees with the posed indentation {depth}",
-            -contact.dist
+            "parry's contact (depth {}, normal ({}, {})) disagrees with the posed indentation {}",
+            fmt_num(-contact.dist),
+            fmt_num(n0.x),
+            fmt_num(n0.y),
+            fmt_num(depth)
         )));
     }
 
-    let beta = geo.cos_half_angle.acos();
+    let beta = geo.half_angle;
     let inside = |p: &Vector2<f64>| tip.distance_to_point(&tip_pose, vector2_to_parry(p), true);
     // The arc ends lie on the fingertip boundary (unless the whole object is inside it).
     for end in [theta - beta, theta + beta] {
@@ -296,23 +367,33 @@ pub fn disk_patch_from_depth(
         let swallowed = beta == std::f64::consts::PI && inside(&(unit(end) * object_radius)) <= tol;
         if !(on_boundary || swallowed) {
             return Err(Error::Geometry(format!(
-                "arc end at angle {end} is not on the fingertip"
+                "arc end at angle {} is not on the fingertip",
+                fmt_num(end)
             )));
         }
     }
 
-    let patch = disk_patch(object_radius, theta, beta, n_points, |w| {
-        let winkler = |u: f64| {
-            let p = vector2_to_parry(&(unit(theta + u * beta) * object_radius));
-            // Round-off at the arc ends (exactly on the fingertip) is no overlap.
-            let w = -tip.distance_to_point(&tip_pose, p, false);
-            if w > tol { w } else { 0.0 }
-        };
-        arc_weights(n_points, profile, beta == 0.0, winkler, w)
-    })?;
+    let patch = disk_patch(
+        object_radius,
+        theta,
+        beta,
+        2.0 * object_radius * beta,
+        n_points,
+        |w| {
+            let winkler = |u: f64| {
+                let p = vector2_to_parry(&(unit(theta + u * beta) * object_radius));
+                // Round-off at the arc ends (exactly on the fingertip) is no overlap.
+                let w = -tip.distance_to_point(&tip_pose, p, false);
+                if w > tol { w } else { 0.0 }
+            };
+            arc_weights(n_points, profile, beta == 0.0, winkler, w)
+        },
+    )?;
     if let Some(p) = patch.points.iter().find(|p| inside(p) > tol) {
         return Err(Error::Geometry(format!(
-            "patch point {p:?} lies outside the fingertip"
+            "patch point ({}, {}) lies outside the fingertip",
+            fmt_num(p.x),
+            fmt_num(p.y)
         )));
     }
     Ok(patch)
@@ -372,5 +453,36 @@ mod tests {
         // r = 1, R = 0.2, δ = 1.1: d = 0.1 ≤ r − R = 0.8, the whole disk is inside the tip.
         let p = disk_patch_from_depth(0.2, 1.0, 0.0, 1.1, 5, PressureProfile::Uniform).unwrap();
         assert!((p.arc_length - 2.0 * PI * 0.2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn shallow_depths_keep_their_digits() {
+        // 1 − cos β = δ(2r − δ)/(2Rd): the textbook cos β gave s = 0 at δ = 1e-15.
+        for depth in [1e-15, 1e-12, 1e-6] {
+            let p =
+                disk_patch_from_depth(3.0, 1.0, 0.2, depth, 3, PressureProfile::Uniform).unwrap();
+            let d = 4.0 - depth;
+            let beta = 2.0 * (depth * (2.0 - depth) / (12.0 * d)).sqrt().asin();
+            assert!((p.arc_length / (6.0 * beta) - 1.0).abs() < 1e-13, "{depth}");
+        }
+    }
+
+    #[test]
+    fn extreme_scales_are_finite_or_refused() {
+        let u = PressureProfile::Winkler;
+        // 2πR overflows at R = 1e308, s/R does not.
+        let p = disk_patch_from_arc(1e308, 0.0, 1e308, 5, u).unwrap();
+        assert_eq!(p.arc_length, 1e308);
+        assert!((p.weights.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        // Depth patches are computed at unit scale: 1e-300 has the shape of 1.
+        let tiny = disk_patch_from_depth(1e-300, 1e-300, 0.2, 5e-301, 5, u).unwrap();
+        let unit = disk_patch_from_depth(1.0, 1.0, 0.2, 0.5, 5, u).unwrap();
+        assert!((tiny.arc_length / 1e-300 - unit.arc_length).abs() < 1e-12);
+        for (a, b) in tiny.weights.iter().zip(&unit.weights) {
+            assert!((a - b).abs() < 1e-12);
+        }
+        // R + r overflows: refused with a short message.
+        let e = disk_patch_from_depth(1e308, 1e308, 0.2, 1e308, 5, u).unwrap_err();
+        assert!(e.to_string().len() < 200, "{e}");
     }
 }

@@ -19,7 +19,8 @@
 //!   inside the undeformed fingertip, i.e. its distance to the fingertip's boundary (for a
 //!   ball fingertip `w = r − |p − c|`; `δ` at the patch centre, 0 at its edge).
 //!
-//! A zero-size patch (all samples at one point), or one so small that its overlap depths
+//! A zero-size patch (all samples at one point, e.g. at the full depth `δ = 2r` of a fingertip
+//! no larger than the object), or one so small that its overlap depths
 //! round to zero, gets uniform weights. A patch whose samples all lie on its edge (planar
 //! `n = 2`: just the two ends) carries no Hertz or Winkler pressure at all: an error (use
 //! `n = 1` or `n ≥ 3`).
@@ -129,7 +130,15 @@ pub(crate) fn normalise(
         }
         w.iter_mut().enumerate().for_each(|(i, x)| *x = fallback(i));
         let t: f64 = w.iter().sum();
-        w.iter_mut().for_each(|x| *x /= t);
+        if t > 0.0 && t.is_finite() {
+            w.iter_mut().for_each(|x| *x /= t);
+        } else {
+            // A zero-size patch (e.g. the full depth δ = 2r, where the fingertip touches the
+            // object at one point from inside): every cell has zero area, so uniform weights,
+            // as for a zero-size planar arc.
+            let u = 1.0 / w.len() as f64;
+            w.iter_mut().for_each(|x| *x = u);
+        }
         return Ok(());
     }
     w.iter_mut().for_each(|x| *x /= total);

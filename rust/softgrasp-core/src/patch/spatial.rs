@@ -15,10 +15,10 @@ use parry3d_f64::math::{Pose, Vector as PVector};
 use parry3d_f64::query::{self, PointQuery};
 use parry3d_f64::shape::{Ball, Cylinder, Shape};
 
-use super::planar::{check_sample_count, disk_indentation};
+use super::planar::{check_sample_count, disk_indentation, out_of_range};
 use super::pressure::{PressureProfile, normalise, sample_cell, sample_coordinate, simpson};
 use crate::convert::{vector3_from_parry, vector3_to_parry};
-use crate::error::{Error, Result, check_finite, check_positive};
+use crate::error::{Error, Result, check_finite, check_positive, fmt_num};
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -83,8 +83,10 @@ impl Indenter {
         let centre_on_surface = object.distance_to_point(object_pose, centre, false).abs() <= tol;
         if ((-c.dist) - depth).abs() > tol || (!centre_on_surface && (n0 + u).norm() > 1e-9) {
             return Err(Error::Geometry(format!(
-                "parry's contact (depth {}, normal {n0:?}) disagrees with the posed indentation {depth}",
-                -c.dist
+                "parry's contact (depth {}, normal {}) disagrees with the posed indentation {}",
+                fmt_num(-c.dist),
+                fmt_vec(&n0),
+                fmt_num(depth)
             )));
         }
         Ok(Self { tip, tip_pose, tol })
@@ -109,7 +111,8 @@ impl Indenter {
     fn check_inside(&self, points: &[Vector3<f64>]) -> Result<()> {
         match points.iter().find(|p| self.outside_by(p) > self.tol) {
             Some(p) => Err(Error::Geometry(format!(
-                "patch point {p:?} lies outside the fingertip"
+                "patch point {} lies outside the fingertip",
+                fmt_vec(p)
             ))),
             None => Ok(()),
         }
@@ -122,11 +125,18 @@ impl Indenter {
             .distance_to_point(&self.tip_pose, vector3_to_parry(p), false);
         if d.abs() > self.tol {
             return Err(Error::Geometry(format!(
-                "patch edge {p:?} is {d} off the fingertip"
+                "patch edge {} is {} off the fingertip",
+                fmt_vec(p),
+                fmt_num(d)
             )));
         }
         Ok(())
     }
+}
+
+/// `(x, y, z)` with [`fmt_num`] components, for messages.
+fn fmt_vec(v: &Vector3<f64>) -> String {
+    format!("({}, {}, {})", fmt_num(v.x), fmt_num(v.y), fmt_num(v.z))
 }
 
 fn check_common(theta: f64, profile_rings: (&'static str, usize)) -> Result<()> {
@@ -177,9 +187,26 @@ pub fn sphere_patch_from_depth(
     profile: PressureProfile,
 ) -> Result<SpatialPatch> {
     check_common(theta, ("sectors", sectors))?;
-    check_sample_count(rings.saturating_mul(sectors).saturating_add(1))?;
+    check_sample_count(
+        "rings*sectors",
+        rings.saturating_mul(sectors).saturating_add(1),
+    )?;
     let geo = disk_indentation(object_radius, finger_radius, depth)?;
-    let alpha = geo.cos_half_angle.acos();
+    if object_radius != 1.0 {
+        // Scale-invariant: computed for R = 1 and scaled back (see `scaled`).
+        let k = object_radius;
+        let unit = sphere_patch_from_depth(
+            1.0,
+            finger_radius / k,
+            theta,
+            depth / k,
+            rings,
+            sectors,
+            profile,
+        )?;
+        return scaled(unit, k);
+    }
+    let alpha = geo.half_angle;
     let (u, e2, e3) = section_frame(theta);
     let object = Ball::new(object_radius);
     let ind = Indenter::new(
@@ -221,8 +248,10 @@ pub fn sphere_patch_from_depth(
         ind.check_on_boundary(points.last().expect("rings > 0"))?;
     }
 
-    // Weight of a sample: its pressure times its cell's area (its band split among sectors).
-    let band_area = |(a0, a1): (f64, f64)| 2.0 * PI * rr * rr * (a0.cos() - a1.cos());
+    // Weight of a sample: its pressure times its cell's area (its band split among sectors),
+    // in units of R² (cos a0 − cos a1 = 2 sin((a1 + a0)/2) sin((a1 − a0)/2), no cancellation).
+    let band_area =
+        |(a0, a1): (f64, f64)| 4.0 * PI * (0.5 * (a1 + a0)).sin() * (0.5 * (a1 - a0)).sin();
     let mut weights = Vec::with_capacity(points.len());
     weights.push(band_area(bands[0]) * profile.density(0.0, || ind.overlap(&points[0])));
     for (k, &band) in bands.iter().enumerate().skip(1) {
@@ -239,13 +268,39 @@ pub fn sphere_patch_from_depth(
         )
         .collect();
     normalise(&mut weights, profile, "rings", false, |i| areas[i])?;
-    let area = 2.0 * PI * rr * rr * (1.0 - geo.cos_half_angle);
-    Ok(SpatialPatch {
-        points,
-        normals,
-        weights,
-        area,
-    })
+    let area = 2.0 * PI * rr * rr * geo.one_minus_cos;
+    finite_patch(
+        SpatialPatch {
+            points,
+            normals,
+            weights,
+            area,
+        },
+        object_radius,
+    )
+}
+
+/// The patch computed for `R = 1`, scaled to `R = k`: points by `k`, the area by `k²`. The
+/// patches are scale-invariant, and parry's queries, tolerances and squared lengths are
+/// only reliable near unit scale (at `R = 1e-100` or `1e200` they fail).
+fn scaled(mut unit: SpatialPatch, k: f64) -> Result<SpatialPatch> {
+    unit.points.iter_mut().for_each(|p| *p *= k);
+    unit.area *= k * k;
+    finite_patch(unit, k)
+}
+
+/// `patch`, or the out-of-range error if a length overflowed or underflowed into NaN/∞.
+fn finite_patch(patch: SpatialPatch, object_radius: f64) -> Result<SpatialPatch> {
+    let finite = |v: &Vector3<f64>| v.iter().all(|c| c.is_finite());
+    let ok = patch.area.is_finite()
+        && patch.points.iter().all(finite)
+        && patch.normals.iter().all(finite)
+        && patch.weights.iter().all(|w| w.is_finite());
+    if ok {
+        Ok(patch)
+    } else {
+        Err(out_of_range(object_radius))
+    }
 }
 
 /// Extents of a ball fingertip's patch on a cylinder's side (closed forms).
@@ -295,26 +350,48 @@ pub fn cylinder_patch_from_depth(
 ) -> Result<SpatialPatch> {
     check_common(theta, ("n_angle", n_angle))?;
     check_common(theta, ("n_axial", n_axial))?;
-    check_sample_count(n_angle.saturating_mul(n_axial))?;
+    check_sample_count("n_angle*n_axial", n_angle.saturating_mul(n_axial))?;
     check_positive("half_height", half_height)?;
     let ext = cylinder_patch_extent(object_radius, finger_radius, depth)?;
     if ext.half_height > half_height {
         return Err(Error::invalid(
             "half_height",
             format!(
-                "the patch reaches {} along the axis, beyond the cylinder's half-height {half_height}",
-                ext.half_height
+                "the patch reaches {} along the axis, beyond the cylinder's half-height {}",
+                fmt_num(ext.half_height),
+                fmt_num(half_height)
             ),
         ));
+    }
+    if object_radius != 1.0 {
+        // Scale-invariant: computed for R = 1 and scaled back (see `scaled`).
+        let k = object_radius;
+        let unit = cylinder_patch_from_depth(
+            1.0,
+            half_height / k,
+            finger_radius / k,
+            theta,
+            depth / k,
+            n_angle,
+            n_axial,
+            profile,
+        )?;
+        return scaled(unit, k);
     }
     let (rr, r) = (object_radius, finger_radius);
     let d = rr + r - depth;
     let psi_max = ext.half_angle;
-    let zh = |psi: f64| {
-        (r * r - rr * rr - d * d + 2.0 * rr * d * psi.cos())
-            .max(0.0)
-            .sqrt()
+    // z_h² = r² − R² − d² + 2Rd cos ψ = δ(2r − δ) − 4Rd sin²(ψ/2), without cancellation;
+    // z_h = h_0 √(1 − sin²(ψ/2)/sin²(ψ_max/2)) with h_0 = √(δ(2r − δ)).
+    let s_max = (0.5 * psi_max).sin();
+    let zr = |psi: f64| {
+        if s_max == 0.0 {
+            return 0.0;
+        }
+        let q = (0.5 * psi).sin() / s_max;
+        (1.0 - q * q).max(0.0).sqrt()
     };
+    let zh = |psi: f64| ext.half_height * zr(psi);
     let at = |psi: f64, z: f64| {
         let (s, c) = (theta + psi).sin_cos();
         Vector3::new(rr * c, rr * s, z)
@@ -360,9 +437,10 @@ pub fn cylinder_patch_from_depth(
         ind.check_on_boundary(points.last().expect("n_angle > 1"))?;
     }
 
-    // Weight of a sample: its pressure times its cell's area.
+    // Weight of a sample: its pressure times its cell's area (in units of R·h_0, so that
+    // tiny or huge lengths do not underflow or overflow the normalised weights).
     let cell_area = |((t0, t1), (v0, v1)): ((f64, f64), (f64, f64))| {
-        let column = |t: f64| rr * psi_max * t.cos() * zh(psi_max * t.sin()) * (v1 - v0);
+        let column = |t: f64| psi_max * t.cos() * zr(psi_max * t.sin()) * (v1 - v0);
         simpson(column, t0, t1, CELL_SIMPSON)
     };
     let mut weights = Vec::with_capacity(points.len());
@@ -373,18 +451,24 @@ pub fn cylinder_patch_from_depth(
     normalise(&mut weights, profile, "n_axial", all_on_edge, |i| {
         cell_area(cells[i])
     })?;
-    let area = simpson(
-        |t| 2.0 * rr * psi_max * t.cos() * zh(psi_max * t.sin()),
-        -FRAC_PI_2,
-        FRAC_PI_2,
-        AREA_SIMPSON,
-    );
-    Ok(SpatialPatch {
-        points,
-        normals,
-        weights,
-        area,
-    })
+    let area = 2.0
+        * rr
+        * ext.half_height
+        * simpson(
+            |t| psi_max * t.cos() * zr(psi_max * t.sin()),
+            -FRAC_PI_2,
+            FRAC_PI_2,
+            AREA_SIMPSON,
+        );
+    finite_patch(
+        SpatialPatch {
+            points,
+            normals,
+            weights,
+            area,
+        },
+        object_radius,
+    )
 }
 
 /// Closed-form extents of a ball fingertip's patch on a cylinder's side (see
@@ -399,15 +483,15 @@ pub fn cylinder_patch_extent(
     depth: f64,
 ) -> Result<CylinderPatchExtent> {
     let geo = disk_indentation(object_radius, finger_radius, depth)?;
-    if geo.cos_half_angle <= -1.0 {
+    if geo.one_minus_cos >= 2.0 {
         return Err(Error::Geometry(
             "the fingertip encloses the cylinder's whole cross-section".into(),
         ));
     }
-    let gap = geo.centre_distance - object_radius;
+    // r² − (d − R)² = δ(2r − δ), the product formed without squaring a length.
     Ok(CylinderPatchExtent {
-        half_angle: geo.cos_half_angle.acos(),
-        half_height: (finger_radius * finger_radius - gap * gap).max(0.0).sqrt(),
+        half_angle: geo.half_angle,
+        half_height: depth.sqrt() * (2.0 * finger_radius - depth).sqrt(),
     })
 }
 
@@ -476,5 +560,49 @@ mod tests {
             cylinder_patch_from_depth(3.0, 0.1, 1.0, 0.0, 0.5, 3, 3, PressureProfile::Uniform)
                 .is_err()
         );
+    }
+
+    #[test]
+    fn full_depth_is_a_point_with_uniform_weights() {
+        // δ = 2r with r < R: the fingertip touches the object at one point from inside.
+        let sum_is_one = |p: &SpatialPatch| (p.weights.iter().sum::<f64>() - 1.0).abs() < 1e-12;
+        for profile in [PressureProfile::Uniform, PressureProfile::Hertz] {
+            let p = sphere_patch_from_depth(3.0, 1.0, 0.2, 2.0, 2, 4, profile).unwrap();
+            assert!(p.weights.iter().all(|w| w.is_finite()) && sum_is_one(&p));
+            assert_eq!(p.area, 0.0);
+            let q = cylinder_patch_from_depth(3.0, 5.0, 1.0, 0.2, 2.0, 3, 3, profile).unwrap();
+            assert!(q.weights.iter().all(|w| w.is_finite()) && sum_is_one(&q));
+        }
+    }
+
+    #[test]
+    fn shallow_sphere_cap_area_keeps_its_digits() {
+        // 2πR²(1 − cos α) with 1 − cos α = δ(2r − δ)/(2Rd): ≈ πRδ(2r − δ)/d.
+        let (rr, r, delta) = (3.0, 1.0, 1e-12);
+        let p = sphere_patch_from_depth(rr, r, 0.0, delta, 1, 4, PressureProfile::Uniform).unwrap();
+        let exact = PI * rr * delta * (2.0 * r - delta) / (rr + r - delta);
+        assert!(
+            (p.area / exact - 1.0).abs() < 1e-12,
+            "{} vs {exact}",
+            p.area
+        );
+    }
+
+    #[test]
+    fn patches_are_scale_invariant_or_refused() {
+        let w = PressureProfile::Winkler;
+        for k in [1e-300, 1e-100, 1e100] {
+            let unit = cylinder_patch_from_depth(1.0, 3.0, 0.5, 0.2, 0.3, 5, 3, w).unwrap();
+            let p = cylinder_patch_from_depth(k, 3.0 * k, 0.5 * k, 0.2, 0.3 * k, 5, 3, w).unwrap();
+            for (a, b) in p.weights.iter().zip(&unit.weights) {
+                assert!((a - b).abs() < 1e-12, "{k}");
+            }
+            for (a, b) in p.points.iter().zip(&unit.points) {
+                assert!((a / k - b).norm() < 1e-12, "{k}");
+            }
+        }
+        // The cap's area R²·… overflows: a clear error, not ∞.
+        let e = sphere_patch_from_depth(1e200, 1e200, 0.0, 1e200, 2, 4, w).unwrap_err();
+        assert!(e.to_string().contains("floating-point range"), "{e}");
     }
 }
