@@ -284,3 +284,14 @@ def test_huge_friction_is_finite_and_never_needs_more_squeeze(n_points):
         n = forces.min_normal_force(1.0, mu, 0.2, 0.1, R, "set_of_cones", n_points=n_points)
         assert math.isfinite(n) and 0.0 <= n <= prev * (1 + 1e-9) + 1e-12, (mu, n)
         prev = n
+
+
+def test_lp_matches_eq_30_over_six_decades_of_mu():
+    # One point per finger: the LP must give eq. 30, (W/2)/(μ cos θ − sin θ). The simplex used
+    # to return 0, tiny values or "nothing holds" for some μ in [4e4, 1e6] (tableau round-off).
+    for th in (-0.5, 0.2, 1.2, 1.4):
+        for mu in np.logspace(0.0, 6.0, 49):
+            got = forces.min_normal_force(1.0, mu, th, 0.0, R, "set_of_cones", n_points=1)
+            den = mu * math.cos(th) - math.sin(th)
+            want = 0.5 / den if den > 0 else math.inf
+            assert got == pytest.approx(want, rel=1e-6), (th, mu)

@@ -11,7 +11,10 @@
 //!
 //! for the few-hundred-variable problems of grasp equilibrium (one variable per friction-cone
 //! edge). The tableau is dense; pivoting uses Dantzig's rule and falls back to Bland's rule
-//! (which cannot cycle) after a run of degenerate pivots. At the optimum the basic variables
+//! (which cannot cycle) after a run of degenerate pivots; outside Bland's rule the leaving row
+//! is chosen by Harris's two-pass ratio test (the largest pivot among near-ties). At the end
+//! of each phase the tableau is rebuilt from the original matrix for the final basis and the
+//! phase resumed if round-off had hidden an improving column. At the optimum the basic variables
 //! are recomputed from the *original* constraint matrix with an LU solve, so the returned
 //! point satisfies the constraints to rounding error rather than to the accumulated error of
 //! the tableau updates.
@@ -30,6 +33,8 @@ pub const PIVOT_TOL: f64 = 1e-11;
 pub const COST_TOL: f64 = 1e-11;
 /// Relative tolerance of the phase-1 feasibility decision.
 pub const FEAS_TOL: f64 = 1e-9;
+/// Rounds of "iterate, then rebuild the tableau from the original matrix" per phase.
+const REFRESH_ROUNDS: usize = 4;
 /// Upper bound on simplex pivots (over both phases) before giving up.
 pub const MAX_PIVOTS: usize = 100_000;
 
@@ -152,6 +157,8 @@ struct Tableau {
     a0: DMatrix<f64>,
     b0: DVector<f64>,
     pivots: usize,
+    /// Phase 2 has started (artificials are at zero and must stay there).
+    phase2: bool,
 }
 
 impl Tableau {
@@ -218,6 +225,7 @@ impl Tableau {
             a0,
             b0,
             pivots: 0,
+            phase2: false,
         }
     }
 
@@ -258,7 +266,6 @@ impl Tableau {
 
     /// Runs simplex iterations on columns `< col_limit`. Returns `false` if unbounded.
     fn iterate(&mut self, col_limit: usize) -> Result<bool> {
-        let w = self.w();
         let mut degenerate_run = 0usize;
         loop {
             if self.pivots > MAX_PIVOTS {
@@ -280,22 +287,11 @@ impl Tableau {
                 }
             }
             let Some(c) = enter else { return Ok(true) };
-            let mut leave: Option<(usize, f64)> = None;
-            for i in 0..self.m {
-                let a = self.t[i * w + c];
-                if a > PIVOT_TOL {
-                    let ratio = self.t[i * w + self.n_cols].max(0.0) / a;
-                    match leave {
-                        None => leave = Some((i, ratio)),
-                        Some((li, lr)) => {
-                            let tie = (ratio - lr).abs() <= 1e-14 * (1.0 + lr.abs());
-                            if ratio < lr && !tie || tie && self.basis[i] < self.basis[li] {
-                                leave = Some((i, ratio));
-                            }
-                        }
-                    }
-                }
-            }
+            let leave = if bland {
+                self.ratio_test_bland(c)
+            } else {
+                self.ratio_test_harris(c, col_limit)
+            };
             let Some((r, ratio)) = leave else {
                 return Ok(false);
             };
@@ -304,14 +300,84 @@ impl Tableau {
         }
     }
 
+    /// Leaving row of entering column `c` by the textbook ratio test, ties to the lowest basic
+    /// index (Bland's rule, which cannot cycle).
+    fn ratio_test_bland(&self, c: usize) -> Option<(usize, f64)> {
+        let w = self.w();
+        let mut leave: Option<(usize, f64)> = None;
+        for i in 0..self.m {
+            let a = self.t[i * w + c];
+            if a > PIVOT_TOL {
+                let ratio = self.t[i * w + self.n_cols].max(0.0) / a;
+                match leave {
+                    None => leave = Some((i, ratio)),
+                    Some((li, lr)) => {
+                        let tie = (ratio - lr).abs() <= 1e-14 * (1.0 + lr.abs());
+                        if ratio < lr && !tie || tie && self.basis[i] < self.basis[li] {
+                            leave = Some((i, ratio));
+                        }
+                    }
+                }
+            }
+        }
+        leave
+    }
+
+    /// Leaving row of entering column `c` by Harris's two-pass ratio test: among the rows
+    /// whose ratio is within a small feasibility tolerance of the minimum, the largest pivot
+    /// element (tiny pivots blow up the tableau's round-off). In phase 2 (`col_limit` below
+    /// the artificials) a row whose basic variable is an artificial left at zero by phase 1
+    /// leaves first whenever the column touches it, so the artificial stays at zero.
+    fn ratio_test_harris(&self, c: usize, col_limit: usize) -> Option<(usize, f64)> {
+        let w = self.w();
+        if self.phase2 && col_limit <= self.first_art {
+            let art = (0..self.m)
+                .filter(|&i| self.basis[i] >= self.first_art)
+                .filter(|&i| self.t[i * w + c].abs() > PIVOT_TOL)
+                .max_by(|&i, &j| self.t[i * w + c].abs().total_cmp(&self.t[j * w + c].abs()));
+            if let Some(i) = art
+                && self.t[i * w + self.n_cols].abs() <= FEAS_TOL * (1.0 + self.b0.amax())
+            {
+                return Some((i, 0.0));
+            }
+        }
+        let delta = FEAS_TOL * (1.0 + self.b0.amax());
+        let mut bound = f64::INFINITY;
+        for i in 0..self.m {
+            let a = self.t[i * w + c];
+            if a > PIVOT_TOL {
+                bound = bound.min((self.t[i * w + self.n_cols].max(0.0) + delta) / a);
+            }
+        }
+        if bound == f64::INFINITY {
+            return None;
+        }
+        let mut leave: Option<(usize, f64, f64)> = None;
+        for i in 0..self.m {
+            let a = self.t[i * w + c];
+            if a > PIVOT_TOL {
+                let ratio = self.t[i * w + self.n_cols].max(0.0) / a;
+                if ratio <= bound && leave.is_none_or(|(_, _, la)| a > la) {
+                    leave = Some((i, ratio, a));
+                }
+            }
+        }
+        leave.map(|(i, ratio, _)| (i, ratio))
+    }
+
     fn run(mut self, lp: &LinearProgram) -> Result<LpOutcome> {
         let w = self.w();
         // Phase 1.
         if self.first_art < self.n_cols {
-            self.iterate(self.first_art)?;
+            let phase1: Vec<f64> = (0..self.n_cols)
+                .map(|j| if j >= self.first_art { 1.0 } else { 0.0 })
+                .collect();
+            // Phase 1 cannot be unbounded (its objective is >= 0): a `false` here is round-off,
+            // and the infeasibility test below decides.
+            self.iterate_refreshed(&phase1)?;
             let infeas = -self.z[self.n_cols];
             let scale = 1.0 + self.b0.amax();
-            if infeas > FEAS_TOL * scale {
+            if infeas > FEAS_TOL * scale && self.refined_infeasibility() > FEAS_TOL * scale {
                 return Ok(LpOutcome::Infeasible);
             }
             // Drive artificials (at level 0) out of the basis where possible.
@@ -328,6 +394,7 @@ impl Tableau {
                 }
             }
         }
+        self.phase2 = true;
         // Phase 2 reduced costs.
         let mut cost = vec![0.0; self.n_cols];
         cost[..self.n].copy_from_slice(&lp.c);
@@ -341,7 +408,7 @@ impl Tableau {
                 }
             }
         }
-        if !self.iterate(self.first_art)? {
+        if !self.iterate_refreshed(&cost)? {
             return Ok(LpOutcome::Unbounded);
         }
         let mut xs = vec![0.0; self.n_cols];
@@ -352,6 +419,80 @@ impl Tableau {
         let x: Vec<f64> = xs[..self.n].to_vec();
         let objective = x.iter().zip(&lp.c).map(|(a, b)| a * b).sum();
         Ok(LpOutcome::Optimal { x, objective })
+    }
+
+    /// Simplex iterations with cost `cost`, then a fresh tableau and reduced costs computed
+    /// from the original matrix for the final basis ([`Tableau::reinvert`]); if round-off had
+    /// hidden an improving column, iterate again (at most a few rounds). Returns `false` if
+    /// unbounded.
+    fn iterate_refreshed(&mut self, cost: &[f64]) -> Result<bool> {
+        for _ in 0..REFRESH_ROUNDS {
+            if !self.iterate(self.first_art)? {
+                return Ok(false);
+            }
+            if !self.reinvert(cost) || self.z[..self.first_art].iter().all(|&r| r >= -COST_TOL) {
+                break;
+            }
+        }
+        Ok(true)
+    }
+
+    /// Rebuilds the tableau `B⁻¹[A | b]` and reduced costs `c − c_Bᵀ B⁻¹A` of the current
+    /// basis from the original matrix (an LU solve), discarding the round-off accumulated by
+    /// the pivots. Returns `false` (tableau unchanged) if the basis matrix is singular.
+    fn reinvert(&mut self, cost: &[f64]) -> bool {
+        let w = self.w();
+        let mut bm = DMatrix::zeros(self.m, self.m);
+        for (k, &j) in self.basis.iter().enumerate() {
+            bm.set_column(k, &self.a0.column(j));
+        }
+        let mut rhs = DMatrix::zeros(self.m, w);
+        rhs.view_mut((0, 0), (self.m, self.n_cols))
+            .copy_from(&self.a0);
+        rhs.set_column(self.n_cols, &self.b0);
+        let Some(sol) = bm.lu().solve(&rhs) else {
+            return false;
+        };
+        if sol.iter().any(|v| !v.is_finite()) {
+            return false;
+        }
+        for i in 0..self.m {
+            for j in 0..w {
+                self.t[i * w + j] = sol[(i, j)];
+            }
+            self.t[i * w + self.basis[i]] = 1.0;
+        }
+        self.z = vec![0.0; w];
+        self.z[..self.n_cols].copy_from_slice(cost);
+        for i in 0..self.m {
+            let cb = cost[self.basis[i]];
+            if cb != 0.0 {
+                for j in 0..w {
+                    self.z[j] -= cb * self.t[i * w + j];
+                }
+            }
+        }
+        for &j in &self.basis {
+            self.z[j] = 0.0;
+        }
+        true
+    }
+
+    /// The phase-1 objective (sum of the artificials) at the current basis, with the basic
+    /// variables recomputed from the original matrix: the tableau's own value drifts by the
+    /// round-off of many pivots, which must not turn a feasible program into an infeasible one.
+    fn refined_infeasibility(&self) -> f64 {
+        let w = self.w();
+        let mut xs = vec![0.0; self.n_cols];
+        for i in 0..self.m {
+            xs[self.basis[i]] = self.t[i * w + self.n_cols].max(0.0);
+        }
+        self.refine(&mut xs);
+        let resid = {
+            let v = DVector::from_column_slice(&xs);
+            (&self.a0 * v - &self.b0).amax()
+        };
+        xs[self.first_art..].iter().sum::<f64>() + resid
     }
 
     /// Recomputes the basic variables from the original matrix: `B x_B = b`.
