@@ -226,6 +226,18 @@ pub struct GraspForces {
 /// ```
 pub fn min_normal_force(model: ForceModel, grasp: &CylinderGrasp, theta: f64) -> Result<f64> {
     grasp.check_theta(theta)?;
+    if grasp.is_vertical() && model == ForceModel::Centre {
+        // Eq. 30 in μ itself, (W/2)/(μ cos θ − sin θ) = (W/2) cos β/sin(β − θ): β = atan μ
+        // rounds to π/2 for μ > 1e16, where cos β would be 6e-17 instead of 1/μ.
+        let den = grasp.mu * theta.cos() - theta.sin();
+        return Ok(if grasp.weight == 0.0 {
+            0.0
+        } else if den > 0.0 {
+            0.5 * grasp.weight / den
+        } else {
+            f64::INFINITY
+        });
+    }
     if grasp.is_vertical() && matches!(model, ForceModel::Centre | ForceModel::Resultant) {
         let beta =
             effective_half_angle(model, grasp.mu, grasp.arc_length, grasp.radius)?.unwrap_or(0.0);
@@ -441,5 +453,17 @@ mod tests {
         }
         assert!(slip_angle(ForceModel::Centre, &g, 0.0).is_err());
         assert!(ForceModel::parse("hertz").is_none());
+    }
+
+    #[test]
+    fn centre_model_keeps_its_digits_for_huge_friction() {
+        // N = (W/2)/(μ cos θ − sin θ) ≈ W/(2μ cos θ): not the rounding of cos(atan μ).
+        let th = 0.2_f64;
+        for mu in [1e3, 1e17, 1e160] {
+            let g = CylinderGrasp::new(1.0, mu, 0.1, 3.0);
+            let n = min_normal_force(ForceModel::Centre, &g, th).unwrap();
+            let want = 0.5 / (mu * th.cos() - th.sin());
+            assert!((n / want - 1.0).abs() < 1e-14, "{mu}: {n} vs {want}");
+        }
     }
 }

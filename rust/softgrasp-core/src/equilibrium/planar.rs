@@ -16,7 +16,9 @@
 //! ```
 //!
 //! solved by [`crate::lp`]. The load is scaled to unit size and lengths to the largest
-//! contact distance before solving, and the answer scaled back, so tolerances are relative.
+//! contact distance before solving, and the answer scaled back, so tolerances are relative:
+//! a least squeeze below about `1e-11 · |load|` (e.g. one point per finger with μ ≳ 1e11,
+//! where `N ≈ W/(2μ cos θ)`) is resolved only to that absolute accuracy and may come out 0.
 
 use nalgebra::Vector2;
 
