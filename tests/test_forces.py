@@ -295,3 +295,16 @@ def test_lp_matches_eq_30_over_six_decades_of_mu():
             den = mu * math.cos(th) - math.sin(th)
             want = 0.5 / den if den > 0 else math.inf
             assert got == pytest.approx(want, rel=1e-6), (th, mu)
+
+
+@pytest.mark.parametrize(("mu", "th"), [(17.78, -0.5), (56.23, 0.6), (133.35, 0.6)])
+def test_lp_holds_where_highs_holds_on_degenerate_hertz_patches(mu, th):
+    # 33 Hertz points (zero pressure at the arc ends: degenerate rows). The simplex used to
+    # stall in phase 1 here and answer "nothing holds" (inf) although HiGHS finds N* > 0.
+    geo = forces.contact_forces(1.0, 1.0, th, 0.1, R, "set_of_cones_hertz", n_points=33)
+    assert geo is not None
+    weights = [geo.normal[k] / geo.normal[k].sum() for k in range(2)]
+    axes = [-geo.points[k][16] / R for k in range(2)]
+    want = _oracle(geo.points, geo.normals, [mu, mu], weights, axes, np.array([0.0, -1.0]))
+    got = forces.min_normal_force(1.0, mu, th, 0.1, R, "set_of_cones_hertz", n_points=33)
+    assert math.isfinite(want) and got == pytest.approx(want, rel=1e-7, abs=1e-12)

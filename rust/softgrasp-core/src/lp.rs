@@ -27,8 +27,9 @@ use nalgebra::{DMatrix, DVector};
 
 use crate::error::{Error, Result};
 
-/// Smallest magnitude of a usable pivot element.
-pub const PIVOT_TOL: f64 = 1e-11;
+/// Smallest magnitude of a usable pivot element (at 1e-11, pivots on round-off-sized entries
+/// let phase 1 stall on degenerate set-of-cones programs and report "infeasible").
+pub const PIVOT_TOL: f64 = 1e-9;
 /// A reduced cost below `−COST_TOL` lets its column enter the basis.
 pub const COST_TOL: f64 = 1e-11;
 /// Relative tolerance of the phase-1 feasibility decision.
