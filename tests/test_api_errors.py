@@ -493,18 +493,12 @@ def test_min_normal_force_huge_mu_is_not_inf():
     assert math.isfinite(r)
 
 
-HUGE_MU_BUG = bug(
-    "sweep: mu = 1e308 passes validation but R·mu overflows: sweep/theta_max silently answer "
-    "'no force closure' (False / NaN) where every smaller huge mu gives True / pi/2"
-)
-
-
 @pytest.mark.parametrize(
     "what",
     [
         "wrenches",
-        pytest.param("sweep", marks=HUGE_MU_BUG),
-        pytest.param("theta_max", marks=HUGE_MU_BUG),
+        "sweep",
+        "theta_max",
     ],
 )
 def test_huge_mu_is_refused_or_right(what):
@@ -555,11 +549,6 @@ def test_cylinder_patch_at_tiny_scale_is_finite_or_refused():
     assert np.all(np.isfinite(p.points)) and math.isfinite(p.area)
 
 
-@bug(
-    "closure: epsilon_quality is NaN for a finite wrench set in force closure when a row's "
-    "norm overflows (|(-1.49e308, 0, 1e308)| > DBL_MAX); force_closure and closure_margin "
-    "answer (True, 0.279) for the same set"
-)
 @pytest.mark.parametrize("batched", [False, True])
 def test_epsilon_quality_when_a_row_norm_overflows(batched):
     w = np.array(
@@ -582,13 +571,22 @@ def test_epsilon_quality_when_a_row_norm_overflows(batched):
     assert math.isfinite(eps) and eps > 0.0
 
 
-@bug(
-    "closure/sweep: with the tolerance FC_TOL on the unit-scaled margin (≈ 1/(√2 μ) for one "
-    "cone per finger), theta_max('set_of_cones', s=0) falls short of atan μ (eq. 19) by about "
-    "2·FC_TOL·μ: 3e-6 rad at μ=1e3 (> tol=1e-6 promised), 0.02 rad at μ=1e7, and NaN ('not "
-    "even θ=0 holds') for μ > 7.1e8; force_closure of the 'centre' grasp is False there"
+@pytest.mark.parametrize(
+    "mu",
+    [
+        1e4,
+        1e7,
+        pytest.param(
+            1e9,
+            marks=pytest.mark.xfail(
+                strict=True,
+                raises=ValueError,
+                reason="refused: mu > SET_OF_CONES_MU_MAX = 1e8 (tol 1e-6 would need the "
+                "closure margin resolved to 1.25e-16, below rounding)",
+            ),
+        ),
+    ],
 )
-@pytest.mark.parametrize("mu", [1e4, 1e7, 1e9])
 def test_theta_max_for_large_mu(mu):
     # s = 0: every patch point is the arc centre, so the set of cones is the centre model.
     got = call(lambda: sg.theta_max([mu], [0.0], n_points=3, tol=1e-6))[0, 0]
@@ -610,12 +608,6 @@ UNHELPFUL = [
 
 
 @pytest.mark.parametrize(("label", "f", "name"), UNHELPFUL, ids=[u[0] for u in UNHELPFUL])
-@bug(
-    "sweep.py/closure.py: the error is a bare Python/NumPy message that does not name "
-    'the argument (e.g. "could not convert string to float: \'x\'", "int too big to convert" '
-    'as OverflowError, "\'int\' object is not callable", "only 0-dimensional arrays can be '
-    'converted to Python scalars")'
-)
 def test_unhelpful_messages_name_the_argument(label, f, name):
     with pytest.raises((ValueError, TypeError), match=name):
         call(f)
@@ -628,7 +620,6 @@ def test_closed_form_radius_must_be_a_single_number():
         call(lambda: sg.theta_max_closed_form(0.5, 0.1, "3"))
 
 
-@bug("sweep.py: radius='3' (a string) is accepted by sweep/theta_max (float('3')), not a TypeError")
 @pytest.mark.parametrize("f", [sg.sweep, sg.theta_max], ids=["sweep", "theta_max"])
 def test_string_radius_is_refused(f):
     args = ([0.1], [0.5], [0.1]) if f is sg.sweep else ([0.5], [0.1])
@@ -666,25 +657,13 @@ def test_kernel_messages_stay_short_for_extreme_values():
     assert len(str(info.value)) < 200, str(info.value)
 
 
-NGUYEN_BUG = bug(
-    "softgrasp-py: compiled nguyen_two_contacts does not validate: _core.nguyen_two_contacts "
-    "with a zero or NaN normal returns False"
-)
-
-
 @pytest.mark.parametrize(
     "f",
     [
         lambda: _core.tangent_basis((NAN, 0.0, 0.0)),
         lambda: _core.tangent_basis((0.0, 0.0, 0.0)),
-        pytest.param(
-            lambda: _core.nguyen_two_contacts((0, 0), (0, 0), (1, 0), (-1, 0), 0.5),
-            marks=NGUYEN_BUG,
-        ),
-        pytest.param(
-            lambda: _core.nguyen_two_contacts((0, 0), (NAN, 0), (1, 0), (-1, 0), 0.5),
-            marks=NGUYEN_BUG,
-        ),
+        lambda: _core.nguyen_two_contacts((0, 0), (0, 0), (1, 0), (-1, 0), 0.5),
+        lambda: _core.nguyen_two_contacts((0, 0), (NAN, 0), (1, 0), (-1, 0), 0.5),
     ],
     ids=["tangent NaN", "tangent zero", "nguyen zero normal", "nguyen NaN normal"],
 )

@@ -263,14 +263,33 @@ def test_kernel_agrees_with_the_reference_hull_test() -> None:
     from softgrasp_rs.reference import force_closure_hull
 
     rng = np.random.default_rng(7)
+    checked_wide = 0
     for i, w in enumerate(random_sets(rng, 3, 80)):
-        # The reference's tolerance is relative to the largest wrench, so sets whose wrenches
-        # span 12 orders of magnitude (kind 5) are outside its scope.
-        if i % 8 == 5:
-            continue
+        # Both normalise each wrench on its own, so sizes spanning 12 decades (kind 5) are in
+        # scope too.
         m = qhull_margin(w)
         if abs(m) > 1e-6:
-            assert sg.force_closure(w) == force_closure_hull(w)
+            assert sg.force_closure(w) == force_closure_hull(w), (i, m)
+            checked_wide += i % 8 == 5
+    assert checked_wide >= 8
+
+
+def test_reference_hull_test_is_scale_free() -> None:
+    """Rescaling single wrenches by 1e-150..1e150 never changes the reference's answer."""
+    from softgrasp_rs.reference import force_closure_hull
+
+    rng = np.random.default_rng(8)
+    n_fc = 0
+    for w in random_sets(rng, 3, 40):
+        m = qhull_margin(w)
+        if abs(m) <= 1e-6:
+            continue
+        fc = force_closure_hull(w)
+        assert fc == (m > 0)
+        scaled = w * 10.0 ** rng.uniform(-150, 150, size=(len(w), 1))
+        assert force_closure_hull(scaled) == fc
+        n_fc += fc
+    assert n_fc >= 5
 
 
 @pytest.mark.parametrize("mu", [0.2, 0.7, 1.2])

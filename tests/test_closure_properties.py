@@ -60,9 +60,11 @@ def test_rotation_invariance(w: np.ndarray, seed: int) -> None:
 def test_positive_scaling(w: np.ndarray, exponent: float, per_row: int) -> None:
     c = 10.0**exponent
     assert sg.force_closure(c * w) == sg.force_closure(w) or not clear_of_tolerance(w)
-    assert sg.epsilon_quality(c * w) == pytest.approx(
-        c * sg.epsilon_quality(w), rel=1e-9, abs=1e-300
-    )
+    eps = sg.epsilon_quality(w)
+    # ε below 1e-10 of the largest wrench comes from the clipped sets (documented: a lower
+    # bound within ≈1e-4 relative there); otherwise it is exact to rounding.
+    rel = 1e-4 if eps <= 1e-10 * np.abs(w).max(initial=0.0) else 1e-9
+    assert sg.epsilon_quality(c * w) == pytest.approx(c * eps, rel=rel, abs=1e-300)
     # Force closure only depends on directions: scaling single wrenches keeps it.
     k = 10.0 ** np.random.default_rng(per_row).uniform(-6, 6, size=(len(w), 1))
     if clear_of_tolerance(w):
@@ -152,3 +154,34 @@ def test_nguyen_bad_input_raises() -> None:
         sg.nguyen_two_contacts(p1, n1, (1.0, 0.0, 0.0), n2, 0.1)
     with pytest.raises(ValueError, match="finite"):
         sg.nguyen_two_contacts(p1, n1, p2, n2, float("nan"))
+
+
+@pytest.mark.parametrize("size", [1e9, 1e100, 1e250, 1.49e308])
+def test_epsilon_when_one_wrench_is_astronomically_large(size: float) -> None:
+    """A wrench of norm up to ~1.8e308 (its squared norm overflows) far out along a fixed
+    direction: ε tends to that of the direction's limit, which Qhull gives at size 1e9."""
+    far = np.array([-1.49, 0.0, 1.0]) / 1.49
+    base = np.array([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+    w = np.vstack([base[:2], size * far, base[2:]])
+    oracle = qhull_eps(np.vstack([base, 1e9 * far]))
+    assert sg.force_closure(w)
+    eps = sg.epsilon_quality(w)
+    assert eps == pytest.approx(oracle, rel=2e-6)
+    assert sg.epsilon_quality_batch(np.stack([w, w])).tolist() == [eps, eps]
+
+
+@settings(max_examples=60, deadline=None, database=None)
+@given(st.integers(0, 2**32 - 1))
+def test_epsilon_is_a_lower_bound_when_sizes_span_many_decades(seed: int) -> None:
+    """Sizes spanning ~200 decades: pushing the largest wrench 1e190 times further out can only
+    grow ε, and the clipped lower bound given then is within 1e-4 of the original ε or above."""
+    rng = np.random.default_rng(seed)
+    w = rng.normal(size=(10, 3)) * 10.0 ** rng.uniform(0, 12, size=(10, 1))
+    if not sg.force_closure(w):
+        return
+    exact = qhull_eps(w)
+    huge = w.copy()
+    huge[np.argmax(np.linalg.norm(w, axis=1))] *= 1e190  # pushes one vertex out: ε can only grow
+    eps = sg.epsilon_quality(huge)
+    assert np.isfinite(eps) and eps > 0.0
+    assert eps >= exact * (1 - 2e-4)

@@ -189,3 +189,63 @@ def test_bad_n_points() -> None:
         softgrasp_rs.theta_max(MU, S, n_points=100_000)
     with pytest.raises(TypeError, match="n_points"):
         softgrasp_rs.theta_max(MU, S, n_points=2.5)
+
+
+def qhull_limit(mu: float, s: float, n: int, eps: float = 1e-11) -> float:
+    """Oracle θ_max: bisection of 'Qhull depth of the unit wrench directions > 0' to ``eps``."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    def inside(theta: float) -> bool:
+        w = reference_wrenches(theta, mu, s, n)
+        w = w / np.linalg.norm(w, axis=1, keepdims=True)
+        try:
+            return bool(np.all(ConvexHull(w).equations[:, -1] < 0.0))
+        except QhullError:
+            return False
+
+    lo, hi = 0.0, np.pi / 2
+    assert inside(lo) and not inside(hi)
+    while hi - lo > eps:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if inside(mid) else (lo, mid)
+    return lo
+
+
+@pytest.mark.parametrize("mu", [0.01, 0.5, 1.0, 10.0, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8])
+def test_theta_max_meets_tol_against_eq_19_for_any_accepted_mu(mu: float) -> None:
+    # s = 0: every patch point is the arc centre, so the limit is atan μ exactly (eq. 19).
+    exact = np.arctan(mu)
+    for tol in (1e-6, 1e-7, 1e-9, 1e-11):
+        if tol < 16 * max(mu, 1.0) * 1e-15:
+            with pytest.raises(ValueError, match="tol"):
+                softgrasp_rs.theta_max([mu], [0.0], radius=R, tol=tol, n_points=3)
+            continue
+        got = softgrasp_rs.theta_max([mu], [0.0], radius=R, tol=tol, n_points=3)[0, 0]
+        assert exact - tol - 1e-15 <= got <= exact, (tol, exact - got)
+
+
+@pytest.mark.parametrize(("mu", "s"), [(0.3, 0.4), (0.8310, 1.0), (5.0, 0.634), (8.0, 0.3)])
+def test_theta_max_meets_tol_against_a_qhull_bisection(mu: float, s: float) -> None:
+    exact = qhull_limit(mu, s, 8)
+    for tol in (1e-6, 1e-9):
+        got = softgrasp_rs.theta_max([mu], [s], radius=R, tol=tol, n_points=8)[0, 0]
+        assert exact - tol - 2e-11 <= got <= exact + 2e-11, (tol, exact - got)
+
+
+def test_set_of_cones_refuses_mu_above_its_range() -> None:
+    from softgrasp_rs.sweep import SET_OF_CONES_MU_MAX
+
+    big = 1.01 * SET_OF_CONES_MU_MAX
+    with pytest.raises(ValueError, match="mu must be <= 1e"):
+        softgrasp_rs.sweep([0.1], [0.5, big], [0.1], n_points=4)
+    with pytest.raises(ValueError, match="mu must be <= 1e"):
+        softgrasp_rs.theta_max([big], [0.1], n_points=4)
+    # The compiled layer refuses too (for callers that skip the Python checks).
+    with pytest.raises(ValueError, match="mu"):
+        _core.theta_max_map_into(
+            np.zeros((1, 1)), np.array([big]), np.zeros(1), R, "set_of_cones", 1e-3, 4
+        )
+    # Closed forms have no such limit: eq. 19 at μ = 1e308 is π/2 to rounding.
+    t = softgrasp_rs.theta_max([1e308], [0.0], model="centre")[0, 0]
+    assert t == pytest.approx(np.pi / 2)
+    assert softgrasp_rs.sweep([1.5], [1e308], [0.0], model="centre").force_closure.all()

@@ -15,13 +15,14 @@ flat (rank-deficient) sets and one-sided sets are never in force closure.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array, finite
+from softgrasp_rs._validate import as_float_array, finite, scalar
 
 FC_TOL: float = _core.closure_tolerance()
 """Tolerance of the rigorous test on the closure margin (unit-free), see the module docs."""
@@ -123,7 +124,9 @@ def nguyen_two_contacts(
         mu: coefficient of static friction, >= 0.
     """
     a1, b1, a2, b2 = (_point(k, v) for k, v in (("p1", p1), ("n1", n1), ("p2", p2), ("n2", n2)))
-    mu_f = float(finite("mu", as_float_array("mu", mu)))
+    mu_f = scalar("mu", mu)
+    if not math.isfinite(mu_f):
+        raise ValueError(f"mu must be finite, got {mu_f}")
     if mu_f < 0:
         raise ValueError(f"mu must be >= 0, got {mu_f}")
     for name, n in (("n1", b1), ("n2", b2)):

@@ -32,7 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array
+from softgrasp_rs._validate import as_float_array, scalar
 
 __all__ = [
     "DEFAULT_MAX_BYTES",
@@ -54,6 +54,10 @@ CLOSED_FORMS = ("centre", "top", "bottom")
 DEFAULT_N_POINTS = 8
 #: largest patch size accepted
 MAX_N_POINTS = 4096
+#: largest μ of the set-of-cones model: its closure margin is ≈ 1/(√2 μ) at best (the cones
+#: are nearly half-planes), and θ_max is resolved to ≈ 16·μ·1e-15 rad at best
+SET_OF_CONES_MU_MAX = 1e8
+
 #: tolerance of bisected θ_max values, radians (≈ 6e-5 degrees)
 DEFAULT_TOL = 1e-6
 #: ceiling on the bytes of one output array (4 GiB)
@@ -114,13 +118,22 @@ def _check_model(model: str) -> str:
 
 
 def _check_common(
-    mu: NDArray[np.float64], s: NDArray[np.float64], radius: float, n_points: int
+    mu: NDArray[np.float64],
+    s: NDArray[np.float64],
+    radius: float,
+    n_points: int,
+    model: str = "set_of_cones",
 ) -> tuple[float, int]:
-    r = float(radius)
+    r = scalar("radius", radius)
     if not math.isfinite(r) or r <= 0:
         raise ValueError(f"radius must be finite and > 0, got {radius!r}")
     if np.any(mu < 0):
         raise ValueError(f"mu must be >= 0, got min {mu.min()}")
+    if model == "set_of_cones" and np.any(mu > SET_OF_CONES_MU_MAX):
+        raise ValueError(
+            f"mu must be <= {SET_OF_CONES_MU_MAX:g} for model 'set_of_cones' (the cones are then "
+            f"within 1e-8 rad of half-planes; use the closed forms), got max {mu.max():g}"
+        )
     if np.any(s < 0) or np.any(s > 2 * math.pi * r):
         raise ValueError(
             f"arc_length must lie in [0, 2*pi*R] = [0, {2 * math.pi * r:.6g}] (same unit as "
@@ -131,6 +144,37 @@ def _check_common(
     if not 2 <= int(n_points) <= MAX_N_POINTS:
         raise ValueError(f"n_points must be in [2, {MAX_N_POINTS}], got {n_points}")
     return r, int(n_points)
+
+
+def _check_max_bytes(max_bytes: int) -> int:
+    if isinstance(max_bytes, bool) or not isinstance(max_bytes, (int, np.integer)):
+        raise TypeError(f"max_bytes must be an int (bytes), got {type(max_bytes).__name__}")
+    if not 0 <= int(max_bytes) < 2**64:
+        raise ValueError(f"max_bytes must be in [0, 2**64) bytes, got {max_bytes}")
+    return int(max_bytes)
+
+
+def _check_progress(progress: Progress | None) -> None:
+    if progress is not None and not callable(progress):
+        raise TypeError(
+            "progress must be None or a callable progress(cells_done, cells_total), got "
+            f"{type(progress).__name__}"
+        )
+
+
+def _check_tol(tol: float, mu: NDArray[np.float64], model: str) -> float:
+    tol_f = scalar("tol", tol)
+    if not math.isfinite(tol_f) or tol_f <= 0:
+        raise ValueError(f"tol must be finite and > 0 (radians), got {tol!r}")
+    if model == "set_of_cones":
+        # The closure margin near θ_max is ≈ (θ_max − θ)/(2μ) and is resolved to ≈1e-15.
+        min_tol = max(16.0 * max(float(mu.max()), 1.0) * 1e-15, 1e-12)
+        if tol_f < min_tol:
+            raise ValueError(
+                f"tol must be >= {min_tol:.3e} rad for model 'set_of_cones' with mu up to "
+                f"{float(mu.max()):g} (16·mu·1e-15), got {tol_f:g}"
+            )
+    return tol_f
 
 
 def _check_threads(n_threads: int | None) -> int | None:
@@ -256,7 +300,7 @@ def sweep(
 
     Args:
         theta: contact angles θ in radians, 1-D, strictly increasing, within [0, π/2].
-        mu: friction coefficients μ ≥ 0, 1-D (any order).
+        mu: friction coefficients μ ≥ 0, 1-D (any order); ≤ 1e8 for set-of-cones.
         arc_length: contact arc lengths s, 0 ≤ s ≤ 2πR, 1-D (any order), unit of ``radius``.
         radius: object radius R > 0 (thesis: 3 cm).
         model: ``"centre"``, ``"top"``, ``"bottom"`` (closed forms) or ``"set_of_cones"``.
@@ -288,8 +332,10 @@ def sweep(
         )
     m = _axis("mu", mu)
     s = _axis("arc_length", arc_length)
-    r, n_points = _check_common(m, s, radius, n_points)
+    r, n_points = _check_common(m, s, radius, n_points, model)
     n_threads = _check_threads(n_threads)
+    _check_progress(progress)
+    max_bytes = _check_max_bytes(max_bytes)
     shape = (th.size, m.size, s.size)
     check_size(shape, 1, max_bytes)
     if scheduler is not None:
@@ -331,6 +377,8 @@ def sweep_partial(
     th = _axis("theta", theta, increasing=True)
     m = _axis("mu", mu)
     s = _axis("arc_length", arc_length)
+    _check_progress(progress)
+    max_bytes = _check_max_bytes(max_bytes)
     check_size((th.size, m.size, s.size), 1, max_bytes)
     out = np.zeros((th.size, m.size, s.size), dtype=np.bool_)
     counter = _Counter(progress)
@@ -364,15 +412,25 @@ def theta_max(
     Closed forms are exact (eq. 19, 21, 22; not clipped, so the top model may be negative).
     ``"set_of_cones"`` brackets and bisects θ ∈ [0, π/2] with the rigorous test, assuming the
     force-closure set in θ is an interval starting at 0 (checked on coarse scans in the tests);
-    the value returned is in force closure and within ``tol`` below the true limit; it is π/2
-    if π/2 is in force closure, and NaN where even θ = 0 is not (e.g. μ = 0).
+    the value returned is in force closure (closure margin above τ, below) and within ``tol``
+    below the true limit; it is π/2 if π/2 is in force closure, and NaN where even θ = 0 is
+    not (e.g. μ = 0).
+
+    Closure is decided here by a closure margin above ``tol/(8·max(1, μ))`` rather than
+    ``FC_TOL`` (the margin of the unit-scaled cone edges vanishes like (θ_max − θ)/(2μ)), so
+    the promise holds for every accepted input: μ ≤ :data:`SET_OF_CONES_MU_MAX` (1e8) and
+    ``tol ≥ 16·max(1, μ)·1e-15`` rad (1.6e-6 at μ = 1e8); larger μ or smaller ``tol`` are a
+    ValueError. (:func:`sweep` cells use ``FC_TOL``, like :func:`force_closure`, so near the
+    limit a cell can be False at θ ≤ θ_max by up to ≈ 2·FC_TOL·μ rad.)
 
     Args:
-        mu: friction coefficients μ ≥ 0, 1-D (a scalar counts as a length-1 axis).
+        mu: friction coefficients μ ≥ 0, 1-D (a scalar counts as a length-1 axis); ≤ 1e8
+            for set-of-cones.
         arc_length: arc lengths 0 ≤ s ≤ 2πR, 1-D, unit of ``radius``.
         radius: object radius R > 0 (thesis: 3 cm).
         model: one of :data:`MODELS`.
-        tol: bisection tolerance in radians (set-of-cones only), > 0.
+        tol: accuracy of set-of-cones values in radians (ignored by closed forms), > 0; at
+            least 16·max(1, μ)·1e-15 for set-of-cones.
         n_points: patch points per finger (set-of-cones only).
         n_threads, progress, scheduler, max_bytes: as in :func:`sweep`.
 
@@ -382,11 +440,11 @@ def theta_max(
     model = _check_model(model)
     m = _axis("mu", mu)
     s = _axis("arc_length", arc_length)
-    r, n_points = _check_common(m, s, radius, n_points)
+    r, n_points = _check_common(m, s, radius, n_points, model)
     n_threads = _check_threads(n_threads)
-    tol_f = float(tol)
-    if not math.isfinite(tol_f) or tol_f <= 0:
-        raise ValueError(f"tol must be finite and > 0 (radians), got {tol!r}")
+    tol_f = _check_tol(tol, m, model)
+    _check_progress(progress)
+    max_bytes = _check_max_bytes(max_bytes)
     check_size((m.size, s.size), 8, max_bytes)
     if scheduler is not None:
         from softgrasp_rs.distributed import theta_max_distributed

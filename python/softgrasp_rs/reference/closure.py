@@ -53,7 +53,8 @@ def separating_direction(wrenches: ArrayLike, tol: float = 1e-9) -> NDArray[np.f
     """A direction v ≠ 0 with v·w_i ≥ 0 for every wrench, or None if there is none.
 
     The readable algorithm behind :func:`force_closure_hull`. Zero wrenches are dropped and
-    the rest scaled to unit length (this does not change the cone they span). Then:
+    each other one is scaled to unit length (this does not change the cone they span, and
+    makes the test independent of the wrench sizes). Then:
 
     1. rank check: if the wrenches span less than R^d, any normal of their span separates;
     2. facet check: if the cone they span is not all of R^d, it has a facet, and a facet is
@@ -71,10 +72,14 @@ def separating_direction(wrenches: ArrayLike, tol: float = 1e-9) -> NDArray[np.f
     w = _wrench_rows(wrenches)
     tol = float(non_negative("tol", tol))
     d = w.shape[1]
-    norms = np.linalg.norm(w, axis=1)
-    scale = norms.max(initial=0.0)
-    keep = norms > tol * scale  # relative: closure does not depend on the force scale
-    u = w[keep] / norms[keep, np.newaxis]
+    # Closure depends only on directions: drop zero wrenches and scale every other one to unit
+    # length on its own (as the kernel does), so the test is the same whatever the wrench
+    # sizes, even spanning hundreds of decades. Dividing by the largest entry first keeps
+    # the norm from overflowing or underflowing.
+    peak = np.abs(w).max(axis=1, initial=0.0)
+    keep = peak > 0.0
+    v = w[keep] / peak[keep, np.newaxis]
+    u = v / np.linalg.norm(v, axis=1)[:, np.newaxis]
     if len(u) == 0:
         return np.eye(d)[0]
     _, sv, vt = np.linalg.svd(u, full_matrices=True)

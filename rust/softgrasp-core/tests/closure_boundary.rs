@@ -2,7 +2,9 @@
 //! degenerate sets (flat, one-sided, duplicated, zero, tiny and huge).
 
 use nalgebra::{SVector, Vector3, Vector6};
-use softgrasp_core::closure::{closure_margin_planar, closure_margin_spatial};
+use softgrasp_core::closure::{
+    closure_margin_planar, closure_margin_spatial, force_closure_planar_with_margin,
+};
 use softgrasp_core::{
     FC_TOL, epsilon_planar, epsilon_spatial, force_closure_planar, force_closure_spatial,
 };
@@ -179,4 +181,41 @@ fn large_sets_use_the_unpacked_ridge_path_correctly() {
     }
     assert!(force_closure_spatial(&w));
     assert!((epsilon_spatial(&w) - 1.0 / 6f64.sqrt()).abs() < 1e-12);
+}
+
+#[test]
+fn a_smaller_margin_threshold_accepts_thinner_sets() {
+    for t in [2e-13, 1e-11, 5e-10] {
+        let w = bipyramid::<3>(t);
+        assert!(!force_closure_planar(&w), "{t}: below FC_TOL");
+        assert!(force_closure_planar_with_margin(&w, 0.5 * t), "{t}");
+        assert!(!force_closure_planar_with_margin(&w, 2.0 * t), "{t}");
+    }
+    // The default threshold is FC_TOL, and larger thresholds are clamped to it.
+    let w = bipyramid::<3>(2.0 * FC_TOL);
+    assert!(force_closure_planar_with_margin(&w, 1.0));
+    assert!(!force_closure_planar_with_margin(&bipyramid::<3>(0.0), 0.0));
+}
+
+#[test]
+fn epsilon_survives_a_row_whose_norm_overflows() {
+    let far = Vector3::new(-1.49e308, 0.0, 1e308);
+    let base = [
+        Vector3::new(0.0, 1.0, 0.0),
+        Vector3::new(0.0, -1.0, 0.0),
+        Vector3::new(1.0, 0.0, 0.0),
+        Vector3::new(0.0, 0.0, -1.0),
+    ];
+    let mut w = base.to_vec();
+    w.push(far);
+    assert!(force_closure_planar(&w));
+    let eps = epsilon_planar(&w);
+    // The same set with the far wrench at 1e9 along its direction: ε grows with that length
+    // and converges like 1/length, so the two agree to ≈1e-8.
+    let dir = far / far.amax();
+    let mut near = base.to_vec();
+    near.push(dir / dir.norm() * 1e9);
+    let reference = epsilon_planar(&near);
+    assert!(eps.is_finite() && eps > 0.0);
+    assert!((eps - reference).abs() < 1e-7, "{eps} vs {reference}");
 }

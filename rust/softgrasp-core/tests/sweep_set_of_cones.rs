@@ -7,7 +7,8 @@ use nalgebra::Vector2;
 use softgrasp_core::closure::force_closure_planar;
 use softgrasp_core::patch::{PressureProfile, disk_patch_from_arc};
 use softgrasp_core::sweep::{
-    Grid, SetOfCones, SetOfConesThetaMax, SweepOptions, sweep, theta_max_map,
+    Grid, MU_MAX, SetOfCones, SetOfConesThetaMax, SweepOptions, check_mu_supported, min_theta_tol,
+    sweep, theta_max_map,
 };
 use softgrasp_core::wrench::{set_of_cones_wrenches_planar, symmetric_grasp_planar};
 use softgrasp_core::{ContactModel, theta_max_symmetric};
@@ -154,4 +155,36 @@ fn theta_max_map_brackets_the_rigorous_limit() {
 fn bad_patch_size_is_refused() {
     assert!(SetOfCones::new(0).is_err());
     assert!(SetOfCones::new(5000).is_err());
+}
+
+#[test]
+fn theta_max_keeps_its_tolerance_for_large_mu() {
+    // s = 0: the limit is atan μ exactly (eq. 19); the fixed FC_TOL would fall 2·FC_TOL·μ short.
+    let cones = SetOfCones::new(3).unwrap();
+    let mut buf = Vec::new();
+    for mu in [0.3, 1.0, 1e3, 1e5, 1e7, MU_MAX] {
+        for tol in [1e-6, 1e-9] {
+            if tol < min_theta_tol(mu) {
+                continue;
+            }
+            let got = cones.theta_max_tol(mu, 0.0, 3.0, tol, &mut buf);
+            let exact = mu.atan();
+            assert!(
+                exact - tol <= got && got <= exact,
+                "mu {mu} tol {tol}: {}",
+                exact - got
+            );
+        }
+    }
+}
+
+#[test]
+fn set_of_cones_mu_range() {
+    assert!(check_mu_supported(&[0.0, 1.0, MU_MAX]).is_ok());
+    let err = check_mu_supported(&[0.5, 1.01 * MU_MAX])
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("mu"), "{err}");
+    assert!(check_mu_supported(&[f64::NAN]).is_err());
+    assert!(min_theta_tol(MU_MAX) <= 2e-6 && min_theta_tol(0.5) == 1e-12);
 }

@@ -85,7 +85,25 @@ pub fn closure_tolerance() -> f64 {
     softgrasp_core::FC_TOL
 }
 
+/// Checks one (x, y) argument of [`nguyen_two_contacts`]: finite, and non-zero for a normal.
+fn check_xy(name: &str, v: [f64; 2], normal: bool) -> PyResult<()> {
+    if !(v[0].is_finite() && v[1].is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "{name} must be finite, got ({}, {})",
+            v[0], v[1]
+        )));
+    }
+    if normal && v == [0.0, 0.0] {
+        return Err(PyValueError::new_err(format!(
+            "{name} must be a non-zero normal vector"
+        )));
+    }
+    Ok(())
+}
+
 /// Nguyen's planar two-contact test: points and inward normals as (x, y) pairs, μ ≥ 0.
+///
+/// Raises ValueError for non-finite input, a zero normal, μ < 0 or equal points.
 #[pyfunction]
 pub fn nguyen_two_contacts(
     p1: [f64; 2],
@@ -93,6 +111,18 @@ pub fn nguyen_two_contacts(
     p2: [f64; 2],
     n2: [f64; 2],
     mu: f64,
-) -> bool {
-    softgrasp_core::closure::nguyen_two_contacts_xy(p1, n1, p2, n2, mu)
+) -> PyResult<bool> {
+    check_xy("p1", p1, false)?;
+    check_xy("n1", n1, true)?;
+    check_xy("p2", p2, false)?;
+    check_xy("n2", n2, true)?;
+    softgrasp_core::error::check_non_negative("mu", mu).map_err(to_py_err)?;
+    if p1 == p2 {
+        return Err(PyValueError::new_err(
+            "p1 and p2 must be distinct contact points",
+        ));
+    }
+    Ok(softgrasp_core::closure::nguyen_two_contacts_xy(
+        p1, n1, p2, n2, mu,
+    ))
 }

@@ -97,6 +97,9 @@ pub fn sweep_into<'py>(
         radius,
     )
     .map_err(to_py_err)?;
+    if matches!(model, Model::SetOfCones) {
+        sweep::check_mu_supported(&grid.mu).map_err(to_py_err)?;
+    }
     check_output_size(&grid.shape(), 1, max_bytes).map_err(to_py_err)?;
     let shape = grid.shape();
     if out.shape() != shape {
@@ -175,6 +178,17 @@ pub fn theta_max_map_into<'py>(
     let mu = as_slice("mu", &mu)?;
     let s = as_slice("arc_length", &arc_length)?;
     sweep::theta_max_map::check_map_axes(mu, s, radius, tol).map_err(to_py_err)?;
+    if matches!(model, Model::SetOfCones) {
+        sweep::check_mu_supported(mu).map_err(to_py_err)?;
+        let mu_max = mu.iter().copied().fold(0.0, f64::max);
+        let min_tol = sweep::min_theta_tol(mu_max);
+        if tol < min_tol {
+            return Err(PyValueError::new_err(format!(
+                "tol must be >= {min_tol:.3e} rad for model 'set_of_cones' with mu up to \
+                 {mu_max:e} (16·mu·1e-15: the closure margin is resolved to ≈1e-15), got {tol:e}"
+            )));
+        }
+    }
     check_output_size(&[mu.len(), s.len()], 8, max_bytes).map_err(to_py_err)?;
     if out.shape() != [mu.len(), s.len()] {
         return Err(PyValueError::new_err(format!(

@@ -19,7 +19,9 @@ pub mod theta_max_map;
 pub use chunk::{Chunk, Plan, Tile, resolve_threads, thread_pool};
 pub use grid::{DEFAULT_MAX_BYTES, Grid, check_output_size};
 pub use model::{ClosedFormSweep, SweepModel};
-pub use set_of_cones::{DEFAULT_N_POINTS, SetOfCones, SetOfConesThetaMax};
+pub use set_of_cones::{
+    DEFAULT_N_POINTS, MU_MAX, SetOfCones, SetOfConesThetaMax, check_mu_supported, min_theta_tol,
+};
 pub use theta_max_map::{ClosedFormThetaMax, DEFAULT_TOL, ThetaMaxModel, largest_in_closure};
 
 use crate::error::{Error, Result};

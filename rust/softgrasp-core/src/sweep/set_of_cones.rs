@@ -13,7 +13,7 @@ use std::ops::Range;
 
 use nalgebra::{Vector2, Vector3};
 
-use crate::closure::force_closure_planar;
+use crate::closure::{FC_TOL, MIN_MARGIN, force_closure_planar, force_closure_planar_with_margin};
 use crate::error::{Error, Result};
 use crate::patch::{PressureProfile, disk_patch_from_arc};
 use crate::wrench::{set_of_cones_wrenches_planar, symmetric_grasp_planar};
@@ -26,6 +26,35 @@ use super::theta_max_map::{ThetaMaxModel, largest_in_closure};
 pub const DEFAULT_N_POINTS: usize = 8;
 /// Largest accepted `n_points`.
 pub const MAX_N_POINTS: usize = 4096;
+
+/// Largest μ accepted by the set-of-cones sweep and θ_max map.
+///
+/// The closure margin of the unit-scaled cone edges is only ≈ `1/(√2 μ)` even at θ = 0 (the
+/// cones are nearly half-planes), and near θ_max it falls like `(θ_max − θ)/(2μ)`; with
+/// rounding ≈1e-16 on unit-scaled wrenches, θ_max is resolved to ≈ `4μ·1e-16` at best.
+/// Above `1e8` (cone half-angles within 1e-8 rad of π/2) even that best resolution exceeds
+/// 1.6e-6 rad, so larger μ are refused ([`check_mu_supported`]).
+pub const MU_MAX: f64 = 1e8;
+
+/// Checks that every μ of a set-of-cones axis is at most [`MU_MAX`].
+pub fn check_mu_supported(mu: &[f64]) -> Result<()> {
+    match mu.iter().find(|m| m.is_nan() || **m > MU_MAX) {
+        Some(m) => Err(Error::invalid(
+            "mu",
+            format!(
+                "must be <= {MU_MAX:e} for model 'set_of_cones' (the cones are then within \
+                 1e-8 rad of half-planes; use the closed forms), got {m:e}"
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Smallest θ_max tolerance accepted for a set-of-cones map with friction up to `mu_max`:
+/// `16 μ_max·MIN_MARGIN` (at least 1e-12 rad), see [`SetOfCones::theta_max_tol`].
+pub fn min_theta_tol(mu_max: f64) -> f64 {
+    (16.0 * mu_max.max(1.0) * MIN_MARGIN).max(1e-12)
+}
 
 /// The set-of-cones model of the symmetric grasp with `n_points` cones per finger.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,6 +91,21 @@ impl SetOfCones {
     ) -> bool {
         symmetric_grasp_planar(radius, theta, arc_length, self.n_points, mu, radius, buf).is_ok()
             && force_closure_planar(buf)
+    }
+
+    /// [`Self::in_closure`] with closure decided by `m̂ > min_margin` (see
+    /// [`force_closure_planar_with_margin`]).
+    fn in_closure_margin(
+        &self,
+        theta: f64,
+        mu: f64,
+        arc_length: f64,
+        radius: f64,
+        min_margin: f64,
+        buf: &mut Vec<Vector3<f64>>,
+    ) -> bool {
+        symmetric_grasp_planar(radius, theta, arc_length, self.n_points, mu, radius, buf).is_ok()
+            && force_closure_planar_with_margin(buf, min_margin)
     }
 
     /// Cost estimate of one force-closure test in nanoseconds (chunk sizing only).
@@ -125,6 +169,14 @@ impl SetOfCones {
     /// θ_max (radians) to within `tol`: bracketing and bisection ([`largest_in_closure`]) of
     /// the rigorous test, from the bottom-point closed form `atan μ + s/2R` (eq. 22) as the
     /// first guess. NaN if θ = 0 is not in closure (e.g. μ = 0).
+    ///
+    /// The margin `m̂` of the unit-scaled edges falls to 0 at θ_max like `(θ_max − θ)/(2μ)`
+    /// for μ ≫ 1 (slope ≈ 1/2 for μ ≲ 1), so the fixed threshold [`FC_TOL`] would stop
+    /// short by `2·FC_TOL·μ` (3e-6 rad at μ = 1e3). Here closure is decided by
+    /// `m̂ > τ = tol/(8·max(1, μ))` (clamped to `[MIN_MARGIN, FC_TOL]`), which costs at most
+    /// `tol/4`, and the bisection runs to `tol/2`: the result is in closure (for that τ) and
+    /// within `tol` below the exact (τ → 0) limit. Valid for `μ ≤ MU_MAX` and
+    /// `tol ≥ min_theta_tol(μ)` (the Python layer and the binding check both).
     pub fn theta_max_tol(
         &self,
         mu: f64,
@@ -134,7 +186,12 @@ impl SetOfCones {
         buf: &mut Vec<Vector3<f64>>,
     ) -> f64 {
         let guess = mu.atan() + s / (2.0 * r);
-        largest_in_closure(|theta| self.in_closure(theta, mu, s, r, buf), guess, tol)
+        let tau = (tol / (8.0 * mu.max(1.0))).clamp(MIN_MARGIN, FC_TOL);
+        largest_in_closure(
+            |theta| self.in_closure_margin(theta, mu, s, r, tau, buf),
+            guess,
+            0.5 * tol,
+        )
     }
 }
 
