@@ -114,7 +114,7 @@ def test_cylinder_rejects_a_patch_past_the_cap():
 
 
 def test_hertz_and_winkler_need_interior_samples():
-    with pytest.raises(ValueError, match="patch.s edge"):
+    with pytest.raises(ValueError, match=r"patch.s edge"):
         sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.5, n_angle=2, profile="hertz")
-    with pytest.raises(ValueError, match="patch.s edge"):
+    with pytest.raises(ValueError, match=r"patch.s edge"):
         sg.contact_patch_2d(3.0, 1.0, 0.0, 0.5, 2, profile="winkler")
