@@ -131,11 +131,23 @@ fn push_planar_point(
 ) {
     match kind {
         ContactKind::Frictionless => out.push(planar_wrench(p, n, c, l)),
-        _ => {
-            for f in planar_cone_edges(*n, mu) {
-                out.push(planar_wrench(p, &f, c, l));
-            }
-        }
+        _ => push_planar_cone_point(p, n, mu, c, l, out),
+    }
+}
+
+/// Appends the two cone-edge wrenches of a planar point with friction (one point of a
+/// set-of-cones patch).
+#[inline]
+fn push_planar_cone_point(
+    p: &Vector2<f64>,
+    n: &Vector2<f64>,
+    mu: f64,
+    c: &Vector2<f64>,
+    l: f64,
+    out: &mut Vec<Vector3<f64>>,
+) {
+    for f in planar_cone_edges(*n, mu) {
+        out.push(planar_wrench(p, &f, c, l));
     }
 }
 
@@ -265,15 +277,7 @@ pub fn set_of_cones_wrenches_planar(
         }
         for (p, n) in patch.points.iter().zip(&patch.normals) {
             check_contact(&[p.x, p.y], &[n.x, n.y])?;
-            push_planar_point(
-                p,
-                n,
-                ContactKind::PointWithFriction,
-                mu,
-                &centre,
-                torque_scale,
-                out,
-            );
+            push_planar_cone_point(p, n, mu, &centre, torque_scale, out);
         }
     }
     Ok(())
@@ -360,15 +364,7 @@ pub fn symmetric_grasp_planar(
             let (s, c) = arc_sample_angle(mid, beta, i, n_points).sin_cos();
             let n = Vector2::new(-c, -s);
             let p = n * -object_radius;
-            push_planar_point(
-                &p,
-                &n,
-                ContactKind::PointWithFriction,
-                mu,
-                &centre,
-                torque_scale,
-                out,
-            );
+            push_planar_cone_point(&p, &n, mu, &centre, torque_scale, out);
         }
     }
     Ok(())
