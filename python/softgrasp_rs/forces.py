@@ -89,6 +89,20 @@ def _scalar(name: str, value: ArrayLike, check) -> float:
     return float(arr)
 
 
+def _finite(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    return finite(name, as_float_array(name, value))
+
+
+def _settings(model: object, radius: float, load_angle: float, n_points: object):
+    """The validated ``(model name, n_points, radius, load_angle)`` of the array functions."""
+    return (
+        _model(model),
+        _n_points(n_points),
+        _scalar("radius", radius, positive),
+        _scalar("load_angle", load_angle, _finite),
+    )
+
+
 def _broadcast(*arrays: NDArray[np.float64]) -> tuple[tuple[int, ...], list[NDArray[np.float64]]]:
     try:
         b = np.broadcast_arrays(*arrays)
@@ -135,14 +149,11 @@ def min_normal_force(
         >>> round(min_normal_force(0.2502, 0.8310, 0.3002, 0.399, 3.0, "resultant"), 3)
         0.316
     """
-    name = _model(model)
-    n = _n_points(n_points)
-    r = _scalar("radius", radius, positive)
-    psi = _scalar("load_angle", load_angle, lambda k, v: finite(k, as_float_array(k, v)))
+    name, n, r, psi = _settings(model, radius, load_angle, n_points)
     shape, (w, m, t, s) = _broadcast(
         non_negative("weight", weight),
         non_negative("mu", mu),
-        finite("theta", as_float_array("theta", theta)),
+        _finite("theta", theta),
         non_negative("arc_length", arc_length),
     )
     return _out(shape, _core.min_normal_force_array(w, m, t, s, r, name, psi, n))
@@ -180,10 +191,7 @@ def slip_angle(
     """
     if on_fail not in ("raise", "nan"):
         raise ValueError(f"on_fail must be 'raise' or 'nan', got {on_fail!r}")
-    name = _model(model)
-    n = _n_points(n_points)
-    r = _scalar("radius", radius, positive)
-    psi = _scalar("load_angle", load_angle, lambda k, v: finite(k, as_float_array(k, v)))
+    name, n, r, psi = _settings(model, radius, load_angle, n_points)
     shape, (w, m, nf, s) = _broadcast(
         non_negative("weight", weight),
         non_negative("mu", mu),
@@ -259,11 +267,11 @@ def contact_forces(
     d = _core.contact_forces(
         _scalar("weight", weight, non_negative),
         _scalar("mu", mu, non_negative),
-        _scalar("theta", theta, lambda k, v: finite(k, as_float_array(k, v))),
+        _scalar("theta", theta, _finite),
         _scalar("arc_length", arc_length, non_negative),
         _scalar("radius", radius, positive),
         name,
-        _scalar("load_angle", load_angle, lambda k, v: finite(k, as_float_array(k, v))),
+        _scalar("load_angle", load_angle, _finite),
         _n_points(n_points),
     )
     return None if d is None else ContactForces(**d)
@@ -293,7 +301,7 @@ def squeeze_force_map(
     per unit weight serves every weight: multiply by W for newtons. Cells where |θ| + s/(2R)
     ≥ π/2 (the arcs would meet) raise ValueError: choose the axes inside that range.
     """
-    t = _axis("theta", theta, lambda k, v: finite(k, as_float_array(k, v)))
+    t = _axis("theta", theta, _finite)
     m = _axis("mu", mu, non_negative)
     s = _axis("arc_length", arc_length, non_negative)
     tt, mm, ss = np.meshgrid(t, m, s, indexing="ij")
