@@ -1,11 +1,10 @@
 //! Bindings of the closed-form θ_max models (eq. 19, 21, 22, 31, 32).
 
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use softgrasp_core::{theta_max_asymmetric, theta_max_symmetric};
 
-use crate::convert::{as_slice, closed_form_model};
+use crate::convert::{as_slice, closed_form_model, same_len};
 use crate::errors::to_py_err;
 
 /// θ_max in radians for each (μ, s) pair (1-D float64 arrays of equal length).
@@ -22,16 +21,19 @@ pub fn theta_max_closed_form<'py>(
     let model = closed_form_model(model)?;
     let mu = as_slice("mu", &mu)?;
     let s = as_slice("arc_length", &arc_length)?;
-    if mu.len() != s.len() {
-        return Err(PyValueError::new_err(format!(
-            "mu and arc_length must have the same length, got {} and {}",
-            mu.len(),
-            s.len()
-        )));
-    }
-    let f = if asymmetric { theta_max_asymmetric } else { theta_max_symmetric };
+    same_len("length", &[("mu", mu.len()), ("arc_length", s.len())])?;
+    let f = if asymmetric {
+        theta_max_asymmetric
+    } else {
+        theta_max_symmetric
+    };
     let out: Vec<f64> = py
-        .detach(|| mu.iter().zip(s).map(|(&m, &a)| f(model, m, a, radius)).collect::<softgrasp_core::Result<Vec<f64>>>())
+        .detach(|| {
+            mu.iter()
+                .zip(s)
+                .map(|(&m, &a)| f(model, m, a, radius))
+                .collect::<softgrasp_core::Result<Vec<f64>>>()
+        })
         .map_err(to_py_err)?;
     Ok(out.into_pyarray(py))
 }

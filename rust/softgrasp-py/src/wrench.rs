@@ -4,13 +4,14 @@
 
 use nalgebra::{Vector2, Vector3, Vector6};
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use softgrasp_core::wrench::{
     ContactKind, contact_wrenches_planar, contact_wrenches_spatial, symmetric_grasp_planar,
 };
 
+use crate::convert::{as_rows, same_len};
 use crate::errors::to_py_err;
 
 fn kind(name: &str, torsion: f64) -> PyResult<ContactKind> {
@@ -22,16 +23,12 @@ fn kind(name: &str, torsion: f64) -> PyResult<ContactKind> {
     })
 }
 
-/// Borrows an `(n, dim)` C-contiguous float64 array.
-fn rows<'a>(name: &str, a: &'a PyReadonlyArray2<'_, f64>, dim: usize) -> PyResult<&'a [f64]> {
-    if a.shape()[1] != dim {
-        return Err(PyValueError::new_err(format!(
-            "{name} must have shape (n, {dim}), got {:?}",
-            a.shape()
-        )));
-    }
-    a.as_slice()
-        .map_err(|_| PyValueError::new_err(format!("{name} must be a C-contiguous float64 array")))
+/// Checks that the flat `(n, dim)` rows of points and normals hold as many rows.
+fn same_rows(p: &[f64], n: &[f64], dim: usize) -> PyResult<()> {
+    same_len(
+        "number of rows",
+        &[("points", p.len() / dim), ("normals", n.len() / dim)],
+    )
 }
 
 fn pack<const D: usize>(py: Python<'_>, flat: Vec<f64>) -> Bound<'_, PyArray2<f64>> {
@@ -39,17 +36,6 @@ fn pack<const D: usize>(py: Python<'_>, flat: Vec<f64>) -> Bound<'_, PyArray2<f6
     Array2::from_shape_vec((m, D), flat)
         .expect("m × D")
         .into_pyarray(py)
-}
-
-fn same_len(p: &[f64], n: &[f64]) -> PyResult<()> {
-    if p.len() != n.len() {
-        return Err(PyValueError::new_err(format!(
-            "points and normals must have the same number of rows, got {} and {}",
-            p.len(),
-            n.len()
-        )));
-    }
-    Ok(())
 }
 
 /// Planar primitive wrenches `(f_x, f_y, τ/L)` of contacts at `points` with inward unit
@@ -66,8 +52,11 @@ pub fn contact_wrenches_2d<'py>(
     torque_scale: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let k = kind(model, 0.0)?;
-    let (p, n) = (rows("points", &points, 2)?, rows("normals", &normals, 2)?);
-    same_len(p, n)?;
+    let (p, n) = (
+        as_rows("points", &points, 2)?,
+        as_rows("normals", &normals, 2)?,
+    );
+    same_rows(p, n, 2)?;
     let c = Vector2::new(centre.0, centre.1);
     let out = py
         .detach(|| {
@@ -103,8 +92,11 @@ pub fn contact_wrenches_3d<'py>(
     torque_scale: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let k = kind(model, torsion)?;
-    let (p, n) = (rows("points", &points, 3)?, rows("normals", &normals, 3)?);
-    same_len(p, n)?;
+    let (p, n) = (
+        as_rows("points", &points, 3)?,
+        as_rows("normals", &normals, 3)?,
+    );
+    same_rows(p, n, 3)?;
     let c = Vector3::new(centre.0, centre.1, centre.2);
     let out = py
         .detach(|| {
