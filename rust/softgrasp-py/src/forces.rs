@@ -9,7 +9,7 @@ use softgrasp_core::equilibrium::{
     slip_angle_batch,
 };
 
-use crate::convert::as_slice;
+use crate::convert::{as_slice, same_len};
 use crate::errors::to_py_err;
 
 fn force_model(name: &str) -> PyResult<ForceModel> {
@@ -21,24 +21,29 @@ fn force_model(name: &str) -> PyResult<ForceModel> {
     })
 }
 
-/// Builds one grasp per cell from equal-length arrays.
-fn grasps(
-    weight: &[f64],
-    mu: &[f64],
-    arc_length: &[f64],
+/// The force model and one grasp per cell of the batch functions' equal-length arrays.
+fn batch(
+    model: &str,
+    weight: &PyReadonlyArray1<'_, f64>,
+    mu: &PyReadonlyArray1<'_, f64>,
+    arc_length: &PyReadonlyArray1<'_, f64>,
     radius: f64,
     load_angle: f64,
     n_points: usize,
-) -> PyResult<Vec<CylinderGrasp>> {
-    let n = weight.len();
-    if mu.len() != n || arc_length.len() != n {
-        return Err(PyValueError::new_err(format!(
-            "weight, mu and arc_length must have the same length, got {n}, {} and {}",
-            mu.len(),
-            arc_length.len()
-        )));
-    }
-    Ok((0..n)
+) -> PyResult<(ForceModel, Vec<CylinderGrasp>)> {
+    let model = force_model(model)?;
+    let weight = as_slice("weight", weight)?;
+    let mu = as_slice("mu", mu)?;
+    let arc_length = as_slice("arc_length", arc_length)?;
+    same_len(
+        "length",
+        &[
+            ("weight", weight.len()),
+            ("mu", mu.len()),
+            ("arc_length", arc_length.len()),
+        ],
+    )?;
+    let grasps = (0..weight.len())
         .map(|i| CylinderGrasp {
             weight: weight[i],
             load_angle,
@@ -47,7 +52,8 @@ fn grasps(
             radius,
             n_points,
         })
-        .collect())
+        .collect();
+    Ok((model, grasps))
 }
 
 /// Least squeeze force per finger (N) for each cell of equal-length 1-D arrays; +inf where
@@ -66,11 +72,11 @@ pub fn min_normal_force_array<'py>(
     load_angle: f64,
     n_points: usize,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let model = force_model(model)?;
-    let g = grasps(
-        as_slice("weight", &weight)?,
-        as_slice("mu", &mu)?,
-        as_slice("arc_length", &arc_length)?,
+    let (model, g) = batch(
+        model,
+        &weight,
+        &mu,
+        &arc_length,
         radius,
         load_angle,
         n_points,
@@ -97,11 +103,11 @@ pub fn slip_angle_array<'py>(
     load_angle: f64,
     n_points: usize,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let model = force_model(model)?;
-    let g = grasps(
-        as_slice("weight", &weight)?,
-        as_slice("mu", &mu)?,
-        as_slice("arc_length", &arc_length)?,
+    let (model, g) = batch(
+        model,
+        &weight,
+        &mu,
+        &arc_length,
         radius,
         load_angle,
         n_points,
