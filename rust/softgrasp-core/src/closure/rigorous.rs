@@ -115,22 +115,22 @@ struct Loaded<const D: usize> {
 /// `None` if some entry is not finite, every wrench is zero, or the wrench sizes span more than
 /// 250 decades (precision could be lost).
 fn load_raw<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> Option<Loaded<D>> {
-    // `v * 0` is NaN exactly when v is NaN or infinite.
-    let (mut a, mut nan, mut row_min) = (0.0_f64, 0.0_f64, f64::INFINITY);
+    // A 1-cycle `or` per value for the NaN/inf check (not a chain of dependent additions).
+    let (mut a, mut bad, mut row_min) = (0.0_f64, false, f64::INFINITY);
     let mut ext = Extremes::<D>::default();
     for (i, x) in w.iter().enumerate() {
         let c: [f64; D] = x.data.0[0];
         let mut m = 0.0_f64;
         for v in c {
-            nan += v * 0.0;
             let av = v.abs();
+            bad |= !v.is_finite();
             m = if av > m { av } else { m };
         }
         a = if m > a { m } else { a };
         row_min = if m > 0.0 && m < row_min { m } else { row_min };
         ext.update(i, x);
     }
-    if nan != 0.0 || nan.is_nan() || a == 0.0 || a > row_min * 1e250 {
+    if bad || a == 0.0 || a > row_min * 1e250 {
         return None;
     }
     // Every non-zero row has ‖·‖_∞ ≥ row_min, so its norm is in [row_min, √D·a].
