@@ -10,8 +10,12 @@ from typing import SupportsFloat
 
 import numpy as np
 
+from softgrasp_rs.reproduce.derive import Trials
 from softgrasp_rs.reproduce.records import Record, within_half_unit
 from softgrasp_rs.reproduce.thesis_values import PRINTED
+
+#: unit of the printed angles
+DEG = "°"
 
 
 def printed(key: str) -> str:
@@ -95,3 +99,14 @@ def column_records(
                     Record(table, quantity, row[column], float(values[k - 1]), unit, note, line)
                 )
     return out
+
+
+def finger_columns(trials: Trials) -> list[tuple[str, str, np.ndarray, str]]:
+    """The per-finger columns of an experiment table, for :func:`column_records`: LF and RF
+    mid angle (eq. 27, printed in degrees) and arc length (eq. 24, cm)."""
+    return [
+        ("mid_angle_left_deg", "LF mid angle", np.degrees(trials.mid_left), DEG),
+        ("mid_angle_right_deg", "RF mid angle", np.degrees(trials.mid_right), DEG),
+        ("arc_length_left_cm", "LF arc length", trials.arc_left, "cm"),
+        ("arc_length_right_cm", "RF arc length", trials.arc_right, "cm"),
+    ]

@@ -7,12 +7,17 @@ import math
 import numpy as np
 
 from softgrasp_rs.reference import experiment as ex
-from softgrasp_rs.reproduce.build import Rows, column_records, printed, printed_table
+from softgrasp_rs.reproduce.build import (
+    DEG,
+    Rows,
+    column_records,
+    finger_columns,
+    printed,
+    printed_table,
+)
 from softgrasp_rs.reproduce.derive import SOFT, Derived
 from softgrasp_rs.reproduce.records import Record, last_digit_unit, within_half_unit
 from softgrasp_rs.thesis_data import FINGERTIPS, ThesisData
-
-DEG = "°"
 
 
 def _mu_note(data: ThesisData, tip: str) -> str:
@@ -129,10 +134,7 @@ def table13_15(d: Derived) -> list[Record]:
     for tip in SOFT:
         tr = d.main[tip]
         cols = [
-            ("mid_angle_left_deg", "LF mid angle", np.degrees(tr.mid_left), DEG),
-            ("mid_angle_right_deg", "RF mid angle", np.degrees(tr.mid_right), DEG),
-            ("arc_length_left_cm", "LF arc length", tr.arc_left, "cm"),
-            ("arc_length_right_cm", "RF arc length", tr.arc_right, "cm"),
+            *finger_columns(tr),
             ("average_angle_deg", "average angle", np.degrees(tr.mid_average), DEG),
             ("average_arc_length_cm", "average arc length", tr.arc_average, "cm"),
         ]

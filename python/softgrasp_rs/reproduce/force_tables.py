@@ -6,12 +6,18 @@ import numpy as np
 
 from softgrasp_rs.reference import experiment as ex
 from softgrasp_rs.reference import forces as fo
-from softgrasp_rs.reproduce.build import Rows, column_records, gate, printed, printed_table
+from softgrasp_rs.reproduce.build import (
+    DEG,
+    Rows,
+    column_records,
+    gate,
+    printed,
+    printed_table,
+)
 from softgrasp_rs.reproduce.derive import MODELS, SOFT, Derived
 from softgrasp_rs.reproduce.records import Record
 from softgrasp_rs.thesis_data import ThesisData
 
-DEG = "°"
 #: (model, fingertip) -> (table, printed-values file, thesis line) of the scale tests
 SCALE_TABLES = {
     ("resultant", "30A"): ("Table 16", "table16_scale_resultant_30a.csv", 1615),

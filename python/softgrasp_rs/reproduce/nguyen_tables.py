@@ -5,11 +5,10 @@ from __future__ import annotations
 import numpy as np
 
 from softgrasp_rs.reference import theta_max as tm
-from softgrasp_rs.reproduce.build import column_records, gate, printed, scalar
+from softgrasp_rs.reproduce.build import DEG, column_records, finger_columns, gate, printed, scalar
 from softgrasp_rs.reproduce.derive import SOFT, Derived, asymmetric_arc, theta_max_symmetric
 from softgrasp_rs.reproduce.records import Record, within_half_unit
 
-DEG = "°"
 _EQ = {
     "centre": "eq. 19: atan μ",
     "bottom": "eq. 22: atan μ + s/2R",
@@ -146,10 +145,7 @@ def tables21_23(d: Derived) -> list[Record]:
     ):
         tr = d.asymmetric[tip]
         cols = [
-            ("mid_angle_left_deg", "LF mid angle", np.degrees(tr.mid_left), DEG),
-            ("mid_angle_right_deg", "RF mid angle", np.degrees(tr.mid_right), DEG),
-            ("arc_length_left_cm", "LF arc length", tr.arc_left, "cm"),
-            ("arc_length_right_cm", "RF arc length", tr.arc_right, "cm"),
+            *finger_columns(tr),
             ("average_arc_length_cm", "average arc length", tr.arc_average, "cm"),
         ]
         out += column_records(table, file, line, cols, note)
