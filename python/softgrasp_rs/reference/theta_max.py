@@ -84,13 +84,7 @@ def theta_max_bottom(
     Eq. 22 and appendix 4.2 eq. 38: the bottom point of the arc sits at θ_bottom = α when
     Nguyen's condition is last met, and the arc centre is half an arc, s/(2R), above it.
 
-    Args:
-        mu: coefficient of static friction, ≥ 0.
-        arc_length: contact arc length s, 0 ≤ s ≤ 2πR (unit of ``radius``).
-        radius: object radius R > 0 (thesis: 3 cm).
-
-    Returns:
-        θ_max in radians, broadcast shape of the inputs.
+    Arguments as in :func:`theta_max_top`; θ_max in radians, broadcast shape of the inputs.
     """
     alpha = friction_half_angle(mu)
     return alpha + 0.5 * _arc_over_radius(arc_length, radius)
@@ -115,13 +109,7 @@ def theta_max_asymmetric_bottom(
     s = 0.430 cm; 15A: 98.0° → 109.4° with s = 0.596 cm) is reproduced with s/R and
     R = 3 cm, i.e. a full s/R (not s/2R as in the symmetric eq. 22).
 
-    Args:
-        mu: coefficient of static friction, ≥ 0.
-        arc_length: contact arc length s, 0 ≤ s ≤ 2πR (unit of ``radius``).
-        radius: object radius R > 0 (thesis: 3 cm).
-
-    Returns:
-        θ_max in radians, broadcast shape of the inputs.
+    Arguments as in :func:`theta_max_top`; θ_max in radians, broadcast shape of the inputs.
     """
     alpha = friction_half_angle(mu)
     return 2.0 * alpha + _arc_over_radius(arc_length, radius)
