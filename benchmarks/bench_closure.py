@@ -19,7 +19,11 @@ Each method runs on the same 64 random (θ, μ) cases. Reported: the median over
 of the time per test (µs). The kernel is timed per call (``force_closure``: includes the
 Python-call and validation overhead) and through the batch API (``force_closure_batch`` on one
 core, ``RAYON_NUM_THREADS=1`` is set below, so the kernel cost per set is visible). ε is compared
-with the Python facet-enumeration approach ``min(-ConvexHull(W).equations[:, -1])``.
+with two Python facet-enumeration approaches: the vectorised one,
+``min(-ConvexHull(W).equations[:, -1])`` (Qhull computes every facet plane in C), and a
+per-facet Python loop in the style of Dex-Net's ``ferrari_canny_L1`` (Qhull for the facets, then
+one small linear-algebra step per facet in Python; Dex-Net solves a QP per facet, which is
+slower still, so this baseline is the kinder one).
 """
 
 from __future__ import annotations
@@ -93,6 +97,29 @@ def qhull_eps(w: np.ndarray) -> float:
     except QhullError:
         return 0.0
     return float(max(off.min(), 0.0))
+
+
+def facet_loop_eps(w: np.ndarray) -> float:
+    """ε by a per-facet Python loop: each facet plane from its vertices (SVD), min distance."""
+    try:
+        hull = ConvexHull(w)
+    except QhullError:
+        return 0.0
+    inside = w[hull.vertices].mean(axis=0)  # a point inside the hull, to orient the facets
+    best = np.inf
+    for simplex in hull.simplices:
+        v = w[simplex]
+        _, sv, vt = np.linalg.svd(v[1:] - v[0])
+        if sv[-1] <= 1e-12 * sv[0]:
+            continue  # a flat sliver of a triangulated facet: its neighbours carry the plane
+        normal = vt[-1]
+        if normal @ (inside - v[0]) > 0.0:
+            normal = -normal  # point it outwards
+        offset = float(normal @ v[0])  # distance of the origin behind this facet
+        if offset <= 1e-9:  # the origin on or outside this facet: no force closure
+            return 0.0
+        best = min(best, offset)
+    return float(best)
 
 
 def highs_fc(w: np.ndarray) -> bool:
@@ -186,6 +213,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             "e_kern": per_set(sg.epsilon_quality, sets, max(1, loop_k // 2)),
             "e_batch": batched(sg.epsilon_quality_batch),
             "e_qhull": per_set(qhull_eps, sets, 2),
+            "e_loop": per_set(facet_loop_eps, sets[:8], 1),
         }
         samples: dict[str, list[float]] = {k: [] for k in timers}
         for _ in range(reps):
@@ -202,6 +230,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             f"{t_eq * us:>9.1f}{t_eq / t_eb:>7.0f}"
         )
         print(f"{'':<22}agreement with Qhull {agree}/64, max |ε − ε_qhull| = {eps_err:.1e}")
+        loop_err = max(abs(facet_loop_eps(w) - e) for w, e in zip(sets[:8], eps_k, strict=False))
+        print(
+            f"{'':<22}ε by a per-facet Python loop: {med['e_loop'] * us:.1f} µs, "
+            f"{med['e_loop'] / t_eb:.0f}× the kernel (max |Δε| on 8 sets {loop_err:.1e})"
+        )
     print(
         "\nkernel = one Python call per set (incl. validation); batch = force_closure_batch "
         "per set; ×qhull, ×highs and ε × use the batch time."
