@@ -571,26 +571,18 @@ def test_epsilon_quality_when_a_row_norm_overflows(batched):
     assert math.isfinite(eps) and eps > 0.0
 
 
-@pytest.mark.parametrize(
-    "mu",
-    [
-        1e4,
-        1e7,
-        pytest.param(
-            1e9,
-            marks=pytest.mark.xfail(
-                strict=True,
-                raises=ValueError,
-                reason="refused: mu > SET_OF_CONES_MU_MAX = 1e8 (tol 1e-6 would need the "
-                "closure margin resolved to 1.25e-16, below rounding)",
-            ),
-        ),
-    ],
-)
+@pytest.mark.parametrize("mu", [1e4, 1e7, 5e7])
 def test_theta_max_for_large_mu(mu):
     # s = 0: every patch point is the arc centre, so the set of cones is the centre model.
     got = call(lambda: sg.theta_max([mu], [0.0], n_points=3, tol=1e-6))[0, 0]
     assert math.atan(mu) - 1e-6 - 1e-12 <= got <= math.atan(mu)
+
+
+def test_theta_max_refuses_mu_beyond_its_range():
+    # Above SET_OF_CONES_MU_MAX = 1e8 the closure margin near θ_max (≈ (θ_max − θ)/2μ) falls
+    # below rounding, so the rigorous θ_max cannot keep tol = 1e-6: refused, naming mu.
+    with pytest.raises(ValueError, match="mu"):
+        sg.theta_max([1e9], [0.0], n_points=3, tol=1e-6)
 
 
 UNHELPFUL = [
@@ -760,7 +752,7 @@ def test_theta_max_and_sweep_on_garbage(mu, s, model, theta):
             assert np.isfinite(r).all()
         elif 1e-6 < mu < 1e8 and moderate(s):
             # NaN means "not even θ = 0 holds": that needs μ = 0 (documented) or μ below the
-            # closure tolerance; μ > 7e8 is a known bug (test_theta_max_for_large_mu).
+            # closure tolerance; μ > 1e8 is refused (test_theta_max_refuses_mu_beyond_its_range).
             assert np.isfinite(r).all()
     f = attempt(lambda: sg.sweep([0.0, min(theta, math.pi / 2)], [mu], [s], 3.0, model, n_points=3))
     if f is not None:
