@@ -66,9 +66,10 @@ def arc_half_angle(
     ``cos β = (R² + d² − r²) / (2 R d)`` with ``d = R + r − δ`` (module docstring),
     evaluated as ``1 − cos β = δ (2r − δ) / (2 R d)`` and ``β = 2 asin √((1 − cos β)/2)``,
     which does not cancel for shallow depths (the textbook form gives β = 0 for δ = 1e-15 R,
-    where β ≈ √(δ(2r − δ)/(R d)) ≈ 1.3e-8 at R = 3, r = 1). The arc length is ``s = 2 R β``. ``depth = 0`` (touching) gives β = 0. β grows with δ
-    while ``d² > R² − r²`` (for r < R: up to δ = R + r − √(R² − r²)), then shrinks again as
-    the fingertip sinks past its equator. Broadcasts.
+    where β ≈ √(δ(2r − δ)/(R d)) ≈ 1.3e-8 at R = 3, r = 1). The arc length is
+    ``s = 2 R β``. ``depth = 0`` (touching) gives β = 0. β grows with δ while
+    ``d² > R² − r²`` (for r < R: up to δ = R + r − √(R² − r²)), then shrinks again as the
+    fingertip sinks past its equator. Broadcasts.
 
     Args:
         object_radius: R > 0.
