@@ -16,9 +16,14 @@ S = np.linspace(0.0, 1.0, 11)
 
 
 @pytest.fixture(scope="module")
-def cluster():
+def cluster(tmp_path_factory: pytest.TempPathFactory):
+    # A scratch directory of its own: concurrent test runs must not share dask's lock files.
     with distributed.LocalCluster(
-        n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None
+        n_workers=2,
+        processes=True,
+        threads_per_worker=1,
+        dashboard_address=None,
+        local_directory=str(tmp_path_factory.mktemp("dask")),
     ) as cluster:
         yield cluster
 

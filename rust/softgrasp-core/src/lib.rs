@@ -21,17 +21,17 @@ pub mod sweep;
 pub mod theta_max;
 pub mod wrench;
 
-pub use error::{Error, Result};
 pub use closure::{
     FC_TOL, epsilon_planar, epsilon_spatial, force_closure_planar, force_closure_spatial,
     nguyen_two_contacts,
 };
-pub use theta_max::{ContactModel, theta_max_asymmetric, theta_max_symmetric};
 pub use cone::{cone_edges, cone_edges_into, planar_cone_edges, tangent_basis};
+pub use error::{Error, Result};
 pub use patch::{
     PlanarPatch, PressureProfile, SpatialPatch, convex_patch_planar, cylinder_patch_from_depth,
     disk_patch_from_arc, disk_patch_from_depth, sphere_patch_from_depth,
 };
+pub use theta_max::{ContactModel, theta_max_asymmetric, theta_max_symmetric};
 pub use wrench::{
     ContactKind, contact_wrenches_planar, contact_wrenches_spatial, set_of_cones_wrenches_planar,
     set_of_cones_wrenches_spatial, symmetric_grasp_planar,

@@ -75,14 +75,24 @@ fn check(mu: f64, arc_length: f64, radius: f64) -> Result<()> {
 /// let t = theta_max_symmetric(ContactModel::Bottom, 1.0, 0.0, 3.0).unwrap();
 /// assert!((t - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
 /// ```
-pub fn theta_max_symmetric(model: ContactModel, mu: f64, arc_length: f64, radius: f64) -> Result<f64> {
+pub fn theta_max_symmetric(
+    model: ContactModel,
+    mu: f64,
+    arc_length: f64,
+    radius: f64,
+) -> Result<f64> {
     check(mu, arc_length, radius)?;
     Ok(mu.atan() + model.arc_sign() * arc_length / (2.0 * radius))
 }
 
 /// θ_max (radians) of the asymmetric grasp, eq. 31 (centre) and 32 (bottom); the top model
 /// is the mirror image, 2 atan μ − s/R.
-pub fn theta_max_asymmetric(model: ContactModel, mu: f64, arc_length: f64, radius: f64) -> Result<f64> {
+pub fn theta_max_asymmetric(
+    model: ContactModel,
+    mu: f64,
+    arc_length: f64,
+    radius: f64,
+) -> Result<f64> {
     check(mu, arc_length, radius)?;
     Ok(2.0 * mu.atan() + model.arc_sign() * arc_length / radius)
 }

@@ -18,10 +18,6 @@ use pyo3::prelude::*;
 #[pymodule(gil_used = false)]
 mod _core {
     #[pymodule_export]
-    use super::sweep::{sweep_into, theta_max_map_into};
-    #[pymodule_export]
-    use super::theta_max::theta_max_closed_form;
-    #[pymodule_export]
     use super::closure::{
         closure_margin, closure_margin_batch, closure_tolerance, epsilon_quality,
         epsilon_quality_batch, force_closure, force_closure_batch, nguyen_two_contacts,
@@ -34,9 +30,12 @@ mod _core {
         cylinder_patch_extent,
     };
     #[pymodule_export]
+    use super::sweep::{sweep_into, theta_max_map_into};
+    #[pymodule_export]
+    use super::theta_max::theta_max_closed_form;
+    #[pymodule_export]
     use super::wrench::{
-        cone_edges_3d, contact_wrenches_2d, contact_wrenches_3d, symmetric_grasp_2d,
-        tangent_basis,
+        cone_edges_3d, contact_wrenches_2d, contact_wrenches_3d, symmetric_grasp_2d, tangent_basis,
     };
 
     use super::*;
