@@ -92,6 +92,33 @@ def _n_workers(client: Any) -> int:
         return 1
 
 
+def _run_blocks(
+    client: Any,
+    task: Callable[..., Any],
+    n: int,
+    per_block: int,
+    args: Callable[[int, int], tuple[Any, ...]],
+    on_block: Callable[[int, int, Any], None],
+) -> None:
+    """Submit ``task(*args(a, b))`` for every block [a, b) of ``range(n)`` and hand each result
+    to ``on_block(a, b, result)`` as it finishes; on Ctrl-C cancel the rest and re-raise."""
+    from dask.distributed import as_completed
+
+    ranges = {}
+    futures = []
+    for a, b in _blocks(n, per_block):
+        f = client.submit(task, *args(a, b), pure=False)
+        ranges[f.key] = (a, b)
+        futures.append(f)
+    try:
+        for f, block in as_completed(futures, with_results=True):
+            a, b = ranges[f.key]
+            on_block(a, b, block)
+    except KeyboardInterrupt:
+        client.cancel(futures)
+        raise
+
+
 def sweep_blocks(
     theta: NDArray[np.float64],
     mu: NDArray[np.float64],
@@ -159,39 +186,26 @@ def sweep_blocks(
             return prefix()
         return total
 
-    from dask.distributed import as_completed
-
     with _client(scheduler) as client:
         per_block = min(per_block, max(1, math.ceil(theta.size / (4 * _n_workers(client)))))
         if zarr_array is not None:
             per_block = int(zarr_array.chunks[0])
         threads = 1 if n_threads is None else n_threads
-        ranges = {}
-        futures = []
-        for a, b in _blocks(theta.size, per_block):
-            f = client.submit(
-                _sweep_block,
-                theta[a:b],
-                mu,
-                arc_length,
-                radius,
-                model,
-                n_points,
-                threads,
-                pure=False,
-            )
-            ranges[f.key] = (a, b)
-            futures.append(f)
         done = 0
+
+        def on_block(a: int, b: int, block: NDArray[np.bool_]) -> None:
+            nonlocal done
+            store(a, b, block)
+            done += (b - a) * row
+            if progress is not None:
+                progress(done, total)
+
+        def args(a: int, b: int) -> tuple[Any, ...]:
+            return (theta[a:b], mu, arc_length, radius, model, n_points, threads)
+
         try:
-            for f, block in as_completed(futures, with_results=True):
-                a, b = ranges[f.key]
-                store(a, b, block)
-                done += (b - a) * row
-                if progress is not None:
-                    progress(done, total)
+            _run_blocks(client, _sweep_block, theta.size, per_block, args, on_block)
         except KeyboardInterrupt:
-            client.cancel(futures)
             return prefix()
     return total
 
@@ -240,38 +254,22 @@ def theta_max_distributed(
     progress: Progress | None = None,
 ) -> NDArray[np.float64]:
     """The θ_max map of :func:`softgrasp_rs.theta_max` computed on a Dask cluster (μ blocks)."""
-    from dask.distributed import as_completed
-
     out = np.full((mu.size, arc_length.size), np.nan)
     total = out.size
     with _client(scheduler) as client:
         per_block = max(1, math.ceil(mu.size / (4 * _n_workers(client))))
         threads = 1 if n_threads is None else n_threads
-        ranges = {}
-        futures = []
-        for a, b in _blocks(mu.size, per_block):
-            f = client.submit(
-                _theta_max_block,
-                mu[a:b],
-                arc_length,
-                radius,
-                model,
-                tol,
-                n_points,
-                threads,
-                pure=False,
-            )
-            ranges[f.key] = (a, b)
-            futures.append(f)
         done = 0
-        try:
-            for f, block in as_completed(futures, with_results=True):
-                a, b = ranges[f.key]
-                out[a:b] = block
-                done += block.size
-                if progress is not None:
-                    progress(done, total)
-        except KeyboardInterrupt:
-            client.cancel(futures)
-            raise
+
+        def on_block(a: int, b: int, block: NDArray[np.float64]) -> None:
+            nonlocal done
+            out[a:b] = block
+            done += block.size
+            if progress is not None:
+                progress(done, total)
+
+        def args(a: int, b: int) -> tuple[Any, ...]:
+            return (mu[a:b], arc_length, radius, model, tol, n_points, threads)
+
+        _run_blocks(client, _theta_max_block, mu.size, per_block, args, on_block)
     return out
