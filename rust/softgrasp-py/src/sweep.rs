@@ -2,7 +2,11 @@
 //! into a caller's NumPy array (so a memory-mapped file keeps finished chunks), release the GIL
 //! for each chunk, and between chunks check Ctrl-C and call the progress callback.
 
-use numpy::{PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
+use numpy::ndarray::Dimension;
+use numpy::{
+    Element, PyArray, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadwriteArray,
+    PyUntypedArrayMethods,
+};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use softgrasp_core::ContactModel;
@@ -30,6 +34,36 @@ fn parse_model(name: &str) -> PyResult<Model> {
     Err(PyValueError::new_err(format!(
         "unknown model {name:?}: expected one of 'centre', 'top', 'bottom', 'set_of_cones'"
     )))
+}
+
+/// Borrows the caller's `out` array for writing, after checking its shape.
+fn writeable_out<'py, T: Element, D: Dimension>(
+    out: &Bound<'py, PyArray<T, D>>,
+    shape: &[usize],
+) -> PyResult<PyReadwriteArray<'py, T, D>> {
+    if out.shape() != shape {
+        return Err(PyValueError::new_err(format!(
+            "out must have shape {shape:?}, got {:?}",
+            out.shape()
+        )));
+    }
+    out.try_readwrite().map_err(|e| {
+        PyValueError::new_err(format!(
+            "out must be a writeable array not shared with the inputs: {e}"
+        ))
+    })
+}
+
+/// The borrowed `out` as one flat slice (it must be C-contiguous).
+fn contiguous<'a, T: Element, D: Dimension>(
+    guard: &'a mut PyReadwriteArray<'_, T, D>,
+    dtype: &str,
+) -> PyResult<&'a mut [T]> {
+    guard.as_slice_mut().map_err(|_| {
+        PyValueError::new_err(format!(
+            "out must be a C-contiguous writeable {dtype} array"
+        ))
+    })
 }
 
 /// Reports `progress(done, total)` (if given), then checks for a pending Ctrl-C; in this order
@@ -101,22 +135,9 @@ pub fn sweep_into<'py>(
         sweep::check_mu_supported(&grid.mu).map_err(to_py_err)?;
     }
     check_output_size(&grid.shape(), 1, max_bytes).map_err(to_py_err)?;
-    let shape = grid.shape();
-    if out.shape() != shape {
-        return Err(PyValueError::new_err(format!(
-            "out must have shape {shape:?}, got {:?}",
-            out.shape()
-        )));
-    }
+    let mut guard = writeable_out(out, &grid.shape())?;
+    let slice = contiguous(&mut guard, "bool")?;
     let threads = resolve_threads(n_threads).map_err(to_py_err)?;
-    let mut guard = out.try_readwrite().map_err(|e| {
-        PyValueError::new_err(format!(
-            "out must be a writeable array not shared with the inputs: {e}"
-        ))
-    })?;
-    let slice = guard
-        .as_slice_mut()
-        .map_err(|_| PyValueError::new_err("out must be a C-contiguous writeable bool array"))?;
     match model {
         Model::Closed(m) => run_sweep(
             py,
@@ -190,23 +211,9 @@ pub fn theta_max_map_into<'py>(
         }
     }
     check_output_size(&[mu.len(), s.len()], 8, max_bytes).map_err(to_py_err)?;
-    if out.shape() != [mu.len(), s.len()] {
-        return Err(PyValueError::new_err(format!(
-            "out must have shape [{}, {}], got {:?}",
-            mu.len(),
-            s.len(),
-            out.shape()
-        )));
-    }
+    let mut guard = writeable_out(out, &[mu.len(), s.len()])?;
+    let slice = contiguous(&mut guard, "float64")?;
     let threads = resolve_threads(n_threads).map_err(to_py_err)?;
-    let mut guard = out.try_readwrite().map_err(|e| {
-        PyValueError::new_err(format!(
-            "out must be a writeable array not shared with the inputs: {e}"
-        ))
-    })?;
-    let slice = guard
-        .as_slice_mut()
-        .map_err(|_| PyValueError::new_err("out must be a C-contiguous writeable float64 array"))?;
     match model {
         Model::Closed(m) => run_map(
             py,
