@@ -99,18 +99,40 @@ impl<const D: usize> Extremes<D> {
 }
 
 /// Index and value of `max_i u·w_i` (first index on ties).
+///
+/// Four independent running maxima (so the compares do not form one dependency chain), merged
+/// at the end with the lowest index on ties: the same answer as a plain left-to-right scan.
 #[inline]
 fn support<const D: usize>(pts: &[SVector<f64, D>], u: &SVector<f64, D>) -> (u32, f64) {
-    let mut best = 0u32;
-    let mut best_h = f64::NEG_INFINITY;
-    for (i, p) in pts.iter().enumerate() {
-        let h = u.dot(p);
-        if h > best_h {
-            best_h = h;
-            best = i as u32;
+    const L: usize = 4;
+    let mut m = [f64::NEG_INFINITY; L];
+    let mut idx = [u32::MAX; L];
+    let chunks = pts.chunks_exact(L);
+    let rest = chunks.remainder();
+    for (c, block) in chunks.enumerate() {
+        for k in 0..L {
+            let h = u.dot(&block[k]);
+            let gt = h > m[k];
+            m[k] = if gt { h } else { m[k] };
+            idx[k] = if gt { (c * L + k) as u32 } else { idx[k] };
         }
     }
-    (best, best_h)
+    let base = pts.len() - rest.len();
+    for (k, p) in rest.iter().enumerate() {
+        let h = u.dot(p);
+        if h > m[k] {
+            m[k] = h;
+            idx[k] = (base + k) as u32;
+        }
+    }
+    let (mut best, mut best_h) = (u32::MAX, f64::NEG_INFINITY);
+    for k in 0..L {
+        if m[k] > best_h || (m[k] == best_h && idx[k] < best) {
+            best_h = m[k];
+            best = idx[k];
+        }
+    }
+    (if best == u32::MAX { 0 } else { best }, best_h)
 }
 
 /// Greedy well-spread simplex: each new vertex maximises the distance to the affine hull of the
@@ -261,6 +283,44 @@ mod tests {
         ws.pts.extend_from_slice(pts);
         ws.ext = Extremes::of(pts);
         depth(&mut ws, EXACT)
+    }
+
+    /// Points with many exact ties (coordinates on a coarse grid), `n` of them.
+    fn grid_points(n: usize, seed: u64) -> Vec<Vector3<f64>> {
+        let mut x = seed;
+        let mut next = || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((x >> 33) % 5) as f64 - 2.0
+        };
+        (0..n)
+            .map(|_| Vector3::new(next(), next(), next()))
+            .collect()
+    }
+
+    #[test]
+    fn support_matches_a_plain_first_index_scan() {
+        let dirs = [
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(0.0, -1.0, 0.0),
+            Vector3::new(1.0, 1.0, 1.0),
+            Vector3::new(0.3, -0.7, 0.2),
+        ];
+        for n in 1..=13 {
+            for seed in 0..20 {
+                let pts = grid_points(n, seed);
+                for u in &dirs {
+                    let (mut bi, mut bh) = (0u32, f64::NEG_INFINITY);
+                    for (i, p) in pts.iter().enumerate() {
+                        if u.dot(p) > bh {
+                            (bi, bh) = (i as u32, u.dot(p));
+                        }
+                    }
+                    assert_eq!(support(&pts, u), (bi, bh), "n = {n}, seed = {seed}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -116,22 +116,71 @@ struct Loaded<const D: usize> {
 /// 250 decades (precision could be lost).
 fn load_raw<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> Option<Loaded<D>> {
     // A 1-cycle `or` per value for the NaN/inf check (not a chain of dependent additions).
-    let (mut a, mut bad, mut row_min) = (0.0_f64, false, f64::INFINITY);
-    let mut ext = Extremes::<D>::default();
-    for (i, x) in w.iter().enumerate() {
-        let c: [f64; D] = x.data.0[0];
+    // Values first, then the first index of each extreme value: the same extremes as folding
+    // `Extremes::update` over the rows in order. The value pass is branch-free and runs on
+    // pairs of rows (two independent accumulators per coordinate, so it vectorises and no
+    // dependency chain runs over every row).
+    let (mut bad, mut row_min) = (false, f64::INFINITY);
+    let (mut amax, mut vmax, mut vmin) = ([0.0_f64; D], [f64::NEG_INFINITY; D], [f64::INFINITY; D]);
+    let (mut amax2, mut vmax2, mut vmin2) = (amax, vmax, vmin);
+    let row_norm = |c: &[f64; D]| {
         let mut m = 0.0_f64;
         for v in c {
             let av = v.abs();
-            bad |= !v.is_finite();
             m = if av > m { av } else { m };
         }
-        a = if m > a { m } else { a };
-        row_min = if m > 0.0 && m < row_min { m } else { row_min };
-        ext.update(i, x);
+        m
+    };
+    let pairs = w.chunks_exact(2);
+    let rest = pairs.remainder();
+    for pair in pairs {
+        let (c, d): ([f64; D], [f64; D]) = (pair[0].data.0[0], pair[1].data.0[0]);
+        for j in 0..D {
+            let (u, v) = (c[j], d[j]);
+            bad |= !u.is_finite() | !v.is_finite();
+            let (au, av) = (u.abs(), v.abs());
+            amax[j] = if au > amax[j] { au } else { amax[j] };
+            amax2[j] = if av > amax2[j] { av } else { amax2[j] };
+            vmax[j] = if u > vmax[j] { u } else { vmax[j] };
+            vmax2[j] = if v > vmax2[j] { v } else { vmax2[j] };
+            vmin[j] = if u < vmin[j] { u } else { vmin[j] };
+            vmin2[j] = if v < vmin2[j] { v } else { vmin2[j] };
+        }
+        let (mc, md) = (row_norm(&c), row_norm(&d));
+        let mc = if mc > 0.0 { mc } else { f64::INFINITY };
+        let md = if md > 0.0 { md } else { f64::INFINITY };
+        let m = if md < mc { md } else { mc };
+        row_min = if m < row_min { m } else { row_min };
+    }
+    for x in rest {
+        let c: [f64; D] = x.data.0[0];
+        for j in 0..D {
+            let u = c[j];
+            bad |= !u.is_finite();
+            amax[j] = amax[j].max(u.abs());
+            vmax[j] = vmax[j].max(u);
+            vmin[j] = vmin[j].min(u);
+        }
+        let m = row_norm(&c);
+        if m > 0.0 && m < row_min {
+            row_min = m;
+        }
+    }
+    let mut a = 0.0_f64;
+    for j in 0..D {
+        a = a.max(amax[j]).max(amax2[j]);
+        vmax[j] = vmax[j].max(vmax2[j]);
+        vmin[j] = vmin[j].min(vmin2[j]);
     }
     if bad || a == 0.0 || a > row_min * 1e250 {
         return None;
+    }
+    let mut ext = Extremes::<D>::default();
+    for j in 0..D {
+        ext.vmax[j] = vmax[j];
+        ext.vmin[j] = vmin[j];
+        ext.imax[j] = w.iter().position(|x| x[j] == vmax[j]).unwrap_or(0) as u32;
+        ext.imin[j] = w.iter().position(|x| x[j] == vmin[j]).unwrap_or(0) as u32;
     }
     // Every non-zero row has ‖·‖_∞ ≥ row_min, so its norm is in [row_min, √D·a].
     let sqrt_d = (D as f64).sqrt();
@@ -656,4 +705,53 @@ pub fn closure_query_batch(
         ));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn load_raw_extremes_match_the_row_by_row_fold() {
+        // Coarse grid values: many ties, zeros and sign changes; odd and even row counts.
+        let mut x = 7u64;
+        let mut next = || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((x >> 33) % 7) as f64 - 3.0
+        };
+        for n in 1..=12 {
+            for _ in 0..20 {
+                let w: Vec<Vector3<f64>> = (0..n)
+                    .map(|_| Vector3::new(next(), next(), next()))
+                    .collect();
+                let mut ws = Workspace::<3>::default();
+                let want = Extremes::of(&w);
+                let a = w.iter().map(|r| r.amax()).fold(0.0, f64::max);
+                match load_raw(&mut ws, &w) {
+                    None => assert_eq!(a, 0.0),
+                    Some(l) => {
+                        assert_eq!(l.ext.vmax, want.vmax);
+                        assert_eq!(l.ext.vmin, want.vmin);
+                        assert_eq!(l.ext.imax, want.imax);
+                        assert_eq!(l.ext.imin, want.imin);
+                        assert_eq!(l.unit, a);
+                        let row_min = w
+                            .iter()
+                            .map(|r| r.amax())
+                            .filter(|&m| m > 0.0)
+                            .fold(f64::INFINITY, f64::min);
+                        assert_eq!(l.r_min, row_min);
+                    }
+                }
+            }
+        }
+        let mut ws = Workspace::<3>::default();
+        let bad = [
+            Vector3::new(1.0, f64::NAN, 0.0),
+            Vector3::new(-1.0, 0.0, 1.0),
+        ];
+        assert!(load_raw(&mut ws, &bad).is_none());
+    }
 }
