@@ -22,6 +22,8 @@ from scipy.spatial import ConvexHull, QhullError
 import softgrasp_rs as sg
 
 BAND = 1e-10
+# Rounding of a hull facet's offset on unit-length wrenches (a few ulps of 1).
+ROUNDING = 1e-15
 LP_BAND = 1e-6
 
 
@@ -124,8 +126,12 @@ def test_force_closure_agrees_with_qhull(d: int) -> None:
         margin = sg.closure_margin(w)
         if m > 0:
             assert margin == pytest.approx(m, abs=1e-9)
-        else:
+        elif m < -ROUNDING:
             assert margin == 0.0
+        else:
+            # The origin on the boundary (Qhull's own value is ±1e-17 rounding): the margin is 0
+            # up to the rounding of unit wrenches, never near FC_TOL.
+            assert 0.0 <= margin <= ROUNDING, (m, margin)
     assert checked >= 390
     assert 0.15 * checked < fc_count < 0.85 * checked, fc_count
 

@@ -157,9 +157,9 @@ fn spatial_rank_five_is_not_force_closure() {
 
 #[test]
 fn large_sets_use_the_unpacked_ridge_path_correctly() {
-    // 5000 small interior wrenches first, then the cross-polytope ±e_j (indices > 4096): the
-    // hull, hence ε = 1/√6, is the cross-polytope's.
-    let mut w: Vec<Vector6<f64>> = (0..5000)
+    // 70 000 small interior wrenches first, then the cross-polytope ±e_j (indices ≥ 2^16, too
+    // large for the packed keys): the hull, hence ε = 1/√6, is the cross-polytope's.
+    let mut w: Vec<Vector6<f64>> = (0..70_000)
         .map(|k| {
             let t = f64::from(k);
             Vector6::new(

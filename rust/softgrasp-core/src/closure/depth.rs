@@ -237,7 +237,8 @@ pub(crate) fn depth_on<const D: usize>(
     }
     // Each step adds a new vertex, so there are at most |W| steps.
     for _ in 0..pts.len() {
-        let f = poly.facets[poly.closest_facet()];
+        let closest = poly.closest_facet();
+        let f = poly.facets[closest];
         let lo = if f.offset >= 0.0 {
             f.offset
         } else {
@@ -251,7 +252,7 @@ pub(crate) fn depth_on<const D: usize>(
         if hi <= stop.below || h - f.offset <= stop.tol {
             return Bracket { lo, hi };
         }
-        if poly.add_point(pts, p, 0.5 * stop.tol).is_err() {
+        if poly.add_point(pts, p, closest, 0.5 * stop.tol).is_err() {
             return Bracket { lo, hi };
         }
     }

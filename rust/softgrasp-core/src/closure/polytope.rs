@@ -1,29 +1,85 @@
-//! A simplicial polytope in `R^D` grown one vertex at a time (beneath–beyond).
+//! A simplicial polytope in `R^D` grown one vertex at a time (beneath–beyond), with facet
+//! adjacency.
 //!
 //! It always holds a subset of the wrench points, so its facets give *inner* bounds of the
 //! wrench hull: if the origin lies inside it at distance `δ` from every facet, the origin lies
-//! at least `δ` deep in the hull too. Facets are `D` vertex indices (kept sorted), an outward
-//! unit normal and an offset (`normal · x ≤ offset` inside).
+//! at least `δ` deep in the hull too. Facets are `D` vertex indices, the `D` facets across their
+//! ridges, an outward unit normal and an offset (`normal · x ≤ offset` inside).
+//!
+//! Adding a point removes the facets that see it (found by walking the adjacency from one
+//! that does) and cones the horizon to it. A new facet on the horizon ridge between a removed
+//! facet `F` and a kept facet `G` lies in the pencil of hyperplanes through that ridge, so its
+//! plane is a positive combination of `F`'s and `G`'s: `O(D)` work instead of a `D × D` solve.
+//! When that combination cancels (a ridge sharper than ≈170°) the plane is solved from the
+//! vertices instead.
 
 use nalgebra::SVector;
 
 /// Relative degeneracy threshold (times the length scale of the points, see `unit`).
 const DEGENERATE: f64 = 1e-14;
 
-/// One facet: `D` sorted vertex indices, outward unit normal, offset from the origin.
+/// A pencil normal `a n_F + b n_G` (unit `n_F`, `n_G`) is used when its length is at least this
+/// fraction of `|a| + |b|` (rounding then grows by at most `1/PENCIL_OK`); otherwise the
+/// plane is solved from the vertices.
+const PENCIL_OK: f64 = 0.25;
+
+/// Offset of a removed facet (never the closest one).
+const REMOVED: f64 = f64::INFINITY;
+
+/// One facet: `D` vertex indices, the facet across each ridge (`neigh[k]` shares every vertex
+/// but `verts[k]`), outward unit normal, offset from the origin.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Facet<const D: usize> {
     pub verts: [u32; D],
+    pub neigh: [u32; D],
     pub normal: SVector<f64, D>,
     pub offset: f64,
+}
+
+impl<const D: usize> Facet<D> {
+    /// Signed distance of `x` beyond this facet's plane.
+    #[inline]
+    fn dist(&self, x: &SVector<f64, D>) -> f64 {
+        self.normal.dot(x) - self.offset
+    }
+
+    /// Whether this slot holds a live facet.
+    #[inline]
+    pub fn is_live(&self) -> bool {
+        self.offset != REMOVED
+    }
+}
+
+/// A new facet on the horizon: made from removed facet `from` by replacing its vertex
+/// `slot` with the new point; `keep` is the kept facet across that ridge. `d_from > vis_eps ≥
+/// d_keep` are the distances of the new point beyond the two.
+#[derive(Clone, Copy, Debug)]
+struct HorizonRidge {
+    from: u32,
+    slot: usize,
+    keep: u32,
+    d_from: f64,
+    d_keep: f64,
 }
 
 /// Reusable storage of a growing polytope (no allocation once warmed up).
 #[derive(Debug)]
 pub(crate) struct Polytope<const D: usize> {
+    /// Facet slots; removed ones have offset [`REMOVED`] and are reused.
     pub facets: Vec<Facet<D>>,
-    ridges: Vec<[u32; D]>,
-    keys: Vec<u64>,
+    free: Vec<u32>,
+    /// Visit stamp per facet slot (`== stamp`: seen to be visible in this step).
+    mark: Vec<u32>,
+    stamp: u32,
+    /// Visible facets still to expand, with the new point's distance beyond them.
+    stack: Vec<(u32, f64)>,
+    visible: Vec<u32>,
+    horizon: Vec<HorizonRidge>,
+    /// Open-addressing table (key of a (D−2)-face of the horizon, new facet, slot, stamp) to
+    /// link the new facets; a slot is occupied in this step iff its stamp is `stamp`.
+    table: Vec<(u64, u32, u32, u32)>,
+    /// The same when the vertex indices do not pack into a `u64`.
+    wide_links: Vec<([u32; D], u32, u32)>,
     interior: SVector<f64, D>,
     /// Length scale of the points (the degeneracy thresholds are relative to it).
     unit: f64,
@@ -33,8 +89,14 @@ impl<const D: usize> Default for Polytope<D> {
     fn default() -> Self {
         Self {
             facets: Vec::new(),
-            ridges: Vec::new(),
-            keys: Vec::new(),
+            free: Vec::new(),
+            mark: Vec::new(),
+            stamp: 0,
+            stack: Vec::new(),
+            visible: Vec::new(),
+            horizon: Vec::new(),
+            table: Vec::new(),
+            wide_links: Vec::new(),
             interior: SVector::zeros(),
             unit: 1.0,
         }
@@ -56,24 +118,35 @@ impl<const D: usize> Polytope<D> {
     ) -> Result<(), Degenerate> {
         debug_assert_eq!(simplex.len(), D + 1);
         self.facets.clear();
+        self.free.clear();
+        self.mark.clear();
         self.unit = unit;
         self.interior = simplex
             .iter()
             .map(|&i| pts[i as usize])
             .sum::<SVector<f64, D>>()
             / (D as f64 + 1.0);
+        // Facet `skip` omits simplex vertex `skip`; across its ridge without simplex vertex `j`
+        // lies facet `j`.
         for skip in 0..=D {
             let mut verts = [0u32; D];
+            let mut neigh = [0u32; D];
             let mut k = 0;
             for (j, &v) in simplex.iter().enumerate() {
                 if j != skip {
                     verts[k] = v;
+                    neigh[k] = j as u32;
                     k += 1;
                 }
             }
-            verts.sort_unstable();
-            let f = self.make_facet(pts, verts)?;
-            self.facets.push(f);
+            let (normal, offset) = self.solve_plane(pts, &verts)?;
+            self.facets.push(Facet {
+                verts,
+                neigh,
+                normal,
+                offset,
+            });
+            self.mark.push(0);
         }
         Ok(())
     }
@@ -92,115 +165,217 @@ impl<const D: usize> Polytope<D> {
         best
     }
 
-    /// Adds point `p` (which must lie beyond at least one facet by more than `vis_eps`):
-    /// removes every facet that sees it and cones the horizon to it.
+    /// Adds point `p`, which must lie beyond facet `start` by more than `vis_eps`: removes the
+    /// facets that see it (the connected region around `start`) and cones the horizon to it.
     pub fn add_point(
         &mut self,
         pts: &[SVector<f64, D>],
         p: u32,
+        start: usize,
         vis_eps: f64,
     ) -> Result<(), Degenerate> {
         let x = pts[p as usize];
-        self.ridges.clear();
-        let mut i = 0;
-        while i < self.facets.len() {
-            let f = self.facets[i];
-            if f.normal.dot(&x) - f.offset > vis_eps {
-                for skip in 0..D {
-                    let mut r = [u32::MAX; D];
-                    let mut k = 0;
-                    for (j, &v) in f.verts.iter().enumerate() {
-                        if j != skip {
-                            r[k] = v;
-                            k += 1;
-                        }
-                    }
-                    self.ridges.push(r);
-                }
-                self.facets.swap_remove(i);
-            } else {
-                i += 1;
-            }
-        }
-        if self.ridges.is_empty() {
+        let d_start = self.facets[start].dist(&x);
+        if !self.facets[start].is_live() || d_start <= vis_eps {
             return Err(Degenerate);
         }
-        // Sort the ridges to pair them up: as packed u64 keys when the indices fit (fast),
-        // else as arrays. A ridge seen once is on the horizon; twice, inside the visible region.
-        let bits = (64 / (D - 1)).min(32);
-        let packable = bits >= 32 || pts.len() < (1usize << bits);
-        let mut horizon = 0;
-        if packable {
-            self.keys.clear();
-            for r in &self.ridges {
-                self.keys.push(
-                    r[..D - 1]
-                        .iter()
-                        .fold(0u64, |k, &v| (k << bits) | u64::from(v)),
-                );
-            }
-            self.keys.sort_unstable();
-            let mask = if bits >= 64 {
-                u64::MAX
-            } else {
-                (1u64 << bits) - 1
-            };
-            let n = self.keys.len();
-            let mut start = 0;
-            while start < n {
-                let mut end = start + 1;
-                while end < n && self.keys[end] == self.keys[start] {
-                    end += 1;
+        self.next_stamp();
+        let stamp = self.stamp;
+        self.visible.clear();
+        self.horizon.clear();
+        self.stack.clear();
+        self.stack.push((start as u32, d_start));
+        self.mark[start] = stamp;
+        while let Some((f, d_from)) = self.stack.pop() {
+            self.visible.push(f);
+            let neigh = self.facets[f as usize].neigh;
+            for (slot, &g) in neigh.iter().enumerate() {
+                if self.mark[g as usize] == stamp {
+                    continue;
                 }
-                match end - start {
-                    1 => {
-                        let mut key = self.keys[start];
-                        let mut verts = [p; D];
-                        for j in (0..D - 1).rev() {
-                            verts[j] = (key & mask) as u32;
-                            key >>= bits;
-                        }
-                        verts.sort_unstable();
-                        let f = self.make_facet(pts, verts)?;
-                        self.facets.push(f);
-                        horizon += 1;
+                let d = self.facets[g as usize].dist(&x);
+                if d > vis_eps {
+                    self.mark[g as usize] = stamp;
+                    self.stack.push((g, d));
+                } else {
+                    self.horizon.push(HorizonRidge {
+                        from: f,
+                        slot,
+                        keep: g,
+                        d_from,
+                        d_keep: d,
+                    });
+                }
+            }
+        }
+        if self.horizon.len() < D {
+            return Err(Degenerate);
+        }
+        // Cone the horizon to p. New facets take free slots, never a visible one (still read).
+        self.wide_links.clear();
+        let packable = D == 3 || (D <= 6 && pts.len() < (1 << 16));
+        // Each (D−2)-face key is entered twice: a table at least twice that size.
+        let entries = self.horizon.len() * (D - 1);
+        let bits = (2 * entries).next_power_of_two().max(16).trailing_zeros();
+        if self.table.len() < 1 << bits {
+            self.table.resize(1 << bits, (0, 0, 0, 0));
+        }
+        let mut unmatched = 0usize;
+        for h in 0..self.horizon.len() {
+            let r = self.horizon[h];
+            let (from, slot, keep) = (r.from, r.slot, r.keep);
+            let mut verts = self.facets[from as usize].verts;
+            verts[slot] = p;
+            let (normal, offset) = self.pencil_plane(pts, &verts, &r)?;
+            let mut neigh = [u32::MAX; D];
+            neigh[slot] = keep;
+            let id = self.alloc(Facet {
+                verts,
+                neigh,
+                normal,
+                offset,
+            });
+            // The kept facet now borders the new one across the same ridge.
+            let back = self.facets[keep as usize]
+                .neigh
+                .iter()
+                .position(|&n| n == from)
+                .ok_or(Degenerate)?;
+            self.facets[keep as usize].neigh[back] = id;
+            // Every other ridge of the new facet holds p and a (D−2)-face of the horizon ridge,
+            // shared with exactly one other new facet: key it by the face's sorted vertices.
+            // Ridge vertices packed as (index << 8 | slot), so one sort orders them by index.
+            let mut ridge = [u64::MAX; D];
+            let mut k = 0;
+            for (j, &v) in verts.iter().enumerate() {
+                if j != slot {
+                    ridge[k] = (u64::from(v) << 8) | j as u64;
+                    k += 1;
+                }
+            }
+            ridge[..D - 1].sort_unstable();
+            for m in 0..D - 1 {
+                let i = (ridge[m] & 0xff) as u32;
+                if packable {
+                    let key = (0..D - 1)
+                        .filter(|&j| j != m)
+                        .fold(0u64, |a, j| (a << 16) | (ridge[j] >> 8));
+                    let key = if D == 3 { ridge[1 - m] >> 8 } else { key };
+                    unmatched = self.link(key, id, i, bits, unmatched)?;
+                } else {
+                    let mut face = [u32::MAX; D];
+                    for (t, j) in (0..D - 1).filter(|&j| j != m).enumerate() {
+                        face[t] = (ridge[j] >> 8) as u32;
                     }
-                    2 => {}
-                    _ => return Err(Degenerate),
+                    self.wide_links.push((face, id, i));
                 }
-                start = end;
             }
-            return if horizon < D { Err(Degenerate) } else { Ok(()) };
         }
-        self.ridges.sort_unstable();
-        let mut start = 0;
-        let n = self.ridges.len();
-        while start < n {
-            let mut end = start + 1;
-            while end < n && self.ridges[end] == self.ridges[start] {
-                end += 1;
+        if packable {
+            if unmatched != 0 {
+                return Err(Degenerate);
             }
-            match end - start {
-                1 => {
-                    let mut verts = self.ridges[start];
-                    verts[D - 1] = p;
-                    verts.sort_unstable();
-                    let f = self.make_facet(pts, verts)?;
-                    self.facets.push(f);
-                    horizon += 1;
-                }
-                2 => {}
-                _ => return Err(Degenerate),
-            }
-            start = end;
+        } else {
+            self.wide_links.sort_unstable_by_key(|l| l.0);
+            link_pairs(&mut self.facets, &self.wide_links, |l| l.0)?;
         }
-        if horizon < D { Err(Degenerate) } else { Ok(()) }
+        for i in 0..self.visible.len() {
+            let f = self.visible[i];
+            self.facets[f as usize].offset = REMOVED;
+            self.free.push(f);
+        }
+        Ok(())
     }
 
-    /// Hyperplane through `verts`, oriented away from the interior point.
-    fn make_facet(&self, pts: &[SVector<f64, D>], verts: [u32; D]) -> Result<Facet<D>, Degenerate> {
+    /// Enters the (D−2)-face `key` of new facet `id`'s ridge `slot`: links it to the facet
+    /// entered before with the same key, if any. Returns the updated count of faces seen once;
+    /// a face seen a third time means the horizon is not a closed manifold.
+    fn link(
+        &mut self,
+        key: u64,
+        id: u32,
+        slot: u32,
+        bits: u32,
+        unmatched: usize,
+    ) -> Result<usize, Degenerate> {
+        let mask = (1usize << bits) - 1;
+        let mut h = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - bits)) as usize;
+        loop {
+            let e = self.table[h];
+            if e.3 != self.stamp {
+                self.table[h] = (key, id, slot, self.stamp);
+                return Ok(unmatched + 1);
+            }
+            if e.0 == key {
+                if e.1 == u32::MAX {
+                    return Err(Degenerate);
+                }
+                self.facets[e.1 as usize].neigh[e.2 as usize] = id;
+                self.facets[id as usize].neigh[slot as usize] = e.1;
+                self.table[h].1 = u32::MAX;
+                return Ok(unmatched - 1);
+            }
+            h = (h + 1) & mask;
+        }
+    }
+
+    /// Starts a new visit stamp (clearing the marks when the counter wraps).
+    fn next_stamp(&mut self) {
+        if self.stamp == u32::MAX {
+            self.mark.iter_mut().for_each(|m| *m = 0);
+            self.table.iter_mut().for_each(|e| e.3 = 0);
+            self.stamp = 0;
+        }
+        self.stamp += 1;
+    }
+
+    /// Stores `f` in a free slot (or a new one) and returns its index.
+    fn alloc(&mut self, f: Facet<D>) -> u32 {
+        if let Some(i) = self.free.pop() {
+            self.facets[i as usize] = f;
+            i
+        } else {
+            self.facets.push(f);
+            self.mark.push(0);
+            (self.facets.len() - 1) as u32
+        }
+    }
+
+    /// Plane through `verts` (= the ridge between removed facet `f` and kept facet `g`, plus
+    /// the new point `x`) from the pencil of `f` and `g`: `(−d_g) f + d_f g` passes through `x`,
+    /// where `d_f > vis_eps ≥ d_g` are the distances of `x` beyond them (`d_g` may be slightly positive: `x` within `vis_eps` of `g`'s
+    /// plane; the plane through the vertices is still this one). Solved from the vertices when
+    /// the combination cancels (and always for `D = 3`, where the cross product is as cheap).
+    fn pencil_plane(
+        &self,
+        pts: &[SVector<f64, D>],
+        verts: &[u32; D],
+        r: &HorizonRidge,
+    ) -> Result<(SVector<f64, D>, f64), Degenerate> {
+        if D > 3 {
+            let (f, g) = (&self.facets[r.from as usize], &self.facets[r.keep as usize]);
+            let (a, b) = (-r.d_keep, r.d_from);
+            let n = f.normal * a + g.normal * b;
+            let len = n.norm();
+            if len >= PENCIL_OK * (a.abs() + b) {
+                let normal = n * (1.0 / len);
+                let o = pts[verts[0] as usize];
+                if normal.dot(&(o - self.interior)) > DEGENERATE * self.unit {
+                    return Ok((normal, mean_offset(pts, verts, &normal)));
+                }
+            }
+        }
+        self.solve_plane(pts, verts)
+    }
+
+    /// Plane through `verts` solved from the vertices, oriented away from the interior point.
+    fn solve_plane(
+        &self,
+        pts: &[SVector<f64, D>],
+        verts: &[u32; D],
+    ) -> Result<(SVector<f64, D>, f64), Degenerate> {
         let o = pts[verts[0] as usize];
-        let mut normal = hyperplane_normal(pts, &verts, self.unit)?;
+        let mut normal = hyperplane_normal(pts, verts, self.unit)?;
         let side = normal.dot(&(o - self.interior));
         if side.abs() <= DEGENERATE * self.unit {
             return Err(Degenerate);
@@ -208,17 +383,44 @@ impl<const D: usize> Polytope<D> {
         if side < 0.0 {
             normal = -normal;
         }
-        let offset = verts
-            .iter()
-            .map(|&v| normal.dot(&pts[v as usize]))
-            .sum::<f64>()
-            / D as f64;
-        Ok(Facet {
-            verts,
-            normal,
-            offset,
-        })
+        Ok((normal, mean_offset(pts, verts, &normal)))
     }
+}
+
+/// Mean of `normal · v` over the vertices (the plane's offset, rounding averaged).
+#[inline]
+fn mean_offset<const D: usize>(
+    pts: &[SVector<f64, D>],
+    verts: &[u32; D],
+    normal: &SVector<f64, D>,
+) -> f64 {
+    verts
+        .iter()
+        .map(|&v| normal.dot(&pts[v as usize]))
+        .sum::<f64>()
+        / D as f64
+}
+
+/// Links the new facets pairwise across the sorted `(key, facet, slot)` entries; a key seen
+/// other than twice means the horizon is not a closed manifold (numerical trouble).
+fn link_pairs<const D: usize, K: PartialEq + Copy>(
+    facets: &mut [Facet<D>],
+    links: &[(K, u32, u32)],
+    key: impl Fn(&(K, u32, u32)) -> K,
+) -> Result<(), Degenerate> {
+    if !links.len().is_multiple_of(2) {
+        return Err(Degenerate);
+    }
+    for (i, pair) in links.chunks_exact(2).enumerate() {
+        let (a, b) = (pair[0], pair[1]);
+        // Each key exactly twice: equal within the pair, different from the next pair.
+        if key(&a) != key(&b) || links.get(2 * i + 2).is_some_and(|c| key(c) == key(&b)) {
+            return Err(Degenerate);
+        }
+        facets[a.1 as usize].neigh[a.2 as usize] = b.1;
+        facets[b.1 as usize].neigh[b.2 as usize] = a.1;
+    }
+    Ok(())
 }
 
 /// Unit normal of the hyperplane through the `D` points `verts` (sign arbitrary).
@@ -301,6 +503,100 @@ mod tests {
     use super::*;
     use nalgebra::{Vector3, Vector6};
 
+    /// Adds point `i` from the facet it lies farthest beyond.
+    fn add<const D: usize>(p: &mut Polytope<D>, pts: &[SVector<f64, D>], i: u32) {
+        let x = pts[i as usize];
+        let start = (0..p.facets.len())
+            .filter(|&k| p.facets[k].is_live())
+            .max_by(|&a, &b| p.facets[a].dist(&x).total_cmp(&p.facets[b].dist(&x)))
+            .unwrap();
+        p.add_point(pts, i, start, 1e-12).unwrap();
+    }
+
+    fn live<const D: usize>(p: &Polytope<D>) -> impl Iterator<Item = &Facet<D>> {
+        p.facets.iter().filter(|f| f.is_live())
+    }
+
+    /// Every live facet: unit normal, all points on or below it, its vertices on it, and
+    /// symmetric adjacency across ridges sharing `D − 1` vertices.
+    fn check_hull<const D: usize>(p: &Polytope<D>, pts: &[SVector<f64, D>], tol: f64) {
+        for (i, f) in p.facets.iter().enumerate().filter(|(_, f)| f.is_live()) {
+            assert!((f.normal.norm() - 1.0).abs() < 1e-13);
+            for x in pts {
+                assert!(f.dist(x) <= tol, "point {} beyond facet {i}", f.dist(x));
+            }
+            for &v in &f.verts {
+                assert!(f.dist(&pts[v as usize]).abs() <= tol);
+            }
+            for (k, &g) in f.neigh.iter().enumerate() {
+                let g_f = &p.facets[g as usize];
+                assert!(g_f.is_live(), "facet {i} borders a removed facet");
+                assert!(g_f.neigh.contains(&(i as u32)));
+                let shared = f.verts.iter().filter(|v| g_f.verts.contains(v)).count();
+                assert_eq!(shared, D - 1);
+                assert!(!g_f.verts.contains(&f.verts[k]));
+            }
+        }
+    }
+
+    /// Deterministic pseudo-random points in the cube `[-1, 1]^D`.
+    fn cloud<const D: usize>(n: usize, seed: u64) -> Vec<SVector<f64, D>> {
+        let mut x = seed;
+        let mut next = || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (x >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        (0..n).map(|_| SVector::from_fn(|_, _| next())).collect()
+    }
+
+    /// Grows the hull of `pts` from a simplex on its first `D + 1` points, adding every
+    /// point outside, then checks it.
+    fn grow_and_check<const D: usize>(pts: &[SVector<f64, D>]) -> Polytope<D> {
+        let mut p = Polytope::<D>::default();
+        let simplex: Vec<u32> = (0..=D as u32).collect();
+        p.reset_simplex(pts, &simplex, 1.0).unwrap();
+        for i in D as u32 + 1..pts.len() as u32 {
+            let x = pts[i as usize];
+            if live(&p).any(|f| f.dist(&x) > 1e-12) {
+                add(&mut p, pts, i);
+            }
+        }
+        check_hull(&p, pts, 1e-12);
+        p
+    }
+
+    #[test]
+    fn random_hulls_are_closed_convex_and_linked_3d() {
+        for seed in 0..20 {
+            let p = grow_and_check::<3>(&cloud::<3>(60, seed));
+            // Euler: a simplicial 3-polytope with V vertices has 2V − 4 facets.
+            let mut v: Vec<u32> = live(&p).flat_map(|f| f.verts).collect();
+            v.sort_unstable();
+            v.dedup();
+            assert_eq!(live(&p).count(), 2 * v.len() - 4);
+        }
+    }
+
+    #[test]
+    fn random_hulls_are_closed_convex_and_linked_6d() {
+        for seed in 0..10 {
+            grow_and_check::<6>(&cloud::<6>(40, seed));
+        }
+    }
+
+    #[test]
+    fn pencil_planes_match_planes_solved_from_vertices() {
+        let pts = cloud::<6>(40, 7);
+        let p = grow_and_check::<6>(&pts);
+        for f in live(&p) {
+            let (n, off) = p.solve_plane(&pts, &f.verts).unwrap();
+            assert!((n - f.normal).amax() < 1e-13, "{}", (n - f.normal).amax());
+            assert!((off - f.offset).abs() < 1e-13);
+        }
+    }
+
     #[test]
     fn simplex_facets_are_outward_and_at_the_right_distance() {
         let pts = vec![
@@ -338,10 +634,10 @@ mod tests {
         ];
         let mut p = Polytope::<3>::default();
         p.reset_simplex(&pts, &[0, 1, 2, 3], 1.0).unwrap();
-        p.add_point(&pts, 4, 1e-12).unwrap();
-        p.add_point(&pts, 5, 1e-12).unwrap();
-        assert_eq!(p.facets.len(), 8);
-        for f in &p.facets {
+        add(&mut p, &pts, 4);
+        add(&mut p, &pts, 5);
+        assert_eq!(live(&p).count(), 8);
+        for f in live(&p) {
             assert!((f.offset - 1.0 / 3f64.sqrt()).abs() < 1e-14);
         }
     }
@@ -359,10 +655,10 @@ mod tests {
         let mut p = Polytope::<6>::default();
         p.reset_simplex(&pts, &[0, 2, 4, 6, 8, 10, 1], 1.0).unwrap();
         for i in [3u32, 5, 7, 9, 11] {
-            p.add_point(&pts, i, 1e-12).unwrap();
+            add(&mut p, &pts, i);
         }
-        assert_eq!(p.facets.len(), 64);
-        for f in &p.facets {
+        assert_eq!(live(&p).count(), 64);
+        for f in live(&p) {
             assert!((f.offset - 1.0 / 6f64.sqrt()).abs() < 1e-13);
         }
     }
