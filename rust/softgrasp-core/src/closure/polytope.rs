@@ -361,7 +361,8 @@ impl<const D: usize> Polytope<D> {
                 let normal = n * (1.0 / len);
                 let o = pts[verts[0] as usize];
                 if normal.dot(&(o - self.interior)) > DEGENERATE * self.unit {
-                    return Ok((normal, mean_offset(pts, verts, &normal)));
+                    // The same pencil for the offsets.
+                    return Ok((normal, (f.offset * a + g.offset * b) / len));
                 }
             }
         }
