@@ -26,10 +26,6 @@ NAN, INF = float("nan"), float("inf")
 W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4)  # a planar grasp in force closure
 
 
-def bug(reason: str):
-    return pytest.mark.xfail(strict=True, reason=f"BUG: {reason}")
-
-
 def call(f):
     """Run ``f``; re-raise a PanicException as a test failure with a clear message."""
     try:
@@ -664,10 +660,30 @@ def test_compiled_functions_validate_normals(f):
         call(f)
 
 
-@bug("softgrasp-py: a negative count to a compiled function is an OverflowError, not ValueError")
-def test_compiled_negative_count_is_a_value_error():
-    with pytest.raises(ValueError, match="n_points"):
-        call(lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, -1))
+@pytest.mark.parametrize("n", [-1, -(2**70), 2**70])
+def test_compiled_negative_or_huge_count_is_a_value_error(n):
+    # PyO3 would raise OverflowError converting these to usize; the bindings name the argument.
+    with pytest.raises(ValueError, match=r"invalid n_points: (must be >= 1|too large)"):
+        call(lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, n))
+    with pytest.raises(ValueError, match="invalid edges"):
+        call(
+            lambda: _core.contact_wrenches_3d(
+                np.zeros((1, 3)),
+                np.array([[1.0, 0, 0]]),
+                0.5,
+                "point",
+                0.0,
+                n,
+                (0.0, 0.0, 0.0),
+                1.0,
+            )
+        )
+
+
+@pytest.mark.parametrize("n", [2.0, "3", True, None])
+def test_compiled_count_of_another_type_is_a_type_error(n):
+    with pytest.raises(TypeError, match="n_points must be an int"):
+        call(lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, n))
 
 
 # --- hypothesis: random garbage floats never panic, and results have the promised type

@@ -2,9 +2,51 @@
 
 use numpy::ndarray::Dimension;
 use numpy::{PyReadonlyArray, PyReadonlyArray2, PyUntypedArrayMethods};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::PyBool;
 use softgrasp_core::ContactModel;
+
+/// A count argument (`n_points`, `edges`, `n_threads`, ...) as `usize`: a Python int of at
+/// least `min` (TypeError if not an int; ValueError naming the argument and its minimum if
+/// negative, below `min` or too large for the machine), so that no negative value surfaces as
+/// PyO3's OverflowError. Larger limits are checked by the core with its own messages.
+pub fn count(ob: &Bound<'_, PyAny>, name: &str, min: usize) -> PyResult<usize> {
+    if ob.is_instance_of::<PyBool>() {
+        return Err(PyTypeError::new_err(format!(
+            "{name} must be an int, got bool"
+        )));
+    }
+    match ob.extract::<i64>() {
+        Ok(v) if v >= 0 && (v as u64) >= min as u64 => {
+            usize::try_from(v).map_err(|_| too_large(name, ob))
+        }
+        Ok(v) => Err(PyValueError::new_err(format!(
+            "invalid {name}: must be >= {min}, got {v}"
+        ))),
+        Err(e) if e.is_instance_of::<PyOverflowError>(ob.py()) => {
+            if ob.lt(0)? {
+                Err(PyValueError::new_err(format!(
+                    "invalid {name}: must be >= {min}, got {}",
+                    ob.repr()?
+                )))
+            } else {
+                Err(too_large(name, ob))
+            }
+        }
+        Err(_) => Err(PyTypeError::new_err(format!(
+            "{name} must be an int, got {}",
+            ob.get_type().name()?
+        ))),
+    }
+}
+
+fn too_large(name: &str, ob: &Bound<'_, PyAny>) -> PyErr {
+    let shown = ob
+        .repr()
+        .map_or_else(|_| "?".to_string(), |r| r.to_string());
+    PyValueError::new_err(format!("invalid {name}: too large, got {shown}"))
+}
 
 /// Borrows a float64 array as a contiguous slice, or explains why it cannot.
 pub fn as_slice<'a, D: Dimension>(

@@ -9,7 +9,7 @@ use softgrasp_core::equilibrium::{
     slip_angle_batch,
 };
 
-use crate::convert::{as_slice, same_len};
+use crate::convert::{as_slice, count, same_len};
 use crate::errors::to_py_err;
 
 fn force_model(name: &str) -> PyResult<ForceModel> {
@@ -29,8 +29,9 @@ fn batch(
     arc_length: &PyReadonlyArray1<'_, f64>,
     radius: f64,
     load_angle: f64,
-    n_points: usize,
+    n_points: &Bound<'_, PyAny>,
 ) -> PyResult<(ForceModel, Vec<CylinderGrasp>)> {
+    let n_points = count(n_points, "n_points", 1)?;
     let model = force_model(model)?;
     let weight = as_slice("weight", weight)?;
     let mu = as_slice("mu", mu)?;
@@ -70,7 +71,7 @@ pub fn min_normal_force_array<'py>(
     radius: f64,
     model: &str,
     load_angle: f64,
-    n_points: usize,
+    n_points: &Bound<'_, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (model, g) = batch(
         model,
@@ -101,7 +102,7 @@ pub fn slip_angle_array<'py>(
     radius: f64,
     model: &str,
     load_angle: f64,
-    n_points: usize,
+    n_points: &Bound<'_, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (model, g) = batch(
         model,
@@ -138,8 +139,9 @@ pub fn contact_forces<'py>(
     radius: f64,
     model: &str,
     load_angle: f64,
-    n_points: usize,
+    n_points: &Bound<'_, PyAny>,
 ) -> PyResult<Option<Bound<'py, PyDict>>> {
+    let n_points = count(n_points, "n_points", 1)?;
     let model = force_model(model)?;
     let g = CylinderGrasp {
         weight,

@@ -13,6 +13,7 @@ use softgrasp_core::patch::{
     self, PlanarPatch, PressureProfile, SpatialPatch, cylinder_patch_extent as core_extent,
 };
 
+use crate::convert::count;
 use crate::errors::to_py_err;
 
 /// `(points, normals, weights, arc length or area)` as numpy arrays.
@@ -74,9 +75,10 @@ pub fn contact_patch_2d<'py>(
     finger_radius: f64,
     theta: f64,
     depth: f64,
-    n_points: usize,
+    n_points: &Bound<'_, PyAny>,
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
+    let n_points = count(n_points, "n_points", 1)?;
     let prof = self::profile(profile)?;
     let p = py
         .detach(|| {
@@ -94,9 +96,10 @@ pub fn contact_patch_arc<'py>(
     object_radius: f64,
     theta: f64,
     arc_length: f64,
-    n_points: usize,
+    n_points: &Bound<'_, PyAny>,
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
+    let n_points = count(n_points, "n_points", 1)?;
     let prof = self::profile(profile)?;
     let p = py
         .detach(|| patch::disk_patch_from_arc(object_radius, theta, arc_length, n_points, prof))
@@ -114,10 +117,12 @@ pub fn contact_patch_sphere<'py>(
     finger_radius: f64,
     theta: f64,
     depth: f64,
-    rings: usize,
-    sectors: usize,
+    rings: &Bound<'_, PyAny>,
+    sectors: &Bound<'_, PyAny>,
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
+    let rings = count(rings, "rings", 1)?;
+    let sectors = count(sectors, "sectors", 1)?;
     let prof = self::profile(profile)?;
     let p = py
         .detach(|| {
@@ -148,10 +153,12 @@ pub fn contact_patch_cylinder<'py>(
     finger_radius: f64,
     theta: f64,
     depth: f64,
-    n_angle: usize,
-    n_axial: usize,
+    n_angle: &Bound<'_, PyAny>,
+    n_axial: &Bound<'_, PyAny>,
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
+    let n_angle = count(n_angle, "n_angle", 1)?;
+    let n_axial = count(n_axial, "n_axial", 1)?;
     let prof = self::profile(profile)?;
     let p = py
         .detach(|| {

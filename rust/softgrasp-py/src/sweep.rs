@@ -15,7 +15,7 @@ use softgrasp_core::sweep::{
     SweepModel, ThetaMaxModel, check_output_size, resolve_threads, thread_pool,
 };
 
-use crate::convert::as_slice;
+use crate::convert::{as_slice, count};
 use crate::errors::to_py_err;
 
 /// The models a sweep understands.
@@ -117,11 +117,13 @@ pub fn sweep_into<'py>(
     arc_length: PyReadonlyArray1<'py, f64>,
     radius: f64,
     model: &str,
-    n_points: usize,
-    n_threads: Option<usize>,
+    n_points: &Bound<'_, PyAny>,
+    n_threads: Option<&Bound<'_, PyAny>>,
     progress: Option<Bound<'py, PyAny>>,
     max_bytes: u64,
 ) -> PyResult<()> {
+    let n_points = count(n_points, "n_points", 1)?;
+    let n_threads = n_threads.map(|t| count(t, "n_threads", 1)).transpose()?;
     let model = parse_model(model)?;
     let cones = SetOfCones::new(n_points).map_err(to_py_err)?;
     let grid = Grid::new(
@@ -189,11 +191,13 @@ pub fn theta_max_map_into<'py>(
     radius: f64,
     model: &str,
     tol: f64,
-    n_points: usize,
-    n_threads: Option<usize>,
+    n_points: &Bound<'_, PyAny>,
+    n_threads: Option<&Bound<'_, PyAny>>,
     progress: Option<Bound<'py, PyAny>>,
     max_bytes: u64,
 ) -> PyResult<()> {
+    let n_points = count(n_points, "n_points", 1)?;
+    let n_threads = n_threads.map(|t| count(t, "n_threads", 1)).transpose()?;
     let model = parse_model(model)?;
     let cones = SetOfCones::new(n_points).map_err(to_py_err)?;
     let mu = as_slice("mu", &mu)?;

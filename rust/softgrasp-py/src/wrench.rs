@@ -11,7 +11,7 @@ use softgrasp_core::wrench::{
     ContactKind, contact_wrenches_planar, contact_wrenches_spatial, symmetric_grasp_planar,
 };
 
-use crate::convert::{as_rows, same_len};
+use crate::convert::{as_rows, count, same_len};
 use crate::errors::to_py_err;
 
 fn kind(name: &str, torsion: f64) -> PyResult<ContactKind> {
@@ -87,10 +87,11 @@ pub fn contact_wrenches_3d<'py>(
     mu: f64,
     model: &str,
     torsion: f64,
-    edges: usize,
+    edges: &Bound<'_, PyAny>,
     centre: (f64, f64, f64),
     torque_scale: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let edges = count(edges, "edges", 1)?;
     let k = kind(model, torsion)?;
     let (p, n) = (
         as_rows("points", &points, 3)?,
@@ -124,10 +125,11 @@ pub fn symmetric_grasp_2d<'py>(
     object_radius: f64,
     theta: f64,
     arc_length: f64,
-    n_points: usize,
+    n_points: &Bound<'_, PyAny>,
     mu: f64,
     torque_scale: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let n_points = count(n_points, "n_points", 1)?;
     let out = py
         .detach(|| {
             let mut w = Vec::new();
@@ -153,8 +155,9 @@ pub fn cone_edges_3d<'py>(
     py: Python<'py>,
     normal: (f64, f64, f64),
     mu: f64,
-    edges: usize,
+    edges: &Bound<'_, PyAny>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let edges = count(edges, "edges", 1)?;
     let n = Vector3::new(normal.0, normal.1, normal.2);
     let e = softgrasp_core::cone::cone_edges(&n, mu, edges).map_err(to_py_err)?;
     Ok(pack::<3>(
