@@ -129,16 +129,17 @@ impl<const D: usize> Polytope<D> {
         // Facet `skip` omits simplex vertex `skip`; across its ridge without simplex vertex `j`
         // lies facet `j`.
         for skip in 0..=D {
-            let mut verts = [0u32; D];
-            let mut neigh = [0u32; D];
+            let mut pairs = [(0u32, 0u32); D];
             let mut k = 0;
             for (j, &v) in simplex.iter().enumerate() {
                 if j != skip {
-                    verts[k] = v;
-                    neigh[k] = j as u32;
+                    pairs[k] = (v, j as u32);
                     k += 1;
                 }
             }
+            pairs.sort_unstable();
+            let verts = pairs.map(|p| p.0);
+            let neigh = pairs.map(|p| p.1);
             let (normal, offset) = self.solve_plane(pts, &verts)?;
             self.facets.push(Facet {
                 verts,
@@ -224,11 +225,25 @@ impl<const D: usize> Polytope<D> {
         for h in 0..self.horizon.len() {
             let r = self.horizon[h];
             let (from, slot, keep) = (r.from, r.slot, r.keep);
-            let mut verts = self.facets[from as usize].verts;
-            verts[slot] = p;
+            // The horizon ridge (sorted, as every facet's vertices are) with p merged in.
+            let old = self.facets[from as usize].verts;
+            let ridge: [u32; D] = std::array::from_fn(|j| {
+                if j < slot {
+                    old[j]
+                } else {
+                    old[(j + 1).min(D - 1)]
+                }
+            });
+            // p's place: the number of ridge vertices below it.
+            let at_p = ridge[..D - 1].iter().filter(|&&v| v < p).count();
+            let verts: [u32; D] = std::array::from_fn(|j| match j.cmp(&at_p) {
+                std::cmp::Ordering::Less => ridge[j],
+                std::cmp::Ordering::Equal => p,
+                std::cmp::Ordering::Greater => ridge[j - 1],
+            });
             let (normal, offset) = self.pencil_plane(pts, &verts, &r)?;
             let mut neigh = [u32::MAX; D];
-            neigh[slot] = keep;
+            neigh[at_p] = keep;
             let id = self.alloc(Facet {
                 verts,
                 neigh,
@@ -242,30 +257,25 @@ impl<const D: usize> Polytope<D> {
                 .position(|&n| n == from)
                 .ok_or(Degenerate)?;
             self.facets[keep as usize].neigh[back] = id;
-            // Every other ridge of the new facet holds p and a (D−2)-face of the horizon ridge,
-            // shared with exactly one other new facet: key it by the face's sorted vertices.
-            // Ridge vertices packed as (index << 8 | slot), so one sort orders them by index.
-            let mut ridge = [u64::MAX; D];
-            let mut k = 0;
-            for (j, &v) in verts.iter().enumerate() {
-                if j != slot {
-                    ridge[k] = (u64::from(v) << 8) | j as u64;
-                    k += 1;
-                }
-            }
-            ridge[..D - 1].sort_unstable();
+            // Every other ridge of the new facet holds p and a (D−2)-face φ_m of the horizon
+            // ridge (the ridge without its m-th vertex), shared with exactly one other new
+            // facet: keyed by φ_m's sorted vertex indices, 16 bits each when they fit.
+            let packed = ridge[..D - 1]
+                .iter()
+                .fold(0u128, |a, &v| (a << 16) | u128::from(v));
             for m in 0..D - 1 {
-                let i = (ridge[m] & 0xff) as u32;
-                if packable {
-                    let key = (0..D - 1)
-                        .filter(|&j| j != m)
-                        .fold(0u64, |a, j| (a << 16) | (ridge[j] >> 8));
-                    let key = if D == 3 { ridge[1 - m] >> 8 } else { key };
-                    unmatched = self.link(key, id, i, bits, unmatched)?;
+                let i = (if m < at_p { m } else { m + 1 }) as u32;
+                if D == 3 {
+                    unmatched = self.link(u64::from(ridge[1 - m]), id, i, bits, unmatched)?;
+                } else if packable {
+                    let low_bits = 16 * (D - 2 - m);
+                    let high = (packed >> (low_bits + 16)) << low_bits;
+                    let low = packed & ((1u128 << low_bits) - 1);
+                    unmatched = self.link((high | low) as u64, id, i, bits, unmatched)?;
                 } else {
                     let mut face = [u32::MAX; D];
                     for (t, j) in (0..D - 1).filter(|&j| j != m).enumerate() {
-                        face[t] = (ridge[j] >> 8) as u32;
+                        face[t] = ridge[j];
                     }
                     self.wide_links.push((face, id, i));
                 }
@@ -523,6 +533,11 @@ mod tests {
     fn check_hull<const D: usize>(p: &Polytope<D>, pts: &[SVector<f64, D>], tol: f64) {
         for (i, f) in p.facets.iter().enumerate().filter(|(_, f)| f.is_live()) {
             assert!((f.normal.norm() - 1.0).abs() < 1e-13);
+            assert!(
+                f.verts.windows(2).all(|w| w[0] < w[1]),
+                "unsorted {:?}",
+                f.verts
+            );
             for x in pts {
                 assert!(f.dist(x) <= tol, "point {} beyond facet {i}", f.dist(x));
             }
