@@ -127,19 +127,23 @@ impl<const D: usize> Polytope<D> {
             .sum::<SVector<f64, D>>()
             / (D as f64 + 1.0);
         // Facet `skip` omits simplex vertex `skip`; across its ridge without simplex vertex `j`
-        // lies facet `j`.
+        // lies facet `j`. Vertices in increasing order: sort the simplex once.
+        let mut order = [(0u32, 0u32); 7];
+        for (j, &v) in simplex.iter().enumerate() {
+            order[j] = (v, j as u32);
+        }
+        order[..=D].sort_unstable();
         for skip in 0..=D {
-            let mut pairs = [(0u32, 0u32); D];
+            let mut verts = [0u32; D];
+            let mut neigh = [0u32; D];
             let mut k = 0;
-            for (j, &v) in simplex.iter().enumerate() {
-                if j != skip {
-                    pairs[k] = (v, j as u32);
+            for &(v, j) in &order[..=D] {
+                if j as usize != skip {
+                    verts[k] = v;
+                    neigh[k] = j;
                     k += 1;
                 }
             }
-            pairs.sort_unstable();
-            let verts = pairs.map(|p| p.0);
-            let neigh = pairs.map(|p| p.1);
             let (normal, offset) = self.solve_plane(pts, &verts)?;
             self.facets.push(Facet {
                 verts,
