@@ -721,7 +721,7 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             ((x >> 33) % 7) as f64 - 3.0
         };
-        for n in 1..=12 {
+        for n in 1..=30 {
             for _ in 0..20 {
                 let w: Vec<Vector3<f64>> = (0..n)
                     .map(|_| Vector3::new(next(), next(), next()))
