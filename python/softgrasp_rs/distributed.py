@@ -111,9 +111,11 @@ def _run_blocks(
         ranges[f.key] = (a, b)
         futures.append(f)
     try:
-        for f, block in as_completed(futures, with_results=True):
+        # Not ``with_results=True``: that path of as_completed can wait forever on a future
+        # that has finished (dask/distributed#7331; seen here about once in 12 runs).
+        for f in as_completed(futures):
             a, b = ranges[f.key]
-            on_block(a, b, block)
+            on_block(a, b, f.result())
     except KeyboardInterrupt:
         client.cancel(futures)
         raise
