@@ -152,16 +152,62 @@ def test_force_closure_agrees_with_highs(d: int) -> None:
 def test_epsilon_agrees_with_qhull_facet_offsets(d: int) -> None:
     rng = np.random.default_rng(30 + d)
     n_fc = 0
-    for i, w in enumerate(random_sets(rng, d, 300)):
+    for w in random_sets(rng, d, 300):
         eps = sg.epsilon_quality(w)
-        # Known limit (documented): sizes spanning 12 decades (kind 5) make ε ill-conditioned.
-        if sg.force_closure(w) and i % 8 != 5:
+        if sg.force_closure(w):
             n_fc += 1
+            # Exact to the rounding of the largest wrench, also when sizes span 12 decades.
             scale = np.max(np.linalg.norm(w, axis=1))
-            assert eps == pytest.approx(qhull_depth(w), abs=1e-10 * scale, rel=1e-9)
-        elif not sg.force_closure(w):
+            assert eps == pytest.approx(qhull_depth(w), abs=1e-14 * scale, rel=1e-9)
+        else:
             assert eps == 0.0
     assert n_fc > 50
+
+
+def exact_planar_epsilon(w: np.ndarray) -> float:
+    """ε of a small planar set in exact rational arithmetic: every triple whose plane has all
+    points on one side is a hull facet; ε is the smallest facet distance (0 if the origin is
+    not strictly inside)."""
+    from decimal import Decimal, localcontext
+    from fractions import Fraction
+    from itertools import combinations
+
+    p = [[Fraction(float(x)) for x in row] for row in w]
+    best = None
+    for i, j, k in combinations(range(len(p)), 3):
+        u = [p[j][t] - p[i][t] for t in range(3)]
+        v = [p[k][t] - p[i][t] for t in range(3)]
+        n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+        if not any(n):
+            continue
+        off = sum(n[t] * p[i][t] for t in range(3))
+        sides = [sum(n[t] * q[t] for t in range(3)) - off for q in p]
+        if all(x <= 0 for x in sides) or all(x >= 0 for x in sides):
+            if off == 0 or (off > 0) != all(x <= 0 for x in sides):
+                return 0.0  # the origin on or beyond this facet
+            d2 = off * off / sum(x * x for x in n)
+            best = d2 if best is None else min(best, d2)
+    if best is None:
+        return 0.0
+    with localcontext() as ctx:
+        ctx.prec = 40
+        return float((Decimal(best.numerator) / Decimal(best.denominator)).sqrt())
+
+
+def test_epsilon_of_wrenches_spanning_twelve_decades_is_exact_to_rounding() -> None:
+    # A triangle with a far vertex: the kernel used to cross two long, nearly parallel edges
+    # and lost up to 12 % of ε (issue found by comparing with exact arithmetic).
+    rng = np.random.default_rng(77)
+    checked = 0
+    for _ in range(120):
+        m = int(rng.integers(4, 9))
+        w = rng.normal(size=(m, 3)) * 10.0 ** rng.uniform(-6, 6, size=(m, 1))
+        exact = exact_planar_epsilon(w)
+        scale = np.max(np.linalg.norm(w, axis=1))
+        if qhull_margin(w) > 1e-8:  # clearly in force closure
+            checked += 1
+            assert sg.epsilon_quality(w) == pytest.approx(exact, abs=1e-15 * scale, rel=1e-9)
+    assert checked >= 15
 
 
 def test_batch_matches_single_calls() -> None:

@@ -398,22 +398,27 @@ impl<const D: usize> Polytope<D> {
         if side < 0.0 {
             normal = -normal;
         }
-        Ok((normal, mean_offset(pts, verts, &normal)))
+        Ok((normal, offset_at_nearest(pts, verts, &normal)))
     }
 }
 
-/// Mean of `normal · v` over the vertices (the plane's offset, rounding averaged).
+/// The plane's offset `normal · v`, at its vertex `v` nearest the origin: rounding in `normal`
+/// moves it least there (a facet near the origin may have a vertex a million times farther).
 #[inline]
-fn mean_offset<const D: usize>(
+fn offset_at_nearest<const D: usize>(
     pts: &[SVector<f64, D>],
     verts: &[u32; D],
     normal: &SVector<f64, D>,
 ) -> f64 {
-    verts
-        .iter()
-        .map(|&v| normal.dot(&pts[v as usize]))
-        .sum::<f64>()
-        / D as f64
+    let mut best = (f64::INFINITY, 0.0);
+    for &v in verts {
+        let p = &pts[v as usize];
+        let r = p.norm_squared();
+        if r < best.0 {
+            best = (r, normal.dot(p));
+        }
+    }
+    best.1
 }
 
 /// Links the new facets pairwise across the sorted `(key, facet, slot)` entries; a key seen
@@ -444,10 +449,28 @@ fn hyperplane_normal<const D: usize>(
     verts: &[u32; D],
     unit: f64,
 ) -> Result<SVector<f64, D>, Degenerate> {
-    let o = pts[verts[0] as usize];
     if D == 3 {
-        let a = pts[verts[1] as usize] - o;
-        let b = pts[verts[2] as usize] - o;
+        // The two shorter edges, from the vertex opposite the longest: a triangle with one
+        // far vertex then never crosses two long, nearly parallel edges (whose cross product
+        // would cancel: wrenches of very different sizes).
+        let (p0, p1, p2) = (
+            pts[verts[0] as usize],
+            pts[verts[1] as usize],
+            pts[verts[2] as usize],
+        );
+        let (l01, l02, l12) = (
+            (p1 - p0).norm_squared(),
+            (p2 - p0).norm_squared(),
+            (p2 - p1).norm_squared(),
+        );
+        let (o, u, v) = if l12 >= l01 && l12 >= l02 {
+            (p0, p1, p2)
+        } else if l02 >= l01 {
+            (p1, p0, p2)
+        } else {
+            (p2, p0, p1)
+        };
+        let (a, b) = (u - o, v - o);
         let mut n = SVector::<f64, D>::zeros();
         n[0] = a[1] * b[2] - a[2] * b[1];
         n[1] = a[2] * b[0] - a[0] * b[2];
@@ -459,6 +482,7 @@ fn hyperplane_normal<const D: usize>(
         }
         return Ok(n / len);
     }
+    let o = pts[verts[0] as usize];
     // Null vector of the (D−1)×D edge matrix by Gaussian elimination with full pivoting.
     let mut m = [[0.0_f64; D]; D];
     for (row, &v) in m.iter_mut().zip(verts.iter().skip(1)) {
