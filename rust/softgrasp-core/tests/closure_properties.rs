@@ -44,6 +44,25 @@ proptest! {
     }
 
     #[test]
+    fn row_order_does_not_matter(
+        (w, v) in rows::<3>(4..40).prop_flat_map(|w| (Just(w.clone()), Just(w).prop_shuffle())),
+        (w6, v6) in rows::<6>(7..24).prop_flat_map(|w| (Just(w.clone()), Just(w).prop_shuffle())),
+    ) {
+        // The hull is grown in another order (another simplex, other facets on the way): the
+        // answers agree to rounding.
+        if clear(closure_margin_planar(&w)) {
+            prop_assert_eq!(force_closure_planar(&w), force_closure_planar(&v));
+        }
+        if clear(closure_margin_spatial(&w6)) {
+            prop_assert_eq!(force_closure_spatial(&w6), force_closure_spatial(&v6));
+        }
+        let (e, f) = (epsilon_planar(&w), epsilon_planar(&v));
+        prop_assert!((e - f).abs() <= 1e-14, "{} vs {}", e, f);
+        let (e, f) = (epsilon_spatial(&w6), epsilon_spatial(&v6));
+        prop_assert!((e - f).abs() <= 1e-14, "{} vs {}", e, f);
+    }
+
+    #[test]
     fn spatial_rotation_and_scaling_invariance(
         w in rows::<6>(7..24), seed in prop::collection::vec(-1.0..1.0f64, 36), s in -8.0..8.0f64
     ) {
