@@ -9,9 +9,11 @@
 //! Adding a point removes the facets that see it (found by walking the adjacency from one
 //! that does) and cones the horizon to it. A new facet on the horizon ridge between a removed
 //! facet `F` and a kept facet `G` lies in the pencil of hyperplanes through that ridge, so its
-//! plane is a positive combination of `F`'s and `G`'s: `O(D)` work instead of a `D × D` solve.
-//! When that combination cancels (a ridge sharper than ≈170°) the plane is solved from the
-//! vertices instead.
+//! plane is a combination of `F`'s and `G`'s: `O(D)` work instead of a `D × D` solve. When that
+//! combination cancels (normals more than about 150° apart: a very sharp ridge) and in the
+//! plane (`D = 3`, where the cross product is as cheap) the plane is solved from the vertices.
+//! The new facets are linked to each other through their shared `(D − 2)`-faces, matched in a
+//! small hash table keyed by the faces' sorted vertex indices.
 
 use nalgebra::SVector;
 
