@@ -2,7 +2,7 @@
 //!
 //! - [`sweep`] fills a C-contiguous `bool` array of shape `(len θ, len μ, len s)` for one
 //!   object radius R: `true` where the symmetric two-finger grasp is in force closure.
-//! - [`theta_max_map`] fills a `(len μ, len s)` array of the largest θ in closure.
+//! - [`theta_max_map()`] fills a `(len μ, len s)` array of the largest θ in closure.
 //!
 //! Both run on a rayon pool of `n_threads` threads in *chunks* (see [`chunk`]); between
 //! chunks a callback receives `(cells done, cells total)` and may return
