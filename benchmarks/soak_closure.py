@@ -1,0 +1,56 @@
+"""Soak test: the kernel's force closure and ε against SciPy Qhull on many random wrench sets.
+
+    python benchmarks/soak_closure.py [--seeds 100] [--sets 80]
+
+Uses the random set kinds of ``tests/test_closure_oracles.py`` (FC and not, one-sided,
+rank-deficient, duplicates and zero rows, sizes spanning 12 decades, thin), planar and
+spatial, more of them than the test-suite runs. Prints the number of force-closure answers
+that disagree with Qhull outside the band |margin − FC_TOL| ≤ 1e-10 and the worst
+|ε − ε_Qhull| / max‖w‖ over the sets clearly in force closure (margin > 1e-8). Exits 1 on a
+disagreement. Not part of CI: a few minutes at the defaults.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+
+from test_closure_oracles import qhull_depth, qhull_margin, random_sets
+
+import softgrasp_rs as sg
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--seeds", type=int, default=100)
+    ap.add_argument("--sets", type=int, default=80, help="random sets per seed and dimension")
+    args = ap.parse_args(argv)
+    bad = 0
+    for d in (3, 6):
+        worst, n, n_fc = 0.0, 0, 0
+        for seed in range(args.seeds):
+            for w in random_sets(np.random.default_rng(1000 + seed), d, args.sets):
+                n += 1
+                m = qhull_margin(w)
+                if abs(m - sg.FC_TOL) > 1e-10 and sg.force_closure(w) != (m > sg.FC_TOL):
+                    bad += 1
+                    print(f"d = {d}: force closure disagrees (Qhull margin {m:.3e})")
+                if m > 1e-8:
+                    n_fc += 1
+                    err = abs(sg.epsilon_quality(w) - qhull_depth(w))
+                    worst = max(worst, err / float(np.max(np.linalg.norm(w, axis=1))))
+        print(
+            f"d = {d}: {n} sets ({n_fc} clearly in force closure); "
+            f"worst |eps - eps_qhull| / max|w| = {worst:.1e}"
+        )
+    print(f"force-closure disagreements outside the band: {bad}")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
