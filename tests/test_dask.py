@@ -47,6 +47,27 @@ def test_dask_sweep_equals_local(client, model: str) -> None:
     assert calls[-1] == (local.size, local.size) and len(calls) > 1, "several blocks"
 
 
+def test_dask_sweep_into_out_keeps_finished_blocks_on_ctrl_c(client) -> None:
+    local = softgrasp_rs.sweep(THETA, MU, S).force_closure
+    out = np.zeros(local.shape, dtype=np.bool_)
+    res = softgrasp_rs.sweep(THETA, MU, S, scheduler=client, out=out)
+    assert res.force_closure is out and np.array_equal(out, local)
+
+    def stop(done: int, total: int) -> None:
+        raise KeyboardInterrupt
+
+    out = np.zeros(local.shape, dtype=np.bool_)
+    with pytest.raises(KeyboardInterrupt) as info:
+        softgrasp_rs.sweep(THETA, MU, S, scheduler=client, out=out, progress=stop)
+    done = info.value.cells_done
+    assert 0 <= done < local.size
+    # The finished prefix is in out, and so is every other block that arrived (rows with a
+    # True in them come from blocks that arrived: they equal the local rows).
+    assert np.array_equal(out.reshape(-1)[:done], local.reshape(-1)[:done])
+    rows = np.flatnonzero(out.reshape(len(THETA), -1).any(axis=1))
+    assert np.array_equal(out[rows], local[rows])
+
+
 def test_dask_by_address_and_theta_max(cluster) -> None:
     address = cluster.scheduler_address
     for model in ("bottom", "set_of_cones"):

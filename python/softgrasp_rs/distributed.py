@@ -223,9 +223,16 @@ def sweep_distributed(
     *,
     n_threads: int | None = None,
     progress: Progress | None = None,
+    out: NDArray[np.bool_] | None = None,
 ) -> NDArray[np.bool_]:
-    """The force-closure array of :func:`softgrasp_rs.sweep` computed on a Dask cluster."""
-    out = np.zeros((theta.size, mu.size, arc_length.size), dtype=np.bool_)
+    """The force-closure array of :func:`softgrasp_rs.sweep` computed on a Dask cluster.
+
+    Finished blocks are written to ``out`` (allocated if None) as they arrive; on Ctrl-C the
+    rest are cancelled and KeyboardInterrupt is raised with ``cells_done``: the first that many
+    cells (C order) of ``out`` are finished.
+    """
+    if out is None:
+        out = np.zeros((theta.size, mu.size, arc_length.size), dtype=np.bool_)
     done = sweep_blocks(
         theta,
         mu,
@@ -239,7 +246,9 @@ def sweep_distributed(
         progress=progress,
     )
     if done < out.size:
-        raise KeyboardInterrupt
+        exc = KeyboardInterrupt()
+        exc.cells_done = done  # type: ignore[attr-defined]
+        raise exc
     return out
 
 

@@ -311,7 +311,7 @@ def sweep(
             ``dask.distributed.Client``: split the grid across the cluster.
         out: optional preallocated C-contiguous bool array of shape (len θ, len μ, len s)
             (e.g. ``numpy.lib.format.open_memmap``): filled in place, so finished chunks
-            survive an interruption.
+            (with ``scheduler``, finished blocks) survive an interruption.
         max_bytes: refuse (with :class:`GridTooLargeError`) an output larger than this.
 
     Returns:
@@ -338,19 +338,19 @@ def sweep(
     max_bytes = _check_max_bytes(max_bytes)
     shape = (th.size, m.size, s.size)
     check_size(shape, 1, max_bytes)
+    if out is not None and (
+        out.shape != shape or out.dtype != np.bool_ or not out.flags.c_contiguous
+    ):
+        raise ValueError(f"out must be a C-contiguous bool array of shape {shape}")
     if scheduler is not None:
-        if out is not None:
-            raise ValueError("out= is not supported with scheduler=; use sweep_to_zarr instead")
         from softgrasp_rs.distributed import sweep_distributed
 
         fc = sweep_distributed(
-            scheduler, th, m, s, r, model, n_points, n_threads=n_threads, progress=progress
+            scheduler, th, m, s, r, model, n_points, n_threads=n_threads, progress=progress, out=out
         )
         return SweepResult(fc, th, m, s, r, model, n_points)
     if out is None:
         out = np.zeros(shape, dtype=np.bool_)
-    elif out.shape != shape or out.dtype != np.bool_ or not out.flags.c_contiguous:
-        raise ValueError(f"out must be a C-contiguous bool array of shape {shape}")
     _core.sweep_into(out, th, m, s, r, model, n_points, n_threads, progress, max_bytes)
     return SweepResult(out, th, m, s, r, model, n_points)
 
