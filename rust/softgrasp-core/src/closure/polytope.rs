@@ -118,7 +118,7 @@ impl<const D: usize> Polytope<D> {
         simplex: &[u32],
         unit: f64,
     ) -> Result<(), Degenerate> {
-        debug_assert_eq!(simplex.len(), D + 1);
+        debug_assert!(simplex.len() == D + 1 && D <= 6);
         self.facets.clear();
         self.free.clear();
         self.mark.clear();
@@ -240,8 +240,12 @@ impl<const D: usize> Polytope<D> {
                     old[(j + 1).min(D - 1)]
                 }
             });
-            // p's place: the number of ridge vertices below it.
+            // p's place: the number of ridge vertices below it (p itself on the ridge would be
+            // a facet with a repeated vertex: numerical trouble).
             let at_p = ridge[..D - 1].iter().filter(|&&v| v < p).count();
+            if at_p < D - 1 && ridge[at_p] == p {
+                return Err(Degenerate);
+            }
             let verts: [u32; D] = std::array::from_fn(|j| match j.cmp(&at_p) {
                 std::cmp::Ordering::Less => ridge[j],
                 std::cmp::Ordering::Equal => p,
