@@ -168,6 +168,27 @@ def test_worked_example():
     assert 0 < sg.epsilon_quality(w) < 1
 
 
+def test_readme_worked_example_shows_what_the_kernel_returns():
+    """The values printed in README.md's worked example are the kernel's (to their digits)."""
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    right = sg.contact_patch_2d(3.0, 1.0, theta=0.55, depth=0.2, n_points=17, profile="hertz")
+    w = sg.set_of_cones_wrenches([right, right.mirrored()], mu=0.5)
+    w3 = sg.grasp_wrenches_3d(0.55, 0.5, depth=0.2)
+    shown = [  # (text in the README, the number it shows, the kernel's value)
+        ("1.0676 (cm)", 1.0676, right.arc_length),
+        ("(68, 3) rows", 68, w.shape[0]),
+        ("# 0.0648", 0.0648, sg.epsilon_quality(w)),
+        ("(592, 6) rows", 592, w3.shape[0]),
+        ("(True, 0.0243)", 0.0243, sg.epsilon_quality(w3)),
+    ]
+    for text, number, value in shown:
+        assert text in readme, text
+        assert value == pytest.approx(number, abs=5e-5), (text, value)
+    assert sg.force_closure(w) and sg.force_closure(w3)
+
+
 @pytest.mark.parametrize("mu", [0.3, 0.8])
 def test_spatial_cylinder_grasp_is_bounded_by_the_planar_limit(mu):
     """Two ball fingertips on a cylinder's side. Projected onto (f_x, f_y, τ_z) the spatial
