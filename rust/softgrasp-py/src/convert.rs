@@ -17,35 +17,28 @@ pub fn count(ob: &Bound<'_, PyAny>, name: &str, min: usize) -> PyResult<usize> {
             "{name} must be an int, got bool"
         )));
     }
+    let shown = || {
+        ob.repr()
+            .map_or_else(|_| "?".to_string(), |r| r.to_string())
+    };
+    let below =
+        || PyValueError::new_err(format!("invalid {name}: must be >= {min}, got {}", shown()));
+    let too_large = || PyValueError::new_err(format!("invalid {name}: too large, got {}", shown()));
     match ob.extract::<i64>() {
-        Ok(v) if v >= 0 && (v as u64) >= min as u64 => {
-            usize::try_from(v).map_err(|_| too_large(name, ob))
-        }
-        Ok(v) => Err(PyValueError::new_err(format!(
-            "invalid {name}: must be >= {min}, got {v}"
-        ))),
+        Ok(v) if v < 0 => Err(below()),
+        Ok(v) => match usize::try_from(v) {
+            Ok(n) if n >= min => Ok(n),
+            Ok(_) => Err(below()),
+            Err(_) => Err(too_large()),
+        },
         Err(e) if e.is_instance_of::<PyOverflowError>(ob.py()) => {
-            if ob.lt(0)? {
-                Err(PyValueError::new_err(format!(
-                    "invalid {name}: must be >= {min}, got {}",
-                    ob.repr()?
-                )))
-            } else {
-                Err(too_large(name, ob))
-            }
+            Err(if ob.lt(0)? { below() } else { too_large() })
         }
         Err(_) => Err(PyTypeError::new_err(format!(
             "{name} must be an int, got {}",
             ob.get_type().name()?
         ))),
     }
-}
-
-fn too_large(name: &str, ob: &Bound<'_, PyAny>) -> PyErr {
-    let shown = ob
-        .repr()
-        .map_or_else(|_| "?".to_string(), |r| r.to_string());
-    PyValueError::new_err(format!("invalid {name}: too large, got {shown}"))
 }
 
 /// Borrows a float64 array as a contiguous slice, or explains why it cannot.
