@@ -9,12 +9,14 @@
 //!   [`disk_patch_from_depth`]);
 //! - [`generic`]: the same from parry queries alone, for any convex object/fingertip pair;
 //! - [`spatial`]: a ball fingertip on a sphere or a cylinder's side (the experiment);
+//! - [`surface`]: any fingertip on any object (parry primitives, triangle meshes);
 //! - [`pressure`]: the pressure profiles and how weights follow from them.
 
 pub mod generic;
 pub mod planar;
 pub mod pressure;
 pub mod spatial;
+pub mod surface;
 
 pub use generic::convex_patch_planar;
 pub use planar::{
@@ -26,3 +28,4 @@ pub use spatial::{
     CylinderPatchExtent, SpatialPatch, cylinder_patch_extent, cylinder_patch_from_depth,
     sphere_patch_from_depth,
 };
+pub use surface::{ObjectPatch, PatchLayout, object_patch};

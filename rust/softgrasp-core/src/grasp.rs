@@ -1,0 +1,369 @@
+//! Grasps of any object by any fingertips: `F` fingertip poses → patches → primitive wrenches
+//! about the object's centre → force closure, ε, and the least squeeze under a load.
+//!
+//! Contact models per grasp ([`GraspModel`]):
+//! - `"point"`: a point contact with friction at each fingertip's first-touch point (the model
+//!   of Dex-Net and graspnetAPI; Table 1's hard finger);
+//! - `"soft_finger"`: the same point plus torsion about its normal, `|τ_n| ≤ γ f_n` (Table 1,
+//!   eq. 6), with γ taken from the fingertip's patch ([`torsion_coefficient`]);
+//! - `"set_of_cones"`: a Coulomb cone at every patch sample (section 4 of the thesis).
+//!
+//! Wrenches are rows `(f, (p − c) × f / L)` with `c` the object's centre and `L` the torque
+//! scale (default: the object's characteristic length, [`Object::length`]). Every edge has a
+//! unit normal component, so a non-negative combination's coefficients sum to the total
+//! normal force.
+
+use nalgebra::{Vector3, Vector6};
+
+use crate::error::{Error, Result, check_finite, check_non_negative, check_positive};
+use crate::fingertip::Fingertip;
+use crate::lp::{LinearProgram, LpOutcome};
+use crate::object::Object;
+use crate::patch::surface::check_depth;
+use crate::patch::{ObjectPatch, PatchLayout, object_patch};
+use crate::placement::{TipPose, first_touch};
+use crate::wrench::{ContactKind, contact_wrenches_spatial, set_of_cones_wrenches_spatial};
+
+/// The contact model of a grasp (module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum GraspModel {
+    /// Point contact with friction at the first touch.
+    Point,
+    /// Point contact with friction and patch torsion at the first touch.
+    SoftFinger,
+    /// A friction cone at every patch sample.
+    SetOfCones,
+}
+
+impl GraspModel {
+    /// Every model, in the order of [`GraspModel::NAMES`].
+    pub const ALL: [Self; 3] = [Self::Point, Self::SoftFinger, Self::SetOfCones];
+    /// The models' names.
+    pub const NAMES: [&'static str; 3] = ["point", "soft_finger", "set_of_cones"];
+
+    /// Parses a model name.
+    ///
+    /// # Errors
+    /// An unknown name (the message lists the known ones).
+    pub fn parse(name: &str) -> Result<Self> {
+        Self::NAMES
+            .iter()
+            .position(|&n| n == name)
+            .map(|i| Self::ALL[i])
+            .ok_or_else(|| {
+                Error::invalid(
+                    "model",
+                    format!(
+                        "unknown grasp model {name:?}: expected one of {:?}",
+                        Self::NAMES
+                    ),
+                )
+            })
+    }
+
+    /// The model's name.
+    pub fn name(self) -> &'static str {
+        Self::NAMES[self as usize]
+    }
+
+    /// Does the model need the fingertips' patches?
+    pub fn needs_patch(self) -> bool {
+        self != Self::Point
+    }
+}
+
+/// One grasp: an object, a fingertip shape shared by all fingers, their poses and depth.
+#[derive(Debug, Clone, Copy)]
+pub struct Grasp<'a> {
+    /// The object.
+    pub object: &'a Object,
+    /// The fingertip (every finger's).
+    pub tip: &'a Fingertip,
+    /// The fingertips' starting poses (`F` ≥ 1).
+    pub poses: &'a [TipPose],
+    /// Each fingertip's indentation past its first touch.
+    pub depth: f64,
+    /// The patches' sample layout.
+    pub layout: PatchLayout,
+}
+
+/// The contacts of a grasp under a model: per fingertip, points, inward normals and the
+/// torsion coefficient.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GraspContacts {
+    /// Per fingertip: its contact points (1 for the point models).
+    pub points: Vec<Vec<Vector3<f64>>>,
+    /// Per fingertip: unit normals into the object at `points`.
+    pub normals: Vec<Vec<Vector3<f64>>>,
+    /// Per fingertip: γ of the soft-finger model (0 otherwise).
+    pub torsion: Vec<f64>,
+}
+
+/// The patches of every fingertip of a grasp.
+pub fn grasp_patches(g: &Grasp<'_>) -> Result<Vec<ObjectPatch>> {
+    check_poses(g.poses)?;
+    g.poses
+        .iter()
+        .map(|pose| object_patch(g.object, g.tip, pose, g.depth, g.layout))
+        .collect()
+}
+
+/// The torsion coefficient γ of a patch at friction `mu` (a length): `γ = μ Σ w_i ρ_i`, with
+/// `ρ_i` the distance of sample `i` from the patch's normal axis through its pressure centre
+/// `Σ w_i p_i` (along the first-touch normal). It is the largest torque per unit normal force
+/// that friction forces circling the axis resist (Table 1's soft finger, `τ_max = γN`); on a
+/// flat circular patch of radius `a` it is `(2/3)μa` under uniform pressure and `(3π/16)μa`
+/// under Hertz's.
+pub fn torsion_coefficient(patch: &ObjectPatch, mu: f64) -> Result<f64> {
+    check_non_negative("mu", mu)?;
+    let p = &patch.patch;
+    let n = patch.touch.normal;
+    let c = p
+        .points
+        .iter()
+        .zip(&p.weights)
+        .fold(Vector3::zeros(), |s, (q, &w)| s + q * w);
+    let arm: f64 = p
+        .points
+        .iter()
+        .zip(&p.weights)
+        .map(|(q, &w)| {
+            let d = q - c;
+            w * (d - n * d.dot(&n)).norm()
+        })
+        .sum();
+    Ok(mu * arm)
+}
+
+/// The contacts of a grasp under `model` (see the module docs).
+pub fn grasp_contacts(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<GraspContacts> {
+    check_poses(g.poses)?;
+    check_non_negative("mu", mu)?;
+    check_depth(g.tip, g.depth)?;
+    let mut out = GraspContacts {
+        points: Vec::with_capacity(g.poses.len()),
+        normals: Vec::with_capacity(g.poses.len()),
+        torsion: Vec::with_capacity(g.poses.len()),
+    };
+    for pose in g.poses {
+        if model == GraspModel::Point {
+            let t = first_touch(g.object, g.tip, pose)?;
+            out.points.push(vec![t.point]);
+            out.normals.push(vec![t.normal]);
+            out.torsion.push(0.0);
+            continue;
+        }
+        let patch = object_patch(g.object, g.tip, pose, g.depth, g.layout)?;
+        if model == GraspModel::SoftFinger {
+            out.torsion.push(torsion_coefficient(&patch, mu)?);
+            out.points.push(vec![patch.touch.point]);
+            out.normals.push(vec![patch.touch.normal]);
+        } else {
+            out.torsion.push(0.0);
+            out.points.push(patch.patch.points);
+            out.normals.push(patch.patch.normals);
+        }
+    }
+    Ok(out)
+}
+
+/// Primitive wrenches of `contacts` with `edges` cone edges per point, about the object's
+/// centre with torque scale `torque_scale` (default [`Object::length`]). Returns the wrenches
+/// and, per fingertip, the range of its rows.
+pub fn contact_set_wrenches(
+    object: &Object,
+    contacts: &GraspContacts,
+    mu: f64,
+    edges: usize,
+    torque_scale: Option<f64>,
+) -> Result<(Vec<Vector6<f64>>, Vec<std::ops::Range<usize>>)> {
+    let l = match torque_scale {
+        Some(l) => {
+            check_positive("torque_scale", l)?;
+            l
+        }
+        None => object.length(),
+    };
+    let c = object.centre();
+    let mut out = Vec::new();
+    let mut ranges = Vec::with_capacity(contacts.points.len());
+    for ((pts, ns), &g) in contacts
+        .points
+        .iter()
+        .zip(&contacts.normals)
+        .zip(&contacts.torsion)
+    {
+        let start = out.len();
+        let kind = ContactKind::SoftFinger { torsion: g };
+        for (p, n) in pts.iter().zip(ns) {
+            contact_wrenches_spatial(p, n, kind, mu, edges, &c, l, &mut out)?;
+        }
+        ranges.push(start..out.len());
+    }
+    Ok((out, ranges))
+}
+
+/// The primitive wrenches of a grasp under `model` (rows `(f, τ/L)`, fingertip by fingertip).
+///
+/// # Errors
+/// Bad arguments, a fingertip that misses or starts inside the object, a degenerate patch.
+pub fn grasp_wrenches(
+    g: &Grasp<'_>,
+    mu: f64,
+    model: GraspModel,
+    edges: usize,
+    torque_scale: Option<f64>,
+) -> Result<Vec<Vector6<f64>>> {
+    let contacts = grasp_contacts(g, model, mu)?;
+    Ok(contact_set_wrenches(g.object, &contacts, mu, edges, torque_scale)?.0)
+}
+
+/// The set-of-cones wrenches of given patches about the object's centre (for callers that
+/// reuse patches across μ).
+pub fn patch_wrenches(
+    object: &Object,
+    patches: &[ObjectPatch],
+    mu: f64,
+    edges: usize,
+    torque_scale: Option<f64>,
+) -> Result<Vec<Vector6<f64>>> {
+    let l = torque_scale.unwrap_or(object.length());
+    let refs: Vec<_> = patches.iter().map(|p| &p.patch).collect();
+    let mut out = Vec::new();
+    set_of_cones_wrenches_spatial(&refs, mu, edges, 0.0, object.centre(), l, &mut out)?;
+    Ok(out)
+}
+
+/// The least-squeeze contact forces of a grasp under an external wrench.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SqueezeForces {
+    /// The least total normal force (newtons) that balances the load.
+    pub total: f64,
+    /// Each fingertip's share of it.
+    pub per_finger: Vec<f64>,
+    /// The coefficient of every primitive wrench (its normal force).
+    pub coefficients: Vec<f64>,
+}
+
+/// The least total normal force with which the grasp's contacts balance `load` (a force and a
+/// torque about the object's centre, newtons and newton·length): the linear program
+/// `min Σλ_k` s.t. `Σ λ_k w_k = −load`, `λ ≥ 0`, over the primitive wrenches `w_k` (each
+/// edge of unit normal force). `None` when no contact forces balance it.
+pub fn squeeze_forces(
+    g: &Grasp<'_>,
+    mu: f64,
+    model: GraspModel,
+    edges: usize,
+    load: &Vector6<f64>,
+) -> Result<Option<SqueezeForces>> {
+    load.iter().try_for_each(|&x| check_finite("load", x))?;
+    let contacts = grasp_contacts(g, model, mu)?;
+    let l = g.object.length();
+    let (w, ranges) = contact_set_wrenches(g.object, &contacts, mu, edges, Some(l))?;
+    let mut lp = LinearProgram::new(vec![1.0; w.len()]);
+    for r in 0..6 {
+        let rhs = if r < 3 { -load[r] } else { -load[r] / l };
+        lp.add_eq(w.iter().map(|x| x[r]).collect(), rhs)?;
+    }
+    match lp.solve()? {
+        LpOutcome::Optimal { x, objective } => Ok(Some(SqueezeForces {
+            total: objective,
+            per_finger: ranges.iter().map(|r| x[r.clone()].iter().sum()).collect(),
+            coefficients: x,
+        })),
+        LpOutcome::Infeasible | LpOutcome::Unbounded => Ok(None),
+    }
+}
+
+fn check_poses(poses: &[TipPose]) -> Result<()> {
+    if poses.is_empty() {
+        return Err(Error::invalid(
+            "poses",
+            "need at least one fingertip pose, got 0",
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::patch::PressureProfile;
+    use crate::{epsilon_spatial, force_closure_spatial};
+
+    /// A fingertip at `(x, 0, 0)` approaching the origin along −x sign(x).
+    fn side(x: f64) -> TipPose {
+        let s = x.signum();
+        // z → −s·x̂, y → ŷ, x → z × y … keep right-handed: x = y × z.
+        let z = Vector3::new(-s, 0.0, 0.0);
+        let y = Vector3::y();
+        let xx = y.cross(&z);
+        TipPose {
+            rotation: nalgebra::Matrix3::from_columns(&[xx, y, z]),
+            translation: Vector3::new(x, 0.0, 0.0),
+        }
+    }
+
+    #[test]
+    fn an_antipodal_pinch_of_a_sphere_closes_with_friction_only() {
+        let obj = Object::sphere(3.0).unwrap();
+        let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
+        let poses = [side(10.0), side(-10.0)];
+        let g = Grasp {
+            object: &obj,
+            tip: &tip,
+            poses: &poses,
+            depth: 0.2,
+            layout: PatchLayout::new(3, 8).unwrap(),
+        };
+        // Two point contacts never resist torsion about the grasp axis; patches do.
+        let point = grasp_wrenches(&g, 0.5, GraspModel::Point, 8, None).unwrap();
+        assert_eq!(point.len(), 16);
+        assert!(!force_closure_spatial(&point));
+        for model in [GraspModel::SoftFinger, GraspModel::SetOfCones] {
+            let w = grasp_wrenches(&g, 0.5, model, 8, None).unwrap();
+            assert!(force_closure_spatial(&w), "{model:?}");
+            assert!(epsilon_spatial(&w) > 0.0);
+        }
+        assert!(!force_closure_spatial(
+            &grasp_wrenches(&g, 0.0, GraspModel::SetOfCones, 8, None).unwrap()
+        ));
+        // Holding a 1 N weight (−z) needs 1/μ N of squeeze in all.
+        let load = Vector6::new(0.0, 0.0, -1.0, 0.0, 0.0, 0.0);
+        let f = squeeze_forces(&g, 0.5, GraspModel::Point, 8, &load)
+            .unwrap()
+            .unwrap();
+        assert!((f.total - 2.0).abs() < 1e-6, "{}", f.total);
+        assert!((f.per_finger[0] - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn torsion_of_a_flat_uniform_patch_is_two_thirds_mu_a() {
+        // A ball pressed into a huge sphere: a nearly flat disc of radius a = √(2rδ − δ²).
+        let obj = Object::sphere(1e4).unwrap();
+        let tip = Fingertip::ball(1.0, PressureProfile::Uniform).unwrap();
+        let mut pose = side(1e4 + 5.0);
+        pose.translation.x = 1e4 + 5.0;
+        let p = object_patch(&obj, &tip, &pose, 0.1, PatchLayout::new(40, 64).unwrap()).unwrap();
+        let a = (2.0f64 * 0.1 - 0.01).sqrt();
+        let g = torsion_coefficient(&p, 1.0).unwrap();
+        assert!(
+            (g / (2.0 / 3.0 * a) - 1.0).abs() < 5e-3,
+            "{g} vs {}",
+            2.0 / 3.0 * a
+        );
+    }
+
+    #[test]
+    fn models_parse_and_print() {
+        for m in GraspModel::ALL {
+            assert_eq!(GraspModel::parse(m.name()).unwrap(), m);
+        }
+        assert!(
+            GraspModel::parse("hard")
+                .unwrap_err()
+                .to_string()
+                .contains("set_of_cones")
+        );
+    }
+}

@@ -1,0 +1,443 @@
+//! The contact patch of any fingertip pressed into any object: the part of the object's
+//! surface inside the undeformed fingertip (section 4 of the thesis, on arbitrary shapes).
+//!
+//! Placement (see [`crate::placement`]): the fingertip moves from its pose along its approach
+//! axis until it first touches the object, then `depth` further.
+//!
+//! Sampling: the patch is seen along the approach axis, in the fingertip's x–y plane, from
+//! the projection of the first-touch point (its *centre*). Every sample is a ray cast along
+//! the approach onto the object's surface (parry's BVH for meshes), kept if the hit lies
+//! inside the fingertip. The layout is polar, like the thesis-geometry sphere patch
+//! ([`super::sphere_patch_from_depth`]): the centre, then `rings` rings of `sectors` points
+//! at azimuths `2πj/sectors` from the fingertip's x axis. Along each sector the patch's edge
+//! is found by bisection (to ~1e-12 of the fingertip's size), so the last ring lies on the
+//! patch's edge: the patch's extremes are always samples, whatever the sample count. Ring `k`
+//! of sector `j` is at radius `ρ_j·k/rings`, `ρ_j` the edge's radius. The patch must be
+//! star-shaped about its centre as seen along the approach (true on convex objects and on
+//! smooth surfaces at moderate depths); samples that miss the patch inside a sector are
+//! dropped with their cells.
+//!
+//! Normals are the object's surface normals at the samples, pointing into the object (on a
+//! mesh: the normal of the triangle hit, i.e. flat shading; refine the mesh for smooth
+//! normals). Each sample stands for its polar cell, whose area on the surface is its area in
+//! the x–y plane divided by `|n·a|` (`a` the approach). Weights are `p_i·A_i` normalised to
+//! sum 1 ([`super::pressure`]): Hertz in the radial coordinate `k/rings` (zero on the edge),
+//! Winkler the sample's depth inside the undeformed fingertip. The patch's area is the sum of
+//! the cell areas.
+
+use nalgebra::{Vector2, Vector3};
+
+use super::pressure::normalise;
+use super::spatial::SpatialPatch;
+use crate::error::{Error, Result, check_finite, fmt_num};
+use crate::fingertip::Fingertip;
+use crate::object::Object;
+use crate::patch::{MAX_PATCH_SAMPLES, PressureProfile};
+use crate::placement::{FirstTouch, TipPose, first_touch};
+
+use std::f64::consts::PI;
+
+/// Steps along a sector before the edge is bracketed.
+const EDGE_STEPS: usize = 12;
+/// Bisection steps on a sector's edge (2⁻³⁶/12 of the fingertip's footprint).
+const EDGE_BISECTIONS: usize = 36;
+/// Smallest `|n·a|` used in a cell's area (surfaces almost parallel to the approach).
+const MIN_COS: f64 = 1e-3;
+
+/// The polar sample layout of a patch: its centre, then `rings` rings of `sectors` points.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PatchLayout {
+    /// Rings around the centre (0: the centre only); the last on the patch's edge.
+    pub rings: usize,
+    /// Points per ring (≥ 3 when `rings` ≥ 1).
+    pub sectors: usize,
+}
+
+impl PatchLayout {
+    /// A layout of `rings` rings of `sectors` points.
+    ///
+    /// # Errors
+    /// `sectors < 3` with `rings ≥ 1`, or more than [`MAX_PATCH_SAMPLES`] samples.
+    pub fn new(rings: usize, sectors: usize) -> Result<Self> {
+        if rings > 0 && sectors < 3 {
+            return Err(Error::invalid(
+                "sectors",
+                format!("must be >= 3 (points per ring), got {sectors}"),
+            ));
+        }
+        let n = rings.saturating_mul(sectors).saturating_add(1);
+        if n > MAX_PATCH_SAMPLES {
+            return Err(Error::TooLarge(format!(
+                "rings*sectors: a patch of {n} samples (at most {MAX_PATCH_SAMPLES})"
+            )));
+        }
+        Ok(Self { rings, sectors })
+    }
+
+    /// The layout with the most samples, at most `max_points` (≥ 1), whose cells are closest
+    /// to square (`sectors ≈ π·rings`, 3 ≤ `sectors` ≤ 64). `max_points < 4`: the centre only.
+    ///
+    /// # Example
+    /// ```
+    /// use softgrasp_core::patch::PatchLayout;
+    /// let l = PatchLayout::from_max_points(16).unwrap();
+    /// assert_eq!((l.rings, l.sectors, l.len()), (3, 5, 16));
+    /// ```
+    pub fn from_max_points(max_points: usize) -> Result<Self> {
+        if max_points == 0 {
+            return Err(Error::invalid(
+                "max_points",
+                "must be >= 1 (1 gives the centre point only), got 0",
+            ));
+        }
+        if max_points > MAX_PATCH_SAMPLES {
+            return Err(Error::TooLarge(format!(
+                "max_points: a patch of {max_points} samples (at most {MAX_PATCH_SAMPLES})"
+            )));
+        }
+        let mut best = Self {
+            rings: 0,
+            sectors: 0,
+        };
+        let mut best_key = (0usize, f64::INFINITY);
+        for sectors in 3..=64usize.min(max_points.saturating_sub(1)) {
+            let rings = (max_points - 1) / sectors;
+            if rings == 0 {
+                continue;
+            }
+            let n = 1 + rings * sectors;
+            let shape = (sectors as f64 / (PI * rings as f64)).ln().abs();
+            if n > best_key.0 || (n == best_key.0 && shape < best_key.1) {
+                best_key = (n, shape);
+                best = Self { rings, sectors };
+            }
+        }
+        Ok(best)
+    }
+
+    /// Number of samples, `1 + rings·sectors`.
+    pub fn len(&self) -> usize {
+        1 + self.rings * self.sectors
+    }
+
+    /// Never empty (the centre is always a sample).
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+}
+
+/// A fingertip's contact patch on an object, with its placement.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectPatch {
+    /// Samples, inward normals, weights and area, in the object's frame.
+    pub patch: SpatialPatch,
+    /// The first-touch point and inward normal (the point-contact model).
+    pub touch: FirstTouch,
+    /// The fingertip's pose once pressed `depth` in.
+    pub pressed: TipPose,
+}
+
+/// The patch of `tip`, placed at `pose` and pressed `depth` into `object` (module docs).
+///
+/// # Arguments
+/// * `depth` – indentation past the first touch, `0 < depth <` the fingertip's thickness
+///   along its approach ([`Fingertip::thickness`]).
+/// * `layout` – the sample layout.
+///
+/// # Errors
+/// Bad `depth`, a fingertip that misses or starts inside the object, or a degenerate patch.
+pub fn object_patch(
+    object: &Object,
+    tip: &Fingertip,
+    pose: &TipPose,
+    depth: f64,
+    layout: PatchLayout,
+) -> Result<ObjectPatch> {
+    check_depth(tip, depth)?;
+    let touch = first_touch(object, tip, pose)?;
+    let pressed = pose.advanced(touch.travel + depth);
+    let sampler = Sampler::new(object, tip, &pressed);
+    let centre_uv = pressed.to_tip(&touch.point).xy();
+    let centre = sampler.sample(centre_uv).ok_or_else(|| {
+        Error::Geometry(format!(
+            "degenerate patch: the surface below the first-touch point is not inside the \
+             pressed fingertip (depth {})",
+            fmt_num(depth)
+        ))
+    })?;
+
+    let (rings, sectors) = (layout.rings, layout.sectors);
+    let reach = tip.footprint_radius() + centre_uv.norm();
+    let dphi = if sectors > 0 {
+        2.0 * PI / sectors as f64
+    } else {
+        2.0 * PI
+    };
+    // Per sector: the edge radius and the edge sample.
+    let mut edges = Vec::with_capacity(sectors);
+    if rings > 0 {
+        for j in 0..sectors {
+            let phi = dphi * j as f64;
+            let e = Vector2::new(phi.cos(), phi.sin());
+            edges.push(sampler.edge(centre_uv, e, reach, centre));
+        }
+    }
+
+    let mut points = Vec::with_capacity(layout.len());
+    let mut normals = Vec::with_capacity(layout.len());
+    let mut areas = Vec::with_capacity(layout.len());
+    let mut rho2 = Vec::with_capacity(layout.len());
+    let mut depths = Vec::with_capacity(layout.len());
+    // The centre's cell: the disc of radius half a ring spacing (the full patch if no rings).
+    let centre_uv_area = if rings == 0 {
+        0.0
+    } else {
+        edges
+            .iter()
+            .map(|&(rho, _)| 0.5 * (0.5 * rho / rings as f64).powi(2) * dphi)
+            .sum()
+    };
+    let push = |s: Sample,
+                uv_area: f64,
+                r2: f64,
+                pts: &mut Vec<_>,
+                ns: &mut Vec<_>,
+                ars: &mut Vec<_>,
+                rs: &mut Vec<_>,
+                ds: &mut Vec<_>| {
+        pts.push(s.point);
+        ns.push(s.normal);
+        ars.push(uv_area / s.cos.max(MIN_COS));
+        rs.push(r2);
+        ds.push(s.depth);
+    };
+    push(
+        centre,
+        centre_uv_area,
+        0.0,
+        &mut points,
+        &mut normals,
+        &mut areas,
+        &mut rho2,
+        &mut depths,
+    );
+    for k in 1..=rings {
+        let t = k as f64 / rings as f64;
+        for (j, &(rho, edge)) in edges.iter().enumerate() {
+            let h = rho / rings as f64;
+            let r0 = (k as f64 - 0.5) * h;
+            let r1 = ((k as f64 + 0.5) * h).min(rho);
+            let uv_area = 0.5 * (r1 * r1 - r0 * r0) * dphi;
+            let s = if k == rings {
+                Some(edge)
+            } else {
+                let phi = dphi * j as f64;
+                sampler.sample(centre_uv + Vector2::new(phi.cos(), phi.sin()) * (rho * t))
+            };
+            if let Some(s) = s {
+                push(
+                    s,
+                    uv_area,
+                    t * t,
+                    &mut points,
+                    &mut normals,
+                    &mut areas,
+                    &mut rho2,
+                    &mut depths,
+                );
+            }
+        }
+    }
+    let area: f64 = areas.iter().sum();
+    let profile = tip.profile();
+    let mut weights: Vec<f64> = areas
+        .iter()
+        .zip(&rho2)
+        .zip(&depths)
+        .map(|((&a, &r2), &d)| a * profile.density(r2, || d))
+        .collect();
+    let fallback = |i: usize| areas[i];
+    if profile == PressureProfile::Uniform || area > 0.0 {
+        normalise(&mut weights, profile, "max_points", false, fallback)?;
+    }
+    let patch = SpatialPatch {
+        points,
+        normals,
+        weights,
+        area,
+    };
+    let finite = |v: &Vector3<f64>| v.iter().all(|c| c.is_finite());
+    if !(patch.area.is_finite()
+        && patch.points.iter().all(finite)
+        && patch.weights.iter().all(|w| w.is_finite()))
+    {
+        return Err(Error::Geometry(
+            "the patch left the floating-point range; rescale the lengths".into(),
+        ));
+    }
+    Ok(ObjectPatch {
+        patch,
+        touch,
+        pressed,
+    })
+}
+
+/// Checks `0 < depth < thickness`.
+pub fn check_depth(tip: &Fingertip, depth: f64) -> Result<()> {
+    check_finite("depth", depth)?;
+    let t = tip.thickness();
+    if !(depth > 0.0 && depth < t) {
+        return Err(Error::invalid(
+            "depth",
+            format!(
+                "must be in (0, {}) (0 < depth < the fingertip's thickness along its \
+                 approach), got {}",
+                fmt_num(t),
+                fmt_num(depth)
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// A sample of the surface inside the fingertip.
+#[derive(Debug, Clone, Copy)]
+struct Sample {
+    point: Vector3<f64>,
+    normal: Vector3<f64>,
+    /// `|n·a|`: the cosine between the normal and the approach.
+    cos: f64,
+    /// Depth inside the fingertip's boundary (Winkler's overlap).
+    depth: f64,
+}
+
+/// Ray casts along the pressed fingertip's approach.
+struct Sampler<'a> {
+    object: &'a Object,
+    tip: &'a Fingertip,
+    pose: &'a TipPose,
+    dir: Vector3<f64>,
+    tol: f64,
+}
+
+impl<'a> Sampler<'a> {
+    fn new(object: &'a Object, tip: &'a Fingertip, pose: &'a TipPose) -> Self {
+        Self {
+            object,
+            tip,
+            pose,
+            dir: pose.approach(),
+            tol: 1e-9 * tip.scale(),
+        }
+    }
+
+    /// The surface point seen at `uv` (fingertip x–y coordinates), if inside the fingertip.
+    fn sample(&self, uv: Vector2<f64>) -> Option<Sample> {
+        let t = self.tip.thickness();
+        let origin = self.pose.to_object(&Vector3::new(uv.x, uv.y, -t));
+        let (p, n) = self.object.cast_ray(&origin, &self.dir, 2.0 * t)?;
+        let d = self.tip.signed_distance(&self.pose.to_tip(&p));
+        if d > self.tol {
+            return None;
+        }
+        Some(Sample {
+            point: p,
+            normal: n,
+            cos: n.dot(&self.dir).abs(),
+            depth: if -d > self.tol { -d } else { 0.0 },
+        })
+    }
+
+    /// Along the direction `e` from `c`: the patch's edge radius and its sample.
+    fn edge(&self, c: Vector2<f64>, e: Vector2<f64>, reach: f64, centre: Sample) -> (f64, Sample) {
+        let step = reach / EDGE_STEPS as f64;
+        let (mut lo, mut lo_s) = (0.0, centre);
+        let mut hi = reach;
+        for i in 1..=EDGE_STEPS {
+            let r = step * i as f64;
+            match self.sample(c + e * r) {
+                Some(s) => (lo, lo_s) = (r, s),
+                None => {
+                    hi = r;
+                    break;
+                }
+            }
+        }
+        for _ in 0..EDGE_BISECTIONS {
+            let mid = 0.5 * (lo + hi);
+            match self.sample(c + e * mid) {
+                Some(s) => (lo, lo_s) = (mid, s),
+                None => hi = mid,
+            }
+        }
+        (lo, lo_s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::patch::sphere_patch_from_depth;
+
+    fn down(z: f64) -> TipPose {
+        TipPose::from_matrix(&[
+            1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, -1.0, z, 0.0, 0.0, 0.0, 1.0,
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn ball_on_sphere_matches_the_spherical_cap() {
+        let (rr, r, delta) = (3.0, 1.0, 0.2);
+        let obj = Object::sphere(rr).unwrap();
+        let tip = Fingertip::ball(r, PressureProfile::Uniform).unwrap();
+        let p = object_patch(
+            &obj,
+            &tip,
+            &down(10.0),
+            delta,
+            PatchLayout::new(24, 32).unwrap(),
+        )
+        .unwrap();
+        let cap =
+            sphere_patch_from_depth(rr, r, 0.0, delta, 2, 4, PressureProfile::Uniform).unwrap();
+        assert!(
+            (p.patch.area / cap.area - 1.0).abs() < 2e-3,
+            "{} vs {}",
+            p.patch.area,
+            cap.area
+        );
+        for (q, n) in p.patch.points.iter().zip(&p.patch.normals) {
+            assert!((q.norm() - rr).abs() < 1e-9);
+            assert!((n + q / rr).norm() < 1e-9);
+        }
+        // The edge ring is on the fingertip's boundary.
+        let c = p.pressed.translation;
+        let last = p.patch.points.last().unwrap();
+        assert!(((last - c).norm() - r).abs() < 1e-9);
+        assert!((p.patch.weights.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn depth_outside_the_fingertip_is_refused() {
+        let obj = Object::sphere(3.0).unwrap();
+        let tip = Fingertip::ball(1.0, PressureProfile::Uniform).unwrap();
+        let l = PatchLayout::new(2, 4).unwrap();
+        for d in [0.0, -1.0, 2.0, f64::NAN] {
+            assert!(object_patch(&obj, &tip, &down(10.0), d, l).is_err(), "{d}");
+        }
+    }
+
+    #[test]
+    fn layouts_fill_max_points() {
+        for m in [1, 3, 4, 9, 16, 33, 64, 100] {
+            let l = PatchLayout::from_max_points(m).unwrap();
+            assert!(
+                l.len() <= m && (m < 4 || l.len() + 2 >= m * 9 / 10),
+                "{m} {l:?}"
+            );
+        }
+        assert!(PatchLayout::from_max_points(0).is_err());
+        assert!(PatchLayout::new(2, 2).is_err());
+    }
+}
