@@ -47,6 +47,21 @@ def patch_2d(**kw):
     return sg.contact_patch_2d(**{**P2D, **kw})
 
 
+# Fixtures of the object/fingertip cases: a tetrahedron and a fingertip above a sphere.
+_TET = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+_TRI = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+_BAD_V = np.array([[0.0, 0.0, 0.0], [np.nan, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+_SPH = sg.Object.sphere(3.0)
+_TIP = sg.Fingertip.ball(1.0)
+
+
+def _down(x: float = 0.0, z: float = 10.0, last: float = 1.0) -> np.ndarray:
+    """A fingertip at (x, 0, z) looking down (approach −z); ``last`` its (3, 3) entry."""
+    return np.array([[1.0, 0, 0, x], [0, -1.0, 0, 0], [0, 0, -1.0, z], [0, 0, 0, last]])
+
+
+_DOWN = _down()
+
 CASES = [
     # closure
     ("fc NaN", lambda: sg.force_closure([[NAN, 0, 0], [1, 0, 0]]), ValueError, "wrenches.*finite"),
@@ -351,6 +366,192 @@ CASES = [
         ValueError,
         "model",
     ),
+    # objects, fingertips, patches and grasps on any shape (issue "bring your own object")
+    *[
+        (f"obj {label}", f, exc, match)
+        for label, f, exc, match in [
+            ("mesh NaN", lambda: sg.Object.from_mesh(_BAD_V, _TRI), ValueError, "row 1"),
+            (
+                "mesh inf",
+                lambda: sg.Object.from_mesh(np.where(_TET == 1, np.inf, _TET), _TRI),
+                ValueError,
+                "finite",
+            ),
+            (
+                "mesh index",
+                lambda: sg.Object.from_mesh(_TET, [[0, 1, 7]], centre=[0, 0, 0]),
+                ValueError,
+                r"\[0, 4\)",
+            ),
+            (
+                "mesh negative index",
+                lambda: sg.Object.from_mesh(_TET, [[0, -1, 2]], centre=[0, 0, 0]),
+                ValueError,
+                "faces",
+            ),
+            (
+                "mesh float faces",
+                lambda: sg.Object.from_mesh(_TET, [[0.0, 1.0, 2.0]]),
+                TypeError,
+                "integer",
+            ),
+            ("mesh shape", lambda: sg.Object.from_mesh(_TET[:, :2], _TRI), ValueError, r"\(n, 3\)"),
+            (
+                "mesh zero area",
+                lambda: sg.Object.from_mesh(_TET, [[0, 0, 1]], centre=[0, 0, 0]),
+                ValueError,
+                "zero area",
+            ),
+            (
+                "mesh collinear",
+                lambda: sg.Object.from_mesh(
+                    np.eye(3) * [1, 0, 0] + [[0, 0, 0], [1, 0, 0], [2, 0, 0]],
+                    [[0, 1, 2]],
+                    centre=[0, 0, 0],
+                ),
+                ValueError,
+                "zero area",
+            ),
+            (
+                "mesh open no centre",
+                lambda: sg.Object.from_mesh(_TET, _TRI[:3]),
+                ValueError,
+                "centre=",
+            ),
+            (
+                "mesh centre NaN",
+                lambda: sg.Object.from_mesh(_TET, _TRI, centre=[0, NAN, 0]),
+                ValueError,
+                "centre",
+            ),
+            ("sphere radius", lambda: sg.Object.sphere(-1.0), ValueError, "radius"),
+            ("box extents", lambda: sg.Object.box([1.0, 0.0, 1.0]), ValueError, "half_extents"),
+            ("box shape", lambda: sg.Object.box([1.0, 1.0]), ValueError, "half_extents"),
+            (
+                "hull flat",
+                lambda: sg.Object.convex_hull(_TET * [1, 1, 0]),
+                ValueError,
+                "degenerate|volume",
+            ),
+            ("tip radius", lambda: sg.Fingertip.ball(0.0), ValueError, "radius"),
+            ("tip profile", lambda: sg.Fingertip.ball(1.0, "soft"), ValueError, "profile"),
+            ("tip capsule", lambda: sg.Fingertip.capsule(1.0, -0.5), ValueError, "half_length"),
+            (
+                "patch depth 0",
+                lambda: sg.contact_patch(_SPH, _TIP, _DOWN, 0.0),
+                ValueError,
+                "depth",
+            ),
+            (
+                "patch depth deep",
+                lambda: sg.contact_patch(_SPH, _TIP, _DOWN, 2.0),
+                ValueError,
+                r"depth.*\(0, 2\)",
+            ),
+            (
+                "patch depth NaN",
+                lambda: sg.contact_patch(_SPH, _TIP, _DOWN, NAN),
+                ValueError,
+                "depth",
+            ),
+            (
+                "patch scaled pose",
+                lambda: sg.contact_patch(_SPH, _TIP, _DOWN * [[2], [2], [2], [1]], 0.2),
+                ValueError,
+                "rigid",
+            ),
+            (
+                "patch mirror pose",
+                lambda: sg.contact_patch(_SPH, _TIP, _DOWN * [[-1], [1], [1], [1]], 0.2),
+                ValueError,
+                "rigid",
+            ),
+            (
+                "patch pose row",
+                lambda: sg.contact_patch(_SPH, _TIP, _down(last=2.0), 0.2),
+                ValueError,
+                "last row",
+            ),
+            (
+                "patch pose NaN",
+                lambda: sg.contact_patch(_SPH, _TIP, _DOWN * NAN, 0.2),
+                ValueError,
+                "finite",
+            ),
+            (
+                "patch pose shape",
+                lambda: sg.contact_patch(_SPH, _TIP, np.eye(3), 0.2),
+                ValueError,
+                r"\(F, 4, 4\)",
+            ),
+            (
+                "patch miss",
+                lambda: sg.contact_patch(_SPH, _TIP, _down(x=9.0), 0.2),
+                ValueError,
+                "misses",
+            ),
+            (
+                "patch inside",
+                lambda: sg.contact_patch(_SPH, _TIP, _down(z=2.0), 0.2),
+                ValueError,
+                "overlaps",
+            ),
+            (
+                "patch max_points",
+                lambda: sg.contact_patch(_SPH, _TIP, _DOWN, 0.2, max_points=0),
+                ValueError,
+                "max_points",
+            ),
+            (
+                "patch obj type",
+                lambda: sg.contact_patch("sphere", _TIP, _DOWN, 0.2),
+                TypeError,
+                "Object",
+            ),
+            (
+                "grasp model",
+                lambda: sg.grasp_wrenches(_SPH, _TIP, [_DOWN], 0.2, 0.5, model="hard"),
+                ValueError,
+                "set_of_cones",
+            ),
+            (
+                "grasp mu",
+                lambda: sg.grasp_wrenches(_SPH, _TIP, [_DOWN], 0.2, -0.5),
+                ValueError,
+                "mu",
+            ),
+            (
+                "grasp edges",
+                lambda: sg.grasp_wrenches(_SPH, _TIP, [_DOWN], 0.2, 0.5, edges=2),
+                ValueError,
+                "edges",
+            ),
+            (
+                "grasp no poses",
+                lambda: sg.grasp_wrenches(_SPH, _TIP, np.zeros((0, 4, 4)), 0.2, 0.5),
+                ValueError,
+                "poses",
+            ),
+            (
+                "grasp tip type",
+                lambda: sg.grasp_wrenches(_SPH, _SPH, [_DOWN], 0.2, 0.5),
+                TypeError,
+                "Fingertip",
+            ),
+            (
+                "squeeze load",
+                lambda: sg.squeeze_forces(_SPH, _TIP, [_DOWN], 0.2, 0.5, load=[1.0, 2.0]),
+                ValueError,
+                "load",
+            ),
+            (
+                "squeeze gravity",
+                lambda: sg.squeeze_forces(_SPH, _TIP, [_DOWN], 0.2, 0.5, gravity=[0, 0, 0]),
+                ValueError,
+                "gravity",
+            ),
+        ]
+    ],
 ]
 
 
@@ -387,6 +588,9 @@ def test_every_public_callable_is_covered():
         "min_normal_force": "mnf",
         "slip_angle": "slip",
         "contact_forces": "forces",
+        "contact_patch": "obj patch",
+        "grasp_wrenches": "obj grasp",
+        "squeeze_forces": "obj squeeze",
     }
     public = [
         n

@@ -42,6 +42,7 @@ def stub_functions() -> dict[str, ast.FunctionDef]:
 
 def stub_names() -> set[str]:
     names = set(stub_functions())
+    names.update(n.name for n in stub_tree().body if isinstance(n, ast.ClassDef))
     for node in stub_tree().body:
         if isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name):
             names.add(node.target.id)
@@ -158,6 +159,8 @@ W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4)
 DOWN = -0.5 * math.pi
 PTS2 = np.array([[3.0, 0.0], [-3.0, 0.0]])
 PTS3 = np.array([[3.0, 0.0, 0.0], [-3.0, 0.0, 0.0]])
+# A fingertip 10 above the origin looking down (approach −z).
+DOWN4 = np.array([[[1.0, 0, 0, 0], [0, -1.0, 0, 0], [0, 0, -1.0, 10.0], [0, 0, 0, 1.0]]])
 
 # name -> valid calls (each returns what the stub promises)
 SAMPLES = {
@@ -214,6 +217,31 @@ SAMPLES = {
     "symmetric_grasp_2d": [lambda: _core.symmetric_grasp_2d(3.0, 0.2, 0.5, 4, 0.5, 3.0)],
     "cone_edges_3d": [lambda: _core.cone_edges_3d((0.0, 0.0, 1.0), 0.5, 4)],
     "tangent_basis": [lambda: _core.tangent_basis((0.0, 0.0, 1.0))],
+    "contact_patch": [
+        lambda: _core.contact_patch(
+            _core.Object.sphere(3.0), _core.Fingertip.ball(1.0), DOWN4, 0.2, 2, 4
+        )
+    ],
+    "grasp_wrenches": [
+        lambda: _core.grasp_wrenches(
+            _core.Object.sphere(3.0), _core.Fingertip.ball(1.0), DOWN4, 0.2, 0.5, "point", 4, 1, 4
+        )
+    ],
+    "grasp_squeeze": [
+        lambda: _core.grasp_squeeze(
+            _core.Object.sphere(3.0),
+            _core.Fingertip.ball(1.0),
+            DOWN4,
+            0.2,
+            0.5,
+            "point",
+            4,
+            1,
+            4,
+            [0.0, 0.0, -1.0, 0.0, 0.0, 0.0],
+        )  # None: one finger from above cannot hold a weight
+    ],
+    "patch_layout": [lambda: _core.patch_layout(16)],
 }
 
 

@@ -27,6 +27,15 @@ from softgrasp_rs.closure import (
     nguyen_two_contacts,
 )
 from softgrasp_rs.forces import contact_forces, min_normal_force, slip_angle
+from softgrasp_rs.grasp import (
+    GRASP_MODELS,
+    ObjectPatch,
+    SqueezeForces,
+    contact_patch,
+    grasp_wrenches,
+    squeeze_forces,
+)
+from softgrasp_rs.objects import Fingertip, Object
 from softgrasp_rs.patch import (
     PlanarPatch,
     SpatialPatch,
@@ -48,14 +57,20 @@ from softgrasp_rs.wrench import (
 
 __all__ = [
     "FC_TOL",
+    "GRASP_MODELS",
+    "Fingertip",
+    "Object",
+    "ObjectPatch",
     "PlanarPatch",
     "SpatialPatch",
+    "SqueezeForces",
     "SweepResult",
     "__version__",
     "closure_margin",
     "closure_margin_batch",
     "cone_edges",
     "contact_forces",
+    "contact_patch",
     "contact_patch_2d",
     "contact_patch_arc",
     "contact_patch_cylinder",
@@ -66,6 +81,7 @@ __all__ = [
     "epsilon_quality_batch",
     "force_closure",
     "force_closure_batch",
+    "grasp_wrenches",
     "grasp_wrenches_2d",
     "grasp_wrenches_3d",
     "min_normal_force",
@@ -73,6 +89,7 @@ __all__ = [
     "reference",
     "set_of_cones_wrenches",
     "slip_angle",
+    "squeeze_forces",
     "sweep",
     "tangent_basis",
     "theta_max",

@@ -1,7 +1,7 @@
 """Type stubs of the compiled kernel ``softgrasp_rs._core``."""
 
 from collections.abc import Callable
-from typing import Any
+from typing import Any, final
 
 import numpy as np
 from numpy.typing import NDArray
@@ -156,3 +156,95 @@ def cone_edges_3d(
 def tangent_basis(
     normal: tuple[float, float, float],
 ) -> tuple[tuple[float, float, float], tuple[float, float, float]]: ...
+
+# objects, fingertips, patches and grasps on any shape (grasp.rs)
+GRASP_MODELS: list[str]
+OBJECT_KINDS: list[str]
+
+@final
+class Object:
+    @staticmethod
+    def sphere(radius: float) -> Object: ...
+    @staticmethod
+    def cylinder(radius: float, half_height: float) -> Object: ...
+    @staticmethod
+    def box(half_extents: list[float] | None) -> Object: ...
+    @staticmethod
+    def capsule(radius: float, half_height: float) -> Object: ...
+    @staticmethod
+    def convex_hull(points: NDArray[np.float64], centre: list[float] | None = None) -> Object: ...
+    @staticmethod
+    def mesh(
+        vertices: NDArray[np.float64], faces: NDArray[np.int64], centre: list[float] | None = None
+    ) -> Object: ...
+    @property
+    def kind(self) -> str: ...
+    @property
+    def centre(self) -> NDArray[np.float64]: ...
+    @property
+    def volume(self) -> float | None: ...
+    @property
+    def length(self) -> float: ...
+    @property
+    def closed(self) -> bool | None: ...
+    @property
+    def n_faces(self) -> int | None: ...
+    @property
+    def dropped_faces(self) -> int: ...
+
+@final
+class Fingertip:
+    @staticmethod
+    def ball(radius: float, profile: str = "uniform") -> Fingertip: ...
+    @staticmethod
+    def capsule(radius: float, half_length: float, profile: str = "uniform") -> Fingertip: ...
+    @staticmethod
+    def box(half_extents: list[float] | None, profile: str = "uniform") -> Fingertip: ...
+    @property
+    def kind(self) -> str: ...
+    @property
+    def profile(self) -> str: ...
+    @property
+    def thickness(self) -> float: ...
+
+def contact_patch(
+    obj: Object,
+    tip: Fingertip,
+    pose: NDArray[np.float64],
+    depth: float,
+    rings: int,
+    sectors: int,
+) -> tuple[
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    float,
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+]: ...
+def grasp_wrenches(
+    obj: Object,
+    tip: Fingertip,
+    poses: NDArray[np.float64],
+    depth: float,
+    mu: float,
+    model: str,
+    edges: int,
+    rings: int,
+    sectors: int,
+    torque_scale: float | None = None,
+) -> NDArray[np.float64]: ...
+def grasp_squeeze(
+    obj: Object,
+    tip: Fingertip,
+    poses: NDArray[np.float64],
+    depth: float,
+    mu: float,
+    model: str,
+    edges: int,
+    rings: int,
+    sectors: int,
+    load: list[float],
+) -> tuple[float, NDArray[np.float64]] | None: ...
+def patch_layout(max_points: int) -> tuple[int, int]: ...

@@ -171,7 +171,8 @@ impl Fingertip {
     /// Distance from the local point `p` to the fingertip's boundary, negative inside.
     pub fn signed_distance(&self, p: &Vector3<f64>) -> f64 {
         // parry's non-solid distance is already negative inside.
-        self.parry.distance_to_local_point(vector3_to_parry(p), false)
+        self.parry
+            .distance_to_local_point(vector3_to_parry(p), false)
     }
 
     /// Characteristic size of the contact in the patch's plane: the radius of its face

@@ -167,6 +167,9 @@ pub fn grasp_contacts(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<Grasp
     Ok(out)
 }
 
+/// Wrenches and, per fingertip, the range of its rows.
+pub type FingerWrenches = (Vec<Vector6<f64>>, Vec<std::ops::Range<usize>>);
+
 /// Primitive wrenches of `contacts` with `edges` cone edges per point, about the object's
 /// centre with torque scale `torque_scale` (default [`Object::length`]). Returns the wrenches
 /// and, per fingertip, the range of its rows.
@@ -176,7 +179,7 @@ pub fn contact_set_wrenches(
     mu: f64,
     edges: usize,
     torque_scale: Option<f64>,
-) -> Result<(Vec<Vector6<f64>>, Vec<std::ops::Range<usize>>)> {
+) -> Result<FingerWrenches> {
     let l = match torque_scale {
         Some(l) => {
             check_positive("torque_scale", l)?;

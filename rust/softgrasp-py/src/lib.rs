@@ -7,6 +7,7 @@ mod closure;
 mod convert;
 mod errors;
 mod forces;
+mod grasp;
 mod patch;
 mod sweep;
 mod theta_max;
@@ -24,6 +25,10 @@ mod _core {
     };
     #[pymodule_export]
     use super::forces::{contact_forces, min_normal_force_array, slip_angle_array};
+    #[pymodule_export]
+    use super::grasp::{
+        PyFingertip, PyObject3, contact_patch, grasp_squeeze, grasp_wrenches, patch_layout,
+    };
     #[pymodule_export]
     use super::patch::{
         contact_patch_2d, contact_patch_arc, contact_patch_cylinder, contact_patch_sphere,
@@ -43,6 +48,8 @@ mod _core {
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+        m.add("GRASP_MODELS", super::grasp::grasp_model_names())?;
+        m.add("OBJECT_KINDS", super::grasp::object_kind_names())?;
         Ok(())
     }
 }

@@ -114,7 +114,7 @@ pub fn build(
         }
         let t = [f[0] as u32, f[1] as u32, f[2] as u32];
         let a = triangle_area(vertices, t);
-        if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || !(a > 0.0) {
+        if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || a.is_nan() || a <= 0.0 {
             continue;
         }
         area += a;
