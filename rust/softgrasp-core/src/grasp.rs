@@ -9,7 +9,9 @@
 //! - `"set_of_cones"`: a Coulomb cone at every patch sample (section 4 of the thesis).
 //!
 //! Wrenches are rows `(f, (p − c) × f / L)` with `c` the object's centre and `L` the torque
-//! scale (default: the object's characteristic length, [`Object::length`]). Every edge has a
+//! scale (default: the object's characteristic length, [`Object::length`]). Each linearised
+//! cone's first edge points along its fingertip's x axis, so the answers do not depend on
+//! the frame the grasp is described in. Every edge has a
 //! unit normal component, so a non-negative combination's coefficients sum to the total
 //! normal force.
 
@@ -22,7 +24,7 @@ use crate::object::Object;
 use crate::patch::surface::check_depth;
 use crate::patch::{ObjectPatch, PatchLayout, object_patch};
 use crate::placement::{TipPose, first_touch};
-use crate::wrench::{ContactKind, contact_wrenches_spatial, set_of_cones_wrenches_spatial};
+use crate::wrench::{ContactKind, contact_wrenches_spatial_along, set_of_cones_wrenches_spatial};
 
 /// The contact model of a grasp (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -97,6 +99,8 @@ pub struct GraspContacts {
     pub normals: Vec<Vec<Vector3<f64>>>,
     /// Per fingertip: γ of the soft-finger model (0 otherwise).
     pub torsion: Vec<f64>,
+    /// Per fingertip: its x axis, the direction of its cones' first edges.
+    pub tangent: Vec<Vector3<f64>>,
 }
 
 /// The patches of every fingertip of a grasp.
@@ -144,8 +148,10 @@ pub fn grasp_contacts(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<Grasp
         points: Vec::with_capacity(g.poses.len()),
         normals: Vec::with_capacity(g.poses.len()),
         torsion: Vec::with_capacity(g.poses.len()),
+        tangent: Vec::with_capacity(g.poses.len()),
     };
     for pose in g.poses {
+        out.tangent.push(pose.rotation.column(0).into_owned());
         if model == GraspModel::Point {
             let t = first_touch(g.object, g.tip, pose)?;
             out.points.push(vec![t.point]);
@@ -190,16 +196,17 @@ pub fn contact_set_wrenches(
     let c = object.centre();
     let mut out = Vec::new();
     let mut ranges = Vec::with_capacity(contacts.points.len());
-    for ((pts, ns), &g) in contacts
+    for (((pts, ns), &g), t) in contacts
         .points
         .iter()
         .zip(&contacts.normals)
         .zip(&contacts.torsion)
+        .zip(&contacts.tangent)
     {
         let start = out.len();
         let kind = ContactKind::SoftFinger { torsion: g };
         for (p, n) in pts.iter().zip(ns) {
-            contact_wrenches_spatial(p, n, kind, mu, edges, &c, l, &mut out)?;
+            contact_wrenches_spatial_along(p, n, t, kind, mu, edges, &c, l, &mut out)?;
         }
         ranges.push(start..out.len());
     }

@@ -161,8 +161,17 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
         ));
     }
     normal /= norm;
+    let point = vector3_from_parry(point);
+    // The object's own surface normal at the touch (smooth on meshes, exact on primitives):
+    // the same ray a patch's centre sample casts, back along the approach.
+    let back = tip.thickness().min(hit.time_of_impact);
+    if let Some((p, n)) = object.cast_ray(&(point - dir * back), &dir, 2.0 * back)
+        && (p - point).norm() <= 1e-7 * object.length().max(tip.size())
+    {
+        normal = n;
+    }
     Ok(FirstTouch {
-        point: vector3_from_parry(point),
+        point,
         normal,
         travel: hit.time_of_impact,
     })

@@ -204,6 +204,47 @@ pub fn contact_wrenches_spatial(
     Ok(())
 }
 
+/// As [`contact_wrenches_spatial`], with the cone's first edge towards `tangent` (projected
+/// onto the contact's tangent plane) instead of [`tangent_basis`]'s fixed choice: cones
+/// attached to a frame that moves with the grasp (a fingertip's x axis), so that linearised
+/// cones, and every answer built on them, are invariant under rigid motions of the grasp.
+/// Falls back to [`tangent_basis`] when `tangent` is (nearly) parallel to the normal.
+///
+/// # Errors
+/// As [`contact_wrenches_spatial`], and a non-finite `tangent`.
+#[allow(clippy::too_many_arguments)]
+pub fn contact_wrenches_spatial_along(
+    point: &Vector3<f64>,
+    normal: &Vector3<f64>,
+    tangent: &Vector3<f64>,
+    kind: ContactKind,
+    mu: f64,
+    m: usize,
+    centre: &Vector3<f64>,
+    torque_scale: f64,
+    out: &mut Vec<Vector6<f64>>,
+) -> Result<()> {
+    check_frame(mu, torque_scale, centre.as_slice())?;
+    check_cone_edge_count(m)?;
+    kind.check()?;
+    check_contact(
+        &[point.x, point.y, point.z],
+        &[normal.x, normal.y, normal.z],
+    )?;
+    tangent
+        .iter()
+        .try_for_each(|&x| check_finite("tangent", x))?;
+    let t = tangent - normal * tangent.dot(normal);
+    let basis = if t.norm() > 1e-6 * tangent.norm() {
+        let t1 = t.normalize();
+        (t1, normal.cross(&t1))
+    } else {
+        tangent_basis(normal)
+    };
+    push_spatial_point_in(point, normal, basis, kind, mu, m, centre, torque_scale, out);
+    Ok(())
+}
+
 #[allow(clippy::too_many_arguments)]
 #[inline]
 fn push_spatial_point(
@@ -216,11 +257,26 @@ fn push_spatial_point(
     l: f64,
     out: &mut Vec<Vector6<f64>>,
 ) {
+    push_spatial_point_in(p, n, tangent_basis(n), kind, mu, m, c, l, out);
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn push_spatial_point_in(
+    p: &Vector3<f64>,
+    n: &Vector3<f64>,
+    (t1, t2): (Vector3<f64>, Vector3<f64>),
+    kind: ContactKind,
+    mu: f64,
+    m: usize,
+    c: &Vector3<f64>,
+    l: f64,
+    out: &mut Vec<Vector6<f64>>,
+) {
     if kind == ContactKind::Frictionless {
         out.push(spatial_wrench(p, n, c, l));
         return;
     }
-    let (t1, t2) = tangent_basis(n);
     let torsion = |g: f64| Vector6::new(0.0, 0.0, 0.0, n.x, n.y, n.z) * (g / l);
     for k in 0..m {
         let (s, co) = (2.0 * std::f64::consts::PI * k as f64 / m as f64).sin_cos();

@@ -12,13 +12,21 @@
 //! - otherwise (an open, non-manifold or inconsistently oriented mesh) needs the centre from
 //!   the user.
 //!
-//! The result is a parry [`TriMesh`] (with its BVH, used by ray and shape casts).
+//! The result is a parry [`TriMesh`] (with its BVH, used by ray and shape casts), and smooth
+//! *corner normals*: at each corner of each face, the area-weighted mean of the normals of the
+//! faces around that vertex (merged by position) that lie within [`CREASE_ANGLE`] of the
+//! face's own — so curved surfaces get continuous normals while the sharp edges of boxes and
+//! cylinder rims stay sharp. A patch sample's normal interpolates them barycentrically.
 
 use nalgebra::Vector3;
 use parry3d_f64::shape::TriMesh;
 use std::collections::HashMap;
 
 use super::max_distance;
+
+/// Faces meeting at a vertex at a larger angle than this (radians, 45°) are not smoothed
+/// together: the edge between them is a crease.
+pub const CREASE_ANGLE: f64 = std::f64::consts::FRAC_PI_4;
 use crate::convert::vector3_to_parry;
 use crate::error::{Error, Result};
 
@@ -49,6 +57,9 @@ pub struct BuiltMesh {
     pub length: f64,
     /// What was found.
     pub report: MeshReport,
+    /// Unit smooth normals at the three corners of every kept face (outwards for a closed
+    /// mesh; along the faces' winding otherwise).
+    pub corner_normals: Vec<[Vector3<f64>; 3]>,
 }
 
 impl std::fmt::Debug for BuiltMesh {
@@ -170,12 +181,14 @@ pub fn build(
         ));
     }
     let n_faces = kept.len();
+    let corner_normals = corner_normals(vertices, &kept, &canon);
     let trimesh = TriMesh::new(vertices.iter().map(vector3_to_parry).collect(), kept)
         .map_err(|e| Error::invalid("mesh", format!("parry refused it: {e:?}")))?;
     Ok(BuiltMesh {
         trimesh,
         centre,
         length,
+        corner_normals,
         report: MeshReport {
             n_faces,
             dropped_faces,
@@ -190,6 +203,44 @@ pub fn build(
 fn triangle_area(v: &[Vector3<f64>], t: [u32; 3]) -> f64 {
     let (a, b, c) = (v[t[0] as usize], v[t[1] as usize], v[t[2] as usize]);
     0.5 * (b - a).cross(&(c - a)).norm()
+}
+
+/// Smooth normals at the corners of `faces` (see the module docs).
+fn corner_normals(v: &[Vector3<f64>], faces: &[[u32; 3]], canon: &[u32]) -> Vec<[Vector3<f64>; 3]> {
+    // Area-weighted face normals (the cross product is twice the area along the normal).
+    let scaled: Vec<Vector3<f64>> = faces
+        .iter()
+        .map(|t| {
+            let (a, b, c) = (v[t[0] as usize], v[t[1] as usize], v[t[2] as usize]);
+            (b - a).cross(&(c - a))
+        })
+        .collect();
+    let unit: Vec<Vector3<f64>> = scaled.iter().map(|n| n.normalize()).collect();
+    let mut around: HashMap<u32, Vec<u32>> = HashMap::with_capacity(v.len());
+    for (f, t) in faces.iter().enumerate() {
+        for &k in t {
+            around.entry(canon[k as usize]).or_default().push(f as u32);
+        }
+    }
+    let cos_crease = CREASE_ANGLE.cos();
+    faces
+        .iter()
+        .enumerate()
+        .map(|(f, t)| {
+            t.map(|k| {
+                let sum = around[&canon[k as usize]]
+                    .iter()
+                    .filter(|&&g| unit[g as usize].dot(&unit[f]) >= cos_crease)
+                    .fold(Vector3::zeros(), |s, &g| s + scaled[g as usize]);
+                let n = sum.norm();
+                if n > 0.0 && n.is_finite() {
+                    sum / n
+                } else {
+                    unit[f]
+                }
+            })
+        })
+        .collect()
 }
 
 /// For each vertex, the index of the first vertex at the same position.

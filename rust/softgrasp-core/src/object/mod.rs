@@ -14,7 +14,8 @@ use nalgebra::Vector3;
 use parry3d_f64::math::{Pose, Vector as PVector};
 use parry3d_f64::query::Ray;
 use parry3d_f64::shape::{
-    Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, Shape, SharedShape, TriMesh,
+    Ball, Capsule, CompositeShapeRef, ConvexPolyhedron, Cuboid, Cylinder, Shape, SharedShape,
+    TriMesh,
 };
 
 use crate::convert::{vector3_from_parry, vector3_to_parry};
@@ -68,6 +69,8 @@ pub struct Object {
     centre: Vector3<f64>,
     volume: Option<f64>,
     length: f64,
+    /// Smooth corner normals of a mesh's faces (see [`mesh`]).
+    corner_normals: Option<Vec<[Vector3<f64>; 3]>>,
 }
 
 impl std::fmt::Debug for Object {
@@ -199,6 +202,7 @@ impl Object {
             centre: c,
             volume: Some(volume),
             length,
+            corner_normals: None,
         })
     }
 
@@ -217,6 +221,7 @@ impl Object {
             centre: built.centre,
             volume: built.report.volume,
             length: built.length,
+            corner_normals: Some(built.corner_normals),
         };
         Ok((obj, built.report))
     }
@@ -235,6 +240,7 @@ impl Object {
             centre: Vector3::zeros(),
             volume: Some(volume),
             length,
+            corner_normals: None,
         }
     }
 
@@ -280,6 +286,15 @@ impl Object {
         max_t: f64,
     ) -> Option<(Vector3<f64>, Vector3<f64>)> {
         let ray = Ray::new(vector3_to_parry(origin), vector3_to_parry(dir));
+        if let (Some(mesh), Some(corners)) = (self.trimesh(), &self.corner_normals) {
+            // Meshes sit at the identity pose.
+            let (tri, hit) =
+                CompositeShapeRef(mesh).cast_local_ray_and_get_normal(&ray, max_t, false)?;
+            let p = origin + dir * hit.time_of_impact;
+            let face = vector3_from_parry(hit.normal).normalize();
+            let n = smooth_normal(mesh, corners, tri, &p).unwrap_or(face);
+            return Some((p, if n.dot(dir) < 0.0 { -n } else { n }));
+        }
         let hit = self
             .shape
             .cast_ray_and_get_normal(&self.shape_pose, &ray, max_t, false)?;
@@ -295,6 +310,31 @@ impl Object {
         }
         Some((p, n))
     }
+}
+
+/// The corner normals of face `tri` interpolated at `p` (barycentric), if well defined.
+fn smooth_normal(
+    mesh: &TriMesh,
+    corners: &[[Vector3<f64>; 3]],
+    tri: u32,
+    p: &Vector3<f64>,
+) -> Option<Vector3<f64>> {
+    let t = mesh.indices().get(tri as usize)?;
+    let v = |k: usize| vector3_from_parry(mesh.vertices()[t[k] as usize]);
+    let (a, b, c) = (v(0), v(1), v(2));
+    let n = (b - a).cross(&(c - a));
+    let nn = n.norm_squared();
+    if nn.is_nan() || nn <= 0.0 {
+        return None;
+    }
+    // Barycentric coordinates: the sub-triangles' areas opposite each vertex.
+    let la = (c - b).cross(&(p - b)).dot(&n) / nn;
+    let lb = (a - c).cross(&(p - c)).dot(&n) / nn;
+    let lc = 1.0 - la - lb;
+    let [na, nb, nc] = corners.get(tri as usize)?;
+    let s = na * la.clamp(0.0, 1.0) + nb * lb.clamp(0.0, 1.0) + nc * lc.clamp(0.0, 1.0);
+    let len = s.norm();
+    (len > 0.0 && len.is_finite()).then(|| s / len)
 }
 
 fn check_centre(c: Vector3<f64>) -> Result<Vector3<f64>> {

@@ -11,16 +11,18 @@
 //! ([`super::sphere_patch_from_depth`]): the centre, then `rings` rings of `sectors` points
 //! at azimuths `2πj/sectors` from the fingertip's x axis. Along each sector the patch's edge
 //! is found by bisection (to ~1e-12 of the fingertip's size), so the last ring lies on the
-//! patch's edge: the patch's extremes are always samples, whatever the sample count. Ring `k`
+//! patch's edge: the patch's extremes are always samples, whatever the sample count. The
+//! layout is centred on the first-touch point (for box pads, on the centroid of the edge
+//! points where that is far from it: a flat pad on a flat face first touches anywhere). Ring `k`
 //! of sector `j` is at radius `ρ_j·k/rings`, `ρ_j` the edge's radius. The patch must be
 //! star-shaped about its centre as seen along the approach (true on convex objects and on
 //! smooth surfaces at moderate depths); samples that miss the patch inside a sector are
 //! dropped with their cells.
 //!
 //! Normals are the object's surface normals at the samples, pointing into the object (on a
-//! mesh: the normal of the triangle hit, i.e. flat shading; refine the mesh for smooth
-//! normals). Each sample stands for its polar cell, whose area on the surface is its area in
-//! the x–y plane divided by `|n·a|` (`a` the approach). Weights are `p_i·A_i` normalised to
+//! mesh: its smooth corner normals interpolated in the triangle hit, sharp edges kept; see
+//! [`crate::object::mesh`]). Each sample stands for its polar cell, whose area on the
+//! surface is its area in the x–y plane divided by `|n·a|` (`a` the approach). Weights are `p_i·A_i` normalised to
 //! sum 1 ([`super::pressure`]): Hertz in the radial coordinate `k/rings` (zero on the edge),
 //! Winkler the sample's depth inside the undeformed fingertip. The patch's area is the sum of
 //! the cell areas.
@@ -30,7 +32,7 @@ use nalgebra::{Vector2, Vector3};
 use super::pressure::normalise;
 use super::spatial::SpatialPatch;
 use crate::error::{Error, Result, check_finite, fmt_num};
-use crate::fingertip::Fingertip;
+use crate::fingertip::{Fingertip, TipShape};
 use crate::object::Object;
 use crate::patch::{MAX_PATCH_SAMPLES, PressureProfile};
 use crate::placement::{FirstTouch, TipPose, first_touch};
@@ -41,6 +43,9 @@ use std::f64::consts::PI;
 const EDGE_STEPS: usize = 12;
 /// Bisection steps on a sector's edge (2⁻³⁶/12 of the fingertip's footprint).
 const EDGE_BISECTIONS: usize = 36;
+/// Re-centre the layout when the edge points' centroid is this far (relative to the mean edge
+/// radius) from the first-touch point.
+const RECENTRE: f64 = 0.25;
 /// Smallest `|n·a|` used in a cell's area (surfaces almost parallel to the approach).
 const MIN_COS: f64 = 1e-3;
 
@@ -157,8 +162,8 @@ pub fn object_patch(
     let touch = first_touch(object, tip, pose)?;
     let pressed = pose.advanced(touch.travel + depth);
     let sampler = Sampler::new(object, tip, &pressed);
-    let centre_uv = pressed.to_tip(&touch.point).xy();
-    let centre = sampler.sample(centre_uv).ok_or_else(|| {
+    let mut centre_uv = pressed.to_tip(&touch.point).xy();
+    let mut centre = sampler.sample(centre_uv).ok_or_else(|| {
         Error::Geometry(format!(
             "degenerate patch: the surface below the first-touch point is not inside the \
              pressed fingertip (depth {})",
@@ -174,12 +179,36 @@ pub fn object_patch(
         2.0 * PI
     };
     // Per sector: the edge radius and the edge sample.
-    let mut edges = Vec::with_capacity(sectors);
-    if rings > 0 {
-        for j in 0..sectors {
-            let phi = dphi * j as f64;
-            let e = Vector2::new(phi.cos(), phi.sin());
-            edges.push(sampler.edge(centre_uv, e, reach, centre));
+    let find_edges = |c: Vector2<f64>, s: Sample| -> Vec<(f64, Sample)> {
+        (0..if rings > 0 { sectors } else { 0 })
+            .map(|j| {
+                let phi = dphi * j as f64;
+                sampler.edge(c, Vector2::new(phi.cos(), phi.sin()), reach, s)
+            })
+            .collect()
+    };
+    let mut edges = find_edges(centre_uv, centre);
+    // A flat pad pressed on a flat face first touches at an arbitrary point of it, often a
+    // corner: where that is far off the patch's middle, re-centre the layout on the centroid
+    // of the edge points. (Round fingertips keep the first touch as the centre sample, so the
+    // patch's cones contain the point contact's.)
+    if !edges.is_empty() {
+        let k = edges.len() as f64;
+        let mean_rho = edges.iter().map(|e| e.0).sum::<f64>() / k;
+        let shift = edges
+            .iter()
+            .enumerate()
+            .fold(Vector2::zeros(), |acc, (j, e)| {
+                let phi = dphi * j as f64;
+                acc + Vector2::new(phi.cos(), phi.sin()) * (e.0 / k)
+            });
+        if matches!(tip.tip_shape(), TipShape::Box { .. })
+            && shift.norm() > RECENTRE * mean_rho
+            && let Some(s) = sampler.sample(centre_uv + shift)
+        {
+            centre_uv += shift;
+            centre = s;
+            edges = find_edges(centre_uv, centre);
         }
     }
 
