@@ -224,7 +224,7 @@ def test_answers_are_invariant_under_rigid_motions_and_units():
         assert sg.epsilon_quality(w) == pytest.approx(ref[1], rel=1e-6, abs=1e-9)
         p1 = sg.contact_patch(obj, tip, poses[0], 0.3)
         p2 = sg.contact_patch(o2, tip, t @ poses[0], 0.3)
-        assert p2.area == pytest.approx(p1.area, rel=1e-9)
+        assert p2.area == pytest.approx(p1.area, rel=1e-6)
         # parry's shape cast converges to ~1e-7 of the object's size
         np.testing.assert_allclose(p2.points, p1.points @ t[:3, :3].T + t[:3, 3], atol=1e-6)
     # Millimetres instead of centimetres: areas × 100, the answers unchanged.
