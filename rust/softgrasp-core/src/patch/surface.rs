@@ -10,7 +10,7 @@
 //! inside the fingertip. The layout is polar, like the thesis-geometry sphere patch
 //! ([`super::sphere_patch_from_depth`]): the centre, then `rings` rings of `sectors` points
 //! at azimuths `2πj/sectors` from the fingertip's x axis. Along each sector the patch's edge
-//! is found by bisection (to ~1e-12 of the fingertip's size), so the last ring lies on the
+//! is found by root finding (to 1e-9 of the fingertip's size), so the last ring lies on the
 //! patch's edge: the patch's extremes are always samples, whatever the sample count. The
 //! layout is centred on the first-touch point (for box pads, on the centroid of the edge
 //! points where that is far from it: a flat pad on a flat face first touches anywhere). Ring `k`
@@ -41,8 +41,9 @@ use std::f64::consts::PI;
 
 /// Steps along a sector before the edge is bracketed.
 const EDGE_STEPS: usize = 12;
-/// Bisection steps on a sector's edge (2⁻³⁶/12 of the fingertip's footprint).
-const EDGE_BISECTIONS: usize = 36;
+/// Most root-finding steps on a sector's edge (it stops once within the tolerance of the
+/// fingertip's boundary, typically after 4–8).
+const EDGE_ITERATIONS: usize = 60;
 /// Re-centre the layout when the edge points' centroid is this far (relative to the mean edge
 /// radius) from the first-touch point.
 const RECENTRE: f64 = 0.25;
@@ -362,41 +363,78 @@ impl<'a> Sampler<'a> {
 
     /// The surface point seen at `uv` (fingertip x–y coordinates), if inside the fingertip.
     fn sample(&self, uv: Vector2<f64>) -> Option<Sample> {
+        self.probe(uv)?.1
+    }
+
+    /// Signed distance of the surface point seen at `uv` to the fingertip's boundary
+    /// (negative inside), and the sample when inside; `None` where the ray misses.
+    fn probe(&self, uv: Vector2<f64>) -> Option<(f64, Option<Sample>)> {
         let t = self.tip.thickness();
         let origin = self.pose.to_object(&Vector3::new(uv.x, uv.y, -t));
         let (p, n) = self.object.cast_ray(&origin, &self.dir, 2.0 * t)?;
         let d = self.tip.signed_distance(&self.pose.to_tip(&p));
-        if d > self.tol {
-            return None;
-        }
-        Some(Sample {
+        let s = (d <= self.tol).then(|| Sample {
             point: p,
             normal: n,
             cos: n.dot(&self.dir).abs(),
             depth: if -d > self.tol { -d } else { 0.0 },
-        })
+        });
+        Some((d, s))
     }
 
-    /// Along the direction `e` from `c`: the patch's edge radius and its sample.
+    /// Along the direction `e` from `c`: the patch's edge radius and its sample, within the
+    /// tolerance of the fingertip's boundary. The edge is bracketed by steps, then found by
+    /// the Illinois variant of regula falsi on the signed distance (bisection where a ray
+    /// misses the object).
     fn edge(&self, c: Vector2<f64>, e: Vector2<f64>, reach: f64, centre: Sample) -> (f64, Sample) {
         let step = reach / EDGE_STEPS as f64;
-        let (mut lo, mut lo_s) = (0.0, centre);
-        let mut hi = reach;
+        let (mut lo, mut lo_s, mut f_lo) = (0.0, centre, -centre.depth);
+        let (mut hi, mut f_hi) = (reach, None);
         for i in 1..=EDGE_STEPS {
             let r = step * i as f64;
-            match self.sample(c + e * r) {
-                Some(s) => (lo, lo_s) = (r, s),
+            match self.probe(c + e * r) {
+                Some((d, Some(s))) => (lo, lo_s, f_lo) = (r, s, d),
+                Some((d, None)) => {
+                    (hi, f_hi) = (r, Some(d));
+                    break;
+                }
                 None => {
-                    hi = r;
+                    (hi, f_hi) = (r, None);
                     break;
                 }
             }
         }
-        for _ in 0..EDGE_BISECTIONS {
-            let mid = 0.5 * (lo + hi);
-            match self.sample(c + e * mid) {
-                Some(s) => (lo, lo_s) = (mid, s),
-                None => hi = mid,
+        // Regula falsi on d(ρ) with Illinois's rule: when one end is kept twice in a row,
+        // its value is halved (`w_lo`, `w_hi`), so the bracket shrinks from both sides.
+        let (mut w_lo, mut w_hi) = (f_lo, f_hi);
+        let mut last = 0i8; // −1: lo moved last, +1: hi moved last
+        for _ in 0..EDGE_ITERATIONS {
+            if f_lo >= -self.tol || hi - lo <= 1e-13 * reach {
+                break;
+            }
+            let x = match w_hi {
+                Some(wh) if wh > w_lo => {
+                    let x = lo + (hi - lo) * (-w_lo) / (wh - w_lo);
+                    x.clamp(lo + 1e-3 * (hi - lo), hi - 1e-3 * (hi - lo))
+                }
+                _ => 0.5 * (lo + hi),
+            };
+            match self.probe(c + e * x) {
+                Some((d, Some(s))) => {
+                    (lo, lo_s, f_lo, w_lo) = (x, s, d, d);
+                    if last == -1 {
+                        w_hi = w_hi.map(|w| 0.5 * w);
+                    }
+                    last = -1;
+                }
+                Some((d, None)) => {
+                    (hi, w_hi) = (x, Some(d));
+                    if last == 1 {
+                        w_lo *= 0.5;
+                    }
+                    last = 1;
+                }
+                None => (hi, w_hi, last) = (x, None, 0),
             }
         }
         (lo, lo_s)

@@ -6,13 +6,15 @@
 //! point and the object's surface normal there are the point contact of every point-contact
 //! grasp tool (Dex-Net, graspnetAPI, GraspIt!).
 
+mod ball_sweep;
+
 use nalgebra::{Matrix3, Vector3};
 use parry3d_f64::math::{Matrix, Pose, Rotation, Vector as PVector};
 use parry3d_f64::query::{self, ShapeCastOptions, ShapeCastStatus};
 
 use crate::convert::{vector3_from_parry, vector3_to_parry};
 use crate::error::{Error, Result, fmt_num};
-use crate::fingertip::Fingertip;
+use crate::fingertip::{Fingertip, TipShape};
 use crate::object::Object;
 
 /// How far a pose's rotation block may be from orthonormal (`‖RᵀR − I‖_max`).
@@ -118,7 +120,21 @@ pub struct FirstTouch {
 pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<FirstTouch> {
     let (shape, shape_pose) = object.shape();
     let dir = pose.approach();
-    let reach = (pose.translation - object.centre()).norm() + 2.0 * (object.length() + tip.size());
+    let mut reach =
+        (pose.translation - object.centre()).norm() + 2.0 * (object.length() + tip.size());
+    // The fingertip's front point on its axis reaches the surface where the axis does, so the
+    // touch comes no later: a cheap ray cast bounds the shape cast (on a mesh it prunes the
+    // BVH to the triangles just ahead of the fingertip).
+    let half = 0.5 * tip.thickness();
+    if let Some((p, _)) = object.cast_ray(&pose.translation, &dir, reach) {
+        let axis_hit = (p - pose.translation).dot(&dir);
+        if axis_hit > half {
+            reach = axis_hit - half + 1e-9 * (object.length() + tip.size());
+        }
+    }
+    if let (Some(mesh), TipShape::Ball { radius }) = (object.trimesh(), tip.tip_shape()) {
+        return ball_touch(object, mesh, pose, &dir, radius, reach);
+    }
     let opts = ShapeCastOptions {
         max_time_of_impact: reach,
         stop_at_penetration: true,
@@ -134,47 +150,88 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
         opts,
     )
     .map_err(|_| Error::Geometry("parry cannot cast this fingertip against this object".into()))?
-    .ok_or_else(|| {
-        Error::invalid(
-            "pose",
-            "the fingertip misses the object: moving along its approach (+z) it never touches it",
-        )
-    })?;
+    .ok_or_else(misses)?;
     if hit.status == ShapeCastStatus::PenetratingOrWithinTargetDist || hit.time_of_impact <= 0.0 {
-        return Err(Error::invalid(
-            "pose",
-            "the fingertip already overlaps the object at its pose: start it outside, \
-             approaching along +z",
-        ));
+        return Err(overlaps());
     }
     if hit.status == ShapeCastStatus::Failed {
         return Err(Error::Geometry(
             "parry's shape cast failed to converge".into(),
         ));
     }
-    let point = shape_pose.transform_point(hit.witness1);
-    let mut normal = -vector3_from_parry(shape_pose.transform_vector(hit.normal1));
+    let point = vector3_from_parry(shape_pose.transform_point(hit.witness1));
+    let normal = -vector3_from_parry(shape_pose.transform_vector(hit.normal1));
     let norm = normal.norm();
     if !(norm > 0.0 && norm.is_finite()) {
         return Err(Error::Geometry(
             "no surface normal at the first touch".into(),
         ));
     }
-    normal /= norm;
-    let point = vector3_from_parry(point);
-    // The object's own surface normal at the touch (smooth on meshes, exact on primitives):
-    // the same ray a patch's centre sample casts, back along the approach.
-    let back = tip.thickness().min(hit.time_of_impact);
-    if let Some((p, n)) = object.cast_ray(&(point - dir * back), &dir, 2.0 * back)
-        && (p - point).norm() <= 1e-7 * object.length().max(tip.size())
+    Ok(refine(
+        object,
+        &dir,
+        0.5 * tip.thickness(),
+        point,
+        normal / norm,
+        hit.time_of_impact,
+    ))
+}
+
+/// [`first_touch`] of a ball fingertip on a mesh, in closed form ([`ball_sweep`]).
+fn ball_touch(
+    object: &Object,
+    mesh: &parry3d_f64::shape::TriMesh,
+    pose: &TipPose,
+    dir: &Vector3<f64>,
+    radius: f64,
+    reach: f64,
+) -> Result<FirstTouch> {
+    let (t, point) =
+        ball_sweep::ball_sweep(mesh, &pose.translation, dir, radius, reach).ok_or_else(misses)?;
+    if t <= 0.0 {
+        return Err(overlaps());
+    }
+    let centre = pose.translation + dir * t;
+    let normal = (point - centre).normalize();
+    Ok(refine(object, dir, radius, point, normal, t))
+}
+
+fn misses() -> Error {
+    Error::invalid(
+        "pose",
+        "the fingertip misses the object: moving along its approach (+z) it never touches it",
+    )
+}
+
+fn overlaps() -> Error {
+    Error::invalid(
+        "pose",
+        "the fingertip already overlaps the object at its pose: start it outside, approaching \
+         along +z",
+    )
+}
+
+/// The touch with the object's own surface normal at `point` (smooth on meshes, exact on
+/// primitives): the same ray a patch's centre sample casts, back along the approach.
+fn refine(
+    object: &Object,
+    dir: &Vector3<f64>,
+    size: f64,
+    point: Vector3<f64>,
+    mut normal: Vector3<f64>,
+    travel: f64,
+) -> FirstTouch {
+    let back = (2.0 * size).min(travel);
+    if let Some((p, n)) = object.cast_ray(&(point - dir * back), dir, 2.0 * back)
+        && (p - point).norm() <= 1e-7 * object.length().max(size)
     {
         normal = n;
     }
-    Ok(FirstTouch {
+    FirstTouch {
         point,
         normal,
-        travel: hit.time_of_impact,
-    })
+        travel,
+    }
 }
 
 #[cfg(test)]
