@@ -327,3 +327,36 @@ def test_squeeze_forces_of_an_antipodal_pinch():
         2 * g.total, rel=1e-6
     )
     assert sg.squeeze_forces(obj, tip, poses, 0.2, 0.0, weight=2.0, model="point") is None
+
+
+def test_the_readme_mesh_example_prints_the_kernels_numbers():
+    import importlib.util
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    spec = importlib.util.spec_from_file_location(
+        "mesh_grasp", os.path.join(root, "examples", "mesh_grasp.py")
+    )
+    example = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(example)
+    readme = open(os.path.join(root, "README.md"), encoding="utf-8").read()
+    duck = sg.Object.from_trimesh(load("duck.obj"))
+    tip = sg.Fingertip.ball(0.1, profile="hertz")
+    poses = np.array(
+        [
+            example.aimed(duck.centre, np.array([math.cos(a), math.sin(a), 0.0]), 2.0)
+            for a in np.radians([0, 120, 240])
+        ]
+    )
+    w = sg.grasp_wrenches(duck, tip, poses, 0.03, 0.5)
+    point = sg.grasp_wrenches(duck, tip, poses, 0.03, 0.5, model="point")
+    patch = sg.contact_patch(duck, tip, poses[0], 0.03)
+    shown = [
+        f"{duck.n_faces}, {duck.volume:.4f}, {duck.length:.4f}",
+        f"{len(patch)} samples, area {patch.area:.5f}",
+        f"({w.shape[0]}, 6)",
+        f"({sg.force_closure(w)}, {sg.epsilon_quality(w):.4f}); point contacts: {sg.epsilon_quality(point):.4f}",
+        f"{sg.squeeze_forces(duck, tip, poses, 0.03, 0.5).total:.4f} N (point contacts: "
+        f"{sg.squeeze_forces(duck, tip, poses, 0.03, 0.5, model='point').total:.4f} N)",
+    ]
+    for s in shown:
+        assert s in readme, s

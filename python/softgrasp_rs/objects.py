@@ -74,12 +74,15 @@ class Object:
         closed: for meshes, closed and consistently oriented (None for primitives).
     """
 
-    __slots__ = ("_core",)
+    __slots__ = ("_core", "_mesh")
 
-    def __init__(self, core: Any) -> None:
+    def __init__(
+        self, core: Any, mesh: tuple[NDArray[np.float64], NDArray[np.int64]] | None = None
+    ) -> None:
         if not isinstance(core, _core.Object):
             raise TypeError("use Object.sphere(...), Object.from_mesh(...), ... to build one")
         self._core = core
+        self._mesh = mesh
 
     @classmethod
     def sphere(cls, radius: float) -> Object:
@@ -128,13 +131,8 @@ class Object:
                 without ``centre``.
             TypeError: non-integer faces.
         """
-        return cls(
-            _core.Object.mesh(
-                _float_rows("vertices", vertices),
-                _index_rows("faces", faces),
-                _triple("centre", centre),
-            )
-        )
+        v, f = _float_rows("vertices", vertices), _index_rows("faces", faces)
+        return cls(_core.Object.mesh(v, f, _triple("centre", centre)), (v, f))
 
     @classmethod
     def from_trimesh(cls, mesh: Any, *, centre: ArrayLike | None = None) -> Object:
@@ -185,6 +183,11 @@ class Object:
     @property
     def dropped_faces(self) -> int:
         return int(self._core.dropped_faces)
+
+    @property
+    def mesh(self) -> tuple[NDArray[np.float64], NDArray[np.int64]] | None:
+        """The (vertices, faces) a mesh object was built from (None for primitives)."""
+        return self._mesh
 
     def __repr__(self) -> str:
         return repr(self._core)

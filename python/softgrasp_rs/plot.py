@@ -203,3 +203,11 @@ def run(args: argparse.Namespace) -> int:
     for p in written:
         print(f"wrote {p}")
     return 0
+
+
+def plot_grasp(*args: Any, **kwargs: Any) -> Path:
+    """A grasp in 3-D to PNG (object, patches, cone edges): see
+    :func:`softgrasp_rs._plot3d.plot_grasp`."""
+    from softgrasp_rs._plot3d import plot_grasp as draw
+
+    return draw(*args, **kwargs)
