@@ -338,7 +338,8 @@ def test_the_readme_mesh_example_prints_the_kernels_numbers():
     )
     example = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(example)
-    readme = open(os.path.join(root, "README.md"), encoding="utf-8").read()
+    with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
+        readme = f.read()
     duck = sg.Object.from_trimesh(load("duck.obj"))
     tip = sg.Fingertip.ball(0.1, profile="hertz")
     poses = np.array(
@@ -354,7 +355,8 @@ def test_the_readme_mesh_example_prints_the_kernels_numbers():
         f"{duck.n_faces}, {duck.volume:.4f}, {duck.length:.4f}",
         f"{len(patch)} samples, area {patch.area:.5f}",
         f"({w.shape[0]}, 6)",
-        f"({sg.force_closure(w)}, {sg.epsilon_quality(w):.4f}); point contacts: {sg.epsilon_quality(point):.4f}",
+        f"({sg.force_closure(w)}, {sg.epsilon_quality(w):.4f}); "
+        f"point contacts: {sg.epsilon_quality(point):.4f}",
         f"{sg.squeeze_forces(duck, tip, poses, 0.03, 0.5).total:.4f} N (point contacts: "
         f"{sg.squeeze_forces(duck, tip, poses, 0.03, 0.5, model='point').total:.4f} N)",
     ]
