@@ -15,6 +15,8 @@
 //! unit normal component, so a non-negative combination's coefficients sum to the total
 //! normal force.
 
+pub mod batch;
+
 use nalgebra::{Vector3, Vector6};
 
 use crate::error::{Error, Result, check_finite, check_non_negative, check_positive};

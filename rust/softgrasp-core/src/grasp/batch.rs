@@ -1,0 +1,380 @@
+//! Many grasps of one object at once: force closure, ε and the least friction coefficient
+//! for force closure, per grasp, in parallel and deterministically.
+//!
+//! A batch is `B` grasps of `F` fingertips each (poses row-major, grasp by grasp). Every
+//! grasp is a pure function of its own poses, so the labels are the same bits whatever the
+//! thread count or chunking. A grasp that cannot be evaluated (a fingertip that misses the
+//! object or starts inside it, a pose that is not rigid, a degenerate patch) is marked not
+//! valid and never fails the batch.
+
+use rayon::prelude::*;
+
+use super::{
+    Grasp, GraspContacts, GraspModel, contact_set_wrenches, grasp_contacts, torsion_coefficient,
+};
+use crate::error::{Error, Result, check_finite, check_non_negative, check_positive, fmt_num};
+use crate::fingertip::Fingertip;
+use crate::object::Object;
+use crate::patch::{PatchLayout, object_patch};
+use crate::placement::{TipPose, first_touch};
+use crate::{epsilon_spatial, force_closure_spatial};
+
+/// Most grasps a batch may hold (the caller cuts bigger jobs into batches).
+pub const MAX_BATCH: usize = 1 << 26;
+
+/// What to compute for every grasp of a batch.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BatchSpec {
+    /// The contact model.
+    pub model: GraspModel,
+    /// Friction coefficient μ ≥ 0 (for [`evaluate`]).
+    pub mu: f64,
+    /// Cone edges per contact point (≥ 3).
+    pub edges: usize,
+    /// Indentation of every fingertip.
+    pub depth: f64,
+    /// Patch sample layout.
+    pub layout: PatchLayout,
+    /// Also compute ε (Ferrari–Canny) for grasps in force closure.
+    pub epsilon: bool,
+}
+
+/// The label of one grasp.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GraspLabel {
+    /// The grasp could be evaluated.
+    pub valid: bool,
+    /// In force closure (false when not valid).
+    pub force_closure: bool,
+    /// ε when in force closure, 0 when not, NaN when not valid or not asked for.
+    pub epsilon: f64,
+}
+
+impl GraspLabel {
+    const INVALID: Self = Self {
+        valid: false,
+        force_closure: false,
+        epsilon: f64::NAN,
+    };
+}
+
+/// Checks a batch's shape and the arguments shared by its grasps.
+///
+/// # Errors
+/// `fingers` = 0, `n_poses` not a multiple of `fingers`, an empty or oversized batch, bad μ,
+/// edge count or depth.
+pub fn check_batch(
+    n_poses: usize,
+    fingers: usize,
+    spec: &BatchSpec,
+    tip: &Fingertip,
+) -> Result<usize> {
+    if fingers == 0 {
+        return Err(Error::invalid(
+            "poses",
+            "need at least one fingertip per grasp (F >= 1)",
+        ));
+    }
+    if !n_poses.is_multiple_of(fingers) {
+        return Err(Error::invalid(
+            "poses",
+            format!("{n_poses} poses are not a whole number of {fingers}-finger grasps"),
+        ));
+    }
+    let b = n_poses / fingers;
+    if b == 0 {
+        return Err(Error::invalid("poses", "the batch is empty (B = 0 grasps)"));
+    }
+    if b > MAX_BATCH {
+        return Err(Error::TooLarge(format!(
+            "{b} grasps in one batch (at most {MAX_BATCH}); evaluate it in parts"
+        )));
+    }
+    check_non_negative("mu", spec.mu)?;
+    crate::cone::check_cone_edge_count(spec.edges)?;
+    crate::patch::surface::check_depth(tip, spec.depth)?;
+    Ok(b)
+}
+
+/// The label of one grasp (`poses` its `F` fingertip poses) under `spec`.
+pub fn label(object: &Object, tip: &Fingertip, poses: &[TipPose], spec: &BatchSpec) -> GraspLabel {
+    let g = Grasp {
+        object,
+        tip,
+        poses,
+        depth: spec.depth,
+        layout: spec.layout,
+    };
+    let Ok(contacts) = grasp_contacts(&g, spec.model, spec.mu) else {
+        return GraspLabel::INVALID;
+    };
+    let Ok((w, _)) = contact_set_wrenches(object, &contacts, spec.mu, spec.edges, None) else {
+        return GraspLabel::INVALID;
+    };
+    let fc = force_closure_spatial(&w);
+    let epsilon = match (spec.epsilon, fc) {
+        (false, _) => f64::NAN,
+        (true, false) => 0.0,
+        (true, true) => epsilon_spatial(&w),
+    };
+    GraspLabel {
+        valid: true,
+        force_closure: fc,
+        epsilon,
+    }
+}
+
+/// Labels grasps `range` of a batch (`poses` holds all `B·F` poses, grasp by grasp) into
+/// `out` (one entry per grasp of `range`), on `pool`.
+#[allow(clippy::too_many_arguments)]
+pub fn evaluate(
+    object: &Object,
+    tip: &Fingertip,
+    poses: &[TipPose],
+    fingers: usize,
+    range: std::ops::Range<usize>,
+    spec: &BatchSpec,
+    pool: &rayon::ThreadPool,
+    out: &mut [GraspLabel],
+) {
+    debug_assert_eq!(out.len(), range.len());
+    pool.install(|| {
+        out.par_iter_mut().enumerate().for_each(|(k, slot)| {
+            let i = range.start + k;
+            *slot = label(object, tip, &poses[i * fingers..(i + 1) * fingers], spec);
+        });
+    });
+}
+
+/// Checks `0 < tol ≤ mu_max` (both finite).
+pub fn check_friction_search(mu_max: f64, tol: f64) -> Result<()> {
+    check_positive("mu_max", mu_max)?;
+    check_positive("tol", tol)?;
+    check_finite("mu_max", mu_max)?;
+    if tol > mu_max {
+        return Err(Error::invalid(
+            "tol",
+            format!(
+                "must be <= mu_max ({}), got {}",
+                fmt_num(mu_max),
+                fmt_num(tol)
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The contacts of a grasp with the torsion lever of each soft-finger contact (γ = μ·lever).
+struct Levered {
+    contacts: GraspContacts,
+    lever: Vec<f64>,
+}
+
+fn levered(g: &Grasp<'_>, model: GraspModel) -> Result<Levered> {
+    if model != GraspModel::SoftFinger {
+        let contacts = grasp_contacts(g, model, 0.0)?;
+        let lever = vec![0.0; contacts.points.len()];
+        return Ok(Levered { contacts, lever });
+    }
+    let mut contacts = GraspContacts {
+        points: Vec::new(),
+        normals: Vec::new(),
+        torsion: Vec::new(),
+        tangent: Vec::new(),
+    };
+    let mut lever = Vec::new();
+    for pose in g.poses {
+        let p = object_patch(g.object, g.tip, pose, g.depth, g.layout)?;
+        lever.push(torsion_coefficient(&p, 1.0)?);
+        contacts.points.push(vec![p.touch.point]);
+        contacts.normals.push(vec![p.touch.normal]);
+        contacts.torsion.push(0.0);
+        contacts.tangent.push(pose.rotation.column(0).into_owned());
+    }
+    Ok(Levered { contacts, lever })
+}
+
+impl Levered {
+    fn closes(&mut self, object: &Object, mu: f64, edges: usize) -> bool {
+        for (t, l) in self.contacts.torsion.iter_mut().zip(&self.lever) {
+            *t = mu * l;
+        }
+        contact_set_wrenches(object, &self.contacts, mu, edges, None)
+            .is_ok_and(|(w, _)| force_closure_spatial(&w))
+    }
+}
+
+/// The least friction coefficient for force closure of one grasp, to within `tol`, by
+/// bisection on the monotone answer (the cones, and a soft finger's torsion γ = μ·lever,
+/// only grow with μ): the returned `μ` is in force closure and `μ − tol` is not (0 if the
+/// grasp closes without friction). `∞` when not in closure at `mu_max`; NaN when the grasp
+/// is not valid. The patches are computed once.
+pub fn min_friction(
+    object: &Object,
+    tip: &Fingertip,
+    poses: &[TipPose],
+    spec: &BatchSpec,
+    mu_max: f64,
+    tol: f64,
+) -> f64 {
+    let g = Grasp {
+        object,
+        tip,
+        poses,
+        depth: spec.depth,
+        layout: spec.layout,
+    };
+    let Ok(mut c) = levered(&g, spec.model) else {
+        return f64::NAN;
+    };
+    if first_touch(object, tip, &poses[0]).is_err() {
+        return f64::NAN;
+    }
+    if !c.closes(object, mu_max, spec.edges) {
+        return f64::INFINITY;
+    }
+    let (mut lo, mut hi) = (0.0, mu_max);
+    if c.closes(object, 0.0, spec.edges) {
+        return 0.0;
+    }
+    while hi - lo > tol {
+        let mid = 0.5 * (lo + hi);
+        if c.closes(object, mid, spec.edges) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
+
+/// [`min_friction`] of grasps `range` of a batch into `out`, on `pool`.
+#[allow(clippy::too_many_arguments)]
+pub fn min_friction_batch(
+    object: &Object,
+    tip: &Fingertip,
+    poses: &[TipPose],
+    fingers: usize,
+    range: std::ops::Range<usize>,
+    spec: &BatchSpec,
+    mu_max: f64,
+    tol: f64,
+    pool: &rayon::ThreadPool,
+    out: &mut [f64],
+) {
+    pool.install(|| {
+        out.par_iter_mut().enumerate().for_each(|(k, slot)| {
+            let i = range.start + k;
+            let p = &poses[i * fingers..(i + 1) * fingers];
+            *slot = min_friction(object, tip, p, spec, mu_max, tol);
+        });
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::patch::PressureProfile;
+    use nalgebra::{Matrix3, Vector3};
+
+    fn side(x: f64, y: f64) -> TipPose {
+        let z = Vector3::new(-x.signum(), 0.0, 0.0);
+        let yy = Vector3::y();
+        TipPose {
+            rotation: Matrix3::from_columns(&[yy.cross(&z), yy, z]),
+            translation: Vector3::new(x, y, 0.0),
+        }
+    }
+
+    #[test]
+    fn batch_labels_are_the_single_grasp_labels_for_any_thread_count() {
+        let obj = Object::sphere(3.0).unwrap();
+        let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
+        let poses: Vec<TipPose> = (0..40)
+            .flat_map(|i| {
+                let y = -4.5 + 0.25 * i as f64; // some miss (|y| > 4)
+                [side(10.0, y), side(-10.0, -y)]
+            })
+            .collect();
+        let spec = BatchSpec {
+            model: GraspModel::SetOfCones,
+            mu: 0.3,
+            edges: 6,
+            depth: 0.2,
+            layout: PatchLayout::new(2, 6).unwrap(),
+            epsilon: true,
+        };
+        assert_eq!(check_batch(poses.len(), 2, &spec, &tip).unwrap(), 40);
+        let mut outs = Vec::new();
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut out = vec![GraspLabel::INVALID; 40];
+            evaluate(&obj, &tip, &poses, 2, 0..40, &spec, &pool, &mut out);
+            outs.push(out);
+        }
+        let single: Vec<_> = (0..40)
+            .map(|i| label(&obj, &tip, &poses[2 * i..2 * i + 2], &spec))
+            .collect();
+        for out in &outs {
+            for (a, b) in out.iter().zip(&single) {
+                assert_eq!(a.valid, b.valid);
+                assert_eq!(a.force_closure, b.force_closure);
+                assert_eq!(a.epsilon.to_bits(), b.epsilon.to_bits());
+            }
+        }
+        assert!(single.iter().any(|l| !l.valid) && single.iter().any(|l| l.force_closure));
+    }
+
+    #[test]
+    fn min_friction_brackets_the_closure_threshold() {
+        let obj = Object::sphere(3.0).unwrap();
+        let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
+        // Offset fingers: the grasp line is oblique, so it needs friction.
+        let poses = [side(10.0, 0.8), side(-10.0, -0.8)];
+        for model in [GraspModel::SoftFinger, GraspModel::SetOfCones] {
+            let spec = BatchSpec {
+                model,
+                mu: 0.0,
+                edges: 8,
+                depth: 0.2,
+                layout: PatchLayout::new(2, 8).unwrap(),
+                epsilon: false,
+            };
+            let tol = 1e-4;
+            let m = min_friction(&obj, &tip, &poses, &spec, 2.0, tol);
+            assert!(m > 0.0 && m < 2.0, "{model:?} {m}");
+            let at = |mu: f64| label(&obj, &tip, &poses, &BatchSpec { mu, ..spec }).force_closure;
+            assert!(at(m) && !at(m - tol), "{model:?} {m}");
+        }
+        let spec = BatchSpec {
+            model: GraspModel::Point,
+            mu: 0.0,
+            edges: 8,
+            depth: 0.2,
+            layout: PatchLayout::new(2, 8).unwrap(),
+            epsilon: false,
+        };
+        // Two point contacts never close a 3-D grasp.
+        assert_eq!(
+            min_friction(&obj, &tip, &poses, &spec, 2.0, 1e-4),
+            f64::INFINITY
+        );
+        assert!(
+            min_friction(
+                &obj,
+                &tip,
+                &[side(10.0, 9.0), side(-10.0, 0.0)],
+                &spec,
+                2.0,
+                1e-4
+            )
+            .is_nan()
+        );
+        assert!(
+            check_friction_search(0.1, 1.0).is_err() && check_friction_search(1.0, 0.0).is_err()
+        );
+    }
+}
