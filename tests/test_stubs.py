@@ -242,6 +242,38 @@ SAMPLES = {
         )  # None: one finger from above cannot hold a weight
     ],
     "patch_layout": [lambda: _core.patch_layout(16)],
+    "evaluate_grasps_into": [
+        lambda: _core.evaluate_grasps_into(
+            np.zeros(1, bool),
+            np.zeros(1, bool),
+            np.zeros(1),
+            _core.Object.sphere(3.0),
+            _core.Fingertip.ball(1.0),
+            DOWN4[None],
+            0.2,
+            0.5,
+            "point",
+            4,
+            1,
+            4,
+            True,
+        )
+    ],
+    "min_friction_into": [
+        lambda: _core.min_friction_into(
+            np.zeros(1),
+            _core.Object.sphere(3.0),
+            _core.Fingertip.ball(1.0),
+            DOWN4[None],
+            0.2,
+            "point",
+            4,
+            1,
+            4,
+            2.0,
+            1e-3,
+        )
+    ],
 }
 
 

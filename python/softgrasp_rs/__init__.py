@@ -16,6 +16,14 @@ from __future__ import annotations
 from softgrasp_rs import reference
 from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
+from softgrasp_rs.batch import (
+    GraspLabels,
+    evaluate_grasps,
+    graspnet_fingertip,
+    graspnet_labels,
+    min_friction,
+    poses_from_graspnet,
+)
 from softgrasp_rs.closure import (
     FC_TOL,
     closure_margin,
@@ -59,6 +67,7 @@ __all__ = [
     "FC_TOL",
     "GRASP_MODELS",
     "Fingertip",
+    "GraspLabels",
     "Object",
     "ObjectPatch",
     "PlanarPatch",
@@ -79,13 +88,18 @@ __all__ = [
     "cylinder_patch_extent",
     "epsilon_quality",
     "epsilon_quality_batch",
+    "evaluate_grasps",
     "force_closure",
     "force_closure_batch",
     "grasp_wrenches",
     "grasp_wrenches_2d",
     "grasp_wrenches_3d",
+    "graspnet_fingertip",
+    "graspnet_labels",
+    "min_friction",
     "min_normal_force",
     "nguyen_two_contacts",
+    "poses_from_graspnet",
     "reference",
     "set_of_cones_wrenches",
     "slip_angle",

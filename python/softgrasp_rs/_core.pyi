@@ -248,3 +248,37 @@ def grasp_squeeze(
     load: list[float],
 ) -> tuple[float, NDArray[np.float64]] | None: ...
 def patch_layout(max_points: int) -> tuple[int, int]: ...
+
+# grasp batches (batch.rs)
+def evaluate_grasps_into(
+    valid: NDArray[np.bool_],
+    force_closure: NDArray[np.bool_],
+    epsilon: NDArray[np.float64],
+    obj: Object,
+    tip: Fingertip,
+    poses: NDArray[np.float64],
+    depth: float,
+    mu: float,
+    model: str,
+    edges: int,
+    rings: int,
+    sectors: int,
+    with_epsilon: bool,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+) -> None: ...
+def min_friction_into(
+    out: NDArray[np.float64],
+    obj: Object,
+    tip: Fingertip,
+    poses: NDArray[np.float64],
+    depth: float,
+    model: str,
+    edges: int,
+    rings: int,
+    sectors: int,
+    mu_max: float,
+    tol: float,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+) -> None: ...

@@ -74,35 +74,51 @@ class Object:
         closed: for meshes, closed and consistently oriented (None for primitives).
     """
 
-    __slots__ = ("_core", "_mesh")
+    __slots__ = ("_core", "_mesh", "_recipe")
 
     def __init__(
-        self, core: Any, mesh: tuple[NDArray[np.float64], NDArray[np.int64]] | None = None
+        self,
+        core: Any,
+        mesh: tuple[NDArray[np.float64], NDArray[np.int64]] | None = None,
+        recipe: tuple[str, tuple[Any, ...], dict[str, Any]] | None = None,
     ) -> None:
         if not isinstance(core, _core.Object):
             raise TypeError("use Object.sphere(...), Object.from_mesh(...), ... to build one")
         self._core = core
         self._mesh = mesh
+        self._recipe = recipe
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        # Rebuilt from its constructor's arguments (for Dask workers and multiprocessing).
+        if self._recipe is None:
+            raise TypeError("this Object cannot be pickled")
+        return (_rebuild_object, self._recipe)
 
     @classmethod
     def sphere(cls, radius: float) -> Object:
         """A ball of radius ``radius`` > 0 centred at the origin."""
-        return cls(_core.Object.sphere(radius))
+        return cls(_core.Object.sphere(radius), recipe=("sphere", (radius,), {}))
 
     @classmethod
     def cylinder(cls, radius: float, half_height: float) -> Object:
         """A solid cylinder of radius ``radius``, axis z, ``z ∈ [−half_height, half_height]``."""
-        return cls(_core.Object.cylinder(radius, half_height))
+        return cls(
+            _core.Object.cylinder(radius, half_height),
+            recipe=("cylinder", (radius, half_height), {}),
+        )
 
     @classmethod
     def box(cls, half_extents: ArrayLike) -> Object:
         """A box with half-extents ``(a, b, c)``, each > 0, centred at the origin."""
-        return cls(_core.Object.box(_triple("half_extents", half_extents)))
+        h = _triple("half_extents", half_extents)
+        return cls(_core.Object.box(h), recipe=("box", (h,), {}))
 
     @classmethod
     def capsule(cls, radius: float, half_height: float) -> Object:
         """The points within ``radius`` of the segment ``z ∈ [−half_height, half_height]``."""
-        return cls(_core.Object.capsule(radius, half_height))
+        return cls(
+            _core.Object.capsule(radius, half_height), recipe=("capsule", (radius, half_height), {})
+        )
 
     @classmethod
     def convex_hull(cls, points: ArrayLike, *, centre: ArrayLike | None = None) -> Object:
@@ -132,7 +148,8 @@ class Object:
             TypeError: non-integer faces.
         """
         v, f = _float_rows("vertices", vertices), _index_rows("faces", faces)
-        return cls(_core.Object.mesh(v, f, _triple("centre", centre)), (v, f))
+        c = _triple("centre", centre)
+        return cls(_core.Object.mesh(v, f, c), (v, f), ("from_mesh", (v, f), {"centre": c}))
 
     @classmethod
     def from_trimesh(cls, mesh: Any, *, centre: ArrayLike | None = None) -> Object:
@@ -203,28 +220,38 @@ class Fingertip:
         thickness: its extent along the approach (an indentation must be smaller).
     """
 
-    __slots__ = ("_core",)
+    __slots__ = ("_core", "_recipe")
 
-    def __init__(self, core: Any) -> None:
+    def __init__(self, core: Any, recipe: tuple[str, tuple[Any, ...]] | None = None) -> None:
         if not isinstance(core, _core.Fingertip):
             raise TypeError("use Fingertip.ball(...), .capsule(...) or .box(...) to build one")
         self._core = core
+        self._recipe = recipe
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        if self._recipe is None:
+            raise TypeError("this Fingertip cannot be pickled")
+        return (_rebuild_tip, self._recipe)
 
     @classmethod
     def ball(cls, radius: float, profile: str = "uniform") -> Fingertip:
         """A ball fingertip of radius ``radius`` > 0."""
-        return cls(_core.Fingertip.ball(radius, profile))
+        return cls(_core.Fingertip.ball(radius, profile), ("ball", (radius, profile)))
 
     @classmethod
     def capsule(cls, radius: float, half_length: float, profile: str = "uniform") -> Fingertip:
         """A capsule fingertip: radius ``radius`` around the segment ``x ∈ [−h, h]``,
         ``h = half_length`` ≥ 0, touching with its side."""
-        return cls(_core.Fingertip.capsule(radius, half_length, profile))
+        return cls(
+            _core.Fingertip.capsule(radius, half_length, profile),
+            ("capsule", (radius, half_length, profile)),
+        )
 
     @classmethod
     def box(cls, half_extents: Sequence[float] | ArrayLike, profile: str = "uniform") -> Fingertip:
         """A box pad with half-extents ``(a, b, c)``; its contact face is ``z = +c``."""
-        return cls(_core.Fingertip.box(_triple("half_extents", half_extents), profile))
+        h = _triple("half_extents", half_extents)
+        return cls(_core.Fingertip.box(h, profile), ("box", (h, profile)))
 
     @property
     def kind(self) -> str:
@@ -240,3 +267,11 @@ class Fingertip:
 
     def __repr__(self) -> str:
         return repr(self._core)
+
+
+def _rebuild_object(name: str, args: tuple[Any, ...], kwargs: dict[str, Any]) -> Object:
+    return getattr(Object, name)(*args, **kwargs)  # type: ignore[no-any-return]
+
+
+def _rebuild_tip(name: str, args: tuple[Any, ...]) -> Fingertip:
+    return getattr(Fingertip, name)(*args)  # type: ignore[no-any-return]

@@ -101,6 +101,11 @@ pub struct PyObject3 {
 }
 
 impl PyObject3 {
+    /// The core object.
+    pub fn core(&self) -> &CoreObject {
+        &self.inner
+    }
+
     fn primitive(inner: CoreObject) -> Self {
         Self {
             inner,
@@ -235,11 +240,14 @@ impl PyObject3 {
     }
 
     fn __repr__(&self) -> String {
+        let volume = self
+            .inner
+            .volume()
+            .map_or("None".to_string(), |v| v.to_string());
         format!(
-            "Object(kind={:?}, length={}, volume={:?})",
+            "Object(kind={:?}, length={}, volume={volume})",
             self.inner.kind().name(),
             self.inner.length(),
-            self.inner.volume()
         )
     }
 }
@@ -248,6 +256,13 @@ impl PyObject3 {
 #[pyclass(frozen, module = "softgrasp_rs._core", name = "Fingertip")]
 pub struct PyFingertip {
     inner: CoreTip,
+}
+
+impl PyFingertip {
+    /// The core fingertip.
+    pub fn core(&self) -> &CoreTip {
+        &self.inner
+    }
 }
 
 #[pymethods]

@@ -3,6 +3,7 @@
 //! This crate only converts (numpy ↔ slices, strings ↔ enums, core errors ↔ Python
 //! exceptions) and calls the core; all numerics live in `softgrasp-core`.
 
+mod batch;
 mod closure;
 mod convert;
 mod errors;
@@ -18,6 +19,8 @@ use pyo3::prelude::*;
 /// The compiled kernel of softgrasp_rs. Use the public API in `softgrasp_rs` instead.
 #[pymodule(gil_used = false)]
 mod _core {
+    #[pymodule_export]
+    use super::batch::{evaluate_grasps_into, min_friction_into};
     #[pymodule_export]
     use super::closure::{
         closure_margin, closure_margin_batch, closure_tolerance, epsilon_quality,

@@ -12,7 +12,7 @@ use rayon::prelude::*;
 use super::{
     Grasp, GraspContacts, GraspModel, contact_set_wrenches, grasp_contacts, torsion_coefficient,
 };
-use crate::error::{Error, Result, check_finite, check_non_negative, check_positive, fmt_num};
+use crate::error::{Error, Result, check_finite, check_positive, fmt_num};
 use crate::fingertip::Fingertip;
 use crate::object::Object;
 use crate::patch::{PatchLayout, object_patch};
@@ -90,10 +90,15 @@ pub fn check_batch(
             "{b} grasps in one batch (at most {MAX_BATCH}); evaluate it in parts"
         )));
     }
-    check_non_negative("mu", spec.mu)?;
     crate::cone::check_cone_edge_count(spec.edges)?;
     crate::patch::surface::check_depth(tip, spec.depth)?;
     Ok(b)
+}
+
+/// Checks the friction coefficient of a labelled batch: `μ > 0` (a dataset's friction;
+/// frictionless grasps are the `model = "point"`, μ → 0 limit of [`min_friction`]).
+pub fn check_batch_mu(mu: f64) -> Result<()> {
+    check_positive("mu", mu)
 }
 
 /// The label of one grasp (`poses` its `F` fingertip poses) under `spec`.

@@ -129,7 +129,8 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
     if let Some((p, _)) = object.cast_ray(&pose.translation, &dir, reach) {
         let axis_hit = (p - pose.translation).dot(&dir);
         if axis_hit > half {
-            reach = axis_hit - half + 1e-9 * (object.length() + tip.size());
+            // (with slack for the shape cast's iterative tolerance)
+            reach = axis_hit - half + 0.01 * tip.size();
         }
     }
     if let (Some(mesh), TipShape::Ball { radius }) = (object.trimesh(), tip.tip_shape()) {
@@ -159,8 +160,17 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
             "parry's shape cast failed to converge".into(),
         ));
     }
-    let point = vector3_from_parry(shape_pose.transform_point(hit.witness1));
-    let normal = -vector3_from_parry(shape_pose.transform_vector(hit.normal1));
+    let mut point = vector3_from_parry(shape_pose.transform_point(hit.witness1));
+    let mut normal = -vector3_from_parry(shape_pose.transform_vector(hit.normal1));
+    // The cast stops within its own tolerance of the touch (~1e-3 of a pad's size on a ball);
+    // a contact query at the touching pose pins the witness point down to round-off.
+    let at = pose.advanced(hit.time_of_impact).to_parry();
+    if let Ok(Some(c)) =
+        query::contact(shape_pose, shape, &at, tip.parry_shape(), 1e-3 * tip.size())
+    {
+        point = vector3_from_parry(c.point1);
+        normal = vector3_from_parry(c.normal1) * -1.0;
+    }
     let norm = normal.norm();
     if !(norm > 0.0 && norm.is_finite()) {
         return Err(Error::Geometry(

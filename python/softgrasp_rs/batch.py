@@ -1,0 +1,306 @@
+"""Grasp datasets: labels of many grasps at once, least friction, graspnetAPI adapters.
+
+- :func:`evaluate_grasps` — force closure and ε of ``B`` grasps of ``F`` fingertips, in the
+  Rust kernel on all cores (deterministic: the same bits for any thread count), in chunks with
+  ``progress(done, total)`` and Ctrl-C between them; a grasp that cannot be evaluated (a
+  fingertip that misses, a degenerate patch) is marked in ``valid`` and never fails the batch.
+- :func:`min_friction` — the least friction coefficient for force closure of each grasp, by
+  model, to ``tol``; :func:`graspnet_labels` bins it like graspnetAPI.
+- :func:`poses_from_graspnet` — graspnetAPI ``GraspGroup`` rows as two pad poses.
+- :func:`sample_antipodal` — antipodal candidate grasps on a mesh.
+
+Lengths in the object's unit, angles in radians.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from softgrasp_rs import _core
+from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _layout
+from softgrasp_rs.objects import Fingertip, Object
+
+__all__ = [
+    "GRASPNET_MU",
+    "GraspLabels",
+    "evaluate_grasps",
+    "graspnet_fingertip",
+    "graspnet_labels",
+    "min_friction",
+    "poses_from_graspnet",
+]
+
+#: graspnetAPI's friction coefficients (``fc_list`` of its ``eval_utils.py``), descending.
+GRASPNET_MU = (1.2, 1.0, 0.8, 0.6, 0.4, 0.2)
+
+
+@dataclass(frozen=True)
+class GraspLabels:
+    """Labels of a batch of grasps.
+
+    Attributes:
+        valid: (B,) the grasp could be evaluated (every fingertip touches, patches sound).
+        force_closure: (B,) in force closure (False where not valid).
+        epsilon: (B,) Ferrari–Canny ε: 0 where not in closure, NaN where not valid.
+        complete: False if interrupted; then only the first ``cells_done`` grasps are set.
+        cells_done: number of finished grasps.
+    """
+
+    valid: NDArray[np.bool_]
+    force_closure: NDArray[np.bool_]
+    epsilon: NDArray[np.float64]
+    complete: bool = True
+    cells_done: int = field(default=-1)
+
+    def __len__(self) -> int:
+        return int(self.valid.shape[0])
+
+
+def _batch_poses(poses: ArrayLike) -> NDArray[np.float64]:
+    try:
+        a = np.ascontiguousarray(poses, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise TypeError(f"poses must be an array of real numbers: {e}") from None
+    if a.ndim != 4 or a.shape[2:] != (4, 4):
+        raise ValueError(
+            "poses must have shape (B, F, 4, 4) (B grasps of F fingertip transforms), got "
+            f"{a.shape}"
+        )
+    return a
+
+
+def _progress(progress: object) -> Callable[[int, int], object] | None:
+    if progress is not None and not callable(progress):
+        raise TypeError(
+            "progress must be None or a callable progress(done, total), got "
+            f"{type(progress).__name__}"
+        )
+    return progress  # type: ignore[return-value]
+
+
+def evaluate_grasps(
+    obj: Object,
+    tip: Fingertip,
+    poses: ArrayLike,
+    depth: float,
+    mu: float,
+    *,
+    model: str = "set_of_cones",
+    edges: int = 8,
+    max_points: int = DEFAULT_MAX_POINTS,
+    epsilon: bool = True,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+    scheduler: Any = None,
+) -> GraspLabels:
+    """Force closure and ε of ``B`` grasps of ``F`` fingertips (all ``tip``) on ``obj``.
+
+    Args:
+        poses: (B, F, 4, 4) fingertip poses (see :func:`softgrasp_rs.contact_patch`).
+        depth: every fingertip's indentation; mu: friction coefficient ≥ 0.
+        model: ``"point"``, ``"soft_finger"`` or ``"set_of_cones"``.
+        edges, max_points: cone edges per contact, most samples per patch.
+        epsilon: also compute ε (costlier than force closure alone).
+        n_threads: threads (default: all cores); the labels do not depend on it.
+        progress: ``progress(done, total)`` called between chunks.
+        scheduler: a Dask ``Client`` or scheduler address: the batch is split into blocks
+            evaluated on the cluster, with identical labels.
+
+    Returns:
+        :class:`GraspLabels`.
+
+    Raises:
+        ValueError: wrong pose shapes, non-rigid or non-finite poses, μ < 0, depth outside
+            ``(0, tip.thickness)``, an empty batch.
+        KeyboardInterrupt: Ctrl-C (or raised by ``progress``) between chunks; it carries
+            ``partial``, the :class:`GraspLabels` of the grasps finished so far.
+    """
+    _check(obj, tip)
+    p = _batch_poses(poses)
+    _progress(progress)
+    if scheduler is not None:
+        from softgrasp_rs._dask_batch import evaluate_on_cluster
+
+        return evaluate_on_cluster(
+            scheduler,
+            obj,
+            tip,
+            p,
+            depth,
+            mu,
+            model,
+            edges,
+            max_points,
+            epsilon,
+            n_threads,
+            progress,
+        )
+    rings, sectors = _layout(max_points)
+    b = p.shape[0]
+    valid = np.zeros(b, dtype=np.bool_)
+    fc = np.zeros(b, dtype=np.bool_)
+    eps = np.full(b, np.nan)
+    try:
+        _core.evaluate_grasps_into(
+            valid,
+            fc,
+            eps,
+            obj._core,
+            tip._core,
+            p,
+            depth,
+            mu,
+            model,
+            edges,
+            rings,
+            sectors,
+            epsilon,
+            n_threads,
+            progress,
+        )
+    except KeyboardInterrupt as e:
+        done = int(getattr(e, "cells_done", 0))
+        e.partial = GraspLabels(valid, fc, eps, complete=False, cells_done=done)  # type: ignore[attr-defined]
+        raise
+    return GraspLabels(valid, fc, eps, cells_done=b)
+
+
+def min_friction(
+    obj: Object,
+    tip: Fingertip,
+    poses: ArrayLike,
+    depth: float,
+    *,
+    model: str = "set_of_cones",
+    mu_max: float = 2.0,
+    tol: float = 1e-4,
+    edges: int = 8,
+    max_points: int = DEFAULT_MAX_POINTS,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+) -> NDArray[np.float64]:
+    """The least friction coefficient at which each grasp is in force closure.
+
+    Bisection on the monotone force-closure answer (cones, and a soft finger's torsion
+    γ = μ × lever, only grow with μ), patches computed once per grasp: the returned μ is in
+    force closure and ``μ − tol`` is not (0 if the grasp closes without friction).
+
+    Returns:
+        (B,) floats: μ, ``inf`` where not in closure up to ``mu_max``, NaN where not valid.
+
+    Raises:
+        ValueError: bad poses, ``mu_max`` ≤ 0, ``tol`` ≤ 0 or ``tol > mu_max``, empty batch.
+    """
+    _check(obj, tip)
+    p = _batch_poses(poses)
+    _progress(progress)
+    rings, sectors = _layout(max_points)
+    out = np.full(p.shape[0], np.nan)
+    try:
+        _core.min_friction_into(
+            out,
+            obj._core,
+            tip._core,
+            p,
+            depth,
+            model,
+            edges,
+            rings,
+            sectors,
+            mu_max,
+            tol,
+            n_threads,
+            progress,
+        )
+    except KeyboardInterrupt as e:
+        e.partial = out  # type: ignore[attr-defined]
+        raise
+    return out
+
+
+def graspnet_labels(
+    min_mu: ArrayLike, mu_list: Sequence[float] = GRASPNET_MU
+) -> NDArray[np.float64]:
+    """graspnetAPI's friction labels from least friction coefficients: for each grasp the
+    smallest μ of ``mu_list`` at which it is in force closure (graspnetAPI walks the list
+    downwards and keeps the last μ that closes), −1 where none does, NaN where not valid.
+    With ``tol`` of :func:`min_friction` below the list's spacing the label is exact except
+    within ``tol`` of a list value."""
+    m = np.asarray(min_mu, dtype=np.float64)
+    mus = np.sort(np.asarray(mu_list, dtype=np.float64))
+    if mus.ndim != 1 or mus.size == 0 or not np.all(mus > 0):
+        raise ValueError(f"mu_list must be a non-empty list of positive numbers, got {mu_list!r}")
+    idx = np.searchsorted(mus, m, side="left")
+    out = np.where(idx < mus.size, mus[np.minimum(idx, mus.size - 1)], -1.0)
+    return np.where(np.isnan(m), np.nan, out)
+
+
+#: graspnetAPI's gripper: finger width and the depth of the gripper's base behind the grasp
+#: point (``plot_gripper_pro_max`` in its ``utils/utils.py``), metres.
+GRASPNET_FINGER_WIDTH = 0.01
+GRASPNET_DEPTH_BASE = 0.02
+
+
+def graspnet_fingertip(
+    height: float = 0.02,
+    depth: float = 0.02,
+    *,
+    finger_width: float = GRASPNET_FINGER_WIDTH,
+    depth_base: float = GRASPNET_DEPTH_BASE,
+    profile: str = "uniform",
+) -> Fingertip:
+    """The pad of a graspnetAPI jaw as a :meth:`~softgrasp_rs.Fingertip.box`: half-extents
+    ``((depth + depth_base)/2, height/2, finger_width/2)`` in the pad frame of
+    :func:`poses_from_graspnet` (x along the gripper's approach, z the closing direction)."""
+    return Fingertip.box([(depth + depth_base) / 2, height / 2, finger_width / 2], profile)
+
+
+def poses_from_graspnet(
+    rows: ArrayLike,
+    *,
+    finger_width: float = GRASPNET_FINGER_WIDTH,
+    depth_base: float = GRASPNET_DEPTH_BASE,
+) -> NDArray[np.float64]:
+    """The two jaw pads of each graspnetAPI grasp, as fingertip poses.
+
+    graspnetAPI's ``GraspGroup`` rows are 17 floats: score, width, height, depth, rotation
+    (9, row-major), translation (3), object id. Its gripper frame has **x the approach** and
+    **y the closing direction**, origin at the grasp point; each jaw is a box spanning
+    ``x ∈ [−depth_base, depth]``, ``|z| ≤ height/2`` and, across, ``width/2 ≤ |y| ≤
+    width/2 + finger_width`` (graspnetAPI's ``plot_gripper_pro_max``). Each pad here starts
+    at that open position and closes along ∓y onto the object (contacts by casting each jaw
+    along the closing direction, as Dex-Net and graspnetAPI do); a jaw that already overlaps
+    the object when open makes the grasp not valid.
+
+    Pad frame: z the closing direction (the pad's approach), x the gripper's approach, y = z × x.
+    Use it with :func:`graspnet_fingertip` (one pad size for the batch).
+
+    Returns:
+        (B, 2, 4, 4): per grasp the jaw at −y (closing along +y), then the jaw at +y.
+    """
+    r = np.asarray(rows, dtype=np.float64)
+    if r.ndim != 2 or r.shape[1] != 17:
+        raise ValueError(f"rows must have shape (B, 17) (graspnetAPI GraspGroup), got {r.shape}")
+    if not np.all(np.isfinite(r[:, 1:16])):
+        raise ValueError("rows must be finite (width, height, depth, rotation, translation)")
+    if np.any(r[:, 1] < 0):
+        raise ValueError("rows: gripper widths (column 1) must be >= 0")
+    width, depth = r[:, 1], r[:, 3]
+    rot = r[:, 4:13].reshape(-1, 3, 3)
+    t = r[:, 13:16]
+    x, y = rot[:, :, 0], rot[:, :, 1]
+    out = np.zeros((r.shape[0], 2, 4, 4))
+    for k, side in enumerate((-1.0, 1.0)):
+        z = -side * y
+        out[:, k, :3, 0], out[:, k, :3, 1], out[:, k, :3, 2] = x, np.cross(z, x), z
+        centre = (0.5 * (depth - depth_base))[:, None] * x + (
+            side * (0.5 * width + 0.5 * finger_width)
+        )[:, None] * y
+        out[:, k, :3, 3] = t + centre
+        out[:, k, 3, 3] = 1.0
+    return out
