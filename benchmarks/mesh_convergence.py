@@ -2,7 +2,9 @@
 
 A ball fingertip (r = 1) pressed 0.4 into a sphere (R = 3) — trimesh icospheres against the
 closed-form spherical cap — and 0.3 into a cylinder's side (R = 3) — trimesh cylinders of n
-sections against the kernel's analytic cylinder patch. Run: ``python benchmarks/mesh_convergence.py``.
+sections against the kernel's analytic cylinder patch.
+
+Run: ``python benchmarks/mesh_convergence.py``.
 """
 
 from __future__ import annotations

@@ -550,6 +550,26 @@ CASES = [
                 ValueError,
                 "gravity",
             ),
+            (
+                "batch eval shape",
+                lambda: sg.evaluate_grasps(_SPH, _TIP, [_DOWN], 0.2, 0.5),
+                ValueError,
+                r"\(B, F, 4, 4\)",
+            ),
+            (
+                "batch minmu tol",
+                lambda: sg.min_friction(_SPH, _TIP, [[_DOWN]], 0.2, mu_max=0.1, tol=1.0),
+                ValueError,
+                "tol",
+            ),
+            (
+                "batch labels",
+                lambda: sg.graspnet_labels([0.5], mu_list=[-1.0]),
+                ValueError,
+                "mu_list",
+            ),
+            ("batch graspnet", lambda: sg.poses_from_graspnet(np.zeros((1, 9))), ValueError, "17"),
+            ("batch pad", lambda: sg.graspnet_fingertip(height=-0.02), ValueError, "half_extents"),
         ]
     ],
 ]
@@ -591,6 +611,11 @@ def test_every_public_callable_is_covered():
         "contact_patch": "obj patch",
         "grasp_wrenches": "obj grasp",
         "squeeze_forces": "obj squeeze",
+        "evaluate_grasps": "batch eval",
+        "min_friction": "batch minmu",
+        "graspnet_labels": "batch labels",
+        "poses_from_graspnet": "batch graspnet",
+        "graspnet_fingertip": "batch pad",
     }
     public = [
         n
