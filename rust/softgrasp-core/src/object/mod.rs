@@ -11,6 +11,7 @@
 pub mod mesh;
 
 use nalgebra::Vector3;
+use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector as PVector};
 use parry3d_f64::query::Ray;
 use parry3d_f64::shape::{
@@ -310,6 +311,77 @@ impl Object {
         }
         Some((p, n))
     }
+
+    /// The triangles of a mesh object whose boxes meet the box `[lo, hi]` (for repeated ray
+    /// casts in a small region: [`Object::cast_ray_among`]); `None` for primitives.
+    pub fn triangles_in(&self, lo: &Vector3<f64>, hi: &Vector3<f64>) -> Option<Vec<u32>> {
+        let mesh = self.trimesh()?;
+        let aabb = Aabb::new(vector3_to_parry(lo), vector3_to_parry(hi));
+        Some(mesh.bvh().intersect_aabb(&aabb).collect())
+    }
+
+    /// [`Object::cast_ray`] on a mesh restricted to the triangles `tris` (from
+    /// [`Object::triangles_in`] of a box containing the ray's segment): the same hit, without
+    /// walking the BVH for every ray.
+    pub fn cast_ray_among(
+        &self,
+        tris: &[u32],
+        origin: &Vector3<f64>,
+        dir: &Vector3<f64>,
+        max_t: f64,
+    ) -> Option<(Vector3<f64>, Vector3<f64>)> {
+        let (Some(mesh), Some(corners)) = (self.trimesh(), &self.corner_normals) else {
+            return self.cast_ray(origin, dir, max_t);
+        };
+        let verts = mesh.vertices();
+        let mut best: Option<(f64, u32, Vector3<f64>)> = None;
+        for &tri in tris {
+            let Some(idx) = mesh.indices().get(tri as usize) else {
+                continue;
+            };
+            let [a, b, c] = idx.map(|k| vector3_from_parry(verts[k as usize]));
+            let limit = best.map_or(max_t, |h| h.0);
+            if let Some(t) = ray_triangle(origin, dir, &a, &b, &c, limit) {
+                best = Some((t, tri, (b - a).cross(&(c - a))));
+            }
+        }
+        let (t, tri, face) = best?;
+        let p = origin + dir * t;
+        let n = smooth_normal(mesh, corners, tri, &p).unwrap_or_else(|| face.normalize());
+        Some((p, if n.dot(dir) < 0.0 { -n } else { n }))
+    }
+}
+
+/// Möller–Trumbore: the ray parameter `t ∈ [0, max_t]` where `origin + t·dir` crosses the
+/// triangle `abc` (either side), if it does.
+fn ray_triangle(
+    origin: &Vector3<f64>,
+    dir: &Vector3<f64>,
+    a: &Vector3<f64>,
+    b: &Vector3<f64>,
+    c: &Vector3<f64>,
+    max_t: f64,
+) -> Option<f64> {
+    let (e1, e2) = (b - a, c - a);
+    let p = dir.cross(&e2);
+    let det = e1.dot(&p);
+    let scale = e1.norm() * e2.norm();
+    if det.abs() <= 1e-14 * scale {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let s = origin - a;
+    let u = s.dot(&p) * inv;
+    if !(0.0..=1.0).contains(&u) {
+        return None;
+    }
+    let q = s.cross(&e1);
+    let v = dir.dot(&q) * inv;
+    if v < 0.0 || u + v > 1.0 {
+        return None;
+    }
+    let t = e2.dot(&q) * inv;
+    (t >= 0.0 && t <= max_t).then_some(t)
 }
 
 /// The corner normals of face `tri` interpolated at `p` (barycentric), if well defined.

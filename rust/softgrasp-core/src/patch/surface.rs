@@ -181,12 +181,13 @@ pub fn object_patch(
     };
     // Per sector: the edge radius and the edge sample.
     let find_edges = |c: Vector2<f64>, s: Sample| -> Vec<(f64, Sample)> {
-        (0..if rings > 0 { sectors } else { 0 })
-            .map(|j| {
-                let phi = dphi * j as f64;
-                sampler.edge(c, Vector2::new(phi.cos(), phi.sin()), reach, s)
-            })
-            .collect()
+        let mut out: Vec<(f64, Sample)> = Vec::with_capacity(sectors);
+        for j in 0..if rings > 0 { sectors } else { 0 } {
+            let phi = dphi * j as f64;
+            let guess = out.last().map(|e| e.0);
+            out.push(sampler.edge(c, Vector2::new(phi.cos(), phi.sin()), reach, s, guess));
+        }
+        out
     };
     let mut edges = find_edges(centre_uv, centre);
     // A flat pad pressed on a flat face first touches at an arbitrary point of it, often a
@@ -348,16 +349,32 @@ struct Sampler<'a> {
     pose: &'a TipPose,
     dir: Vector3<f64>,
     tol: f64,
+    /// On a mesh: the triangles in the box the sampling rays sweep (one BVH query).
+    tris: Option<Vec<u32>>,
 }
 
 impl<'a> Sampler<'a> {
     fn new(object: &'a Object, tip: &'a Fingertip, pose: &'a TipPose) -> Self {
+        // Every ray runs from z = −t to z = +t in the fingertip's frame, within its footprint.
+        let (t, f) = (tip.thickness(), tip.footprint_radius() * 1.001);
+        let mut lo = Vector3::repeat(f64::INFINITY);
+        let mut hi = Vector3::repeat(f64::NEG_INFINITY);
+        for corner in 0..8 {
+            let sx = if corner & 1 == 0 { -f } else { f };
+            let sy = if corner & 2 == 0 { -f } else { f };
+            let sz = if corner & 4 == 0 { -t } else { t };
+            let q = pose.to_object(&Vector3::new(sx, sy, sz));
+            lo = lo.inf(&q);
+            hi = hi.sup(&q);
+        }
+        let pad = Vector3::repeat(1e-6 * (f + t));
         Self {
             object,
             tip,
             pose,
             dir: pose.approach(),
             tol: 1e-9 * tip.scale(),
+            tris: object.triangles_in(&(lo - pad), &(hi + pad)),
         }
     }
 
@@ -371,7 +388,12 @@ impl<'a> Sampler<'a> {
     fn probe(&self, uv: Vector2<f64>) -> Option<(f64, Option<Sample>)> {
         let t = self.tip.thickness();
         let origin = self.pose.to_object(&Vector3::new(uv.x, uv.y, -t));
-        let (p, n) = self.object.cast_ray(&origin, &self.dir, 2.0 * t)?;
+        let (p, n) = match &self.tris {
+            Some(tris) => self
+                .object
+                .cast_ray_among(tris, &origin, &self.dir, 2.0 * t)?,
+            None => self.object.cast_ray(&origin, &self.dir, 2.0 * t)?,
+        };
         let d = self.tip.signed_distance(&self.pose.to_tip(&p));
         let s = (d <= self.tol).then(|| Sample {
             point: p,
@@ -386,11 +408,36 @@ impl<'a> Sampler<'a> {
     /// tolerance of the fingertip's boundary. The edge is bracketed by steps, then found by
     /// the Illinois variant of regula falsi on the signed distance (bisection where a ray
     /// misses the object).
-    fn edge(&self, c: Vector2<f64>, e: Vector2<f64>, reach: f64, centre: Sample) -> (f64, Sample) {
+    fn edge(
+        &self,
+        c: Vector2<f64>,
+        e: Vector2<f64>,
+        reach: f64,
+        centre: Sample,
+        guess: Option<f64>,
+    ) -> (f64, Sample) {
         let step = reach / EDGE_STEPS as f64;
         let (mut lo, mut lo_s, mut f_lo) = (0.0, centre, -centre.depth);
         let (mut hi, mut f_hi) = (reach, None);
-        for i in 1..=EDGE_STEPS {
+        // The neighbouring sector's edge radius usually brackets this one's.
+        let mut bracketed = false;
+        if let Some(g) = guess.filter(|&g| g > 0.0) {
+            let r = (1.1 * g).min(reach);
+            match self.probe(c + e * r) {
+                Some((d, Some(s))) => (lo, lo_s, f_lo) = (r, s, d),
+                other => {
+                    (hi, f_hi, bracketed) = (r, other.map(|o| o.0), true);
+                    if let Some((d, Some(s))) = self.probe(c + e * (0.9 * g)) {
+                        (lo, lo_s, f_lo) = (0.9 * g, s, d);
+                    }
+                }
+            }
+        }
+        let first = (lo / step).floor() as usize + 1;
+        for i in first..=EDGE_STEPS {
+            if bracketed {
+                break;
+            }
             let r = step * i as f64;
             match self.probe(c + e * r) {
                 Some((d, Some(s))) => (lo, lo_s, f_lo) = (r, s, d),
