@@ -163,10 +163,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="fewer repetitions")
     ap.add_argument("--reps", type=int, default=None)
+    ap.add_argument("--per-call", action="store_true", help="only the per-call overhead rows")
     args = ap.parse_args(argv)
     reps = args.reps or (3 if args.quick else 9)
     rng = np.random.default_rng(2026)
     cases = np.column_stack([rng.uniform(0.02, 1.5, 64), rng.uniform(0.05, 1.5, 64)])
+    if args.per_call:
+        per_call_rows(cases, reps)
+        return 0
 
     problems = [("P1 2 point contacts", [planar_set(t, m, 1) for t, m in cases])]
     for n in (8, 32, 128):
@@ -239,7 +243,42 @@ def main(argv: Sequence[str] | None = None) -> int:
         "\nkernel = one Python call per set (incl. validation); batch = force_closure_batch "
         "per set; ×qhull, ×highs and ε × use the batch time."
     )
+    per_call_rows(cases, reps)
     return 0
+
+
+def per_call_rows(cases: np.ndarray, reps: int) -> None:
+    """Per-call cost of one Python call on a (128, 3) set (P2, N = 32) against the batch API's
+    per-set time measured in the same run (issue 9: within 0.5 µs)."""
+    sets = [planar_set(t, m, 32) for t, m in cases]
+    batch = np.stack(sets)
+    assert batch.shape[1:] == (128, 3)
+    print(f"\nper-call overhead on a (128, 3) set (P2 N=32), median of {reps} repetitions")
+    head = f"{'call':<26}{'per call':>10}{'batch/set':>11}{'overhead':>10}{'ratio':>8}"
+    print(head)
+    print("-" * len(head))
+    for name, one, many in (
+        ("force_closure", sg.force_closure, sg.force_closure_batch),
+        ("epsilon_quality", sg.epsilon_quality, sg.epsilon_quality_batch),
+    ):
+        timers = {"one": per_set(one, sets, 200)}
+
+        def run(f: Callable[[np.ndarray], object] = many, k: int = 200) -> None:
+            for _ in range(k):
+                f(batch)
+
+        timers["many"] = (run, 200 * len(batch))
+        samples: dict[str, list[float]] = {k: [] for k in timers}
+        for _ in range(reps):
+            for key, (fn, n_calls) in timers.items():
+                samples[key].append(median_time(fn, n_calls, 1))
+        t_one, t_many = (float(np.median(samples[k])) for k in ("one", "many"))
+        us = 1e6
+        print(
+            f"{name + ' (128x3)':<26}{t_one * us:>10.3f}{t_many * us:>11.3f}"
+            f"{(t_one - t_many) * us:>10.3f}{t_one / t_many:>8.2f}"
+        )
+    print("overhead = per call − batch per set (µs); ratio = per call / batch per set")
 
 
 if __name__ == "__main__":
