@@ -15,40 +15,30 @@ flat (rank-deficient) sets and one-sided sets are never in force closure.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array, finite, scalar
+from softgrasp_rs._validate import as_float_array, scalar
 
 FC_TOL: float = _core.closure_tolerance()
 """Tolerance of the rigorous test on the closure margin (unit-free), see the module docs."""
 
-WRENCH_DIMS = (3, 6)
+_F64 = np.dtype(np.float64)
 
 
-def _wrench_set(value: ArrayLike, *, batched: bool) -> NDArray[np.float64]:
-    """Validate one wrench set (M, d) or a batch (B, M, d); d in (3, 6), M >= 1.
+def _wrench_set(value: ArrayLike) -> NDArray[np.float64]:
+    """``value`` as a float64 array (TypeError naming ``wrenches`` if it is not numeric).
 
-    NaN and infinity are rejected by the kernel (ValueError naming the row), in the same pass
-    that reads the data.
+    Only coercion: the kernel checks the shape ((M, d) or (B, M, d), d in (3, 6), M >= 1)
+    and the values (NaN and infinity, a ValueError naming the row), in the pass that reads
+    the data. A float64 ndarray is handed on as it is (the per-call fast path).
     """
-    arr = as_float_array("wrenches", value)
-    ndim = 3 if batched else 2
-    shape = "(B, M, 3) or (B, M, 6)" if batched else "(M, 3) or (M, 6)"
-    if arr.ndim != ndim:
-        raise ValueError(f"wrenches must have shape {shape}, got an array of shape {arr.shape}")
-    if arr.shape[-1] not in WRENCH_DIMS:
-        raise ValueError(
-            f"wrenches must have shape {shape}: rows of 3 (planar f_x, f_y, τ) or 6 (spatial "
-            f"f, τ) entries, got {arr.shape[-1]}"
-        )
-    if arr.shape[-2] == 0:
-        raise ValueError("wrenches is an empty wrench set (M = 0): need at least one wrench")
-    return np.ascontiguousarray(arr)
+    if type(value) is np.ndarray and value.dtype is _F64:
+        return value
+    return as_float_array("wrenches", value)
 
 
 def force_closure(wrenches: ArrayLike) -> bool:
@@ -64,7 +54,7 @@ def force_closure(wrenches: ArrayLike) -> bool:
     Raises:
         ValueError: wrong shape, empty set, NaN or infinity. TypeError: non-numeric data.
     """
-    return bool(_core.force_closure(_wrench_set(wrenches, batched=False)))
+    return bool(_core.force_closure(_wrench_set(wrenches)))
 
 
 def epsilon_quality(wrenches: ArrayLike) -> float:
@@ -74,7 +64,7 @@ def epsilon_quality(wrenches: ArrayLike) -> float:
     wrench), in the wrenches' own units; 0.0 when :func:`force_closure` is False (and when
     ε is below that resolution, e.g. when a single tiny wrench is essential).
     """
-    return float(_core.epsilon_quality(_wrench_set(wrenches, batched=False)))
+    return float(_core.epsilon_quality(_wrench_set(wrenches)))
 
 
 def closure_margin(wrenches: ArrayLike) -> float:
@@ -82,7 +72,7 @@ def closure_margin(wrenches: ArrayLike) -> float:
 
     ``force_closure(w)`` is ``closure_margin(w) > FC_TOL`` (up to about 1e-13).
     """
-    return float(_core.closure_margin(_wrench_set(wrenches, batched=False)))
+    return float(_core.closure_margin(_wrench_set(wrenches)))
 
 
 def force_closure_batch(wrenches: ArrayLike) -> NDArray[np.bool_]:
@@ -90,21 +80,21 @@ def force_closure_batch(wrenches: ArrayLike) -> NDArray[np.bool_]:
 
     Runs in parallel in the kernel (same answers for any thread count).
     """
-    return _core.force_closure_batch(_wrench_set(wrenches, batched=True))
+    return _core.force_closure_batch(_wrench_set(wrenches))
 
 
 def epsilon_quality_batch(wrenches: ArrayLike) -> NDArray[np.float64]:
     """:func:`epsilon_quality` of each of B wrench sets of equal size, shape (B, M, d)."""
-    return _core.epsilon_quality_batch(_wrench_set(wrenches, batched=True))
+    return _core.epsilon_quality_batch(_wrench_set(wrenches))
 
 
 def closure_margin_batch(wrenches: ArrayLike) -> NDArray[np.float64]:
     """:func:`closure_margin` of each of B wrench sets of equal size, shape (B, M, d)."""
-    return _core.closure_margin_batch(_wrench_set(wrenches, batched=True))
+    return _core.closure_margin_batch(_wrench_set(wrenches))
 
 
 def _point(name: str, value: ArrayLike | Sequence[float]) -> tuple[float, float]:
-    arr = finite(name, as_float_array(name, value))
+    arr = as_float_array(name, value)
     if arr.shape != (2,):
         raise ValueError(f"{name} must be a 2-D point or vector (x, y), got shape {arr.shape}")
     return float(arr[0]), float(arr[1])
@@ -119,19 +109,13 @@ def nguyen_two_contacts(
     lies strictly inside both friction cones (half-angle ``atan μ``).
 
     Args:
-        p1, p2: contact points (x, y), any length unit.
+        p1, p2: contact points (x, y), any length unit; distinct.
         n1, n2: inward surface normals at the contacts (need not be unit length, not zero).
         mu: coefficient of static friction, >= 0.
+
+    Raises:
+        ValueError: non-finite input, a zero normal, ``mu < 0`` or ``p1 == p2`` (checked by
+            the kernel). TypeError: non-numeric input.
     """
     a1, b1, a2, b2 = (_point(k, v) for k, v in (("p1", p1), ("n1", n1), ("p2", p2), ("n2", n2)))
-    mu_f = scalar("mu", mu)
-    if not math.isfinite(mu_f):
-        raise ValueError(f"mu must be finite, got {mu_f}")
-    if mu_f < 0:
-        raise ValueError(f"mu must be >= 0, got {mu_f}")
-    for name, n in (("n1", b1), ("n2", b2)):
-        if n == (0.0, 0.0):
-            raise ValueError(f"{name} must be a non-zero normal vector")
-    if a1 == a2:
-        raise ValueError("p1 and p2 must be distinct contact points")
-    return bool(_core.nguyen_two_contacts(a1, b1, a2, b2, mu_f))
+    return bool(_core.nguyen_two_contacts(a1, b1, a2, b2, scalar("mu", mu)))

@@ -14,6 +14,15 @@ pub enum Error {
         /// What was wrong and what is allowed.
         message: String,
     },
+    /// An argument is outside its allowed domain, with a message that reads on its own and
+    /// starts with (or names) the argument: `"mu must be >= 0, got -1"`.
+    #[error("{message}")]
+    Argument {
+        /// Name of the offending argument, as the user spells it.
+        name: &'static str,
+        /// The whole message: the argument, what was wrong and what is allowed.
+        message: String,
+    },
     /// The geometry of the request is impossible (e.g. an indentation deeper than the fingertip).
     #[error("geometry error: {0}")]
     Geometry(String),
@@ -34,6 +43,40 @@ impl Error {
         Self::InvalidInput {
             name,
             message: message.into(),
+        }
+    }
+
+    /// Shorthand for [`Error::Argument`]: `message` is shown as it is.
+    pub fn argument(name: &'static str, message: impl Into<String>) -> Self {
+        Self::Argument {
+            name,
+            message: message.into(),
+        }
+    }
+
+    /// The name of the offending argument, if the error is about one.
+    pub fn argument_name(&self) -> Option<&'static str> {
+        match self {
+            Self::InvalidInput { name, .. } | Self::Argument { name, .. } => Some(name),
+            _ => None,
+        }
+    }
+}
+
+/// A shape as Python prints a tuple: `(3,)`, `(2, 4, 3)`, `()`.
+///
+/// # Example
+/// ```
+/// use softgrasp_core::error::py_shape;
+/// assert_eq!(py_shape(&[3]), "(3,)");
+/// assert_eq!(py_shape(&[2, 4, 3]), "(2, 4, 3)");
+/// ```
+pub fn py_shape(shape: &[usize]) -> String {
+    match shape {
+        [one] => format!("({one},)"),
+        _ => {
+            let parts: Vec<String> = shape.iter().map(usize::to_string).collect();
+            format!("({})", parts.join(", "))
         }
     }
 }

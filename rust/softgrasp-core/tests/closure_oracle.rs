@@ -75,7 +75,7 @@ proptest! {
         let w = two_contact_wrenches([p1, p2], [n1, n2], mu);
         let m = brute_depth(&directions(&w)).unwrap_or(f64::NEG_INFINITY);
         prop_assume!((m - FC_TOL).abs() > 1e-8);
-        let ng = softgrasp_core::closure::nguyen_two_contacts_xy(p1, n1, p2, n2, mu);
+        let ng = softgrasp_core::closure::nguyen_two_contacts_xy(p1, n1, p2, n2, mu).unwrap();
         prop_assert_eq!(ng, force_closure_planar(&w));
         prop_assert_eq!(ng, m > FC_TOL);
     }
@@ -127,7 +127,7 @@ fn planar_two_point_contacts_agree_with_nguyen() {
             }
             let p1 = nalgebra::Vector2::new(-r * a.cos(), r * a.sin());
             let p2 = nalgebra::Vector2::new(r * a.cos(), r * a.sin());
-            let ng = softgrasp_core::nguyen_two_contacts(p1, -p1 / r, p2, -p2 / r, mu);
+            let ng = softgrasp_core::nguyen_two_contacts(p1, -p1 / r, p2, -p2 / r, mu).unwrap();
             if (a - mu.atan()).abs() > 1e-6 {
                 assert_eq!(force_closure_planar(&w), ng, "a = {a}, mu = {mu}");
                 assert_eq!(ng, a < mu.atan());

@@ -1,60 +1,91 @@
 //! Bindings of `softgrasp_core::closure`: the rigorous force-closure test, Ferrari–Canny ε,
-//! the closure margin and Nguyen's two-contact test. The GIL is released during the work.
+//! the closure margin and Nguyen's two-contact test. Shapes and values are checked by the
+//! core (one place, the messages users see); large sets release the GIL during the work.
 
-use numpy::{IntoPyArray, PyArray1, PyReadonlyArray2, PyReadonlyArray3, PyUntypedArrayMethods};
-use pyo3::exceptions::PyValueError;
+use numpy::{IntoPyArray, PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use softgrasp_core::closure::{ClosureQuery, closure_query, closure_query_batch};
+use softgrasp_core::closure::{
+    ClosureQuery, check_wrench_shape, closure_query, closure_query_batch,
+};
 
 use crate::errors::to_py_err;
 
-fn one(py: Python<'_>, w: &PyReadonlyArray2<'_, f64>, q: ClosureQuery) -> PyResult<f64> {
-    let dim = w.shape()[1];
-    let flat = w
-        .as_slice()
-        .map_err(|_| PyValueError::new_err("wrenches must be a C-contiguous float64 array"))?;
-    py.detach(|| closure_query(flat, dim, q)).map_err(to_py_err)
+/// Sets with at most this many values are evaluated without releasing the GIL: releasing and
+/// re-acquiring it costs about as much as the whole test of a small set.
+const DETACH_MIN_VALUES: usize = 4096;
+
+/// Runs `f` on the wrench array `ob` (any float64 ndarray; the core checks its shape) as one
+/// flat row-major slice: borrowed if C-contiguous, else copied.
+fn with_wrenches<R>(
+    py: Python<'_>,
+    ob: &Bound<'_, PyAny>,
+    batched: bool,
+    f: impl FnOnce(&[f64], usize, usize) -> softgrasp_core::Result<R> + Send,
+) -> PyResult<R>
+where
+    R: Send,
+{
+    let arr = ob.cast::<PyArrayDyn<f64>>().map_err(|_| {
+        PyTypeError::new_err("wrenches must be a float64 NumPy array (use the softgrasp_rs API)")
+    })?;
+    let (rows, dim) = check_wrench_shape(arr.shape(), batched).map_err(to_py_err)?;
+    let ro = arr.try_readonly()?;
+    let copied;
+    // `as_slice` also accepts Fortran order, whose flat order is not the rows'.
+    let flat = match ro.as_slice() {
+        Ok(s) if arr.is_c_contiguous() => s,
+        _ => {
+            copied = ro.as_array().iter().copied().collect::<Vec<f64>>();
+            &copied[..]
+        }
+    };
+    if flat.len() > DETACH_MIN_VALUES {
+        py.detach(|| f(flat, rows, dim)).map_err(to_py_err)
+    } else {
+        f(flat, rows, dim).map_err(to_py_err)
+    }
 }
 
-fn batch(py: Python<'_>, w: &PyReadonlyArray3<'_, f64>, q: ClosureQuery) -> PyResult<Vec<f64>> {
-    let [b, m, dim] = [w.shape()[0], w.shape()[1], w.shape()[2]];
-    let flat = w
-        .as_slice()
-        .map_err(|_| PyValueError::new_err("wrenches must be a C-contiguous float64 array"))?;
-    let mut out = vec![0.0; b];
-    if b == 0 {
-        return Ok(out);
-    }
-    py.detach(|| closure_query_batch(flat, m, dim, q, &mut out))
-        .map_err(to_py_err)?;
-    Ok(out)
+fn one(py: Python<'_>, w: &Bound<'_, PyAny>, q: ClosureQuery) -> PyResult<f64> {
+    with_wrenches(py, w, false, |flat, _, dim| closure_query(flat, dim, q))
+}
+
+fn batch(py: Python<'_>, w: &Bound<'_, PyAny>, q: ClosureQuery) -> PyResult<Vec<f64>> {
+    with_wrenches(py, w, true, |flat, rows, dim| {
+        let mut out = vec![0.0; flat.len() / (rows * dim)];
+        if !out.is_empty() {
+            closure_query_batch(flat, rows, dim, q, &mut out)?;
+        }
+        Ok(out)
+    })
 }
 
 /// Rigorous force-closure test of one wrench set, shape (M, 3) or (M, 6).
 #[pyfunction]
-pub fn force_closure(py: Python<'_>, wrenches: PyReadonlyArray2<'_, f64>) -> PyResult<bool> {
-    Ok(one(py, &wrenches, ClosureQuery::ForceClosure)? != 0.0)
+pub fn force_closure(py: Python<'_>, wrenches: &Bound<'_, PyAny>) -> PyResult<bool> {
+    Ok(one(py, wrenches, ClosureQuery::ForceClosure)? != 0.0)
 }
 
 /// Ferrari–Canny ε of one wrench set (0 when not in force closure).
 #[pyfunction]
-pub fn epsilon_quality(py: Python<'_>, wrenches: PyReadonlyArray2<'_, f64>) -> PyResult<f64> {
-    one(py, &wrenches, ClosureQuery::Epsilon)
+pub fn epsilon_quality(py: Python<'_>, wrenches: &Bound<'_, PyAny>) -> PyResult<f64> {
+    one(py, wrenches, ClosureQuery::Epsilon)
 }
 
 /// Scale-free closure margin of one wrench set (force closure iff margin > FC_TOL).
 #[pyfunction]
-pub fn closure_margin(py: Python<'_>, wrenches: PyReadonlyArray2<'_, f64>) -> PyResult<f64> {
-    one(py, &wrenches, ClosureQuery::Margin)
+pub fn closure_margin(py: Python<'_>, wrenches: &Bound<'_, PyAny>) -> PyResult<f64> {
+    one(py, wrenches, ClosureQuery::Margin)
 }
 
 /// Force closure of each of B wrench sets, shape (B, M, 3) or (B, M, 6).
 #[pyfunction]
 pub fn force_closure_batch<'py>(
     py: Python<'py>,
-    wrenches: PyReadonlyArray3<'py, f64>,
+    wrenches: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<bool>>> {
-    let v = batch(py, &wrenches, ClosureQuery::ForceClosure)?;
+    let v = batch(py, wrenches, ClosureQuery::ForceClosure)?;
     Ok(v.into_iter()
         .map(|x| x != 0.0)
         .collect::<Vec<bool>>()
@@ -65,18 +96,18 @@ pub fn force_closure_batch<'py>(
 #[pyfunction]
 pub fn epsilon_quality_batch<'py>(
     py: Python<'py>,
-    wrenches: PyReadonlyArray3<'py, f64>,
+    wrenches: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    Ok(batch(py, &wrenches, ClosureQuery::Epsilon)?.into_pyarray(py))
+    Ok(batch(py, wrenches, ClosureQuery::Epsilon)?.into_pyarray(py))
 }
 
 /// Closure margin of each of B wrench sets.
 #[pyfunction]
 pub fn closure_margin_batch<'py>(
     py: Python<'py>,
-    wrenches: PyReadonlyArray3<'py, f64>,
+    wrenches: &Bound<'py, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    Ok(batch(py, &wrenches, ClosureQuery::Margin)?.into_pyarray(py))
+    Ok(batch(py, wrenches, ClosureQuery::Margin)?.into_pyarray(py))
 }
 
 /// The tolerance `FC_TOL` of the rigorous test (see the core crate's docs).
@@ -85,25 +116,10 @@ pub fn closure_tolerance() -> f64 {
     softgrasp_core::FC_TOL
 }
 
-/// Checks one (x, y) argument of [`nguyen_two_contacts`]: finite, and non-zero for a normal.
-fn check_xy(name: &str, v: [f64; 2], normal: bool) -> PyResult<()> {
-    if !(v[0].is_finite() && v[1].is_finite()) {
-        return Err(PyValueError::new_err(format!(
-            "{name} must be finite, got ({}, {})",
-            v[0], v[1]
-        )));
-    }
-    if normal && v == [0.0, 0.0] {
-        return Err(PyValueError::new_err(format!(
-            "{name} must be a non-zero normal vector"
-        )));
-    }
-    Ok(())
-}
-
 /// Nguyen's planar two-contact test: points and inward normals as (x, y) pairs, μ ≥ 0.
 ///
-/// Raises ValueError for non-finite input, a zero normal, μ < 0 or equal points.
+/// Raises ValueError (from the core) for non-finite input, a zero normal, μ < 0 or equal
+/// points.
 #[pyfunction]
 pub fn nguyen_two_contacts(
     p1: [f64; 2],
@@ -112,17 +128,5 @@ pub fn nguyen_two_contacts(
     n2: [f64; 2],
     mu: f64,
 ) -> PyResult<bool> {
-    check_xy("p1", p1, false)?;
-    check_xy("n1", n1, true)?;
-    check_xy("p2", p2, false)?;
-    check_xy("n2", n2, true)?;
-    softgrasp_core::error::check_non_negative("mu", mu).map_err(to_py_err)?;
-    if p1 == p2 {
-        return Err(PyValueError::new_err(
-            "p1 and p2 must be distinct contact points",
-        ));
-    }
-    Ok(softgrasp_core::closure::nguyen_two_contacts_xy(
-        p1, n1, p2, n2, mu,
-    ))
+    softgrasp_core::closure::nguyen_two_contacts_xy(p1, n1, p2, n2, mu).map_err(to_py_err)
 }

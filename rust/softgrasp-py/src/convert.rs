@@ -46,8 +46,12 @@ pub fn as_slice<'a, D: Dimension>(
     name: &str,
     a: &'a PyReadonlyArray<'_, f64, D>,
 ) -> PyResult<&'a [f64]> {
-    a.as_slice()
-        .map_err(|_| PyValueError::new_err(format!("{name} must be a C-contiguous float64 array")))
+    // numpy's `as_slice` also accepts Fortran order, whose flat order is not row-major.
+    let err = || PyValueError::new_err(format!("{name} must be a C-contiguous float64 array"));
+    if !a.is_c_contiguous() {
+        return Err(err());
+    }
+    a.as_slice().map_err(|_| err())
 }
 
 /// Borrows an `(n, dim)` C-contiguous float64 array as a flat row-major slice.

@@ -42,7 +42,9 @@ fn too_large_type(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
 /// Maps a core error to the Python exception a user expects.
 pub fn to_py_err(e: Error) -> PyErr {
     match e {
-        Error::InvalidInput { .. } | Error::Geometry(_) => PyValueError::new_err(e.to_string()),
+        Error::InvalidInput { .. } | Error::Argument { .. } | Error::Geometry(_) => {
+            PyValueError::new_err(e.to_string())
+        }
         Error::TooLarge(_) => Python::attach(|py| match too_large_type(py) {
             Ok(ty) => PyErr::from_type(ty.clone(), e.to_string()),
             Err(err) => err,

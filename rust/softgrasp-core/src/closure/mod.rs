@@ -17,7 +17,8 @@ mod rigorous;
 
 pub use nguyen::{nguyen_two_contacts, nguyen_two_contacts_xy};
 pub use rigorous::{
-    ClosureQuery, FC_TOL, MIN_MARGIN, check_wrench_array, closure_margin_planar,
-    closure_margin_spatial, closure_query, closure_query_batch, epsilon_planar, epsilon_spatial,
-    force_closure_planar, force_closure_planar_with_margin, force_closure_spatial,
+    ClosureQuery, FC_TOL, MIN_MARGIN, check_wrench_array, check_wrench_shape,
+    closure_margin_planar, closure_margin_spatial, closure_query, closure_query_batch,
+    epsilon_planar, epsilon_spatial, force_closure_planar, force_closure_planar_with_margin,
+    force_closure_spatial,
 };

@@ -2,6 +2,8 @@
 
 use nalgebra::Vector2;
 
+use crate::error::{Error, Result, fmt_num};
+
 /// Nguyen's planar two-finger force-closure condition for hard point contacts with friction.
 ///
 /// The grasp is in force closure iff the segment joining the contacts lies strictly inside both
@@ -18,8 +20,9 @@ use nalgebra::Vector2;
 /// and is included; it cannot occur with inward normals on a convex object.
 ///
 /// # Returns
-/// `true` iff both strict angle conditions hold (squeezing or expanding). Coincident points, zero normals, `μ ≤ 0`
-/// (a frictionless pair can never be in planar force closure) and non-finite inputs give `false`.
+/// `Ok(true)` iff both strict angle conditions hold (squeezing or expanding); `Ok(false)` for
+/// `μ = 0` (a frictionless pair is never in planar force closure). An [`Error::Argument`]
+/// naming the argument for a non-finite input, a zero normal, `μ < 0` or coincident points.
 ///
 /// # Example
 /// ```
@@ -27,8 +30,9 @@ use nalgebra::Vector2;
 /// use softgrasp_core::nguyen_two_contacts;
 /// let (p1, n1) = (Vector2::new(-1.0, 0.2), Vector2::new(1.0, 0.0));
 /// let (p2, n2) = (Vector2::new(1.0, 0.0), Vector2::new(-1.0, 0.0));
-/// assert!(nguyen_two_contacts(p1, n1, p2, n2, 0.2));   // angle atan(0.1) < atan(0.2)
-/// assert!(!nguyen_two_contacts(p1, n1, p2, n2, 0.05));
+/// assert!(nguyen_two_contacts(p1, n1, p2, n2, 0.2).unwrap()); // atan(0.1) < atan(0.2)
+/// assert!(!nguyen_two_contacts(p1, n1, p2, n2, 0.05).unwrap());
+/// assert!(nguyen_two_contacts(p1, n1, p1, n2, 0.2).is_err()); // coincident points
 /// ```
 pub fn nguyen_two_contacts(
     p1: Vector2<f64>,
@@ -36,7 +40,8 @@ pub fn nguyen_two_contacts(
     p2: Vector2<f64>,
     n2: Vector2<f64>,
     mu: f64,
-) -> bool {
+) -> Result<bool> {
+    check_nguyen_args(p1, n1, p2, n2, mu)?;
     let d = p2 - p1;
     // Strictly inside the cone around n: the angle φ to n has tan φ < μ, i.e.
     // |n × d| < μ (n · d) with n · d > 0 (no trigonometry, exact on the boundary).
@@ -45,12 +50,57 @@ pub fn nguyen_two_contacts(
         let across = (n.x * d.y - n.y * d.x).abs();
         along > 0.0 && across < mu * along
     };
-    let ok = [p1.x, p1.y, p2.x, p2.y, n1.x, n1.y, n2.x, n2.y, mu]
-        .iter()
-        .all(|v| v.is_finite());
     let squeeze = inside(n1, d) && inside(n2, -d);
     let expand = inside(n1, -d) && inside(n2, d);
-    ok && mu > 0.0 && (squeeze || expand)
+    Ok(mu > 0.0 && (squeeze || expand))
+}
+
+/// The argument checks of [`nguyen_two_contacts`], with the messages the user sees.
+fn check_nguyen_args(
+    p1: Vector2<f64>,
+    n1: Vector2<f64>,
+    p2: Vector2<f64>,
+    n2: Vector2<f64>,
+    mu: f64,
+) -> Result<()> {
+    for (name, v, normal) in [
+        ("p1", p1, false),
+        ("n1", n1, true),
+        ("p2", p2, false),
+        ("n2", n2, true),
+    ] {
+        if !(v.x.is_finite() && v.y.is_finite()) {
+            return Err(Error::argument(
+                name,
+                format!("{name} must be finite, got ({}, {})", v.x, v.y),
+            ));
+        }
+        if normal && v == Vector2::zeros() {
+            return Err(Error::argument(
+                name,
+                format!("{name} must be a non-zero normal vector"),
+            ));
+        }
+    }
+    if !mu.is_finite() {
+        return Err(Error::argument(
+            "mu",
+            format!("mu must be finite, got {}", fmt_num(mu)),
+        ));
+    }
+    if mu < 0.0 {
+        return Err(Error::argument(
+            "mu",
+            format!("mu must be >= 0, got {}", fmt_num(mu)),
+        ));
+    }
+    if p1 == p2 {
+        return Err(Error::argument(
+            "p1",
+            "p1 and p2 must be distinct contact points",
+        ));
+    }
+    Ok(())
 }
 
 /// [`nguyen_two_contacts`] on plain `[x, y]` arrays (for callers without nalgebra).
@@ -60,7 +110,7 @@ pub fn nguyen_two_contacts_xy(
     p2: [f64; 2],
     n2: [f64; 2],
     mu: f64,
-) -> bool {
+) -> Result<bool> {
     let v = |a: [f64; 2]| Vector2::new(a[0], a[1]);
     nguyen_two_contacts(v(p1), v(n1), v(p2), v(n2), mu)
 }
@@ -69,12 +119,16 @@ pub fn nguyen_two_contacts_xy(
 mod tests {
     use super::*;
 
+    fn ok(p1: Vector2<f64>, n1: Vector2<f64>, p2: Vector2<f64>, n2: Vector2<f64>, mu: f64) -> bool {
+        nguyen_two_contacts(p1, n1, p2, n2, mu).unwrap()
+    }
+
     #[test]
     fn antipodal_pair_needs_any_friction() {
         let (p1, n1) = (Vector2::new(-1.0, 0.0), Vector2::new(1.0, 0.0));
         let (p2, n2) = (Vector2::new(1.0, 0.0), Vector2::new(-1.0, 0.0));
-        assert!(nguyen_two_contacts(p1, n1, p2, n2, 1e-6));
-        assert!(!nguyen_two_contacts(p1, n1, p2, n2, 0.0));
+        assert!(ok(p1, n1, p2, n2, 1e-6));
+        assert!(!ok(p1, n1, p2, n2, 0.0));
     }
 
     #[test]
@@ -84,20 +138,8 @@ mod tests {
         let p1 = Vector2::new(-a.cos(), a.sin());
         let p2 = Vector2::new(a.cos(), a.sin());
         let (n1, n2) = (-p1, -p2);
-        assert!(!nguyen_two_contacts(
-            p1,
-            n1,
-            p2,
-            n2,
-            0.5_f64.tan() * (1.0 - 1e-12)
-        ));
-        assert!(nguyen_two_contacts(
-            p1,
-            n1,
-            p2,
-            n2,
-            0.5_f64.tan() * (1.0 + 1e-12)
-        ));
+        assert!(!ok(p1, n1, p2, n2, 0.5_f64.tan() * (1.0 - 1e-12)));
+        assert!(ok(p1, n1, p2, n2, 0.5_f64.tan() * (1.0 + 1e-12)));
     }
 
     #[test]
@@ -105,16 +147,32 @@ mod tests {
         // Figure 8 (ii).
         let (p1, n1) = (Vector2::new(0.0, 0.0), Vector2::new(1.0, 0.0));
         let (p2, n2) = (Vector2::new(1.0, 0.1), Vector2::new(-1.0, 1.0));
-        assert!(!nguyen_two_contacts(p1, n1, p2, n2, 0.3));
+        assert!(!ok(p1, n1, p2, n2, 0.3));
     }
 
     #[test]
-    fn bad_input_is_never_force_closure() {
+    fn bad_input_is_an_error_naming_the_argument() {
         let (p1, n1) = (Vector2::new(-1.0, 0.0), Vector2::new(1.0, 0.0));
         let (p2, n2) = (Vector2::new(1.0, 0.0), Vector2::new(-1.0, 0.0));
-        assert!(!nguyen_two_contacts(p1, n1, p1, n2, 1.0));
-        assert!(!nguyen_two_contacts(p1, Vector2::zeros(), p2, n2, 1.0));
-        assert!(!nguyen_two_contacts(p1, n1, p2, n2, f64::NAN));
-        assert!(!nguyen_two_contacts(p1, n1, p2, n2, -1.0));
+        let msg = |r: Result<bool>| r.unwrap_err().to_string();
+        assert_eq!(
+            msg(nguyen_two_contacts(p1, n1, p1, n2, 1.0)),
+            "p1 and p2 must be distinct contact points"
+        );
+        assert_eq!(
+            msg(nguyen_two_contacts(p1, Vector2::zeros(), p2, n2, 1.0)),
+            "n1 must be a non-zero normal vector"
+        );
+        assert_eq!(
+            msg(nguyen_two_contacts(p1, n1, p2, n2, f64::NAN)),
+            "mu must be finite, got NaN"
+        );
+        assert_eq!(
+            msg(nguyen_two_contacts(p1, n1, p2, n2, -1.0)),
+            "mu must be >= 0, got -1"
+        );
+        let nan = Vector2::new(f64::NAN, 0.0);
+        assert!(msg(nguyen_two_contacts(p1, n1, nan, n2, 1.0)).starts_with("p2 must be finite"));
+        assert!(!ok(p1, n1, p2, n2, 0.0));
     }
 }

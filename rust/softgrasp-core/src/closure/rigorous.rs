@@ -578,33 +578,90 @@ pub enum ClosureQuery {
     Margin,
 }
 
+/// Checks the shape of a wrench array as the user passed it: one set `(M, 3)` / `(M, 6)`,
+/// or (`batched`) a batch `(B, M, 3)` / `(B, M, 6)`, with `M ≥ 1`.
+///
+/// # Returns
+/// `(M, d)`, or an [`Error::Argument`] naming `wrenches`, the shape expected and the one given.
+///
+/// # Example
+/// ```
+/// use softgrasp_core::closure::check_wrench_shape;
+/// assert_eq!(check_wrench_shape(&[8, 3], false).unwrap(), (8, 3));
+/// assert!(check_wrench_shape(&[8, 4], false).is_err());
+/// assert!(check_wrench_shape(&[2, 0, 6], true).is_err());
+/// ```
+pub fn check_wrench_shape(shape: &[usize], batched: bool) -> Result<(usize, usize)> {
+    let (ndim, want) = if batched {
+        (3, "(B, M, 3) or (B, M, 6)")
+    } else {
+        (2, "(M, 3) or (M, 6)")
+    };
+    if shape.len() != ndim {
+        return Err(Error::argument(
+            "wrenches",
+            format!(
+                "wrenches must have shape {want}, got an array of shape {}",
+                crate::error::py_shape(shape)
+            ),
+        ));
+    }
+    let (rows, dim) = (shape[ndim - 2], shape[ndim - 1]);
+    if dim != 3 && dim != 6 {
+        return Err(Error::argument(
+            "wrenches",
+            format!(
+                "wrenches must have shape {want}: rows of 3 (planar f_x, f_y, τ) or 6 (spatial \
+                 f, τ) entries, got {dim}"
+            ),
+        ));
+    }
+    if rows == 0 {
+        return Err(Error::argument(
+            "wrenches",
+            "wrenches is an empty wrench set (M = 0): need at least one wrench",
+        ));
+    }
+    Ok((rows, dim))
+}
+
 /// Checks a row-major wrench array of `len / dim` rows: `dim` is 3 or 6, at least one row,
 /// every entry finite.
 pub fn check_wrench_array(flat: &[f64], dim: usize) -> Result<()> {
     if dim != 3 && dim != 6 {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "wrenches",
-            format!("rows must have 3 (planar f_x, f_y, τ) or 6 (spatial f, τ) entries, got {dim}"),
+            format!(
+                "wrenches must have rows of 3 (planar f_x, f_y, τ) or 6 (spatial f, τ) \
+                 entries, got {dim}"
+            ),
         ));
     }
     if flat.is_empty() {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "wrenches",
-            "the wrench set is empty (need at least one row)",
+            "wrenches is an empty wrench set (M = 0): need at least one wrench",
         ));
     }
     if !flat.len().is_multiple_of(dim) {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "wrenches",
-            format!("length {} is not a multiple of {dim}", flat.len()),
+            format!(
+                "wrenches of {dim} entries per row: length {} is not a multiple of {dim}",
+                flat.len()
+            ),
         ));
     }
     // A branch-free fold (vectorises); the search runs only on failure.
     let all_finite = flat.iter().fold(true, |acc, v| acc & v.is_finite());
     if !all_finite && let Some(i) = flat.iter().position(|v| !v.is_finite()) {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "wrenches",
-            format!("must be finite, got {} in row {}", flat[i], i / dim),
+            format!(
+                "wrenches must be finite, got {} in row {}",
+                flat[i],
+                i / dim
+            ),
         ));
     }
     Ok(())
@@ -643,9 +700,9 @@ pub fn closure_query_batch(
     out: &mut [f64],
 ) -> Result<()> {
     if rows == 0 {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "wrenches",
-            "each wrench set is empty (need at least one row)",
+            "wrenches is an empty wrench set (M = 0): need at least one wrench",
         ));
     }
     // Shape first; finiteness is checked per set right before it is used (one pass over
@@ -656,10 +713,10 @@ pub fn closure_query_batch(
     check_wrench_array(&flat[..flat.len().min(dim)], dim)?;
     let per = rows * dim;
     if flat.len() != per * out.len() {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "wrenches",
             format!(
-                "expected {} sets of {rows}×{dim}, got {} values",
+                "wrenches: expected {} sets of {rows}×{dim}, got {} values",
                 out.len(),
                 flat.len()
             ),
@@ -695,10 +752,10 @@ pub fn closure_query_batch(
     if bad != usize::MAX {
         let set = &flat[bad * per..(bad + 1) * per];
         let i = set.iter().position(|v| !v.is_finite()).unwrap_or(0);
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "wrenches",
             format!(
-                "must be finite, got {} in set {bad}, row {}",
+                "wrenches must be finite, got {} in set {bad}, row {}",
                 set[i],
                 i / dim
             ),
