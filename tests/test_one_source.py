@@ -72,3 +72,86 @@ def test_nguyen_refuses_bad_input_in_the_kernel(args, message):
 def test_fc_tol_is_the_kernels():
     assert sg.FC_TOL == _core.closure_tolerance() == 1e-9
     assert not math.isnan(sg.FC_TOL)
+
+
+# --- sweeps: the kernel's rule is the only rule
+
+
+@pytest.mark.parametrize("model", ["centre", "bottom", "set_of_cones"])
+@pytest.mark.parametrize("n_points", [0, 1, 4097])
+def test_sweep_n_points_rule_is_one_rule(model, n_points):
+    # The core used to accept n_points = 1 where the Python layer asked for >= 2. One cone per
+    # finger would be the arc's centre only (the closed-form centre model), so a sweep needs
+    # both arc ends: 2 <= n_points <= 4096, for every model and through every entry point.
+    th, mu, s = np.array([0.1]), np.array([0.5]), np.array([0.1])
+    message = r"n_points must be in \[2, 4096\]"
+    with pytest.raises(ValueError, match=message):
+        _core.sweep_into(np.zeros((1, 1, 1), bool), th, mu, s, 3.0, model, n_points)
+    with pytest.raises(ValueError, match=message):
+        _core.theta_max_map_into(np.zeros((1, 1)), mu, s, 3.0, model, 1e-6, n_points)
+    with pytest.raises(ValueError, match=message):
+        sg.sweep(th, mu, s, 3.0, model, n_points)
+    with pytest.raises(ValueError, match=message):
+        sg.theta_max(mu, s, 3.0, model, n_points=n_points)
+
+
+def test_sweep_messages_come_from_the_kernel():
+    th, mu, s = np.array([0.1]), np.array([0.5]), np.array([0.1])
+    out = np.zeros((1, 1, 1), bool)
+    cases = [
+        ((out, np.array([0.3, 0.1]), mu, s), "theta axis must be strictly increasing"),
+        ((out, np.array([]), mu, s), "theta axis must not be empty"),
+        ((out, th, np.array([-0.5]), s), "mu must be >= 0, got min -0.5"),
+        ((out, th, mu, np.array([19.0])), r"arc_length must lie in \[0, 2\*pi\*R\]"),
+    ]
+    for args, message in cases:
+        with pytest.raises(ValueError, match=message):
+            _core.sweep_into(*args, 3.0, "bottom", 8)
+        with pytest.raises(ValueError, match=message):
+            sg.sweep(*args[1:], 3.0, "bottom")
+    with pytest.raises(ValueError, match=r"unknown model 'x'"):
+        _core.sweep_into(out, th, mu, s, 3.0, "x", 8)
+    with pytest.raises(TypeError, match="progress"):
+        _core.sweep_into(out, th, mu, s, 3.0, "bottom", 8, None, 3)
+    with pytest.raises(ValueError, match="max_bytes"):
+        _core.sweep_into(out, th, mu, s, 3.0, "bottom", 8, None, None, 2**70)
+    with pytest.raises(ValueError, match=r"out must be a C-contiguous bool array of shape"):
+        _core.sweep_into(np.zeros((1, 1, 1)), th, mu, s, 3.0, "bottom", 8)
+    with pytest.raises(ValueError, match=r"tol must be finite and > 0"):
+        _core.theta_max_map_into(np.zeros((1, 1)), mu, s, 3.0, "bottom", 0.0, 8)
+
+
+def test_grid_too_large_error_is_too_large_error():
+    from softgrasp_rs import errors
+    from softgrasp_rs.sweep import GridTooLargeError
+
+    assert GridTooLargeError is errors.TooLargeError is errors.GridTooLargeError
+    assert issubclass(errors.TooLargeError, (errors.SoftgraspError, ValueError, MemoryError))
+    with pytest.raises(errors.TooLargeError, match="max_bytes"):
+        _core.check_output_size([10**6, 10**6], 8, 1 << 30)
+
+
+def test_constants_are_the_kernels():
+    import sys
+
+    sweep = sys.modules["softgrasp_rs.sweep"]
+
+    assert sweep.MODELS == _core.SWEEP_MODELS == ("centre", "top", "bottom", "set_of_cones")
+    assert (sweep.MIN_N_POINTS, sweep.MAX_N_POINTS) == (2, 4096)
+    assert sweep.DEFAULT_N_POINTS == _core.SWEEP_DEFAULT_N_POINTS
+    assert sweep.SET_OF_CONES_MU_MAX == _core.SET_OF_CONES_MU_MAX == 1e8
+    assert sweep.DEFAULT_MAX_BYTES == _core.SWEEP_DEFAULT_MAX_BYTES == 4 << 30
+    assert _core.MAX_PATCH_SAMPLES == 1 << 20
+
+
+def test_no_import_cycle_between_sweep_and_distributed():
+    import ast
+    import pathlib
+
+    import softgrasp_rs.distributed as dist
+
+    tree = ast.parse(pathlib.Path(dist.__file__).read_text())
+    imported = {
+        node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.module
+    }
+    assert "softgrasp_rs.sweep" not in imported

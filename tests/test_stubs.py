@@ -167,6 +167,13 @@ SAMPLES = {
             np.zeros((2, 1, 1), bool), f64(0.1, 0.2), f64(0.5), f64(0.1), 3.0, "set_of_cones", 4
         )
     ],
+    "sweep_check": [
+        lambda: _core.sweep_check(f64(0.1, 0.2), f64(0.5), f64(0.1), 3.0, "set_of_cones", 4)
+    ],
+    "theta_max_map_check": [
+        lambda: _core.theta_max_map_check(f64(0.5), f64(0.1), 3.0, "set_of_cones", 1e-3, 4)
+    ],
+    "check_output_size": [lambda: _core.check_output_size([2, 3], 8, 1 << 20)],
     "theta_max_map_into": [
         lambda: _core.theta_max_map_into(
             np.zeros((1, 1)), f64(0.5), f64(0.1), 3.0, "set_of_cones", 1e-3, 4

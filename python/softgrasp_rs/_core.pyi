@@ -7,6 +7,19 @@ import numpy as np
 from numpy.typing import NDArray
 
 __version__: str
+FC_TOL: float
+MAX_PATCH_SAMPLES: int
+PATCH_PROFILES: tuple[str, ...]
+CONTACT_MODELS: tuple[str, ...]
+CLOSED_FORM_MODELS: tuple[str, ...]
+FORCE_MODELS: tuple[str, ...]
+SWEEP_MODELS: tuple[str, ...]
+SWEEP_DEFAULT_N_POINTS: int
+SWEEP_MIN_N_POINTS: int
+SWEEP_MAX_N_POINTS: int
+SWEEP_DEFAULT_TOL: float
+SWEEP_DEFAULT_MAX_BYTES: int
+SET_OF_CONES_MU_MAX: float
 
 def theta_max_closed_form(
     mu: NDArray[np.float64],
@@ -15,6 +28,18 @@ def theta_max_closed_form(
     model: str,
     asymmetric: bool = False,
 ) -> NDArray[np.float64]: ...
+def sweep_check(
+    theta: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    n_points: int,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+    max_bytes: int | None = None,
+    out: NDArray[np.bool_] | None = None,
+) -> None: ...
 def sweep_into(
     out: NDArray[np.bool_],
     theta: NDArray[np.float64],
@@ -25,7 +50,18 @@ def sweep_into(
     n_points: int,
     n_threads: int | None = None,
     progress: Callable[[int, int], object] | None = None,
-    max_bytes: int = ...,
+    max_bytes: int | None = None,
+) -> None: ...
+def theta_max_map_check(
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    tol: float,
+    n_points: int,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+    max_bytes: int | None = None,
 ) -> None: ...
 def theta_max_map_into(
     out: NDArray[np.float64],
@@ -37,8 +73,9 @@ def theta_max_map_into(
     n_points: int,
     n_threads: int | None = None,
     progress: Callable[[int, int], object] | None = None,
-    max_bytes: int = ...,
+    max_bytes: int | None = None,
 ) -> None: ...
+def check_output_size(shape: list[int], bytes_per_cell: int, max_bytes: int) -> int: ...
 def min_normal_force_array(
     weight: NDArray[np.float64],
     mu: NDArray[np.float64],

@@ -1,8 +1,9 @@
 """Sweeps in blocks: on a Dask distributed cluster, and/or written block by block to Zarr.
 
 A sweep's output ``(len θ, len μ, len s)`` is cut along θ into blocks (a θ_max map along μ);
-each block is an ordinary kernel call on a sub-grid. Every cell is a pure function of its
-axis values, so the gathered result equals the single-machine one bit for bit.
+each block is an ordinary kernel call on a sub-grid (this module calls the kernel directly;
+:mod:`softgrasp_rs.sweep` imports it, never the other way round). Every cell is a pure
+function of its axis values, so the gathered result equals the single-machine one bit for bit.
 
 ``scheduler`` is a scheduler address (``"tcp://host:port"``, a client is opened and closed
 for the call) or a ``dask.distributed.Client``. Dask is the optional extra ``dask``; each task
@@ -19,12 +20,19 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from softgrasp_rs import _core
+
 __all__ = ["sweep_blocks", "sweep_distributed", "theta_max_distributed"]
 
 #: target cells of one block (4 Mi: 4 MiB of bools)
 BLOCK_CELLS = 1 << 22
 
 Progress = Callable[[int, int], object]
+
+
+def _aligned(axis: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A fresh aligned C-contiguous copy (arrays unpickled on a worker may be unaligned)."""
+    return np.array(axis, dtype=np.float64, order="C", copy=True)
 
 
 def _sweep_block(
@@ -36,10 +44,12 @@ def _sweep_block(
     n_points: int,
     n_threads: int | None,
 ) -> NDArray[np.bool_]:
-    """One block, run on a worker."""
-    from softgrasp_rs.sweep import sweep
-
-    return sweep(theta, mu, arc_length, radius, model, n_points, n_threads).force_closure
+    """One block, run on a worker (the arguments were checked by the caller, and are again by
+    the kernel)."""
+    theta, mu, arc_length = (_aligned(a) for a in (theta, mu, arc_length))
+    out = np.zeros((theta.size, mu.size, arc_length.size), dtype=np.bool_)
+    _core.sweep_into(out, theta, mu, arc_length, radius, model, n_points, n_threads)
+    return out
 
 
 def _theta_max_block(
@@ -51,9 +61,10 @@ def _theta_max_block(
     n_points: int,
     n_threads: int | None,
 ) -> NDArray[np.float64]:
-    from softgrasp_rs.sweep import theta_max
-
-    return theta_max(mu, arc_length, radius, model, tol, n_points, n_threads)
+    mu, arc_length = _aligned(mu), _aligned(arc_length)
+    out = np.full((mu.size, arc_length.size), np.nan)
+    _core.theta_max_map_into(out, mu, arc_length, radius, model, tol, n_points, n_threads)
+    return out
 
 
 @contextmanager
@@ -163,8 +174,6 @@ def sweep_blocks(
         finished[a:b] = True
 
     if scheduler is None:
-        from softgrasp_rs.sweep import sweep
-
         try:
             for a, b in _blocks(theta.size, per_block):
 
@@ -172,16 +181,8 @@ def sweep_blocks(
                     if progress is not None:
                         progress(a * row + done, total)
 
-                sweep(
-                    theta[a:b],
-                    mu,
-                    arc_length,
-                    radius,
-                    model,
-                    n_points,
-                    n_threads,
-                    sub,
-                    out=out[a:b],
+                _core.sweep_into(
+                    out[a:b], theta[a:b], mu, arc_length, radius, model, n_points, n_threads, sub
                 )
                 store(a, b, None)  # the kernel filled out[a:b] in place
         except KeyboardInterrupt:

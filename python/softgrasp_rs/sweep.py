@@ -22,7 +22,6 @@ With ``scheduler=`` the grid is split across a Dask cluster (:mod:`softgrasp_rs.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,6 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, scalar
+from softgrasp_rs.errors import GridTooLargeError, TooLargeError
 
 __all__ = [
     "DEFAULT_MAX_BYTES",
@@ -41,150 +41,51 @@ __all__ = [
     "MODELS",
     "GridTooLargeError",
     "SweepResult",
+    "TooLargeError",
+    "check_size",
     "load_sweep",
     "sweep",
     "theta_max",
 ]
 
-#: contact models understood by :func:`sweep` and :func:`theta_max`
-MODELS = ("centre", "top", "bottom", "set_of_cones")
+#: contact models understood by :func:`sweep` and :func:`theta_max` (the kernel's)
+MODELS: tuple[str, ...] = _core.SWEEP_MODELS
 #: closed-form models (eq. 19, 21, 22)
-CLOSED_FORMS = ("centre", "top", "bottom")
+CLOSED_FORMS = MODELS[:3]
 #: patch points per finger of the set-of-cones model (arc ends included)
-DEFAULT_N_POINTS = 8
+DEFAULT_N_POINTS: int = _core.SWEEP_DEFAULT_N_POINTS
+#: smallest patch size of a sweep: both arc ends (one point would be the centre model)
+MIN_N_POINTS: int = _core.SWEEP_MIN_N_POINTS
 #: largest patch size accepted
-MAX_N_POINTS = 4096
+MAX_N_POINTS: int = _core.SWEEP_MAX_N_POINTS
 #: largest μ of the set-of-cones model: its closure margin is ≈ 1/(√2 μ) at best (the cones
 #: are nearly half-planes), and θ_max is resolved to ≈ 16·μ·1e-15 rad at best
-SET_OF_CONES_MU_MAX = 1e8
+SET_OF_CONES_MU_MAX: float = _core.SET_OF_CONES_MU_MAX
 
 #: tolerance of bisected θ_max values, radians (≈ 6e-5 degrees)
-DEFAULT_TOL = 1e-6
+DEFAULT_TOL: float = _core.SWEEP_DEFAULT_TOL
 #: ceiling on the bytes of one output array (4 GiB)
-DEFAULT_MAX_BYTES = 4 << 30
+DEFAULT_MAX_BYTES: int = _core.SWEEP_DEFAULT_MAX_BYTES
 
 Progress = Callable[[int, int], object]
 
 
-class GridTooLargeError(ValueError, MemoryError):
-    """The requested output would exceed ``max_bytes``; raised before anything is allocated."""
-
-
-def _human(n: float) -> str:
-    for unit in ("B", "KiB", "MiB", "GiB", "TiB", "PiB"):
-        if n < 1024 or unit == "PiB":
-            return f"{n:.1f} {unit}"
-        n /= 1024
-    raise AssertionError  # pragma: no cover
-
-
 def check_size(shape: tuple[int, ...], bytes_per_cell: int, max_bytes: int) -> None:
-    """Raise :class:`GridTooLargeError` if an array of ``shape`` exceeds ``max_bytes``."""
-    n_bytes = math.prod(shape) * bytes_per_cell
-    if n_bytes > max_bytes:
-        raise GridTooLargeError(
-            f"an output of shape {shape} needs {_human(n_bytes)} ({n_bytes} bytes), above the "
-            f"limit of {_human(max_bytes)} (max_bytes); use coarser axes, split the grid or "
-            "raise max_bytes"
-        )
+    """Raise :class:`TooLargeError` if an array of ``shape`` exceeds ``max_bytes`` (the
+    kernel's check, with its message)."""
+    _core.check_output_size(list(shape), bytes_per_cell, max_bytes)
 
 
-def _axis(name: str, value: ArrayLike, *, increasing: bool = False) -> NDArray[np.float64]:
-    """A 1-D finite float64 axis (a scalar becomes a length-1 axis)."""
+def _axis(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """A 1-D float64 axis (a scalar becomes a length-1 axis); the kernel checks its values."""
     arr = as_float_array(name, value)
     if arr.ndim == 0:
         arr = arr.reshape(1)
     if arr.ndim != 1:
         raise ValueError(f"{name} must be a 1-D axis, got an array of shape {arr.shape}")
-    if arr.size == 0:
-        raise ValueError(f"{name} axis must not be empty")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} axis values must be finite (got NaN or inf)")
-    if increasing and np.any(np.diff(arr) <= 0):
-        i = int(np.argmax(np.diff(arr) <= 0))
-        raise ValueError(
-            f"{name} axis must be strictly increasing, got {arr[i]!r} then {arr[i + 1]!r} "
-            f"at index {i}"
-        )
     # A fresh aligned C-contiguous copy (axes are small; arrays from pickles or memoryviews
     # may be unaligned or read-only).
     return np.array(arr, dtype=np.float64, order="C", copy=True)
-
-
-def _check_model(model: str) -> str:
-    if model not in MODELS:
-        raise ValueError(f"unknown model {model!r}: expected one of {MODELS}")
-    return model
-
-
-def _check_common(
-    mu: NDArray[np.float64],
-    s: NDArray[np.float64],
-    radius: float,
-    n_points: int,
-    model: str = "set_of_cones",
-) -> tuple[float, int]:
-    r = scalar("radius", radius)
-    if not math.isfinite(r) or r <= 0:
-        raise ValueError(f"radius must be finite and > 0, got {radius!r}")
-    if np.any(mu < 0):
-        raise ValueError(f"mu must be >= 0, got min {mu.min()}")
-    if model == "set_of_cones" and np.any(mu > SET_OF_CONES_MU_MAX):
-        raise ValueError(
-            f"mu must be <= {SET_OF_CONES_MU_MAX:g} for model 'set_of_cones' (the cones are then "
-            f"within 1e-8 rad of half-planes; use the closed forms), got max {mu.max():g}"
-        )
-    if np.any(s < 0) or np.any(s > 2 * math.pi * r):
-        raise ValueError(
-            f"arc_length must lie in [0, 2*pi*R] = [0, {2 * math.pi * r:.6g}] (same unit as "
-            f"radius), got range [{s.min()}, {s.max()}]"
-        )
-    if isinstance(n_points, bool) or not isinstance(n_points, (int, np.integer)):
-        raise TypeError(f"n_points must be an int, got {type(n_points).__name__}")
-    if not 2 <= int(n_points) <= MAX_N_POINTS:
-        raise ValueError(f"n_points must be in [2, {MAX_N_POINTS}], got {n_points}")
-    return r, int(n_points)
-
-
-def _check_max_bytes(max_bytes: int) -> int:
-    if isinstance(max_bytes, bool) or not isinstance(max_bytes, (int, np.integer)):
-        raise TypeError(f"max_bytes must be an int (bytes), got {type(max_bytes).__name__}")
-    if not 0 <= int(max_bytes) < 2**64:
-        raise ValueError(f"max_bytes must be in [0, 2**64) bytes, got {max_bytes}")
-    return int(max_bytes)
-
-
-def _check_progress(progress: Progress | None) -> None:
-    if progress is not None and not callable(progress):
-        raise TypeError(
-            "progress must be None or a callable progress(cells_done, cells_total), got "
-            f"{type(progress).__name__}"
-        )
-
-
-def _check_tol(tol: float, mu: NDArray[np.float64], model: str) -> float:
-    tol_f = scalar("tol", tol)
-    if not math.isfinite(tol_f) or tol_f <= 0:
-        raise ValueError(f"tol must be finite and > 0 (radians), got {tol!r}")
-    if model == "set_of_cones":
-        # The closure margin near θ_max is ≈ (θ_max − θ)/(2μ) and is resolved to ≈1e-15.
-        min_tol = max(16.0 * max(float(mu.max()), 1.0) * 1e-15, 1e-12)
-        if tol_f < min_tol:
-            raise ValueError(
-                f"tol must be >= {min_tol:.3e} rad for model 'set_of_cones' with mu up to "
-                f"{float(mu.max()):g} (16·mu·1e-15), got {tol_f:g}"
-            )
-    return tol_f
-
-
-def _check_threads(n_threads: int | None) -> int | None:
-    if n_threads is None:
-        return None
-    if isinstance(n_threads, bool) or not isinstance(n_threads, (int, np.integer)):
-        raise TypeError(f"n_threads must be an int or None, got {type(n_threads).__name__}")
-    if n_threads < 1:
-        raise ValueError(f"n_threads must be >= 1 (or None for all cores), got {n_threads}")
-    return int(n_threads)
 
 
 @dataclass(frozen=True)
@@ -312,7 +213,8 @@ def sweep(
         out: optional preallocated C-contiguous bool array of shape (len θ, len μ, len s)
             (e.g. ``numpy.lib.format.open_memmap``): filled in place, so finished chunks
             (with ``scheduler``, finished blocks) survive an interruption.
-        max_bytes: refuse (with :class:`GridTooLargeError`) an output larger than this.
+        max_bytes: refuse (with :class:`~softgrasp_rs.errors.TooLargeError`) an output larger
+            than this.
 
     Returns:
         A :class:`SweepResult` whose ``force_closure`` has shape (len θ, len μ, len s).
@@ -323,36 +225,21 @@ def sweep(
             Any exception leaving the kernel carries ``cells_done``: the first that many cells
             (C order) of ``out`` are finished.
     """
-    model = _check_model(model)
-    th = _axis("theta", theta, increasing=True)
-    if th[0] < 0 or th[-1] > math.pi / 2:
-        raise ValueError(
-            f"theta must lie in [0, pi/2] radians (fingers above the centre line), got range "
-            f"[{th[0]}, {th[-1]}]"
-        )
-    m = _axis("mu", mu)
-    s = _axis("arc_length", arc_length)
-    r, n_points = _check_common(m, s, radius, n_points, model)
-    n_threads = _check_threads(n_threads)
-    _check_progress(progress)
-    max_bytes = _check_max_bytes(max_bytes)
-    shape = (th.size, m.size, s.size)
-    check_size(shape, 1, max_bytes)
-    if out is not None and (
-        out.shape != shape or out.dtype != np.bool_ or not out.flags.c_contiguous
-    ):
-        raise ValueError(f"out must be a C-contiguous bool array of shape {shape}")
+    th, m, s = _axis("theta", theta), _axis("mu", mu), _axis("arc_length", arc_length)
+    r = scalar("radius", radius)
+    # Every argument (and ``out``) is checked by the kernel, before anything is allocated.
+    _core.sweep_check(th, m, s, r, model, n_points, n_threads, progress, max_bytes, out)
     if scheduler is not None:
         from softgrasp_rs.distributed import sweep_distributed
 
         fc = sweep_distributed(
             scheduler, th, m, s, r, model, n_points, n_threads=n_threads, progress=progress, out=out
         )
-        return SweepResult(fc, th, m, s, r, model, n_points)
+        return SweepResult(fc, th, m, s, r, model, int(n_points))
     if out is None:
-        out = np.zeros(shape, dtype=np.bool_)
+        out = np.zeros((th.size, m.size, s.size), dtype=np.bool_)
     _core.sweep_into(out, th, m, s, r, model, n_points, n_threads, progress, max_bytes)
-    return SweepResult(out, th, m, s, r, model, n_points)
+    return SweepResult(out, th, m, s, r, model, int(n_points))
 
 
 def sweep_partial(
@@ -373,23 +260,16 @@ def sweep_partial(
         ``(result, interruption)``: on KeyboardInterrupt ``result.complete`` is False, its
         ``cells_done`` first cells are filled, and the exception is returned for re-raising.
     """
-    model = _check_model(model)
-    th = _axis("theta", theta, increasing=True)
-    m = _axis("mu", mu)
-    s = _axis("arc_length", arc_length)
-    _check_progress(progress)
-    max_bytes = _check_max_bytes(max_bytes)
-    check_size((th.size, m.size, s.size), 1, max_bytes)
+    th, m, s = _axis("theta", theta), _axis("mu", mu), _axis("arc_length", arc_length)
+    r = scalar("radius", radius)
+    _core.sweep_check(th, m, s, r, model, n_points, n_threads, progress, max_bytes)
     out = np.zeros((th.size, m.size, s.size), dtype=np.bool_)
     counter = _Counter(progress)
     try:
-        res = sweep(
-            th, m, s, radius, model, n_points, n_threads, counter, out=out, max_bytes=max_bytes
-        )
+        res = sweep(th, m, s, r, model, n_points, n_threads, counter, out=out, max_bytes=max_bytes)
     except KeyboardInterrupt as exc:
         # The kernel attaches the exact count of finished cells to the exception.
         done = int(getattr(exc, "cells_done", counter.done))
-        r = float(radius)
         return SweepResult(out, th, m, s, r, model, int(n_points), False, done), exc
     return res, None
 
@@ -437,15 +317,9 @@ def theta_max(
     Returns:
         float64 array of shape (len μ, len s), radians.
     """
-    model = _check_model(model)
-    m = _axis("mu", mu)
-    s = _axis("arc_length", arc_length)
-    r, n_points = _check_common(m, s, radius, n_points, model)
-    n_threads = _check_threads(n_threads)
-    tol_f = _check_tol(tol, m, model)
-    _check_progress(progress)
-    max_bytes = _check_max_bytes(max_bytes)
-    check_size((m.size, s.size), 8, max_bytes)
+    m, s = _axis("mu", mu), _axis("arc_length", arc_length)
+    r, tol_f = scalar("radius", radius), scalar("tol", tol)
+    _core.theta_max_map_check(m, s, r, model, tol_f, n_points, n_threads, progress, max_bytes)
     if scheduler is not None:
         from softgrasp_rs.distributed import theta_max_distributed
 

@@ -25,6 +25,9 @@ pub enum ContactModel {
 }
 
 impl ContactModel {
+    /// The canonical names [`ContactModel::parse`] accepts (`"center"` is an alias).
+    pub const NAMES: [&'static str; 3] = ["centre", "top", "bottom"];
+
     /// Parses the model names used across the project (`"centre"`, `"top"`, `"bottom"`;
     /// `"center"` is accepted as an alias).
     pub fn parse(name: &str) -> Option<Self> {

@@ -48,13 +48,21 @@ pub enum ContactKind {
 }
 
 impl ContactKind {
-    /// Parses `"frictionless"`, `"point_with_friction"` (alias `"hard"`), `"soft_finger"`
-    /// (alias `"soft"`) or `"soft_finger_decoupled"`, with torsion coefficient `torsion`.
+    /// The names [`ContactKind::parse`] accepts, in Table 1's order.
+    pub const NAMES: [&'static str; 4] = [
+        "frictionless",
+        "point_with_friction",
+        "soft_finger",
+        "soft_finger_decoupled",
+    ];
+
+    /// Parses one of [`ContactKind::NAMES`] (no aliases: the names are the API's), with
+    /// torsion coefficient `torsion`.
     pub fn parse(name: &str, torsion: f64) -> Option<Self> {
         match name {
             "frictionless" => Some(Self::Frictionless),
-            "point_with_friction" | "hard" => Some(Self::PointWithFriction),
-            "soft_finger" | "soft" => Some(Self::SoftFinger { torsion }),
+            "point_with_friction" => Some(Self::PointWithFriction),
+            "soft_finger" => Some(Self::SoftFinger { torsion }),
             "soft_finger_decoupled" => Some(Self::SoftFingerDecoupled { torsion }),
             _ => None,
         }

@@ -1,39 +1,22 @@
 //! The one place where core errors become Python exceptions.
 
-use pyo3::exceptions::{PyKeyboardInterrupt, PyMemoryError, PyValueError};
+use pyo3::exceptions::{PyKeyboardInterrupt, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyDict, PyTuple, PyType};
+use pyo3::types::PyType;
 use softgrasp_core::Error;
 
-/// `softgrasp_rs.TooLargeError(ValueError, MemoryError)`, created on first use.
+/// `softgrasp_rs.errors.TooLargeError(SoftgraspError, ValueError, MemoryError)`, looked up on
+/// first use (the class is defined once, in Python, so that `except` clauses and the
+/// `GridTooLargeError` alias name the same class).
 static TOO_LARGE: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 
 /// The exception class of [`Error::TooLarge`]: a request refused up front because its output
-/// would be too large. It derives from both `ValueError` (a bad argument, like
-/// `contact_patch_2d(n_points > 2**20)` or `sweep.GridTooLargeError`) and `MemoryError`.
+/// would be too large, both a `ValueError` and a `MemoryError`.
 fn too_large_type(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
     TOO_LARGE
         .get_or_try_init(py, || {
-            let bases = PyTuple::new(
-                py,
-                [
-                    py.get_type::<PyValueError>(),
-                    py.get_type::<PyMemoryError>(),
-                ],
-            )?;
-            let namespace = PyDict::new(py);
-            namespace.set_item("__module__", "softgrasp_rs")?;
-            namespace.set_item(
-                "__doc__",
-                "A request refused before allocating: its output (a patch, a grid) would be \
-                 too large. Both a ValueError and a MemoryError.",
-            )?;
-            let ty = py.import("builtins")?.getattr("type")?.call1((
-                "TooLargeError",
-                bases,
-                namespace,
-            ))?;
+            let ty = py.import("softgrasp_rs.errors")?.getattr("TooLargeError")?;
             Ok::<_, PyErr>(ty.cast_into::<PyType>()?.unbind())
         })
         .map(|t| t.bind(py))

@@ -30,7 +30,9 @@ mod _core {
         cylinder_patch_extent,
     };
     #[pymodule_export]
-    use super::sweep::{sweep_into, theta_max_map_into};
+    use super::sweep::{
+        check_output_size, sweep_check, sweep_into, theta_max_map_check, theta_max_map_into,
+    };
     #[pymodule_export]
     use super::theta_max::theta_max_closed_form;
     #[pymodule_export]
@@ -43,6 +45,42 @@ mod _core {
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+        constants(m)
+    }
+
+    /// The kernel's constants and model names, read by the Python layer (one source).
+    fn constants(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        use pyo3::types::PyTuple;
+        use softgrasp_core::sweep;
+        let names = |v: &[&str]| PyTuple::new(m.py(), v.iter().copied()).map(Bound::unbind);
+        m.add("FC_TOL", softgrasp_core::FC_TOL)?;
+        m.add(
+            "MAX_PATCH_SAMPLES",
+            softgrasp_core::patch::MAX_PATCH_SAMPLES,
+        )?;
+        m.add(
+            "PATCH_PROFILES",
+            names(&softgrasp_core::PressureProfile::NAMES)?,
+        )?;
+        m.add(
+            "CONTACT_MODELS",
+            names(&softgrasp_core::ContactKind::NAMES)?,
+        )?;
+        m.add(
+            "CLOSED_FORM_MODELS",
+            names(&softgrasp_core::ContactModel::NAMES)?,
+        )?;
+        m.add(
+            "FORCE_MODELS",
+            names(&softgrasp_core::equilibrium::ForceModel::NAMES)?,
+        )?;
+        m.add("SWEEP_MODELS", names(&sweep::SWEEP_MODELS)?)?;
+        m.add("SWEEP_DEFAULT_N_POINTS", sweep::DEFAULT_N_POINTS)?;
+        m.add("SWEEP_MIN_N_POINTS", sweep::MIN_N_POINTS)?;
+        m.add("SWEEP_MAX_N_POINTS", sweep::MAX_N_POINTS)?;
+        m.add("SWEEP_DEFAULT_TOL", sweep::DEFAULT_TOL)?;
+        m.add("SWEEP_DEFAULT_MAX_BYTES", sweep::DEFAULT_MAX_BYTES)?;
+        m.add("SET_OF_CONES_MU_MAX", sweep::MU_MAX)?;
         Ok(())
     }
 }

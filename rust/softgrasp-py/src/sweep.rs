@@ -2,49 +2,81 @@
 //! into a caller's NumPy array (so a memory-mapped file keeps finished chunks), release the GIL
 //! for each chunk, and between chunks check Ctrl-C and call the progress callback.
 
-use numpy::ndarray::Dimension;
+use numpy::ndarray::{Dimension, Ix2, Ix3};
 use numpy::{
-    Element, PyArray, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1, PyReadwriteArray,
-    PyUntypedArrayMethods,
+    Element, PyArray, PyArrayMethods, PyReadonlyArray1, PyReadwriteArray, PyUntypedArrayMethods,
 };
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use softgrasp_core::ContactModel;
+use pyo3::types::{PyBool, PyInt};
 use softgrasp_core::sweep::{
-    self, ClosedFormSweep, ClosedFormThetaMax, Grid, Plan, SetOfCones, SetOfConesThetaMax,
-    SweepModel, ThetaMaxModel, check_output_size, resolve_threads, thread_pool,
+    self, ClosedFormSweep, ClosedFormThetaMax, Grid, MapArgs, Plan, SetOfConesThetaMax, SweepArgs,
+    SweepModel, SweepModelKind, ThetaMaxModel, check_map_args, check_sweep_args, thread_pool,
 };
 
 use crate::convert::{as_slice, count};
 use crate::errors::to_py_err;
 
-/// The models a sweep understands.
-enum Model {
-    Closed(ContactModel),
-    SetOfCones,
+/// `max_bytes` as `u64`: TypeError unless an int, ValueError outside `[0, 2**64)`.
+fn max_bytes_arg(ob: &Bound<'_, PyAny>) -> PyResult<u64> {
+    if ob.is_instance_of::<PyBool>() || !ob.is_instance_of::<PyInt>() {
+        return Err(PyTypeError::new_err(format!(
+            "max_bytes must be an int (bytes), got {}",
+            ob.get_type().name()?
+        )));
+    }
+    ob.extract::<u64>().map_err(|_| {
+        let shown = ob
+            .repr()
+            .map_or_else(|_| "?".to_string(), |r| r.to_string());
+        PyValueError::new_err(format!(
+            "max_bytes must be in [0, 2**64) bytes, got {shown}"
+        ))
+    })
 }
 
-fn parse_model(name: &str) -> PyResult<Model> {
-    if let Some(m) = ContactModel::parse(name) {
-        return Ok(Model::Closed(m));
+/// `progress` must be None or callable.
+fn progress_arg<'a, 'py>(
+    progress: Option<&'a Bound<'py, PyAny>>,
+) -> PyResult<Option<&'a Bound<'py, PyAny>>> {
+    match progress {
+        Some(p) if p.is_none() => Ok(None),
+        Some(p) if !p.is_callable() => Err(PyTypeError::new_err(format!(
+            "progress must be None or a callable progress(cells_done, cells_total), got {}",
+            p.get_type().name()?
+        ))),
+        other => Ok(other),
     }
-    if name == "set_of_cones" {
-        return Ok(Model::SetOfCones);
-    }
-    Err(PyValueError::new_err(format!(
-        "unknown model {name:?}: expected one of 'centre', 'top', 'bottom', 'set_of_cones'"
-    )))
 }
 
-/// Borrows the caller's `out` array for writing, after checking its shape.
+/// `n_threads`: None (all cores) or a count (the core checks its range).
+fn threads_arg(n_threads: Option<&Bound<'_, PyAny>>) -> PyResult<Option<usize>> {
+    match n_threads {
+        Some(t) if !t.is_none() => Ok(Some(count(t, "n_threads", 0)?)),
+        _ => Ok(None),
+    }
+}
+
+/// Borrows the caller's `out` array for writing, after checking its dtype and shape.
 fn writeable_out<'py, T: Element, D: Dimension>(
-    out: &Bound<'py, PyArray<T, D>>,
+    out: &Bound<'py, PyAny>,
     shape: &[usize],
+    dtype: &str,
 ) -> PyResult<PyReadwriteArray<'py, T, D>> {
+    let want = || {
+        format!(
+            "out must be a C-contiguous {dtype} array of shape {}",
+            softgrasp_core::error::py_shape(shape)
+        )
+    };
+    let out = out
+        .cast::<PyArray<T, D>>()
+        .map_err(|_| PyValueError::new_err(want()))?;
     if out.shape() != shape {
         return Err(PyValueError::new_err(format!(
-            "out must have shape {shape:?}, got {:?}",
-            out.shape()
+            "{}, got shape {}",
+            want(),
+            softgrasp_core::error::py_shape(out.shape())
         )));
     }
     out.try_readwrite().map_err(|e| {
@@ -105,51 +137,116 @@ fn run_sweep<M: SweepModel>(
     Ok(())
 }
 
-/// Fills `out` (bool, C-contiguous, shape (len θ, len μ, len s)) with force closure.
+/// Checks every argument of a sweep exactly as [`sweep_into`] does (for callers that split
+/// the grid, e.g. across a Dask cluster, or allocate the output, before running it), and
+/// `out` if given.
 #[pyfunction]
-#[pyo3(signature = (out, theta, mu, arc_length, radius, model, n_points, n_threads = None, progress = None, max_bytes = sweep::DEFAULT_MAX_BYTES))]
+#[pyo3(signature = (theta, mu, arc_length, radius, model, n_points, n_threads = None, progress = None, max_bytes = None, out = None))]
 #[allow(clippy::too_many_arguments)]
-pub fn sweep_into<'py>(
-    py: Python<'py>,
-    out: &Bound<'py, PyArray3<bool>>,
+pub fn sweep_check<'py>(
     theta: PyReadonlyArray1<'py, f64>,
     mu: PyReadonlyArray1<'py, f64>,
     arc_length: PyReadonlyArray1<'py, f64>,
     radius: f64,
     model: &str,
-    n_points: &Bound<'_, PyAny>,
-    n_threads: Option<&Bound<'_, PyAny>>,
-    progress: Option<Bound<'py, PyAny>>,
-    max_bytes: u64,
+    n_points: &Bound<'py, PyAny>,
+    n_threads: Option<&Bound<'py, PyAny>>,
+    progress: Option<&Bound<'py, PyAny>>,
+    max_bytes: Option<&Bound<'py, PyAny>>,
+    out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    let n_points = count(n_points, "n_points", 1)?;
-    let n_threads = n_threads.map(|t| count(t, "n_threads", 1)).transpose()?;
-    let model = parse_model(model)?;
-    let cones = SetOfCones::new(n_points).map_err(to_py_err)?;
-    let grid = Grid::new(
-        as_slice("theta", &theta)?.to_vec(),
-        as_slice("mu", &mu)?.to_vec(),
-        as_slice("arc_length", &arc_length)?.to_vec(),
+    let args = sweep_args(
+        &theta,
+        &mu,
+        &arc_length,
         radius,
-    )
-    .map_err(to_py_err)?;
-    if matches!(model, Model::SetOfCones) {
-        sweep::check_mu_supported(&grid.mu).map_err(to_py_err)?;
+        model,
+        n_points,
+        n_threads,
+        progress,
+        max_bytes,
+    )?;
+    if let Some(out) = out.filter(|o| !o.is_none()) {
+        let mut guard = writeable_out::<bool, Ix3>(out, &args.grid.shape(), "bool")?;
+        contiguous(&mut guard, "bool")?;
     }
-    check_output_size(&grid.shape(), 1, max_bytes).map_err(to_py_err)?;
-    let mut guard = writeable_out(out, &grid.shape())?;
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn sweep_args<'py>(
+    theta: &PyReadonlyArray1<'py, f64>,
+    mu: &PyReadonlyArray1<'py, f64>,
+    arc_length: &PyReadonlyArray1<'py, f64>,
+    radius: f64,
+    model: &str,
+    n_points: &Bound<'py, PyAny>,
+    n_threads: Option<&Bound<'py, PyAny>>,
+    progress: Option<&Bound<'py, PyAny>>,
+    max_bytes: Option<&Bound<'py, PyAny>>,
+) -> PyResult<SweepArgs> {
+    let n_points = count(n_points, "n_points", 0)?;
+    let n_threads = threads_arg(n_threads)?;
+    progress_arg(progress)?;
+    let max_bytes = max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?;
+    check_sweep_args(
+        as_slice("theta", theta)?,
+        as_slice("mu", mu)?,
+        as_slice("arc_length", arc_length)?,
+        radius,
+        model,
+        n_points,
+        n_threads,
+        max_bytes,
+    )
+    .map_err(to_py_err)
+}
+
+/// Fills `out` (bool, C-contiguous, shape (len θ, len μ, len s)) with force closure; every
+/// argument is checked by the core ([`check_sweep_args`]).
+#[pyfunction]
+#[pyo3(signature = (out, theta, mu, arc_length, radius, model, n_points, n_threads = None, progress = None, max_bytes = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn sweep_into<'py>(
+    py: Python<'py>,
+    out: &Bound<'py, PyAny>,
+    theta: PyReadonlyArray1<'py, f64>,
+    mu: PyReadonlyArray1<'py, f64>,
+    arc_length: PyReadonlyArray1<'py, f64>,
+    radius: f64,
+    model: &str,
+    n_points: &Bound<'py, PyAny>,
+    n_threads: Option<&Bound<'py, PyAny>>,
+    progress: Option<&Bound<'py, PyAny>>,
+    max_bytes: Option<&Bound<'py, PyAny>>,
+) -> PyResult<()> {
+    let args = sweep_args(
+        &theta,
+        &mu,
+        &arc_length,
+        radius,
+        model,
+        n_points,
+        n_threads,
+        progress,
+        max_bytes,
+    )?;
+    let progress = progress_arg(progress)?;
+    let grid = &args.grid;
+    let mut guard = writeable_out::<bool, Ix3>(out, &grid.shape(), "bool")?;
     let slice = contiguous(&mut guard, "bool")?;
-    let threads = resolve_threads(n_threads).map_err(to_py_err)?;
-    match model {
-        Model::Closed(m) => run_sweep(
+    match args.model {
+        SweepModelKind::Closed(m) => run_sweep(
             py,
-            &ClosedFormSweep::new(m, &grid),
-            &grid,
-            threads,
+            &ClosedFormSweep::new(m, grid),
+            grid,
+            args.threads,
             slice,
-            progress.as_ref(),
+            progress,
         ),
-        Model::SetOfCones => run_sweep(py, &cones, &grid, threads, slice, progress.as_ref()),
+        SweepModelKind::SetOfCones(cones) => {
+            run_sweep(py, &cones, grid, args.threads, slice, progress)
+        }
     }
 }
 
@@ -179,59 +276,123 @@ fn run_map<M: ThetaMaxModel>(
     Ok(())
 }
 
-/// Fills `out` (float64, C-contiguous, shape (len μ, len s)) with θ_max in radians.
+/// Checks every argument of a θ_max map exactly as [`theta_max_map_into`] does.
 #[pyfunction]
-#[pyo3(signature = (out, mu, arc_length, radius, model, tol, n_points, n_threads = None, progress = None, max_bytes = sweep::DEFAULT_MAX_BYTES))]
+#[pyo3(signature = (mu, arc_length, radius, model, tol, n_points, n_threads = None, progress = None, max_bytes = None))]
 #[allow(clippy::too_many_arguments)]
-pub fn theta_max_map_into<'py>(
-    py: Python<'py>,
-    out: &Bound<'py, PyArray2<f64>>,
+pub fn theta_max_map_check<'py>(
     mu: PyReadonlyArray1<'py, f64>,
     arc_length: PyReadonlyArray1<'py, f64>,
     radius: f64,
     model: &str,
     tol: f64,
-    n_points: &Bound<'_, PyAny>,
-    n_threads: Option<&Bound<'_, PyAny>>,
-    progress: Option<Bound<'py, PyAny>>,
-    max_bytes: u64,
+    n_points: &Bound<'py, PyAny>,
+    n_threads: Option<&Bound<'py, PyAny>>,
+    progress: Option<&Bound<'py, PyAny>>,
+    max_bytes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    let n_points = count(n_points, "n_points", 1)?;
-    let n_threads = n_threads.map(|t| count(t, "n_threads", 1)).transpose()?;
-    let model = parse_model(model)?;
-    let cones = SetOfCones::new(n_points).map_err(to_py_err)?;
+    map_args(
+        &mu,
+        &arc_length,
+        radius,
+        model,
+        tol,
+        n_points,
+        n_threads,
+        progress,
+        max_bytes,
+    )
+    .map(|_| ())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn map_args<'py>(
+    mu: &PyReadonlyArray1<'py, f64>,
+    arc_length: &PyReadonlyArray1<'py, f64>,
+    radius: f64,
+    model: &str,
+    tol: f64,
+    n_points: &Bound<'py, PyAny>,
+    n_threads: Option<&Bound<'py, PyAny>>,
+    progress: Option<&Bound<'py, PyAny>>,
+    max_bytes: Option<&Bound<'py, PyAny>>,
+) -> PyResult<MapArgs> {
+    let n_points = count(n_points, "n_points", 0)?;
+    let n_threads = threads_arg(n_threads)?;
+    progress_arg(progress)?;
+    let max_bytes = max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?;
+    check_map_args(
+        as_slice("mu", mu)?,
+        as_slice("arc_length", arc_length)?,
+        radius,
+        model,
+        tol,
+        n_points,
+        n_threads,
+        max_bytes,
+    )
+    .map_err(to_py_err)
+}
+
+/// Fills `out` (float64, C-contiguous, shape (len μ, len s)) with θ_max in radians; every
+/// argument is checked by the core ([`check_map_args`]).
+#[pyfunction]
+#[pyo3(signature = (out, mu, arc_length, radius, model, tol, n_points, n_threads = None, progress = None, max_bytes = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn theta_max_map_into<'py>(
+    py: Python<'py>,
+    out: &Bound<'py, PyAny>,
+    mu: PyReadonlyArray1<'py, f64>,
+    arc_length: PyReadonlyArray1<'py, f64>,
+    radius: f64,
+    model: &str,
+    tol: f64,
+    n_points: &Bound<'py, PyAny>,
+    n_threads: Option<&Bound<'py, PyAny>>,
+    progress: Option<&Bound<'py, PyAny>>,
+    max_bytes: Option<&Bound<'py, PyAny>>,
+) -> PyResult<()> {
+    let args = map_args(
+        &mu,
+        &arc_length,
+        radius,
+        model,
+        tol,
+        n_points,
+        n_threads,
+        progress,
+        max_bytes,
+    )?;
+    let progress = progress_arg(progress)?;
     let mu = as_slice("mu", &mu)?;
     let s = as_slice("arc_length", &arc_length)?;
-    sweep::theta_max_map::check_map_axes(mu, s, radius, tol).map_err(to_py_err)?;
-    if matches!(model, Model::SetOfCones) {
-        sweep::check_mu_supported(mu).map_err(to_py_err)?;
-        let mu_max = mu.iter().copied().fold(0.0, f64::max);
-        let min_tol = sweep::min_theta_tol(mu_max);
-        if tol < min_tol {
-            return Err(PyValueError::new_err(format!(
-                "tol must be >= {min_tol:.3e} rad for model 'set_of_cones' with mu up to \
-                 {mu_max:e} (16·mu·1e-15: the closure margin is resolved to ≈1e-15), got {tol:e}"
-            )));
-        }
-    }
-    check_output_size(&[mu.len(), s.len()], 8, max_bytes).map_err(to_py_err)?;
-    let mut guard = writeable_out(out, &[mu.len(), s.len()])?;
+    let mut guard = writeable_out::<f64, Ix2>(out, &[mu.len(), s.len()], "float64")?;
     let slice = contiguous(&mut guard, "float64")?;
-    let threads = resolve_threads(n_threads).map_err(to_py_err)?;
-    match model {
-        Model::Closed(m) => run_map(
+    match args.model {
+        SweepModelKind::Closed(m) => run_map(
             py,
             &ClosedFormThetaMax(m),
             mu,
             s,
             radius,
-            threads,
+            args.threads,
             slice,
-            progress.as_ref(),
+            progress,
         ),
-        Model::SetOfCones => {
+        SweepModelKind::SetOfCones(cones) => {
             let model = SetOfConesThetaMax { model: cones, tol };
-            run_map(py, &model, mu, s, radius, threads, slice, progress.as_ref())
+            run_map(py, &model, mu, s, radius, args.threads, slice, progress)
         }
     }
+}
+
+/// Refuses (TooLargeError naming `max_bytes`) an output of `shape` cells of `bytes_per_cell`
+/// bytes above `max_bytes`: the kernel's own size check, for callers stacking several outputs.
+#[pyfunction]
+pub fn check_output_size(
+    shape: Vec<usize>,
+    bytes_per_cell: u64,
+    max_bytes: u64,
+) -> PyResult<usize> {
+    sweep::check_output_size(&shape, bytes_per_cell, max_bytes).map_err(to_py_err)
 }

@@ -40,6 +40,9 @@ pub enum PressureProfile {
 }
 
 impl PressureProfile {
+    /// The names [`PressureProfile::parse`] accepts.
+    pub const NAMES: [&'static str; 3] = ["uniform", "hertz", "winkler"];
+
     /// Parses `"uniform"`, `"hertz"` or `"winkler"`.
     pub fn parse(name: &str) -> Option<Self> {
         match name {

@@ -155,13 +155,13 @@ impl Plan {
 pub fn resolve_threads(n_threads: Option<usize>) -> Result<usize> {
     match n_threads {
         None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
-        Some(0) => Err(Error::invalid(
+        Some(0) => Err(Error::argument(
             "n_threads",
-            "must be >= 1 (or None for all cores)",
+            "n_threads must be >= 1 (or None for all cores), got 0",
         )),
-        Some(n) if n > MAX_THREADS => Err(Error::invalid(
+        Some(n) if n > MAX_THREADS => Err(Error::argument(
             "n_threads",
-            format!("must be <= {MAX_THREADS}, got {n}"),
+            format!("n_threads must be <= {MAX_THREADS} (or None for all cores), got {n}"),
         )),
         Some(n) => Ok(n),
     }

@@ -3,7 +3,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use crate::error::{Error, Result, check_positive};
+use crate::error::{Error, Result};
 
 /// Default ceiling on the bytes a sweep or map may allocate for its output (4 GiB).
 pub const DEFAULT_MAX_BYTES: u64 = 4 << 30;
@@ -47,8 +47,10 @@ impl Grid {
     /// assert!(Grid::new(vec![0.5, 0.0], vec![0.8], vec![0.0], 3.0).is_err()); // unsorted θ
     /// ```
     pub fn new(theta: Vec<f64>, mu: Vec<f64>, arc_length: Vec<f64>, radius: f64) -> Result<Self> {
-        check_positive("radius", radius)?;
         check_theta_axis(&theta)?;
+        check_non_empty("mu", &mu)?;
+        check_non_empty("arc_length", &arc_length)?;
+        check_radius(radius)?;
         check_mu_axis(&mu)?;
         check_arc_axis(&arc_length, radius)?;
         Ok(Self {
@@ -70,14 +72,61 @@ impl Grid {
     }
 }
 
-fn check_non_empty(name: &'static str, axis: &[f64]) -> Result<()> {
-    if axis.is_empty() {
-        return Err(Error::invalid(name, "axis must not be empty"));
+/// A float as Python's `repr` shows it (`1.0`, `0.25`, `1e+20`, `nan`), for messages that
+/// read the same whichever layer raised them.
+pub fn py_float(x: f64) -> String {
+    if x.is_nan() {
+        return "nan".into();
     }
-    if let Some(x) = axis.iter().find(|x| !x.is_finite()) {
-        return Err(Error::invalid(
+    if x.is_infinite() {
+        return if x > 0.0 { "inf" } else { "-inf" }.into();
+    }
+    let a = x.abs();
+    if a != 0.0 && !(1e-4..1e16).contains(&a) {
+        let e = format!("{x:e}");
+        let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
+        let exp: i32 = exp.parse().unwrap_or(0);
+        return format!(
+            "{mantissa}e{}{:02}",
+            if exp < 0 { '-' } else { '+' },
+            exp.abs()
+        );
+    }
+    let s = format!("{x}");
+    if s.contains('.') { s } else { format!("{s}.0") }
+}
+
+/// `min` and `max` of a non-empty finite axis.
+fn range(axis: &[f64]) -> (f64, f64) {
+    axis.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+            (lo.min(x), hi.max(x))
+        })
+}
+
+/// A non-empty axis of finite values.
+pub fn check_non_empty(name: &'static str, axis: &[f64]) -> Result<()> {
+    if axis.is_empty() {
+        return Err(Error::argument(
             name,
-            format!("axis values must be finite, got {x}"),
+            format!("{name} axis must not be empty"),
+        ));
+    }
+    if axis.iter().any(|x| !x.is_finite()) {
+        return Err(Error::argument(
+            name,
+            format!("{name} axis values must be finite (got NaN or inf)"),
+        ));
+    }
+    Ok(())
+}
+
+/// The object radius R of a sweep or map: finite and > 0.
+pub fn check_radius(radius: f64) -> Result<()> {
+    if !radius.is_finite() || radius <= 0.0 {
+        return Err(Error::argument(
+            "radius",
+            format!("radius must be finite and > 0, got {}", py_float(radius)),
         ));
     }
     Ok(())
@@ -86,18 +135,25 @@ fn check_non_empty(name: &'static str, axis: &[f64]) -> Result<()> {
 /// θ axis: non-empty, finite, strictly increasing, within `[0, π/2]`.
 pub fn check_theta_axis(theta: &[f64]) -> Result<()> {
     check_non_empty("theta", theta)?;
-    if let Some(x) = theta.iter().find(|&&x| !(0.0..=FRAC_PI_2).contains(&x)) {
-        return Err(Error::invalid(
-            "theta",
-            format!("contact angles must lie in [0, pi/2] radians, got {x}"),
-        ));
-    }
-    if let Some(w) = theta.windows(2).find(|w| w[1] <= w[0]) {
-        return Err(Error::invalid(
+    if let Some(i) = theta.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(Error::argument(
             "theta",
             format!(
-                "axis must be strictly increasing, got {} then {}",
-                w[0], w[1]
+                "theta axis must be strictly increasing, got {} then {} at index {i}",
+                py_float(theta[i]),
+                py_float(theta[i + 1])
+            ),
+        ));
+    }
+    let (lo, hi) = (theta[0], theta[theta.len() - 1]);
+    if lo < 0.0 || hi > FRAC_PI_2 {
+        return Err(Error::argument(
+            "theta",
+            format!(
+                "theta must lie in [0, pi/2] radians (fingers above the centre line), got \
+                 range [{}, {}]",
+                py_float(lo),
+                py_float(hi)
             ),
         ));
     }
@@ -107,29 +163,48 @@ pub fn check_theta_axis(theta: &[f64]) -> Result<()> {
 /// μ axis: non-empty, finite, ≥ 0.
 pub fn check_mu_axis(mu: &[f64]) -> Result<()> {
     check_non_empty("mu", mu)?;
-    if let Some(x) = mu.iter().find(|&&x| x < 0.0) {
-        return Err(Error::invalid(
+    let (lo, _) = range(mu);
+    if lo < 0.0 {
+        return Err(Error::argument(
             "mu",
-            format!("friction coefficients must be >= 0, got {x}"),
+            format!("mu must be >= 0, got min {}", py_float(lo)),
         ));
     }
     Ok(())
 }
 
-/// s axis: non-empty, finite, `0 ≤ s ≤ 2πR`.
+/// s axis: non-empty, finite, `0 ≤ s ≤ 2πR` (R already checked).
 pub fn check_arc_axis(arc_length: &[f64], radius: f64) -> Result<()> {
     check_non_empty("arc_length", arc_length)?;
     let circumference = 2.0 * PI * radius;
-    if let Some(x) = arc_length
-        .iter()
-        .find(|&&x| !(0.0..=circumference).contains(&x))
-    {
-        return Err(Error::invalid(
+    let (lo, hi) = range(arc_length);
+    if lo < 0.0 || hi > circumference {
+        return Err(Error::argument(
             "arc_length",
-            format!("arc lengths must lie in [0, 2*pi*R] = [0, {circumference}], got {x}"),
+            format!(
+                "arc_length must lie in [0, 2*pi*R] = [0, {}] (same unit as radius), got \
+                 range [{}, {}]",
+                fmt_g6(circumference),
+                py_float(lo),
+                py_float(hi)
+            ),
         ));
     }
     Ok(())
+}
+
+/// `x` with 6 significant digits, trailing zeros dropped (Python's `:.6g` for moderate values).
+fn fmt_g6(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || !(1e-4..1e6).contains(&x.abs()) {
+        return format!("{x:.5e}");
+    }
+    let digits = 5 - x.abs().log10().floor() as i32;
+    let s = format!("{x:.*}", digits.max(0) as usize);
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
 }
 
 /// Refuses, before anything is allocated, an output of `dims` cells of `bytes_per_cell`
@@ -182,6 +257,28 @@ mod tests {
         assert!(Grid::new(vec![0.1], vec![0.5], vec![19.0], 3.0).is_err());
         assert!(Grid::new(vec![0.1], vec![0.5], vec![0.1], 0.0).is_err());
         assert!(Grid::new(vec![0.1], vec![], vec![0.1], 3.0).is_err());
+    }
+
+    #[test]
+    fn messages_read_as_the_python_layer_wrote_them() {
+        let msg = |e: Error| e.to_string();
+        assert_eq!(
+            msg(Grid::new(vec![0.3, 0.1], vec![0.5], vec![0.1], 3.0).unwrap_err()),
+            "theta axis must be strictly increasing, got 0.3 then 0.1 at index 0"
+        );
+        assert_eq!(
+            msg(Grid::new(vec![0.1], vec![0.5], vec![-0.1, 19.0], 3.0).unwrap_err()),
+            "arc_length must lie in [0, 2*pi*R] = [0, 18.8496] (same unit as radius), got \
+             range [-0.1, 19.0]"
+        );
+        assert_eq!(
+            msg(Grid::new(vec![], vec![0.5], vec![0.1], 3.0).unwrap_err()),
+            "theta axis must not be empty"
+        );
+        assert_eq!(py_float(1e20), "1e+20");
+        assert_eq!(py_float(2.5e-7), "2.5e-07");
+        assert_eq!(py_float(3.0), "3.0");
+        assert_eq!(fmt_g6(2.0 * PI * 3.0), "18.8496");
     }
 
     #[test]

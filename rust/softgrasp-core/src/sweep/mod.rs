@@ -10,17 +10,22 @@
 //! is bit-identical for any thread count and any chunking. A grid whose output would exceed
 //! `max_bytes` is refused before anything is allocated.
 
+pub mod args;
 pub mod chunk;
 pub mod grid;
 pub mod model;
 pub mod set_of_cones;
 pub mod theta_max_map;
 
+pub use args::{
+    MapArgs, SWEEP_MODELS, SweepArgs, SweepModelKind, check_map_args, check_sweep_args,
+};
 pub use chunk::{Chunk, Plan, Tile, resolve_threads, thread_pool};
 pub use grid::{DEFAULT_MAX_BYTES, Grid, check_output_size};
 pub use model::{ClosedFormSweep, SweepModel};
 pub use set_of_cones::{
-    DEFAULT_N_POINTS, MU_MAX, SetOfCones, SetOfConesThetaMax, check_mu_supported, min_theta_tol,
+    DEFAULT_N_POINTS, MAX_N_POINTS, MIN_N_POINTS, MU_MAX, SetOfCones, SetOfConesThetaMax,
+    check_mu_supported, min_theta_tol,
 };
 pub use theta_max_map::{ClosedFormThetaMax, DEFAULT_TOL, ThetaMaxModel, largest_in_closure};
 

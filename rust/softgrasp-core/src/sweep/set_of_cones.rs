@@ -14,7 +14,7 @@ use std::ops::Range;
 use nalgebra::{Vector2, Vector3};
 
 use crate::closure::{FC_TOL, MIN_MARGIN, force_closure_planar, force_closure_planar_with_margin};
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, fmt_num};
 use crate::patch::{PressureProfile, disk_patch_from_arc};
 use crate::wrench::{set_of_cones_wrenches_planar, symmetric_grasp_planar};
 
@@ -24,6 +24,8 @@ use super::theta_max_map::{ThetaMaxModel, largest_in_closure};
 
 /// Default patch points per finger (arc ends included).
 pub const DEFAULT_N_POINTS: usize = 8;
+/// Smallest accepted `n_points` of a sweep or map: both ends of each arc.
+pub const MIN_N_POINTS: usize = 2;
 /// Largest accepted `n_points`.
 pub const MAX_N_POINTS: usize = 4096;
 
@@ -38,16 +40,21 @@ pub const MU_MAX: f64 = 1e8;
 
 /// Checks that every μ of a set-of-cones axis is at most [`MU_MAX`].
 pub fn check_mu_supported(mu: &[f64]) -> Result<()> {
-    match mu.iter().find(|m| m.is_nan() || **m > MU_MAX) {
-        Some(m) => Err(Error::invalid(
+    if mu.iter().any(|m| m.is_nan() || *m > MU_MAX) {
+        let top = mu.iter().copied().fold(
+            f64::NEG_INFINITY,
+            |a, m| if m.is_nan() { m } else { a.max(m) },
+        );
+        return Err(Error::argument(
             "mu",
             format!(
-                "must be <= {MU_MAX:e} for model 'set_of_cones' (the cones are then within \
-                 1e-8 rad of half-planes; use the closed forms), got {m:e}"
+                "mu must be <= {MU_MAX:e} for model 'set_of_cones' (the cones are then within \
+                 1e-8 rad of half-planes; use the closed forms), got max {}",
+                fmt_num(top)
             ),
-        )),
-        None => Ok(()),
+        ));
     }
+    Ok(())
 }
 
 /// Smallest θ_max tolerance accepted for a set-of-cones map with friction up to `mu_max`:
@@ -64,12 +71,14 @@ pub struct SetOfCones {
 
 impl SetOfCones {
     /// # Arguments
-    /// * `n_points` – cones per finger, `1 ≤ n_points ≤ 4096` (1: the centre point only).
+    /// * `n_points` – cones per finger, `MIN_N_POINTS = 2 ≤ n_points ≤ MAX_N_POINTS = 4096`:
+    ///   the arc's two ends are always sampled. (One cone per finger would be the arc's centre
+    ///   only, which is the closed-form centre model, eq. 19: use that instead.)
     pub fn new(n_points: usize) -> Result<Self> {
-        if !(1..=MAX_N_POINTS).contains(&n_points) {
-            return Err(Error::invalid(
+        if !(MIN_N_POINTS..=MAX_N_POINTS).contains(&n_points) {
+            return Err(Error::argument(
                 "n_points",
-                format!("must be in [1, {MAX_N_POINTS}], got {n_points}"),
+                format!("n_points must be in [{MIN_N_POINTS}, {MAX_N_POINTS}], got {n_points}"),
             ));
         }
         Ok(Self { n_points })

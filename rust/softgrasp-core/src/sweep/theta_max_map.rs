@@ -10,10 +10,10 @@ use std::ops::Range;
 
 use rayon::prelude::*;
 
-use crate::error::{Result, check_positive};
+use crate::error::{Error, Result};
 use crate::theta_max::{ContactModel, theta_max_symmetric};
 
-use super::grid::{check_arc_axis, check_mu_axis};
+use super::grid::{check_arc_axis, check_mu_axis, check_non_empty, check_radius, py_float};
 
 /// Default tolerance of bisected θ_max values, in radians (about 6e-5 degrees).
 pub const DEFAULT_TOL: f64 = 1e-6;
@@ -134,10 +134,26 @@ pub fn largest_in_closure(mut in_closure: impl FnMut(f64) -> bool, guess: f64, t
 
 /// Validates the axes of a θ_max map and the tolerance.
 pub fn check_map_axes(mu: &[f64], arc_length: &[f64], radius: f64, tol: f64) -> Result<()> {
-    check_positive("radius", radius)?;
+    check_non_empty("mu", mu)?;
+    check_non_empty("arc_length", arc_length)?;
+    check_radius(radius)?;
     check_mu_axis(mu)?;
     check_arc_axis(arc_length, radius)?;
-    check_positive("tol", tol)
+    check_tol(tol)
+}
+
+/// The θ_max tolerance: finite and > 0 (radians).
+pub fn check_tol(tol: f64) -> Result<()> {
+    if !tol.is_finite() || tol <= 0.0 {
+        return Err(Error::argument(
+            "tol",
+            format!(
+                "tol must be finite and > 0 (radians), got {}",
+                py_float(tol)
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Cells per parallel task of a map, from the model's cost (≈ 0.2 ms of work).
