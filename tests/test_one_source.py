@@ -155,3 +155,56 @@ def test_no_import_cycle_between_sweep_and_distributed():
         node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.module
     }
     assert "softgrasp_rs.sweep" not in imported
+
+
+# --- wrenches: the geometry is the kernel's
+
+
+@pytest.mark.parametrize("model", ["top", "bottom", "frictionless"])
+def test_end_point_grasps_are_the_kernels_geometry(model):
+    # What wrench.py used to compute in NumPy: one contact at polar angle θ ± β on each side.
+    r, th, s, mu = 3.0, 0.4, 1.2, 0.6
+    beta = s / (2 * r)
+    offset = {"top": beta, "bottom": -beta, "frictionless": 0.0}[model]
+    angles = np.array([th + offset, math.pi - th - offset])
+    radial = np.stack([np.cos(angles), np.sin(angles)], axis=1)
+    rows = []
+    for p, n in zip(r * radial, -radial, strict=True):
+        t = np.array([-n[1], n[0]])
+        forces = [n] if model == "frictionless" else [n + mu * t, n - mu * t]
+        rows += [[f[0], f[1], (p[0] * f[1] - p[1] * f[0]) / r] for f in forces]
+    got = sg.grasp_wrenches_2d(th, mu, s, r, model=model)
+    np.testing.assert_allclose(got, np.array(rows), rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(_core.grasp_wrenches_2d(model, r, th, s, 1, mu), got)
+
+
+def test_planar_cone_edges_and_default_torque_scale_are_the_kernels():
+    n = np.array([0.6, -0.8])
+    np.testing.assert_allclose(
+        sg.cone_edges(n, 0.5), [n + 0.5 * np.array([0.8, 0.6]), n - 0.5 * np.array([0.8, 0.6])]
+    )
+    with pytest.raises(ValueError, match="unit"):
+        _core.cone_edges_2d((2.0, 0.0), 0.5)
+    with pytest.raises(ValueError, match="mu"):
+        _core.cone_edges_2d((1.0, 0.0), -0.5)
+    pts = np.array([[2.0, 0.0], [0.0, 5.0]])
+    nrm = np.array([[-1.0, 0.0], [0.0, -1.0]])
+    w = sg.contact_wrenches(pts, nrm, 0.5, centre=[0.0, 1.0])
+    scaled = sg.contact_wrenches(pts, nrm, 0.5, centre=[0.0, 1.0], torque_scale=4.0)
+    np.testing.assert_array_equal(w, scaled)  # max |p − c| = 4
+    np.testing.assert_array_equal(
+        _core.contact_wrenches_2d(pts, nrm, 0.5, "point_with_friction", (0.0, 1.0)), w
+    )
+
+
+def test_contact_model_aliases_the_api_refused_are_refused_by_the_kernel_too():
+    for name in ("hard", "soft"):
+        with pytest.raises(ValueError, match="unknown contact model"):
+            _core.contact_wrenches_2d(
+                np.array([[1.0, 0.0]]), np.array([[-1.0, 0.0]]), 0.5, name, (0.0, 0.0)
+            )
+    with pytest.raises(ValueError, match="torsion"):
+        _core.contact_wrenches_2d(
+            np.array([[1.0, 0.0]]), np.array([[-1.0, 0.0]]), 0.5, "frictionless", (0, 0), None, -1
+        )
+    assert _core.CONTACT_MODELS == sg.wrench.CONTACT_MODELS

@@ -173,6 +173,8 @@ SAMPLES = {
     "theta_max_map_check": [
         lambda: _core.theta_max_map_check(f64(0.5), f64(0.1), 3.0, "set_of_cones", 1e-3, 4)
     ],
+    "grasp_wrenches_2d": [lambda: _core.grasp_wrenches_2d("top", 3.0, 0.2, 0.5, 1, 0.5)],
+    "cone_edges_2d": [lambda: _core.cone_edges_2d((0.0, -1.0), 0.5)],
     "check_output_size": [lambda: _core.check_output_size([2, 3], 8, 1 << 20)],
     "theta_max_map_into": [
         lambda: _core.theta_max_map_into(

@@ -11,6 +11,7 @@ FC_TOL: float
 MAX_PATCH_SAMPLES: int
 PATCH_PROFILES: tuple[str, ...]
 CONTACT_MODELS: tuple[str, ...]
+GRASP_MODELS: tuple[str, ...]
 CLOSED_FORM_MODELS: tuple[str, ...]
 FORCE_MODELS: tuple[str, ...]
 SWEEP_MODELS: tuple[str, ...]
@@ -167,7 +168,8 @@ def contact_wrenches_2d(
     mu: float,
     model: str,
     centre: tuple[float, float],
-    torque_scale: float,
+    torque_scale: float | None = None,
+    torsion: float = 0.0,
 ) -> NDArray[np.float64]: ...
 def contact_wrenches_3d(
     points: NDArray[np.float64],
@@ -177,7 +179,7 @@ def contact_wrenches_3d(
     torsion: float,
     edges: int,
     centre: tuple[float, float, float],
-    torque_scale: float,
+    torque_scale: float | None = None,
 ) -> NDArray[np.float64]: ...
 def symmetric_grasp_2d(
     object_radius: float,
@@ -187,6 +189,16 @@ def symmetric_grasp_2d(
     mu: float,
     torque_scale: float,
 ) -> NDArray[np.float64]: ...
+def grasp_wrenches_2d(
+    model: str,
+    object_radius: float,
+    theta: float,
+    arc_length: float,
+    n_points: int,
+    mu: float,
+    torque_scale: float | None = None,
+) -> NDArray[np.float64]: ...
+def cone_edges_2d(normal: tuple[float, float], mu: float) -> NDArray[np.float64]: ...
 def cone_edges_3d(
     normal: tuple[float, float, float], mu: float, edges: int
 ) -> NDArray[np.float64]: ...

@@ -50,3 +50,11 @@ def scalar(name: str, value: ArrayLike) -> float:
     if arr.ndim != 0:
         raise ValueError(f"{name} must be a single number, got an array of shape {arr.shape}")
     return float(arr)
+
+
+def real(name: str, value: object) -> float:
+    """``value`` as a Python float (TypeError naming ``name`` unless a real number; the
+    kernel checks its range, NaN and infinity included)."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    return float(value)

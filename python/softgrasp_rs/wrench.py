@@ -32,13 +32,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array, finite
+from softgrasp_rs._validate import as_float_array, real
 from softgrasp_rs.patch import (
     PlanarPatch,
     SpatialPatch,
-    _count,
-    _number,
-    _positive,
     contact_patch_cylinder,
     contact_patch_sphere,
 )
@@ -54,18 +51,11 @@ __all__ = [
     "tangent_basis",
 ]
 
-#: Contact models of Table 1 accepted by :func:`contact_wrenches`.
-CONTACT_MODELS = ("frictionless", "point_with_friction", "soft_finger", "soft_finger_decoupled")
+#: Contact models of Table 1 accepted by :func:`contact_wrenches` (the kernel's names).
+CONTACT_MODELS: tuple[str, ...] = _core.CONTACT_MODELS
 
-#: Grasp models of :func:`grasp_wrenches_2d`.
-GRASP_MODELS = ("set_of_cones", "centre", "top", "bottom", "frictionless")
-
-
-def _mu(mu: object) -> float:
-    x = _number("mu", mu)
-    if x < 0.0:
-        raise ValueError(f"mu (coefficient of static friction) must be >= 0, got {x}")
-    return x
+#: Grasp models of :func:`grasp_wrenches_2d` (the kernel's names).
+GRASP_MODELS: tuple[str, ...] = _core.GRASP_MODELS
 
 
 def _rows(name: str, value: ArrayLike, dims: tuple[int, ...]) -> NDArray[np.float64]:
@@ -82,19 +72,11 @@ def _rows(name: str, value: ArrayLike, dims: tuple[int, ...]) -> NDArray[np.floa
     return np.ascontiguousarray(arr)
 
 
-def _unit_normals(normals: NDArray[np.float64]) -> NDArray[np.float64]:
-    lengths = np.linalg.norm(normals, axis=1)
-    if np.any(np.abs(lengths - 1.0) > 1e-6):
-        bad = lengths[np.argmax(np.abs(lengths - 1.0))]
-        raise ValueError(f"normals must be unit vectors (to 1e-6), got one of length {bad}")
-    return normals
-
-
 def tangent_basis(normal: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """The kernel's tangent basis ``(t₁, t₂)`` of a unit normal (3,): with ``e_k`` the axis of
     the smallest ``|n_k|`` (lowest k on ties), ``t₁ = normalise(e_k − (e_k·n)n)``,
     ``t₂ = n × t₁`` (same rule as :func:`softgrasp_rs.reference.cones.tangent_basis`)."""
-    n = _unit_normals(finite("normal", _rows("normal", normal, (3,))))[0]
+    n = _rows("normal", normal, (3,))[0]  # the kernel checks it is a finite unit vector
     t1, t2 = _core.tangent_basis((float(n[0]), float(n[1]), float(n[2])))
     return np.array(t1), np.array(t2)
 
@@ -110,46 +92,24 @@ def cone_edges(normal: ArrayLike, mu: float, edges: int = 8) -> NDArray[np.float
     Returns:
         (2, 2) ``[n + μt, n − μt]`` for a planar normal, (m, 3) for a spatial one.
     """
-    n = _unit_normals(finite("normal", _rows("normal", normal, (2, 3))))[0]
-    m = _mu(mu)
+    n = _rows("normal", normal, (2, 3))[0]  # the kernel checks it is a finite unit vector
+    m = real("mu", mu)
     if n.shape[0] == 2:
-        t = np.array([-n[1], n[0]])
-        return np.stack([n + m * t, n - m * t])
-    k = _count("edges", edges, 3)
-    return _core.cone_edges_3d((float(n[0]), float(n[1]), float(n[2])), m, k)
+        return _core.cone_edges_2d((float(n[0]), float(n[1])), m)
+    return _core.cone_edges_3d((float(n[0]), float(n[1]), float(n[2])), m, edges)
 
 
-def _centre(centre: ArrayLike | None, dim: int) -> NDArray[np.float64]:
+def _centre(centre: ArrayLike | None, dim: int) -> list[float]:
     if centre is None:
-        return np.zeros(dim)
-    c = finite("centre", as_float_array("centre", centre))
+        return [0.0] * dim
+    c = as_float_array("centre", centre)
     if c.shape != (dim,):
         raise ValueError(f"centre must have shape ({dim},), got {c.shape}")
-    return c
+    return [float(x) for x in c]
 
 
-def _torque_scale(
-    torque_scale: float | None, points: NDArray[np.float64], c: NDArray[np.float64]
-) -> float:
-    if torque_scale is not None:
-        return _positive("torque_scale", torque_scale)
-    if not (np.all(np.isfinite(points)) and np.all(np.isfinite(c))):
-        raise ValueError("points and centre must be finite (got NaN or inf)")
-    d = points - c
-    # max |p − c| without squaring (|p|² overflows for |p| > 1e154): scale by max |d_k|.
-    big = float(np.max(np.abs(d))) if len(points) else 0.0
-    reach = big * math.sqrt(float(np.max(np.einsum("ij,ij->i", d / big, d / big)))) if big else 0.0
-    if not math.isfinite(reach):
-        raise ValueError(
-            "points are too far from the centre: |p − c| overflows the floating-point range; "
-            "rescale the lengths or pass torque_scale"
-        )
-    if reach <= 0.0:
-        raise ValueError(
-            "torque_scale: every contact is at the reference point, so there is no "
-            "characteristic length; pass torque_scale > 0"
-        )
-    return reach
+def _scale(torque_scale: float | None) -> float | None:
+    return None if torque_scale is None else real("torque_scale", torque_scale)
 
 
 def contact_wrenches(
@@ -180,27 +140,18 @@ def contact_wrenches(
         Spatial (M, 6) rows ``(f, τ/L)``: per contact 1, m, 2m (soft finger with γ > 0) or
         m + 2 (decoupled soft finger) wrenches. Contacts in input order, ``+μ`` edge first.
     """
-    if model not in CONTACT_MODELS:
-        raise ValueError(f"unknown contact model {model!r}: expected one of {CONTACT_MODELS}")
-    # Finite entries and unit normals are checked by the kernel (ValueError naming them).
+    # Model, μ, γ, finite entries, unit normals and the default torque scale: the kernel.
     p = _rows("points", points, (2, 3))
     n = _rows("normals", normals, (2, 3))
     if p.shape != n.shape:
         raise ValueError(
             f"points and normals must have the same shape, got {p.shape} and {n.shape}"
         )
-    m = _mu(mu)
-    g = _number("torsion", torsion)
-    if g < 0.0:
-        raise ValueError(f"torsion (γ) must be >= 0, got {g}")
-    dim = p.shape[1]
-    c = _centre(centre, dim)
-    scale = _torque_scale(torque_scale, p, c)
-    if dim == 2:
-        return _core.contact_wrenches_2d(p, n, m, model, (float(c[0]), float(c[1])), scale)
-    k = _count("edges", edges, 3)
-    cc = (float(c[0]), float(c[1]), float(c[2]))
-    return _core.contact_wrenches_3d(p, n, m, model, g, k, cc, scale)
+    m, g, scale = real("mu", mu), real("torsion", torsion), _scale(torque_scale)
+    c = _centre(centre, p.shape[1])
+    if p.shape[1] == 2:
+        return _core.contact_wrenches_2d(p, n, m, model, (c[0], c[1]), scale, g)
+    return _core.contact_wrenches_3d(p, n, m, model, g, edges, (c[0], c[1], c[2]), scale)
 
 
 def set_of_cones_wrenches(
@@ -282,28 +233,15 @@ def grasp_wrenches_2d(
         (M, 3) rows ``(f_x, f_y, τ/L)``, right finger first; feed them to
         :func:`softgrasp_rs.force_closure` / :func:`softgrasp_rs.epsilon_quality`.
     """
-    if model not in GRASP_MODELS:
-        raise ValueError(f"unknown grasp model {model!r}: expected one of {GRASP_MODELS}")
-    th = _number("theta", theta)
-    m = _mu(mu)
-    r = _positive("radius", radius)
-    s = _number("arc_length", arc_length)
-    if not 0.0 <= s <= 2.0 * math.pi * r:
-        raise ValueError(
-            f"arc_length must be in [0, 2πR] = [0, {2.0 * math.pi * r:g}] (at most the "
-            f"circumference), got {s}"
-        )
-    scale = r if torque_scale is None else _positive("torque_scale", torque_scale)
-    if model in ("set_of_cones", "centre"):
-        n = _count("n_points", n_points, 1) if model == "set_of_cones" else 1
-        return _core.symmetric_grasp_2d(r, th, s, n, m, scale)
-    beta = s / (2.0 * r)
-    offset = {"top": beta, "bottom": -beta, "frictionless": 0.0}[model]
-    angles = np.array([th + offset, math.pi - th - offset])
-    radial = np.stack([np.cos(angles), np.sin(angles)], axis=1)
-    kind = "frictionless" if model == "frictionless" else "point_with_friction"
-    return _core.contact_wrenches_2d(
-        np.ascontiguousarray(r * radial), np.ascontiguousarray(-radial), m, kind, (0.0, 0.0), scale
+    # The geometry of every grasp model and all the checks are the kernel's.
+    return _core.grasp_wrenches_2d(
+        model,
+        real("radius", radius),
+        real("theta", theta),
+        real("arc_length", arc_length),
+        n_points,
+        real("mu", mu),
+        _scale(torque_scale),
     )
 
 
@@ -345,14 +283,14 @@ def grasp_wrenches_3d(
     if object_shape == "cylinder":
         patches = [
             contact_patch_cylinder(radius, finger_radius, t, depth, n_angle, n_axial, profile)
-            for t in (theta, math.pi - _number("theta", theta))
+            for t in (theta, math.pi - real("theta", theta))
         ]
     elif object_shape == "sphere":
         patches = [
             contact_patch_sphere(radius, finger_radius, t, depth, rings, sectors, profile)
-            for t in (theta, math.pi - _number("theta", theta))
+            for t in (theta, math.pi - real("theta", theta))
         ]
     else:
         raise ValueError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
-    scale = _positive("radius", radius) if torque_scale is None else torque_scale
+    scale = real("radius", radius) if torque_scale is None else torque_scale
     return set_of_cones_wrenches(patches, mu, torque_scale=scale, edges=edges, torsion=torsion)

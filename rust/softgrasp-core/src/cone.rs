@@ -52,9 +52,9 @@ pub fn tangent_basis(n: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
 /// Checks the number of edges of a linearised spatial cone (`m ≥ 3`).
 pub fn check_cone_edge_count(m: usize) -> Result<()> {
     if m < 3 {
-        return Err(Error::invalid(
-            "cone_edges",
-            format!("must be >= 3, got {m}"),
+        return Err(Error::argument(
+            "edges",
+            format!("edges must be >= 3 (edges of a spatial friction cone), got {m}"),
         ));
     }
     Ok(())
@@ -64,9 +64,13 @@ pub fn check_cone_edge_count(m: usize) -> Result<()> {
 pub fn check_unit_normal(normal: &Vector3<f64>) -> Result<()> {
     let len = normal.norm();
     if !len.is_finite() || (len - 1.0).abs() > 1e-6 {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "normal",
-            format!("must be a finite unit vector, got {normal:?} (length {len})"),
+            format!(
+                "normal must be a finite unit vector (normals are unit vectors, to 1e-6), got \
+                 ({}, {}, {}) of length {len}",
+                normal.x, normal.y, normal.z
+            ),
         ));
     }
     Ok(())

@@ -103,9 +103,9 @@ pub fn fmt_num(x: f64) -> String {
 /// Checks that `value` is finite and `>= 0`.
 pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() || value < 0.0 {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             name,
-            format!("must be finite and >= 0, got {}", fmt_num(value)),
+            format!("{name} must be >= 0 (and finite), got {}", fmt_num(value)),
         ));
     }
     Ok(())
@@ -114,9 +114,9 @@ pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
 /// Checks that `value` is finite and `> 0`.
 pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() || value <= 0.0 {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             name,
-            format!("must be finite and > 0, got {}", fmt_num(value)),
+            format!("{name} must be > 0 (and finite), got {}", fmt_num(value)),
         ));
     }
     Ok(())
@@ -125,9 +125,9 @@ pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
 /// Checks that `value` is finite.
 pub fn check_finite(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             name,
-            format!("must be finite, got {}", fmt_num(value)),
+            format!("{name} must be finite, got {}", fmt_num(value)),
         ));
     }
     Ok(())

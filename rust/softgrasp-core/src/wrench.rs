@@ -68,6 +68,21 @@ impl ContactKind {
         }
     }
 
+    /// Parses `name` (one of [`ContactKind::NAMES`]) after checking `torsion` γ ≥ 0 (for
+    /// every model, so that a call is valid or not whatever its model).
+    pub fn from_name(name: &str, torsion: f64) -> Result<Self> {
+        check_non_negative("torsion", torsion)?;
+        Self::parse(name, torsion).ok_or_else(|| {
+            Error::argument(
+                "model",
+                format!(
+                    "unknown contact model '{name}': expected one of ('frictionless', \
+                     'point_with_friction', 'soft_finger', 'soft_finger_decoupled')"
+                ),
+            )
+        })
+    }
+
     fn check(self) -> Result<()> {
         match self {
             Self::SoftFinger { torsion } | Self::SoftFingerDecoupled { torsion } => {
@@ -119,9 +134,12 @@ fn check_contact<const D: usize>(point: &[f64; D], normal: &[f64; D]) -> Result<
         .try_for_each(|&c| check_finite("normals", c))?;
     let len2: f64 = normal.iter().map(|c| c * c).sum();
     if (len2.sqrt() - 1.0).abs() > 1e-6 {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "normals",
-            format!("must be unit vectors, got one of length {}", len2.sqrt()),
+            format!(
+                "normals must be unit vectors (to 1e-6), got one of length {}",
+                len2.sqrt()
+            ),
         ));
     }
     Ok(())
@@ -376,6 +394,170 @@ pub fn symmetric_grasp_planar(
         }
     }
     Ok(())
+}
+
+/// The grasp models of [`grasp_wrenches_planar`]: which cones of the thesis's symmetric
+/// two-finger grasp of a disk enter the wrench set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GraspModel {
+    /// A cone at every one of `n_points` samples of each arc (the set of cones).
+    SetOfCones,
+    /// One cone at each arc's centre (a point contact with friction, eq. 19).
+    Centre,
+    /// One cone at each arc's top end (eq. 21).
+    Top,
+    /// One cone at each arc's bottom end (eq. 22).
+    Bottom,
+    /// The normal force at each arc's centre only (Table 1's frictionless point).
+    Frictionless,
+}
+
+impl GraspModel {
+    /// The names [`GraspModel::parse`] accepts.
+    pub const NAMES: [&'static str; 5] =
+        ["set_of_cones", "centre", "top", "bottom", "frictionless"];
+
+    /// Parses one of [`GraspModel::NAMES`].
+    pub fn parse(name: &str) -> Result<Self> {
+        Ok(match name {
+            "set_of_cones" => Self::SetOfCones,
+            "centre" => Self::Centre,
+            "top" => Self::Top,
+            "bottom" => Self::Bottom,
+            "frictionless" => Self::Frictionless,
+            _ => {
+                return Err(Error::argument(
+                    "model",
+                    format!(
+                        "unknown grasp model '{name}': expected one of ('set_of_cones', \
+                         'centre', 'top', 'bottom', 'frictionless')"
+                    ),
+                ));
+            }
+        })
+    }
+}
+
+/// Clears `out` and fills it with the planar primitive wrenches of the thesis's symmetric
+/// two-finger grasp of a disk (figure 19) under grasp model `model`, about the disk's centre.
+///
+/// The right finger's arc is centred at `R (cos θ, sin θ)`, the left finger's at
+/// `R (−cos θ, sin θ)`, both of length `s` (half-angle `β = s/2R`):
+/// * [`GraspModel::SetOfCones`] – [`symmetric_grasp_planar`] with `n_points` ≥ 1 samples per
+///   arc (`4·n_points` wrenches);
+/// * [`GraspModel::Centre`] – the same with one sample (eq. 19);
+/// * [`GraspModel::Top`] / [`GraspModel::Bottom`] – one cone at polar angles `θ ± β` and
+///   `π − θ ∓ β` (eq. 21 / 22; 4 wrenches);
+/// * [`GraspModel::Frictionless`] – the two centre normals (2 wrenches).
+///
+/// # Arguments
+/// * `object_radius` – `R` > 0; `theta` – contact angle above the horizontal (radians).
+/// * `arc_length` – `s ∈ [0, 2πR]`; `mu` ≥ 0.
+/// * `torque_scale` – `L` > 0, or `None` for `R`.
+///
+/// # Example
+/// ```
+/// use softgrasp_core::wrench::{GraspModel, grasp_wrenches_planar};
+/// let mut w = Vec::new();
+/// grasp_wrenches_planar(GraspModel::Bottom, 3.0, 0.3, 1.0, 1, 0.5, None, &mut w).unwrap();
+/// assert_eq!(w.len(), 4);
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn grasp_wrenches_planar(
+    model: GraspModel,
+    object_radius: f64,
+    theta: f64,
+    arc_length: f64,
+    n_points: usize,
+    mu: f64,
+    torque_scale: Option<f64>,
+    out: &mut Vec<Vector3<f64>>,
+) -> Result<()> {
+    check_finite("theta", theta)?;
+    check_non_negative("mu", mu)?;
+    check_positive("radius", object_radius)?;
+    let scale = torque_scale.unwrap_or(object_radius);
+    match model {
+        GraspModel::SetOfCones | GraspModel::Centre => {
+            let n = if model == GraspModel::Centre {
+                1
+            } else {
+                n_points
+            };
+            symmetric_grasp_planar(object_radius, theta, arc_length, n, mu, scale, out)
+        }
+        GraspModel::Top | GraspModel::Bottom | GraspModel::Frictionless => {
+            let beta = arc_half_angle(object_radius, arc_length)?;
+            check_frame(mu, scale, &[])?;
+            let offset = match model {
+                GraspModel::Top => beta,
+                GraspModel::Bottom => -beta,
+                _ => 0.0,
+            };
+            let kind = if model == GraspModel::Frictionless {
+                ContactKind::Frictionless
+            } else {
+                ContactKind::PointWithFriction
+            };
+            out.clear();
+            let centre = Vector2::zeros();
+            for angle in [theta + offset, std::f64::consts::PI - theta - offset] {
+                let radial = Vector2::new(angle.cos(), angle.sin());
+                let (p, n) = (radial * object_radius, -radial);
+                push_planar_point(&p, &n, kind, mu, &centre, scale, out);
+            }
+            Ok(())
+        }
+    }
+}
+
+/// The default torque scale `L` of a set of contacts: the largest `|p − c|` over the `dim`-D
+/// points (row-major in `points`) about `centre` (the radius R for contacts on a disk,
+/// sphere or cylinder centred at c), computed without squaring (no overflow below
+/// `f64::MAX`).
+///
+/// # Errors
+/// Non-finite points or centre; every contact at the reference point (no characteristic
+/// length); a distance that overflows.
+pub fn default_torque_scale(points: &[f64], dim: usize, centre: &[f64]) -> Result<f64> {
+    if !(points.iter().all(|x| x.is_finite()) && centre.iter().all(|x| x.is_finite())) {
+        return Err(Error::argument(
+            "points",
+            "points and centre must be finite (got NaN or inf)",
+        ));
+    }
+    let mut reach = 0.0_f64;
+    for p in points.chunks_exact(dim.max(1)) {
+        let d: Vec<f64> = p.iter().zip(centre).map(|(a, c)| a - c).collect();
+        let big = d.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        if big > 0.0 {
+            let r = big * d.iter().map(|x| (x / big) * (x / big)).sum::<f64>().sqrt();
+            reach = reach.max(r);
+        }
+    }
+    if !reach.is_finite() {
+        return Err(Error::argument(
+            "points",
+            "points are too far from the centre: |p − c| overflows the floating-point range; \
+             rescale the lengths or pass torque_scale",
+        ));
+    }
+    if reach <= 0.0 {
+        return Err(Error::argument(
+            "torque_scale",
+            "torque_scale: every contact is at the reference point, so there is no \
+             characteristic length; pass torque_scale > 0",
+        ));
+    }
+    Ok(reach)
+}
+
+/// The two planar cone edges `[n + μt, n − μt]` of [`planar_cone_edges`], after checking
+/// `μ ≥ 0` and that `normal` is a finite unit vector (to 1e-6).
+pub fn planar_cone_edges_checked(normal: Vector2<f64>, mu: f64) -> Result<[Vector2<f64>; 2]> {
+    check_non_negative("mu", mu)?;
+    check_contact(&[0.0, 0.0], &[normal.x, normal.y])?;
+    Ok(planar_cone_edges(normal, mu))
 }
 
 #[cfg(test)]

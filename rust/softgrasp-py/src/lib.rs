@@ -37,7 +37,8 @@ mod _core {
     use super::theta_max::theta_max_closed_form;
     #[pymodule_export]
     use super::wrench::{
-        cone_edges_3d, contact_wrenches_2d, contact_wrenches_3d, symmetric_grasp_2d, tangent_basis,
+        cone_edges_2d, cone_edges_3d, contact_wrenches_2d, contact_wrenches_3d, grasp_wrenches_2d,
+        symmetric_grasp_2d, tangent_basis,
     };
 
     use super::*;
@@ -65,6 +66,10 @@ mod _core {
         m.add(
             "CONTACT_MODELS",
             names(&softgrasp_core::ContactKind::NAMES)?,
+        )?;
+        m.add(
+            "GRASP_MODELS",
+            names(&softgrasp_core::wrench::GraspModel::NAMES)?,
         )?;
         m.add(
             "CLOSED_FORM_MODELS",

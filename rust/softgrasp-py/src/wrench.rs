@@ -8,19 +8,15 @@ use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use softgrasp_core::wrench::{
-    ContactKind, contact_wrenches_planar, contact_wrenches_spatial, symmetric_grasp_planar,
+    ContactKind, GraspModel, contact_wrenches_planar, contact_wrenches_spatial,
+    default_torque_scale, grasp_wrenches_planar, symmetric_grasp_planar,
 };
 
 use crate::convert::{as_rows, count, same_len};
 use crate::errors::to_py_err;
 
 fn kind(name: &str, torsion: f64) -> PyResult<ContactKind> {
-    ContactKind::parse(name, torsion).ok_or_else(|| {
-        PyValueError::new_err(format!(
-            "unknown contact model {name:?}: expected one of 'frictionless', \
-             'point_with_friction', 'soft_finger', 'soft_finger_decoupled'"
-        ))
-    })
+    ContactKind::from_name(name, torsion).map_err(to_py_err)
 }
 
 /// Checks that the flat `(n, dim)` rows of points and normals hold as many rows.
@@ -38,10 +34,25 @@ fn pack<const D: usize>(py: Python<'_>, flat: Vec<f64>) -> Bound<'_, PyArray2<f6
         .into_pyarray(py)
 }
 
+/// The torque scale `L`: as given, or the core's default (the largest `|p − c|`).
+fn torque_scale_or_default(
+    torque_scale: Option<f64>,
+    p: &[f64],
+    dim: usize,
+    c: &[f64],
+) -> PyResult<f64> {
+    match torque_scale {
+        Some(l) => Ok(l),
+        None => default_torque_scale(p, dim, c).map_err(to_py_err),
+    }
+}
+
 /// Planar primitive wrenches `(f_x, f_y, τ/L)` of contacts at `points` with inward unit
-/// `normals` (both `(n, 2)`) under contact model `model`.
+/// `normals` (both `(n, 2)`) under contact model `model` (`torque_scale` None: the largest
+/// `|p − c|`; `torsion` γ is checked, and does not enter planar wrenches).
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, model, centre, torque_scale))]
+#[pyo3(signature = (points, normals, mu, model, centre, torque_scale = None, torsion = 0.0))]
+#[allow(clippy::too_many_arguments)]
 pub fn contact_wrenches_2d<'py>(
     py: Python<'py>,
     points: PyReadonlyArray2<'py, f64>,
@@ -49,14 +60,23 @@ pub fn contact_wrenches_2d<'py>(
     mu: f64,
     model: &str,
     centre: (f64, f64),
-    torque_scale: f64,
+    torque_scale: Option<f64>,
+    torsion: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let k = kind(model, torsion)?;
+    if !matches!(
+        k,
+        ContactKind::Frictionless | ContactKind::PointWithFriction
+    ) {
+        softgrasp_core::error::check_non_negative("torsion", torsion).map_err(to_py_err)?;
+    }
     let k = kind(model, 0.0)?;
     let (p, n) = (
         as_rows("points", &points, 2)?,
         as_rows("normals", &normals, 2)?,
     );
     same_rows(p, n, 2)?;
+    let torque_scale = torque_scale_or_default(torque_scale, p, 2, &[centre.0, centre.1])?;
     let c = Vector2::new(centre.0, centre.1);
     let out = py
         .detach(|| {
@@ -78,7 +98,7 @@ pub fn contact_wrenches_2d<'py>(
 /// Spatial primitive wrenches `(f, τ/L)` of contacts at `points` with inward unit `normals`
 /// (both `(n, 3)`) under contact model `model` (`edges` cone edges, torsion coefficient γ).
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, model, torsion, edges, centre, torque_scale))]
+#[pyo3(signature = (points, normals, mu, model, torsion, edges, centre, torque_scale = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn contact_wrenches_3d<'py>(
     py: Python<'py>,
@@ -89,7 +109,7 @@ pub fn contact_wrenches_3d<'py>(
     torsion: f64,
     edges: &Bound<'_, PyAny>,
     centre: (f64, f64, f64),
-    torque_scale: f64,
+    torque_scale: Option<f64>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let edges = count(edges, "edges", 1)?;
     let k = kind(model, torsion)?;
@@ -98,6 +118,8 @@ pub fn contact_wrenches_3d<'py>(
         as_rows("normals", &normals, 3)?,
     );
     same_rows(p, n, 3)?;
+    let torque_scale =
+        torque_scale_or_default(torque_scale, p, 3, &[centre.0, centre.1, centre.2])?;
     let c = Vector3::new(centre.0, centre.1, centre.2);
     let out = py
         .detach(|| {
@@ -147,6 +169,55 @@ pub fn symmetric_grasp_2d<'py>(
         .map_err(to_py_err)?;
     let out = finite_wrenches(out, mu)?;
     Ok(pack::<3>(py, out))
+}
+
+/// Planar primitive wrenches `(f_x, f_y, τ/L)` of the thesis's symmetric two-finger grasp of
+/// a disk under grasp model `model` (see `softgrasp_core::wrench::grasp_wrenches_planar`).
+#[pyfunction]
+#[pyo3(signature = (model, object_radius, theta, arc_length, n_points, mu, torque_scale = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn grasp_wrenches_2d<'py>(
+    py: Python<'py>,
+    model: &str,
+    object_radius: f64,
+    theta: f64,
+    arc_length: f64,
+    n_points: &Bound<'_, PyAny>,
+    mu: f64,
+    torque_scale: Option<f64>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let model = GraspModel::parse(model).map_err(to_py_err)?;
+    let n_points = count(n_points, "n_points", 0)?; // the core checks the range
+    let out = py
+        .detach(|| {
+            let mut w = Vec::new();
+            grasp_wrenches_planar(
+                model,
+                object_radius,
+                theta,
+                arc_length,
+                n_points,
+                mu,
+                torque_scale,
+                &mut w,
+            )?;
+            Ok(w.iter().flat_map(|w| [w.x, w.y, w.z]).collect::<Vec<f64>>())
+        })
+        .map_err(to_py_err)?;
+    let out = finite_wrenches(out, mu)?;
+    Ok(pack::<3>(py, out))
+}
+
+/// The two edges `[n + μt, n − μt]` of the planar Coulomb cone, `(2, 2)`.
+#[pyfunction]
+pub fn cone_edges_2d<'py>(
+    py: Python<'py>,
+    normal: (f64, f64),
+    mu: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let e = softgrasp_core::wrench::planar_cone_edges_checked(Vector2::new(normal.0, normal.1), mu)
+        .map_err(to_py_err)?;
+    Ok(pack::<2>(py, e.iter().flat_map(|f| [f.x, f.y]).collect()))
 }
 
 /// Edges of the linearised spatial Coulomb cone, `(m, 3)`.

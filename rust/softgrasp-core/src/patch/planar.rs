@@ -71,9 +71,9 @@ pub const MAX_PATCH_SAMPLES: usize = 1 << 20;
 /// Checks `1 ≤ n_points ≤` [`MAX_PATCH_SAMPLES`].
 pub(crate) fn check_n_points(name: &'static str, n: usize) -> Result<()> {
     if n == 0 {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             name,
-            "must be >= 1 (1 gives the centre point only), got 0",
+            format!("{name} must be >= 1 (1 gives the centre point only), got 0"),
         ));
     }
     check_sample_count(name, n)
@@ -99,10 +99,11 @@ pub fn arc_half_angle(object_radius: f64, arc_length: f64) -> Result<f64> {
     // Compared as s/R ≤ 2π: 2πR itself overflows for R near f64::MAX.
     let turns = arc_length / object_radius;
     if !arc_length.is_finite() || arc_length < 0.0 || turns > 2.0 * std::f64::consts::PI {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             "arc_length",
             format!(
-                "must be finite and in [0, 2*pi*R] = [0, {}], got {}",
+                "arc_length must be finite and in [0, 2πR] = [0, {}] (at most the \
+                 circumference), got {}",
                 fmt_num(2.0 * std::f64::consts::PI * object_radius),
                 fmt_num(arc_length)
             ),
