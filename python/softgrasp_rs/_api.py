@@ -1,4 +1,5 @@
-"""Python front of the Rust kernel: broadcasting, validation, then one call into ``_core``."""
+"""Python front of the Rust kernel: coercion and broadcasting, then one call into ``_core``
+(which checks every value)."""
 
 from __future__ import annotations
 
@@ -6,9 +7,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import non_negative, positive, scalar
+from softgrasp_rs._validate import as_float_array, scalar
 
-CLOSED_FORM_MODELS = ("centre", "top", "bottom")
+CLOSED_FORM_MODELS: tuple[str, ...] = _core.CLOSED_FORM_MODELS
 
 
 def theta_max_closed_form(
@@ -31,11 +32,9 @@ def theta_max_closed_form(
         model: ``"centre"``, ``"top"`` or ``"bottom"``.
         asymmetric: use the one-finger-fixed grasp of section 8.
     """
-    if model not in CLOSED_FORM_MODELS:
-        raise ValueError(f"unknown model {model!r}: expected one of {CLOSED_FORM_MODELS}")
-    mu_a = non_negative("mu", mu)
-    s_a = non_negative("arc_length", arc_length)
-    r = float(positive("radius", scalar("radius", radius)))
+    # The model name and every value (μ ≥ 0, 0 ≤ s ≤ 2πR, R > 0) are checked by the kernel.
+    mu_a, s_a = as_float_array("mu", mu), as_float_array("arc_length", arc_length)
+    r = scalar("radius", radius)
     mu_b, s_b = np.broadcast_arrays(mu_a, s_a)
     out = _core.theta_max_closed_form(
         np.ascontiguousarray(mu_b.ravel()), np.ascontiguousarray(s_b.ravel()), r, model, asymmetric

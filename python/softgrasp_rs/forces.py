@@ -54,14 +54,7 @@ __all__ = [
 ]
 
 #: every model name accepted by the functions of this module ("center" is an alias of "centre")
-FORCE_MODELS = (
-    "centre",
-    "resultant",
-    "set_of_cones",
-    "set_of_cones_hertz",
-    "set_of_cones_winkler",
-    "set_of_cones_free",
-)
+FORCE_MODELS: tuple[str, ...] = _core.FORCE_MODELS
 DOWN = -0.5 * math.pi
 
 

@@ -53,7 +53,7 @@ __all__ = [
 ]
 
 #: Pressure profiles of the patch weights: uniform, Hertz (eq. 14–15), Winkler (eq. 16).
-PATCH_PROFILES = ("uniform", "hertz", "winkler")
+PATCH_PROFILES: tuple[str, ...] = _core.PATCH_PROFILES
 
 
 def _frozen(a: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -129,7 +129,7 @@ def _positive(name: str, value: object) -> float:
 
 
 #: Most samples a patch may have (the kernel's ``MAX_PATCH_SAMPLES``).
-MAX_PATCH_SAMPLES = 1 << 20
+MAX_PATCH_SAMPLES: int = _core.MAX_PATCH_SAMPLES
 
 
 def _count(name: str, value: object, minimum: int) -> int:

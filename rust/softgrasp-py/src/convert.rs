@@ -103,7 +103,7 @@ fn and_list<S: AsRef<str>>(items: &[S]) -> String {
 pub fn closed_form_model(name: &str) -> PyResult<ContactModel> {
     ContactModel::parse(name).ok_or_else(|| {
         PyValueError::new_err(format!(
-            "unknown model {name:?}: expected one of 'centre', 'top', 'bottom'"
+            "unknown model '{name}': expected one of ('centre', 'top', 'bottom')"
         ))
     })
 }
