@@ -208,3 +208,32 @@ def test_contact_model_aliases_the_api_refused_are_refused_by_the_kernel_too():
             np.array([[1.0, 0.0]]), np.array([[-1.0, 0.0]]), 0.5, "frictionless", (0, 0), None, -1
         )
     assert _core.CONTACT_MODELS == sg.wrench.CONTACT_MODELS
+
+
+# --- the thesis presets live in one module
+
+
+def test_thesis_presets_are_one_source():
+    from softgrasp_rs import plot, thesis, thesis_data
+
+    setup = thesis_data.load().setup
+    assert setup.cylinder_radius_cm == thesis.RADIUS
+    assert setup.cylinder_mass_kg * setup.gravity_m_per_s2 == thesis.WEIGHT
+    assert round(thesis.WEIGHT, 4) == 0.2502
+    assert thesis_data.FINGERTIPS == thesis.FINGERTIP_NAMES == ("PLA", "30A", "15A")
+    arrays = plot.fingertip_arrays()
+    assert list(arrays["fingertip_mu"]) == [t.mu for t in thesis.FINGERTIPS]
+    assert thesis.fingertip("30A").arc_length == 0.399
+    with pytest.raises(ValueError, match="unknown fingertip"):
+        thesis.fingertip("60A")
+
+
+def test_cli_modules_live_in_one_package():
+    from softgrasp_rs.cli import COMMANDS
+
+    assert {name: mod for name, (mod, _) in COMMANDS.items()} == {
+        "reproduce": "softgrasp_rs.reproduce.cli",
+        "sweep": "softgrasp_rs.cli.sweep",
+        "plot": "softgrasp_rs.cli.plot",
+        "forces": "softgrasp_rs.cli.forces",
+    }

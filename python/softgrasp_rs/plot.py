@@ -1,4 +1,4 @@
-"""``softgrasp plot FILE``: PNG figures from a sweep file (``softgrasp sweep`` or
+"""PNG figures from a sweep file (``softgrasp sweep`` or
 :meth:`softgrasp_rs.sweep.SweepResult.save`).
 
 - ``theta_max.png``: θ_max against μ, one panel per arc length s (the fingertips' and the
@@ -7,18 +7,20 @@
 - ``force_closure_region.png``: the force-closure region in the (μ, θ) plane for each of
   those s, the closed-form limits drawn over it.
 
-matplotlib is the optional extra ``plot``; figures are drawn with the Agg backend.
+matplotlib is the optional extra ``plot``; figures are drawn with the Agg backend. The
+command line is ``softgrasp plot FILE`` (:mod:`softgrasp_rs.cli.plot`).
 """
 
 from __future__ import annotations
 
-import argparse
 import math
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+
+from softgrasp_rs import thesis
 
 MODEL_STYLE: dict[str, dict[str, Any]] = {
     # the rigorous curve first, wide and pale, so the closed forms stay visible on top of it
@@ -29,13 +31,16 @@ MODEL_STYLE: dict[str, dict[str, Any]] = {
 }
 
 
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """Options of ``softgrasp plot``."""
-    parser.add_argument("file", type=Path, help="a .npz file written by 'softgrasp sweep'")
-    parser.add_argument(
-        "--out-dir", type=Path, default=Path("."), help="folder for the PNGs (default: .)"
-    )
-    parser.add_argument("--dpi", type=int, default=150, help="resolution (default 150)")
+def fingertip_arrays() -> dict[str, NDArray[Any]]:
+    """The thesis fingertips (:data:`softgrasp_rs.thesis.FINGERTIPS`) as the arrays of a
+    sweep file: names, μ, arc lengths and measured slip angles (radians)."""
+    tips = thesis.FINGERTIPS
+    return {
+        "fingertip_names": np.array([t.name for t in tips]),
+        "fingertip_mu": np.array([t.mu for t in tips]),
+        "fingertip_arc_length": np.array([t.arc_length for t in tips]),
+        "fingertip_slip_angle": np.array([t.slip_angle for t in tips]),
+    }
 
 
 def _pyplot() -> Any:
@@ -70,15 +75,7 @@ def load(path: Path) -> dict[str, Any]:
             n_points=int(data["n_points"]),
         )[np.newaxis]
     if "fingertip_names" not in data:
-        from softgrasp_rs.sweep_cli import FINGERTIPS
-
-        names, mu, s, slip = zip(*FINGERTIPS, strict=True)
-        data.update(
-            fingertip_names=np.array(names),
-            fingertip_mu=np.array(mu),
-            fingertip_arc_length=np.array(s),
-            fingertip_slip_angle=np.radians(slip),
-        )
+        data.update(fingertip_arrays())
     return data
 
 
@@ -191,15 +188,12 @@ def plot_region(data: dict[str, Any], path: Path, dpi: int = 150) -> Path:
     return path
 
 
-def run(args: argparse.Namespace) -> int:
-    """Write the figures; exit status 0."""
-    data = load(args.file)
+def write_figures(path: Path, out_dir: Path, dpi: int = 150) -> list[Path]:
+    """Both figures of the sweep file ``path``, written to ``out_dir`` (created if needed)."""
+    data = load(path)
     _pyplot()
-    args.out_dir.mkdir(parents=True, exist_ok=True)
-    written = [
-        plot_theta_max(data, args.out_dir / "theta_max.png", args.dpi),
-        plot_region(data, args.out_dir / "force_closure_region.png", args.dpi),
+    out_dir.mkdir(parents=True, exist_ok=True)
+    return [
+        plot_theta_max(data, out_dir / "theta_max.png", dpi),
+        plot_region(data, out_dir / "force_closure_region.png", dpi),
     ]
-    for p in written:
-        print(f"wrote {p}")
-    return 0

@@ -22,6 +22,8 @@ from typing import NoReturn
 import numpy as np
 from numpy.typing import NDArray
 
+from softgrasp_rs import thesis
+
 __all__ = [
     "FILES",
     "FINGERTIPS",
@@ -34,7 +36,8 @@ __all__ = [
 ]
 
 #: fingertip materials of the thesis: hard PLA, 30A and 15A shore-hardness silicone rubber
-FINGERTIPS = ("PLA", "30A", "15A")
+#: (the names of :data:`softgrasp_rs.thesis.FINGERTIPS`)
+FINGERTIPS = thesis.FINGERTIP_NAMES
 
 _HEIGHTS_4 = ("trial", "d1_left_cm", "d2_left_cm", "d1_right_cm", "d2_right_cm")
 _SCALE = ("trial", "d1_cm", "d2_cm", "scale_mass_g")

@@ -24,6 +24,8 @@ from typing import Any
 
 import numpy as np
 
+from softgrasp_rs import thesis
+from softgrasp_rs.plot import fingertip_arrays
 from softgrasp_rs.sweep import (
     DEFAULT_MAX_BYTES,
     DEFAULT_N_POINTS,
@@ -31,14 +33,6 @@ from softgrasp_rs.sweep import (
     check_size,
     sweep_partial,
     theta_max,
-)
-
-#: The thesis's fingertips: (name, μ from table 3, mean arc length s in cm from table 4
-#: (PLA: a hard point contact, s = 0), mean measured slip angle in degrees from table 4).
-FINGERTIPS: tuple[tuple[str, float, float, float], ...] = (
-    ("PLA", 0.11687, 0.0, 6.4),
-    ("30A", 0.8310, 0.399, 17.2),
-    ("15A", 1.1509, 0.634, 24.5),
 )
 
 
@@ -80,7 +74,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="'START STOP NUM'",
         help="contact arc lengths, unit of --radius (default: '0 1 101', cm)",
     )
-    parser.add_argument("--radius", type=float, default=3.0, help="object radius (default 3 cm)")
+    parser.add_argument(
+        "--radius",
+        type=float,
+        default=thesis.RADIUS,
+        help=f"object radius (default: the thesis's {thesis.RADIUS:g} cm)",
+    )
     parser.add_argument(
         "--models",
         default=",".join(MODELS),
@@ -156,16 +155,14 @@ class _Bar:
 
 
 def _fingertip_table(models: list[str], radius: float, n_points: int, tol: float) -> str:
-    names = [f[0] for f in FINGERTIPS]
     header = f"{'fingertip':<10}{'mu':>8}{'s':>7}{'slip':>7}" + "".join(f"{m:>14}" for m in models)
     lines = [header, "-" * len(header)]
-    for name, mu, s, slip in FINGERTIPS:
-        row = f"{name:<10}{mu:>8.4f}{s:>7.3f}{slip:>7.1f}"
+    for tip in thesis.FINGERTIPS:
+        row = f"{tip.name:<10}{tip.mu:>8.4f}{tip.arc_length:>7.3f}{tip.slip_angle_deg:>7.1f}"
         for m in models:
-            t = theta_max([mu], [s], radius, m, tol=tol, n_points=n_points)[0, 0]
-            row += f"{math.degrees(t):>14.2f}"
+            t = theta_max([tip.mu], [tip.arc_length], radius, m, tol=tol, n_points=n_points)
+            row += f"{math.degrees(t[0, 0]):>14.2f}"
         lines.append(row)
-    del names
     return "\n".join(lines)
 
 
@@ -233,9 +230,7 @@ def run(args: argparse.Namespace) -> int:
     complete = interrupted is None
     if zgroup is not None:
         zgroup.attrs["complete"] = complete
-    names, fmu, fs, fslip = zip(*FINGERTIPS, strict=True)
-    np.savez_compressed(
-        args.out,
+    arrays: dict[str, Any] = dict(
         force_closure=fc,
         theta_max=tmax,
         models=np.array(models),
@@ -247,11 +242,9 @@ def run(args: argparse.Namespace) -> int:
         tol=np.float64(tol),
         complete=np.bool_(complete),
         cells_done=cells_done,
-        fingertip_names=np.array(names),
-        fingertip_mu=np.array(fmu),
-        fingertip_arc_length=np.array(fs),
-        fingertip_slip_angle=np.radians(fslip),
+        **fingertip_arrays(),
     )
+    np.savez_compressed(args.out, **arrays)
     out = args.out if str(args.out).endswith(".npz") else Path(f"{args.out}.npz")
     total_done = int(cells_done.sum())
     print(

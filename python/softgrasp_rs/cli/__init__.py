@@ -1,6 +1,7 @@
 """The ``softgrasp`` command line: ``softgrasp reproduce | sweep | plot | forces``.
 
-Each sub-command lives in its own module, which provides two functions:
+Each sub-command lives in its own module of this package (``reproduce`` in
+:mod:`softgrasp_rs.reproduce.cli`), which provides two functions:
 
 - ``add_arguments(parser: argparse.ArgumentParser) -> None``
 - ``run(args: argparse.Namespace) -> int``  (the exit status)
@@ -21,9 +22,9 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "softgrasp_rs.reproduce.cli",
         "recompute every derived number of the thesis from its raw data",
     ),
-    "sweep": ("softgrasp_rs.sweep_cli", "force-closure sweep over a (theta, mu, s) grid"),
-    "plot": ("softgrasp_rs.plot", "PNG figures from a sweep file"),
-    "forces": ("softgrasp_rs.forces_cli", "squeeze force and slip angle under each model"),
+    "sweep": ("softgrasp_rs.cli.sweep", "force-closure sweep over a (theta, mu, s) grid"),
+    "plot": ("softgrasp_rs.cli.plot", "PNG figures from a sweep file"),
+    "forces": ("softgrasp_rs.cli.forces", "squeeze force and slip angle under each model"),
 }
 
 
@@ -66,7 +67,3 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"softgrasp {args.command}: interrupted", file=sys.stderr)
         return 130
-
-
-if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
