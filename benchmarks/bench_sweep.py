@@ -128,14 +128,16 @@ def vm_hwm() -> int:
 def child(case: str, n_theta: int, n_mu: int, n_s: int) -> None:
     """Run one case in this (fresh) process and print its peak RSS in bytes."""
     th, mu, s = grid(n_theta, n_mu, n_s)
-    sg.sweep(th[:2], mu[:2], s[:2], model=case_model(case))  # warm up: load, thread pool
+    sg.sweep(
+        th[:2], mu[:2], s[:2], model=case_model(case), radius=3.0
+    )  # warm up: load, thread pool
     base = vm_hwm()
     if case == "kernel":
-        sg.sweep(th, mu, s, model="bottom", n_threads=2)
+        sg.sweep(th, mu, s, model="bottom", n_threads=2, radius=3.0)
     elif case == "numpy":
         numpy_closed_form(th, mu, s)
     elif case == "rigorous":
-        sg.sweep(th, mu, s, model="set_of_cones", n_threads=2)
+        sg.sweep(th, mu, s, model="set_of_cones", n_threads=2, radius=3.0)
     print(json.dumps({"base": base, "peak": vm_hwm()}))
 
 
@@ -179,19 +181,20 @@ def main() -> None:
     print(f"\n2. closed form (eq. 22) on {dims[0]} x {dims[1]} x {dims[2]} = {cells:.3g} cells")
     t_np = best(lambda: numpy_closed_form(th, mu, s))
     t_k1, t_k2 = best_pair(
-        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=1),
-        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=2),
+        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=1, radius=3.0),
+        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=2, radius=3.0),
     )
     differ = int(
         np.count_nonzero(
-            sg.sweep(th, mu, s, model="bottom").force_closure != numpy_closed_form(th, mu, s)
+            sg.sweep(th, mu, s, model="bottom", radius=3.0).force_closure
+            != numpy_closed_form(th, mu, s)
         )
     )  # libm and NumPy may round atan differently in the last bit on exact ties
     print(f"   cells where kernel and NumPy differ: {differ}")
     buf = np.ones(dims, dtype=bool)  # touched: no page faults
     t_o1, t_o2 = best_pair(
-        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=1, out=buf),
-        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=2, out=buf),
+        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=1, out=buf, radius=3.0),
+        lambda: sg.sweep(th, mu, s, model="bottom", n_threads=2, out=buf, radius=3.0),
     )
     for name, t in [
         ("NumPy broadcast", t_np),
@@ -214,7 +217,8 @@ def main() -> None:
     cells = math.prod(small)
     print(f"\n3. rigorous set of cones (N = 8 per finger), kernel sweep on {small} = {cells} cells")
     r1, r2 = best_pair(
-        lambda: sg.sweep(th, mu, s, n_threads=1), lambda: sg.sweep(th, mu, s, n_threads=2)
+        lambda: sg.sweep(th, mu, s, n_threads=1, radius=3.0),
+        lambda: sg.sweep(th, mu, s, n_threads=2, radius=3.0),
     )
     rng = np.random.default_rng(0)
     n_q = 300 if not args.quick else 100
@@ -222,7 +226,7 @@ def main() -> None:
     t = time.perf_counter()
     q = [qhull_cell(a, b, c, 8) for a, b, c in picks]
     t_q = (time.perf_counter() - t) / n_q
-    res = sg.sweep(th, mu, s).force_closure
+    res = sg.sweep(th, mu, s, radius=3.0).force_closure
     agree = sum(
         qv == res[np.searchsorted(th, a), np.searchsorted(mu, b), np.searchsorted(s, c)]
         for qv, (a, b, c) in zip(q, picks, strict=True)
@@ -261,17 +265,17 @@ def main() -> None:
     mu_m, s_m = np.linspace(0.05, 1.5, n), np.linspace(0.0, 1.0, n)
     print(f"\n5. rigorous theta_max map {n} mu x {n} s, tol 1e-6 rad, 2 threads")
     t = time.perf_counter()
-    tm = sg.theta_max(mu_m, s_m, n_threads=2)
+    tm = sg.theta_max(mu_m, s_m, n_threads=2, radius=3.0)
     t_map = time.perf_counter() - t
-    bottom = sg.theta_max(mu_m, s_m, model="bottom")
+    bottom = sg.theta_max(mu_m, s_m, model="bottom", radius=3.0)
     print(
         f"   {t_map:.1f} s ({n * n / t_map / 1e3:.0f} kcells/s); "
         f"max |set_of_cones - eq. 22| = {np.nanmax(np.abs(tm - bottom)):.2e} rad"
     )
     part = mu_m[: n // 10]
     m1, m2 = best_pair(
-        lambda: sg.theta_max(part, s_m, n_threads=1),
-        lambda: sg.theta_max(part, s_m, n_threads=2),
+        lambda: sg.theta_max(part, s_m, n_threads=1, radius=3.0),
+        lambda: sg.theta_max(part, s_m, n_threads=2, radius=3.0),
         repeat=3,
     )
     print(

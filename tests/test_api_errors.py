@@ -23,7 +23,7 @@ from softgrasp_rs import reference as ref
 from softgrasp_rs.sweep import MODELS, GridTooLargeError
 
 NAN, INF = float("nan"), float("inf")
-W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4)  # a planar grasp in force closure
+W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4, radius=3.0)  # a planar grasp in force closure
 
 
 def call(f):
@@ -177,30 +177,57 @@ CASES = [
     ),
     ("soc empty", lambda: sg.set_of_cones_wrenches([], 0.5), ValueError, "patches"),
     ("soc junk", lambda: sg.set_of_cones_wrenches([1, 2], 0.5), TypeError, "patches"),
-    ("g2d model", lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, model="x"), ValueError, "model"),
-    ("g2d n=0", lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=0), ValueError, "n_points"),
+    (
+        "g2d model",
+        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, model="x", radius=3.0),
+        ValueError,
+        "model",
+    ),
+    (
+        "g2d n=0",
+        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=0, radius=3.0),
+        ValueError,
+        "n_points",
+    ),
     (
         "g2d n float",
-        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=3.0),
+        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=3.0, radius=3.0),
         TypeError,
         "n_points",
     ),
-    ("g2d mu<0", lambda: sg.grasp_wrenches_2d(0.2, -0.5, 0.5), ValueError, "mu"),
-    ("g2d theta NaN", lambda: sg.grasp_wrenches_2d(NAN, 0.5, 0.5), ValueError, "theta"),
-    ("g2d s>2piR", lambda: sg.grasp_wrenches_2d(0.2, 0.5, 20.0), ValueError, "arc_length"),
+    ("g2d mu<0", lambda: sg.grasp_wrenches_2d(0.2, -0.5, 0.5, radius=3.0), ValueError, "mu"),
+    ("g2d theta NaN", lambda: sg.grasp_wrenches_2d(NAN, 0.5, 0.5, radius=3.0), ValueError, "theta"),
+    (
+        "g2d s>2piR",
+        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 20.0, radius=3.0),
+        ValueError,
+        "arc_length",
+    ),
     (
         "g3d shape",
-        lambda: sg.grasp_wrenches_3d(0.2, 0.5, 0.3, object_shape="box"),
+        lambda: sg.grasp_wrenches_3d(
+            0.2, 0.5, 0.3, object_shape="box", radius=3.0, finger_radius=1.0
+        ),
         ValueError,
         "object_shape",
     ),
-    ("g3d depth", lambda: sg.grasp_wrenches_3d(0.2, 0.5, 5.0), ValueError, "depth"),
-    ("g3d theta str", lambda: sg.grasp_wrenches_3d("0.2", 0.5, 0.3), TypeError, "theta"),
+    (
+        "g3d depth",
+        lambda: sg.grasp_wrenches_3d(0.2, 0.5, 5.0, radius=3.0, finger_radius=1.0),
+        ValueError,
+        "depth",
+    ),
+    (
+        "g3d theta str",
+        lambda: sg.grasp_wrenches_3d("0.2", 0.5, 0.3, radius=3.0, finger_radius=1.0),
+        TypeError,
+        "theta",
+    ),
     # theta_max closed forms
     ("cf model", lambda: sg.theta_max_closed_form(0.5, 0.1, 3.0, "x"), ValueError, "model"),
-    ("cf mu NaN", lambda: sg.theta_max_closed_form(NAN, 0.1), ValueError, "mu"),
-    ("cf mu<0", lambda: sg.theta_max_closed_form(-1.0, 0.1), ValueError, "mu"),
-    ("cf mu str", lambda: sg.theta_max_closed_form("a", 0.1), TypeError, "mu"),
+    ("cf mu NaN", lambda: sg.theta_max_closed_form(NAN, 0.1, radius=3.0), ValueError, "mu"),
+    ("cf mu<0", lambda: sg.theta_max_closed_form(-1.0, 0.1, radius=3.0), ValueError, "mu"),
+    ("cf mu str", lambda: sg.theta_max_closed_form("a", 0.1, radius=3.0), TypeError, "mu"),
     (
         "cf s>2piR",
         lambda: sg.theta_max_closed_form(0.5, 100.0, 3.0, "top"),
@@ -211,62 +238,106 @@ CASES = [
     # pyo3 names the argument in a note ("while processing 'asymmetric'"), which pytest matches
     (
         "cf asymmetric str",
-        lambda: sg.theta_max_closed_form(0.5, 0.1, asymmetric="yes"),
+        lambda: sg.theta_max_closed_form(0.5, 0.1, asymmetric="yes", radius=3.0),
         TypeError,
         "asymmetric",
     ),
     # sweep and theta_max
-    ("sweep unsorted", lambda: sg.sweep([0.2, 0.1], [0.5], [0.1]), ValueError, "theta.*increasing"),
-    ("sweep repeated", lambda: sg.sweep([0.1, 0.1], [0.5], [0.1]), ValueError, "theta.*increasing"),
-    ("sweep theta>pi/2", lambda: sg.sweep([0.1, 2.0], [0.5], [0.1]), ValueError, "theta"),
-    ("sweep empty", lambda: sg.sweep([], [0.5], [0.1]), ValueError, "theta.*empty"),
-    ("sweep 2-D axis", lambda: sg.sweep([0.1], [[0.5]], [0.1]), ValueError, "mu"),
-    ("sweep model", lambda: sg.sweep([0.1], [0.5], [0.1], model="x"), ValueError, "model"),
-    ("sweep mu NaN", lambda: sg.sweep([0.1], [NAN], [0.1]), ValueError, "mu"),
-    ("sweep mu<0", lambda: sg.sweep([0.1], [-0.5], [0.1]), ValueError, "mu"),
-    ("sweep s<0", lambda: sg.sweep([0.1], [0.5], [-0.1]), ValueError, "arc_length"),
-    ("sweep n=1", lambda: sg.sweep([0.1], [0.5], [0.1], n_points=1), ValueError, "n_points"),
-    ("sweep n float", lambda: sg.sweep([0.1], [0.5], [0.1], n_points=8.0), TypeError, "n_points"),
-    ("sweep n huge", lambda: sg.sweep([0.1], [0.5], [0.1], n_points=10**6), ValueError, "n_points"),
+    (
+        "sweep unsorted",
+        lambda: sg.sweep([0.2, 0.1], [0.5], [0.1], radius=3.0),
+        ValueError,
+        "theta.*increasing",
+    ),
+    (
+        "sweep repeated",
+        lambda: sg.sweep([0.1, 0.1], [0.5], [0.1], radius=3.0),
+        ValueError,
+        "theta.*increasing",
+    ),
+    (
+        "sweep theta>pi/2",
+        lambda: sg.sweep([0.1, 2.0], [0.5], [0.1], radius=3.0),
+        ValueError,
+        "theta",
+    ),
+    ("sweep empty", lambda: sg.sweep([], [0.5], [0.1], radius=3.0), ValueError, "theta.*empty"),
+    ("sweep 2-D axis", lambda: sg.sweep([0.1], [[0.5]], [0.1], radius=3.0), ValueError, "mu"),
+    (
+        "sweep model",
+        lambda: sg.sweep([0.1], [0.5], [0.1], model="x", radius=3.0),
+        ValueError,
+        "model",
+    ),
+    ("sweep mu NaN", lambda: sg.sweep([0.1], [NAN], [0.1], radius=3.0), ValueError, "mu"),
+    ("sweep mu<0", lambda: sg.sweep([0.1], [-0.5], [0.1], radius=3.0), ValueError, "mu"),
+    ("sweep s<0", lambda: sg.sweep([0.1], [0.5], [-0.1], radius=3.0), ValueError, "arc_length"),
+    (
+        "sweep n=1",
+        lambda: sg.sweep([0.1], [0.5], [0.1], n_points=1, radius=3.0),
+        ValueError,
+        "n_points",
+    ),
+    (
+        "sweep n float",
+        lambda: sg.sweep([0.1], [0.5], [0.1], n_points=8.0, radius=3.0),
+        TypeError,
+        "n_points",
+    ),
+    (
+        "sweep n huge",
+        lambda: sg.sweep([0.1], [0.5], [0.1], n_points=10**6, radius=3.0),
+        ValueError,
+        "n_points",
+    ),
     ("sweep R NaN", lambda: sg.sweep([0.1], [0.5], [0.1], radius=NAN), ValueError, "radius"),
     (
         "sweep threads=0",
-        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads=0),
+        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads=0, radius=3.0),
         ValueError,
         "n_threads",
     ),
     (
         "sweep threads 2^40",
-        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads=2**40),
+        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads=2**40, radius=3.0),
         ValueError,
         "n_threads",
     ),
     (
         "sweep threads str",
-        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads="2"),
+        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads="2", radius=3.0),
         TypeError,
         "n_threads",
     ),
-    ("sweep axis str", lambda: sg.sweep(["a"], [0.5], [0.1]), TypeError, "theta"),
-    ("sweep axis complex", lambda: sg.sweep([0.1], [0.5j], [0.1]), TypeError, "mu"),
+    ("sweep axis str", lambda: sg.sweep(["a"], [0.5], [0.1], radius=3.0), TypeError, "theta"),
+    ("sweep axis complex", lambda: sg.sweep([0.1], [0.5j], [0.1], radius=3.0), TypeError, "mu"),
     (
         "sweep out shape",
-        lambda: sg.sweep([0.1], [0.5], [0.1], out=np.zeros((2, 1, 1), bool)),
+        lambda: sg.sweep([0.1], [0.5], [0.1], out=np.zeros((2, 1, 1), bool), radius=3.0),
         ValueError,
         "out",
     ),
     (
         "sweep out read-only",
         lambda: sg.sweep(
-            [0.1], [0.5], [0.1], out=np.broadcast_to(np.zeros((1, 1, 1), bool), (1, 1, 1))
+            [0.1],
+            [0.5],
+            [0.1],
+            out=np.broadcast_to(np.zeros((1, 1, 1), bool), (1, 1, 1)),
+            radius=3.0,
         ),
         ValueError,
         "out",
     ),
-    ("tm tol=0", lambda: sg.theta_max([0.5], [0.1], tol=0.0), ValueError, "tol"),
-    ("tm tol NaN", lambda: sg.theta_max([0.5], [0.1], tol=NAN), ValueError, "tol"),
-    ("tm model", lambda: sg.theta_max([0.5], [0.1], model="resultant"), ValueError, "model"),
-    ("tm mu inf", lambda: sg.theta_max([INF], [0.1]), ValueError, "mu"),
+    ("tm tol=0", lambda: sg.theta_max([0.5], [0.1], tol=0.0, radius=3.0), ValueError, "tol"),
+    ("tm tol NaN", lambda: sg.theta_max([0.5], [0.1], tol=NAN, radius=3.0), ValueError, "tol"),
+    (
+        "tm model",
+        lambda: sg.theta_max([0.5], [0.1], model="resultant", radius=3.0),
+        ValueError,
+        "model",
+    ),
+    ("tm mu inf", lambda: sg.theta_max([INF], [0.1], radius=3.0), ValueError, "mu"),
     # forces
     ("mnf W NaN", lambda: sg.min_normal_force(NAN, 0.5, 0.2, 0.1, 3.0), ValueError, "weight"),
     ("mnf mu<0", lambda: sg.min_normal_force(1, -0.5, 0.2, 0.1, 3.0), ValueError, "mu"),
@@ -404,10 +475,10 @@ def test_every_public_callable_is_covered():
     "f",
     [
         lambda: sg.sweep(
-            np.linspace(0, 1, 10**4), np.linspace(0, 1, 10**4), np.linspace(0, 1, 10**5)
+            np.linspace(0, 1, 10**4), np.linspace(0, 1, 10**4), np.linspace(0, 1, 10**5), radius=3.0
         ),
-        lambda: sg.sweep([0.1, 0.2], [0.5] * 10**4, [0.1] * 10**4, max_bytes=10**6),
-        lambda: sg.theta_max(np.linspace(0, 1, 10**6), np.linspace(0, 1, 10**6)),
+        lambda: sg.sweep([0.1, 0.2], [0.5] * 10**4, [0.1] * 10**4, max_bytes=10**6, radius=3.0),
+        lambda: sg.theta_max(np.linspace(0, 1, 10**6), np.linspace(0, 1, 10**6), radius=3.0),
     ],
     ids=["sweep 9 TiB", "sweep over max_bytes", "theta_max 7 TiB"],
 )
@@ -431,9 +502,9 @@ def test_unordered_mu_and_s_axes_are_allowed_and_permute_the_result(model):
     # Only θ must be increasing; μ and s may come in any order, with repeats (documented).
     th = np.linspace(0.0, 1.5, 9)
     mu, s = np.array([0.9, 0.2, 0.5, 0.5]), np.array([1.5, 0.0, 0.7, 0.0])
-    a = sg.sweep(th, mu, s, model=model, n_points=4).force_closure
+    a = sg.sweep(th, mu, s, model=model, n_points=4, radius=3.0).force_closure
     i, j = np.argsort(mu, kind="stable"), np.argsort(s, kind="stable")
-    b = sg.sweep(th, mu[i], s[j], model=model, n_points=4).force_closure
+    b = sg.sweep(th, mu[i], s[j], model=model, n_points=4, radius=3.0).force_closure
     np.testing.assert_array_equal(a[:, i][:, :, j], b)
     assert a.any() and not a.all()
 
@@ -457,7 +528,7 @@ def test_memory_layouts_give_the_same_answers(layout):
     ro = np.array(w)
     ro.flags.writeable = False
     assert sg.closure_margin(ro) == pytest.approx(sg.closure_margin(W2), rel=1e-6)
-    assert sg.sweep(layout(np.array([[0.1, 0.2]]))[0], [0.5], [0.1]).force_closure.all()
+    assert sg.sweep(layout(np.array([[0.1, 0.2]]))[0], [0.5], [0.1], radius=3.0).force_closure.all()
 
 
 # --- known bugs (xfail strict: the mark must go when the bug is fixed)
@@ -501,16 +572,18 @@ def test_huge_mu_is_refused_or_right(what):
     mu = 1e308
     try:
         if what == "wrenches":
-            w = call(lambda: sg.grasp_wrenches_2d(0.1, mu, 0.1))
+            w = call(lambda: sg.grasp_wrenches_2d(0.1, mu, 0.1, radius=3.0))
             assert np.all(np.isfinite(w))
         elif what == "sweep":
             assert bool(
-                call(lambda: sg.sweep([0.1], [mu], [0.1], n_points=4)).force_closure[0, 0, 0]
+                call(lambda: sg.sweep([0.1], [mu], [0.1], n_points=4, radius=3.0)).force_closure[
+                    0, 0, 0
+                ]
             )
         else:
-            assert call(lambda: sg.theta_max([mu], [0.1], n_points=4))[0, 0] == pytest.approx(
-                math.pi / 2
-            )
+            assert call(lambda: sg.theta_max([mu], [0.1], n_points=4, radius=3.0))[
+                0, 0
+            ] == pytest.approx(math.pi / 2)
     except ValueError as exc:
         assert "mu" in str(exc)
 
@@ -570,7 +643,7 @@ def test_epsilon_quality_when_a_row_norm_overflows(batched):
 @pytest.mark.parametrize("mu", [1e4, 1e7, 5e7])
 def test_theta_max_for_large_mu(mu):
     # s = 0: every patch point is the arc centre, so the set of cones is the centre model.
-    got = call(lambda: sg.theta_max([mu], [0.0], n_points=3, tol=1e-6))[0, 0]
+    got = call(lambda: sg.theta_max([mu], [0.0], n_points=3, tol=1e-6, radius=3.0))[0, 0]
     assert math.atan(mu) - 1e-6 - 1e-12 <= got <= math.atan(mu)
 
 
@@ -578,14 +651,26 @@ def test_theta_max_refuses_mu_beyond_its_range():
     # Above SET_OF_CONES_MU_MAX = 1e8 the closure margin near θ_max (≈ (θ_max − θ)/2μ) falls
     # below rounding, so the rigorous θ_max cannot keep tol = 1e-6: refused, naming mu.
     with pytest.raises(ValueError, match="mu"):
-        sg.theta_max([1e9], [0.0], n_points=3, tol=1e-6)
+        sg.theta_max([1e9], [0.0], n_points=3, tol=1e-6, radius=3.0)
 
 
 UNHELPFUL = [
-    ("theta_max tol str", lambda: sg.theta_max([0.5], [0.1], tol="x"), "tol"),
-    ("sweep max_bytes str", lambda: sg.sweep([0.1], [0.5], [0.1], max_bytes="big"), "max_bytes"),
-    ("sweep max_bytes 2^70", lambda: sg.sweep([0.1], [0.5], [0.1], max_bytes=2**70), "max_bytes"),
-    ("sweep progress int", lambda: sg.sweep([0.1], [0.5], [0.1], progress=3), "progress"),
+    ("theta_max tol str", lambda: sg.theta_max([0.5], [0.1], tol="x", radius=3.0), "tol"),
+    (
+        "sweep max_bytes str",
+        lambda: sg.sweep([0.1], [0.5], [0.1], max_bytes="big", radius=3.0),
+        "max_bytes",
+    ),
+    (
+        "sweep max_bytes 2^70",
+        lambda: sg.sweep([0.1], [0.5], [0.1], max_bytes=2**70, radius=3.0),
+        "max_bytes",
+    ),
+    (
+        "sweep progress int",
+        lambda: sg.sweep([0.1], [0.5], [0.1], progress=3, radius=3.0),
+        "progress",
+    ),
     ("sweep radius array", lambda: sg.sweep([0.1], [0.5], [0.1], radius=[3.0, 4.0]), "radius"),
     (
         "nguyen mu array",

@@ -37,7 +37,7 @@ def test_sweep_cli_writes_npz_and_summary(tmp_path, capsys) -> None:
         theta, mu, s = f["theta"], f["mu"], f["arc_length"]
         np.testing.assert_allclose(theta[-1], np.pi / 2)
         for i, m in enumerate(models):
-            direct = softgrasp_rs.sweep(theta, mu, s, model=m).force_closure
+            direct = softgrasp_rs.sweep(theta, mu, s, model=m, radius=3.0).force_closure
             np.testing.assert_array_equal(f["force_closure"][i], direct)
         np.testing.assert_allclose(np.degrees(f["fingertip_slip_angle"]), [6.4, 17.2, 24.5])
         np.testing.assert_allclose(f["fingertip_mu"], [0.11687, 0.8310, 1.1509])
@@ -158,7 +158,7 @@ def test_ctrl_c_keeps_finished_chunks_in_the_file(tmp_path) -> None:
         rows = done // (600 * 600)
         theta, mu, s = f["theta"], f["mu"], f["arc_length"]
         if rows:
-            direct = softgrasp_rs.sweep(theta[:1], mu, s).force_closure
+            direct = softgrasp_rs.sweep(theta[:1], mu, s, radius=3.0).force_closure
             np.testing.assert_array_equal(f["force_closure"][0, :1], direct)
         flat = f["force_closure"][0].reshape(-1)
         assert not flat[done:].any(), "nothing written past the finished chunks"
@@ -167,7 +167,7 @@ def test_ctrl_c_keeps_finished_chunks_in_the_file(tmp_path) -> None:
 def test_plot_without_matplotlib_says_how_to_get_it(tmp_path, monkeypatch, capsys) -> None:
     import sys
 
-    res = softgrasp_rs.sweep(np.linspace(0, 1.5, 5), [0.5], [0.0, 0.4], model="bottom")
+    res = softgrasp_rs.sweep(np.linspace(0, 1.5, 5), [0.5], [0.0, 0.4], model="bottom", radius=3.0)
     path = res.save(tmp_path / "one.npz")
     monkeypatch.setitem(sys.modules, "matplotlib", None)
     monkeypatch.setitem(sys.modules, "matplotlib.pyplot", None)
@@ -177,7 +177,9 @@ def test_plot_without_matplotlib_says_how_to_get_it(tmp_path, monkeypatch, capsy
 
 def test_plot_reads_a_single_model_sweep_file(tmp_path) -> None:
     pytest.importorskip("matplotlib")
-    res = softgrasp_rs.sweep(np.linspace(0, np.pi / 2, 19), np.linspace(0.1, 1.2, 6), [0.0, 0.4])
+    res = softgrasp_rs.sweep(
+        np.linspace(0, np.pi / 2, 19), np.linspace(0.1, 1.2, 6), [0.0, 0.4], radius=3.0
+    )
     path = res.save(tmp_path / "soc.npz")
     assert main(["plot", str(path), "--out-dir", str(tmp_path / "f")]) == 0
     assert (tmp_path / "f" / "theta_max.png").stat().st_size > 10_000

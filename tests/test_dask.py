@@ -36,10 +36,16 @@ def client(cluster):
 
 @pytest.mark.parametrize("model", MODELS)
 def test_dask_sweep_equals_local(client, model: str) -> None:
-    local = softgrasp_rs.sweep(THETA, MU, S, model=model).force_closure
+    local = softgrasp_rs.sweep(THETA, MU, S, model=model, radius=3.0).force_closure
     calls: list[tuple[int, int]] = []
     remote = softgrasp_rs.sweep(
-        THETA, MU, S, model=model, scheduler=client, progress=lambda d, t: calls.append((d, t))
+        THETA,
+        MU,
+        S,
+        model=model,
+        scheduler=client,
+        progress=lambda d, t: calls.append((d, t)),
+        radius=3.0,
     ).force_closure
     assert remote.shape == local.shape and remote.dtype == np.bool_
     assert np.array_equal(remote, local)
@@ -48,9 +54,9 @@ def test_dask_sweep_equals_local(client, model: str) -> None:
 
 
 def test_dask_sweep_into_out_keeps_finished_blocks_on_ctrl_c(client) -> None:
-    local = softgrasp_rs.sweep(THETA, MU, S).force_closure
+    local = softgrasp_rs.sweep(THETA, MU, S, radius=3.0).force_closure
     out = np.zeros(local.shape, dtype=np.bool_)
-    res = softgrasp_rs.sweep(THETA, MU, S, scheduler=client, out=out)
+    res = softgrasp_rs.sweep(THETA, MU, S, scheduler=client, out=out, radius=3.0)
     assert res.force_closure is out and np.array_equal(out, local)
 
     def stop(done: int, total: int) -> None:
@@ -58,7 +64,7 @@ def test_dask_sweep_into_out_keeps_finished_blocks_on_ctrl_c(client) -> None:
 
     out = np.zeros(local.shape, dtype=np.bool_)
     with pytest.raises(KeyboardInterrupt) as info:
-        softgrasp_rs.sweep(THETA, MU, S, scheduler=client, out=out, progress=stop)
+        softgrasp_rs.sweep(THETA, MU, S, scheduler=client, out=out, progress=stop, radius=3.0)
     done = info.value.cells_done
     assert 0 <= done < local.size
     # The finished prefix is in out, and so is every other block that arrived (rows with a
@@ -71,14 +77,14 @@ def test_dask_sweep_into_out_keeps_finished_blocks_on_ctrl_c(client) -> None:
 def test_dask_by_address_and_theta_max(cluster) -> None:
     address = cluster.scheduler_address
     for model in ("bottom", "set_of_cones"):
-        local = softgrasp_rs.theta_max(MU, S, model=model)
-        remote = softgrasp_rs.theta_max(MU, S, model=model, scheduler=address)
+        local = softgrasp_rs.theta_max(MU, S, model=model, radius=3.0)
+        remote = softgrasp_rs.theta_max(MU, S, model=model, scheduler=address, radius=3.0)
         assert remote.tobytes() == local.tobytes()
 
 
 def test_bad_scheduler_type() -> None:
     with pytest.raises(TypeError, match="scheduler"):
-        softgrasp_rs.sweep(THETA, MU, S, model="centre", scheduler=42)
+        softgrasp_rs.sweep(THETA, MU, S, model="centre", scheduler=42, radius=3.0)
 
 
 def test_cli_sweep_with_scheduler_equals_local(cluster, tmp_path) -> None:

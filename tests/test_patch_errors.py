@@ -122,9 +122,9 @@ def test_wrench_errors():
     with pytest.raises(ValueError, match="characteristic length"):
         sg.contact_wrenches([[0.0, 0.0]], [[-1.0, 0.0]], 0.5)
     with pytest.raises(ValueError, match="unknown grasp model"):
-        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, model="middle")
+        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, model="middle", radius=3.0)
     with pytest.raises(ValueError, match="n_points must be >= 1"):
-        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, n_points=0)
+        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, n_points=0, radius=3.0)
     with pytest.raises(ValueError, match="radius must be > 0"):
         sg.grasp_wrenches_2d(0.1, 0.5, 1.0, radius=-3.0)
     with pytest.raises(ValueError, match="unit vectors"):
@@ -135,7 +135,7 @@ def test_too_many_samples_is_a_value_error():
     with pytest.raises(ValueError, match="n_points must be <="):
         sg.contact_patch_arc(3.0, 0.0, 1.0, 10**12)
     with pytest.raises(ValueError, match="object_shape"):
-        sg.grasp_wrenches_3d(0.1, 0.5, 0.2, object_shape="cube")
+        sg.grasp_wrenches_3d(0.1, 0.5, 0.2, object_shape="cube", radius=3.0, finger_radius=1.0)
 
 
 def test_over_cap_patch_sizes_are_value_and_memory_errors():

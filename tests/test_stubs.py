@@ -154,7 +154,7 @@ def f64(*xs: float) -> NDArray[np.float64]:
     return np.array(xs, dtype=np.float64)
 
 
-W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4)
+W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4, radius=3.0)
 DOWN = -0.5 * math.pi
 PTS2 = np.array([[3.0, 0.0], [-3.0, 0.0]])
 PTS3 = np.array([[3.0, 0.0, 0.0], [-3.0, 0.0, 0.0]])

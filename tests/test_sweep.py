@@ -72,7 +72,7 @@ def test_theta_max_thesis_table_8() -> None:
     # Table 8 (degrees): 30A 39.7 / 43.5 / 35.9, 15A 49.0 / 55.1 / 43.0.
     mu = [0.8310, 1.1509]
     for model, want in [("centre", (39.7, 49.0)), ("bottom", (43.5, 55.1)), ("top", (35.9, 43.0))]:
-        got = np.degrees(softgrasp_rs.theta_max(mu, [0.39919, 0.63380], model=model))
+        got = np.degrees(softgrasp_rs.theta_max(mu, [0.39919, 0.63380], model=model, radius=3.0))
         assert got[0, 0] == pytest.approx(want[0], abs=0.05)
         assert got[1, 1] == pytest.approx(want[1], abs=0.05)
 
@@ -82,13 +82,16 @@ def test_identical_for_any_thread_count(model: str) -> None:
     theta = np.linspace(0, np.pi / 2, 181)
     mu = np.linspace(0.0, 1.5, 301)
     s = np.linspace(0.0, 1.0, 101)
-    one = softgrasp_rs.sweep(theta, mu, s, model=model, n_threads=1).force_closure
+    one = softgrasp_rs.sweep(theta, mu, s, model=model, n_threads=1, radius=3.0).force_closure
     for n in (2, 4):
-        other = softgrasp_rs.sweep(theta, mu, s, model=model, n_threads=n).force_closure
+        other = softgrasp_rs.sweep(theta, mu, s, model=model, n_threads=n, radius=3.0).force_closure
         assert np.array_equal(one, other), n
-    m1 = softgrasp_rs.theta_max(mu, s, model=model, n_threads=1)
+    m1 = softgrasp_rs.theta_max(mu, s, model=model, n_threads=1, radius=3.0)
     for n in (2, 4):
-        assert softgrasp_rs.theta_max(mu, s, model=model, n_threads=n).tobytes() == m1.tobytes()
+        assert (
+            softgrasp_rs.theta_max(mu, s, model=model, n_threads=n, radius=3.0).tobytes()
+            == m1.tobytes()
+        )
 
 
 def test_progress_is_reported_and_monotone() -> None:
@@ -96,7 +99,9 @@ def test_progress_is_reported_and_monotone() -> None:
     theta = np.linspace(0, np.pi / 2, 91)
     mu = np.linspace(0.0, 1.5, 400)
     s = np.linspace(0.0, 1.0, 400)
-    softgrasp_rs.sweep(theta, mu, s, model="bottom", progress=lambda d, t: calls.append((d, t)))
+    softgrasp_rs.sweep(
+        theta, mu, s, model="bottom", progress=lambda d, t: calls.append((d, t)), radius=3.0
+    )
     total = theta.size * mu.size * s.size
     assert calls[0] == (0, total) and calls[-1] == (total, total)
     assert len(calls) > 2, "a 14.6 M cell grid runs in several chunks"
@@ -116,12 +121,12 @@ def test_progress_raising_keyboard_interrupt_stops_between_chunks() -> None:
     s = np.linspace(0.0, 1.0, 400)
     out = np.zeros((91, 400, 400), dtype=bool)
     with pytest.raises(KeyboardInterrupt) as info:
-        softgrasp_rs.sweep(theta, mu, s, model="bottom", progress=progress, out=out)
+        softgrasp_rs.sweep(theta, mu, s, model="bottom", progress=progress, out=out, radius=3.0)
     assert info.value.cells_done == calls[-1]
     assert len(calls) == 2
     done = calls[-1]
     assert 0 < done < out.size, "stopped before completing"
-    full = softgrasp_rs.sweep(theta, mu, s, model="bottom").force_closure
+    full = softgrasp_rs.sweep(theta, mu, s, model="bottom", radius=3.0).force_closure
     np.testing.assert_array_equal(out.reshape(-1)[:done], full.reshape(-1)[:done])
 
 
@@ -135,7 +140,7 @@ def test_sweep_partial_keeps_finished_chunks(tmp_path) -> None:
     theta = np.linspace(0, np.pi / 2, 91)
     mu = np.linspace(0.0, 1.5, 400)
     s = np.linspace(0.0, 1.0, 400)
-    res, exc = sweep_partial(theta, mu, s, model="top", progress=progress)
+    res, exc = sweep_partial(theta, mu, s, model="top", progress=progress, radius=3.0)
     assert isinstance(exc, KeyboardInterrupt)
     assert not res.complete and 0 < res.cells_done < res.force_closure.size
     path = res.save(tmp_path / "partial.npz")
@@ -145,13 +150,13 @@ def test_sweep_partial_keeps_finished_chunks(tmp_path) -> None:
 
 
 def test_save_and_load_round_trip(tmp_path) -> None:
-    res = softgrasp_rs.sweep(THETA, MU, S, model="top")
+    res = softgrasp_rs.sweep(THETA, MU, S, model="top", radius=3.0)
     back = load_sweep(res.save(tmp_path / "s.npz"))
     assert back.model == "top" and back.radius == R and back.complete
     np.testing.assert_array_equal(back.force_closure, res.force_closure)
     np.testing.assert_array_equal(back.theta, THETA)
     on_axis = back.theta_max_on_axis()
-    exact = softgrasp_rs.theta_max(MU, S, model="top")
+    exact = softgrasp_rs.theta_max(MU, S, model="top", radius=3.0)
     ok = ~np.isnan(on_axis)
     assert np.all(on_axis[ok] < exact[ok]) and np.all(exact[ok] - on_axis[ok] <= THETA[1] + 1e-12)
 
@@ -159,9 +164,9 @@ def test_save_and_load_round_trip(tmp_path) -> None:
 def test_memmap_output_is_filled_in_place(tmp_path) -> None:
     path = tmp_path / "fc.npy"
     out = np.lib.format.open_memmap(path, mode="w+", dtype=np.bool_, shape=(91, 59, 21))
-    softgrasp_rs.sweep(THETA, MU, S, model="bottom", out=out)
+    softgrasp_rs.sweep(THETA, MU, S, model="bottom", out=out, radius=3.0)
     out.flush()
-    expected = softgrasp_rs.sweep(THETA, MU, S, model="bottom").force_closure
+    expected = softgrasp_rs.sweep(THETA, MU, S, model="bottom", radius=3.0).force_closure
     np.testing.assert_array_equal(np.load(path), expected)
 
 
@@ -197,20 +202,20 @@ def test_bad_axes_give_clear_value_errors(kwargs: dict, message: str) -> None:
 
 def test_bad_types() -> None:
     with pytest.raises(TypeError):
-        softgrasp_rs.sweep(["a"], MU, S)
+        softgrasp_rs.sweep(["a"], MU, S, radius=3.0)
     with pytest.raises(TypeError):
-        softgrasp_rs.sweep(THETA, MU, S, n_threads=1.5)
+        softgrasp_rs.sweep(THETA, MU, S, n_threads=1.5, radius=3.0)
 
 
 def test_absurd_grid_is_refused_up_front_with_its_size() -> None:
     big = np.linspace(0, 1.5, 100_000)
     with pytest.raises(GridTooLargeError, match=r"909\.5 TiB") as info:
-        softgrasp_rs.sweep(big, big, np.linspace(0, 1, 100_000), model="centre")
+        softgrasp_rs.sweep(big, big, np.linspace(0, 1, 100_000), model="centre", radius=3.0)
     assert isinstance(info.value, ValueError) and isinstance(info.value, MemoryError)
     with pytest.raises(ValueError, match="max_bytes"):
-        softgrasp_rs.sweep(THETA, MU, S, model="centre", max_bytes=1000)
+        softgrasp_rs.sweep(THETA, MU, S, model="centre", max_bytes=1000, radius=3.0)
     with pytest.raises(ValueError, match="max_bytes"):
-        softgrasp_rs.theta_max(big, big, model="centre")
+        softgrasp_rs.theta_max(big, big, model="centre", radius=3.0)
 
 
 def test_kernel_refuses_oversize_too() -> None:
@@ -236,7 +241,7 @@ def test_kernel_refuses_oversize_too() -> None:
     ],
 )
 def test_theta_max_bad_arguments(kwargs: dict, message: str) -> None:
-    args = dict(mu=MU, arc_length=S, model="bottom")
+    args = dict(mu=MU, arc_length=S, radius=R, model="bottom")
     args.update(kwargs)
     with pytest.raises(ValueError, match=message):
         softgrasp_rs.theta_max(**args)
@@ -244,7 +249,7 @@ def test_theta_max_bad_arguments(kwargs: dict, message: str) -> None:
 
 def test_theta_max_accepts_unsorted_axes_and_scalars() -> None:
     mu = np.array([0.8310, 0.11687, 1.1509])
-    got = softgrasp_rs.theta_max(mu, 0.4, model="bottom")
+    got = softgrasp_rs.theta_max(mu, 0.4, model="bottom", radius=3.0)
     assert got.shape == (3, 1)
     np.testing.assert_allclose(got[:, 0], np.arctan(mu) + 0.4 / 6, atol=1e-15)
 
@@ -253,8 +258,10 @@ def test_read_only_or_misshapen_out_is_refused() -> None:
     out = np.zeros((91, 59, 21), dtype=bool)
     out.flags.writeable = False
     with pytest.raises(ValueError, match="writeable"):
-        softgrasp_rs.sweep(THETA, MU, S, model="top", out=out)
+        softgrasp_rs.sweep(THETA, MU, S, model="top", out=out, radius=3.0)
     with pytest.raises(ValueError, match="shape"):
-        softgrasp_rs.sweep(THETA, MU, S, model="top", out=np.zeros((91, 59, 20), dtype=bool))
+        softgrasp_rs.sweep(
+            THETA, MU, S, model="top", out=np.zeros((91, 59, 20), dtype=bool), radius=3.0
+        )
     with pytest.raises(ValueError, match="bool"):
-        softgrasp_rs.sweep(THETA, MU, S, model="top", out=np.zeros((91, 59, 21)))
+        softgrasp_rs.sweep(THETA, MU, S, model="top", out=np.zeros((91, 59, 21)), radius=3.0)

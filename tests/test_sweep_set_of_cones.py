@@ -115,9 +115,9 @@ def test_rigorous_limit_is_eq_22_and_map_is_bracketed() -> None:
 
 def test_theta_max_of_the_sweep_axis_is_below_the_bisected_one() -> None:
     theta = np.linspace(0, np.pi / 2, 181)
-    res = softgrasp_rs.sweep(theta, MU[1:], S)
+    res = softgrasp_rs.sweep(theta, MU[1:], S, radius=3.0)
     on_axis = res.theta_max_on_axis()
-    exact = softgrasp_rs.theta_max(MU[1:], S)
+    exact = softgrasp_rs.theta_max(MU[1:], S, radius=3.0)
     assert np.all(on_axis <= exact) and np.all(exact - on_axis < theta[1])
 
 
@@ -125,12 +125,14 @@ def test_identical_for_one_two_four_threads() -> None:
     theta = np.linspace(0, np.pi / 2, 46)
     mu = np.linspace(0.0, 1.5, 31)
     s = np.linspace(0.0, 1.0, 9)
-    one = softgrasp_rs.sweep(theta, mu, s, n_threads=1).force_closure
+    one = softgrasp_rs.sweep(theta, mu, s, n_threads=1, radius=3.0).force_closure
     for n in (2, 4):
-        assert np.array_equal(softgrasp_rs.sweep(theta, mu, s, n_threads=n).force_closure, one)
-    m1 = softgrasp_rs.theta_max(mu, s, n_threads=1)
+        assert np.array_equal(
+            softgrasp_rs.sweep(theta, mu, s, n_threads=n, radius=3.0).force_closure, one
+        )
+    m1 = softgrasp_rs.theta_max(mu, s, n_threads=1, radius=3.0)
     for n in (2, 4):
-        assert softgrasp_rs.theta_max(mu, s, n_threads=n).tobytes() == m1.tobytes()
+        assert softgrasp_rs.theta_max(mu, s, n_threads=n, radius=3.0).tobytes() == m1.tobytes()
 
 
 # A rigorous grid of ~14.6 M cells: many seconds of work, many chunks.
@@ -143,7 +145,7 @@ def test_sigint_stops_a_running_sweep_with_keyboard_interrupt() -> None:
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            softgrasp_rs.sweep(*BIG, n_threads=2, progress=lambda d, t: seen.append((d, t)))
+            softgrasp_rs.sweep(*BIG, R, n_threads=2, progress=lambda d, t: seen.append((d, t)))
     finally:
         timer.cancel()
     done, total = seen[-1]
@@ -161,6 +163,7 @@ def test_sigint_stops_a_running_theta_max_map() -> None:
                 np.linspace(0, 1, 2000),
                 n_threads=1,
                 progress=lambda d, t: seen.append(d),
+                radius=3.0,
             )
     finally:
         timer.cancel()
@@ -177,18 +180,18 @@ def test_progress_raising_stops_the_map() -> None:
 
     with pytest.raises(KeyboardInterrupt):
         softgrasp_rs.theta_max(
-            np.linspace(0.05, 1.5, 500), np.linspace(0, 1, 500), progress=progress
+            np.linspace(0.05, 1.5, 500), np.linspace(0, 1, 500), progress=progress, radius=3.0
         )
     assert len(calls) == 2 and calls[-1] < 250_000
 
 
 def test_bad_n_points() -> None:
     with pytest.raises(ValueError, match="n_points"):
-        softgrasp_rs.sweep(THETA, MU, S, n_points=0)
+        softgrasp_rs.sweep(THETA, MU, S, n_points=0, radius=3.0)
     with pytest.raises(ValueError, match="n_points"):
-        softgrasp_rs.theta_max(MU, S, n_points=100_000)
+        softgrasp_rs.theta_max(MU, S, n_points=100_000, radius=3.0)
     with pytest.raises(TypeError, match="n_points"):
-        softgrasp_rs.theta_max(MU, S, n_points=2.5)
+        softgrasp_rs.theta_max(MU, S, n_points=2.5, radius=3.0)
 
 
 def qhull_limit(mu: float, s: float, n: int, eps: float = 1e-11) -> float:
@@ -237,15 +240,15 @@ def test_set_of_cones_refuses_mu_above_its_range() -> None:
 
     big = 1.01 * SET_OF_CONES_MU_MAX
     with pytest.raises(ValueError, match="mu must be <= 1e"):
-        softgrasp_rs.sweep([0.1], [0.5, big], [0.1], n_points=4)
+        softgrasp_rs.sweep([0.1], [0.5, big], [0.1], n_points=4, radius=3.0)
     with pytest.raises(ValueError, match="mu must be <= 1e"):
-        softgrasp_rs.theta_max([big], [0.1], n_points=4)
+        softgrasp_rs.theta_max([big], [0.1], n_points=4, radius=3.0)
     # The compiled layer refuses too (for callers that skip the Python checks).
     with pytest.raises(ValueError, match="mu"):
         _core.theta_max_map_into(
             np.zeros((1, 1)), np.array([big]), np.zeros(1), R, "set_of_cones", 1e-3, 4
         )
     # Closed forms have no such limit: eq. 19 at μ = 1e308 is π/2 to rounding.
-    t = softgrasp_rs.theta_max([1e308], [0.0], model="centre")[0, 0]
+    t = softgrasp_rs.theta_max([1e308], [0.0], model="centre", radius=3.0)[0, 0]
     assert t == pytest.approx(np.pi / 2)
-    assert softgrasp_rs.sweep([1.5], [1e308], [0.0], model="centre").force_closure.all()
+    assert softgrasp_rs.sweep([1.5], [1e308], [0.0], model="centre", radius=3.0).force_closure.all()

@@ -79,4 +79,5 @@ def test_ordering_top_centre_bottom(mu: float, s: float, radius: float) -> None:
 )
 def test_bad_input_is_a_clear_error(kwargs: dict[str, object], message: str) -> None:
     with pytest.raises((ValueError, TypeError), match=message):
-        sg.theta_max_closed_form(**kwargs)  # type: ignore[arg-type]
+        # arc_length and radius have no defaults (no thesis defaults in the general API).
+        sg.theta_max_closed_form(**{"arc_length": 0.0, "radius": 3.0, **kwargs})  # type: ignore[arg-type]

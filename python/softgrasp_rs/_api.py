@@ -14,8 +14,8 @@ CLOSED_FORM_MODELS: tuple[str, ...] = _core.CLOSED_FORM_MODELS
 
 def theta_max_closed_form(
     mu: ArrayLike,
-    arc_length: ArrayLike = 0.0,
-    radius: float = 3.0,
+    arc_length: ArrayLike,
+    radius: float,
     model: str = "bottom",
     *,
     asymmetric: bool = False,
@@ -28,7 +28,7 @@ def theta_max_closed_form(
     Args:
         mu: coefficient of static friction (>= 0), scalar or array.
         arc_length: contact arc length s, same length unit as ``radius``; broadcasts with mu.
-        radius: object radius R > 0, a single number (thesis: 3 cm).
+        radius: object radius R > 0, a single number (the thesis: ``thesis.RADIUS``, 3 cm).
         model: ``"centre"``, ``"top"`` or ``"bottom"``.
         asymmetric: use the one-finger-fixed grasp of section 8.
     """

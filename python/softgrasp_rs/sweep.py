@@ -187,7 +187,7 @@ def sweep(
     theta: ArrayLike,
     mu: ArrayLike,
     arc_length: ArrayLike,
-    radius: float = 3.0,
+    radius: float,
     model: str = "set_of_cones",
     n_points: int = DEFAULT_N_POINTS,
     n_threads: int | None = None,
@@ -203,7 +203,7 @@ def sweep(
         theta: contact angles θ in radians, 1-D, strictly increasing, within [0, π/2].
         mu: friction coefficients μ ≥ 0, 1-D (any order); ≤ 1e8 for set-of-cones.
         arc_length: contact arc lengths s, 0 ≤ s ≤ 2πR, 1-D (any order), unit of ``radius``.
-        radius: object radius R > 0 (thesis: 3 cm).
+        radius: object radius R > 0 (the thesis: ``thesis.RADIUS``, 3 cm).
         model: ``"centre"``, ``"top"``, ``"bottom"`` (closed forms) or ``"set_of_cones"``.
         n_points: patch points per finger for ``"set_of_cones"`` (arc ends included).
         n_threads: kernel threads; None = all cores. Results do not depend on it.
@@ -246,7 +246,7 @@ def sweep_partial(
     theta: ArrayLike,
     mu: ArrayLike,
     arc_length: ArrayLike,
-    radius: float = 3.0,
+    radius: float,
     model: str = "set_of_cones",
     n_points: int = DEFAULT_N_POINTS,
     n_threads: int | None = None,
@@ -277,7 +277,7 @@ def sweep_partial(
 def theta_max(
     mu: ArrayLike,
     arc_length: ArrayLike,
-    radius: float = 3.0,
+    radius: float,
     model: str = "set_of_cones",
     tol: float = DEFAULT_TOL,
     n_points: int = DEFAULT_N_POINTS,
@@ -307,7 +307,7 @@ def theta_max(
         mu: friction coefficients μ ≥ 0, 1-D (a scalar counts as a length-1 axis); ≤ 1e8
             for set-of-cones.
         arc_length: arc lengths 0 ≤ s ≤ 2πR, 1-D, unit of ``radius``.
-        radius: object radius R > 0 (thesis: 3 cm).
+        radius: object radius R > 0 (the thesis: ``thesis.RADIUS``, 3 cm).
         model: one of :data:`MODELS`.
         tol: accuracy of set-of-cones values in radians (ignored by closed forms), > 0; at
             least 16·max(1, μ)·1e-15 for set-of-cones.

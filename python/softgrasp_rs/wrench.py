@@ -54,6 +54,9 @@ __all__ = [
 #: Contact models of Table 1 accepted by :func:`contact_wrenches` (the kernel's names).
 CONTACT_MODELS: tuple[str, ...] = _core.CONTACT_MODELS
 
+#: Patch points per arc of :func:`grasp_wrenches_2d` by default: the sweeps' default.
+DEFAULT_N_POINTS: int = _core.SWEEP_DEFAULT_N_POINTS
+
 #: Grasp models of :func:`grasp_wrenches_2d` (the kernel's names).
 GRASP_MODELS: tuple[str, ...] = _core.GRASP_MODELS
 
@@ -205,9 +208,9 @@ def grasp_wrenches_2d(
     theta: float,
     mu: float,
     arc_length: float,
-    radius: float = 3.0,
-    n_points: int = 33,
+    radius: float,
     model: str = "set_of_cones",
+    n_points: int = DEFAULT_N_POINTS,
     *,
     torque_scale: float | None = None,
 ) -> NDArray[np.float64]:
@@ -221,12 +224,13 @@ def grasp_wrenches_2d(
         theta: contact angle above the horizontal, radians.
         mu: coefficient of static friction ≥ 0.
         arc_length: s, ``0 ≤ s ≤ 2πR``.
-        radius: R > 0 (thesis: 3 cm).
-        n_points: samples per arc for ``"set_of_cones"`` (≥ 1, both arc ends included).
+        radius: R > 0 (the thesis: ``thesis.RADIUS``, 3 cm).
         model: ``"set_of_cones"`` (a cone at every sample: 4·n_points wrenches),
             ``"centre"`` (one cone at each arc's centre, eq. 19), ``"top"`` / ``"bottom"`` (one
             cone at each arc's top / bottom end, eq. 21 / 22) or ``"frictionless"`` (the
             centre normals).
+        n_points: samples per arc for ``"set_of_cones"`` (≥ 1, both arc ends included;
+            default :data:`~softgrasp_rs.sweep.DEFAULT_N_POINTS`, as in the sweeps).
         torque_scale: L > 0 (default: R).
 
     Returns:
@@ -249,8 +253,8 @@ def grasp_wrenches_3d(
     theta: float,
     mu: float,
     depth: float,
-    radius: float = 3.0,
-    finger_radius: float = 1.0,
+    radius: float,
+    finger_radius: float,
     object_shape: str = "cylinder",
     *,
     n_angle: int = 9,
@@ -269,7 +273,8 @@ def grasp_wrenches_3d(
         theta: contact angle above the horizontal, radians.
         mu: coefficient of static friction ≥ 0.
         depth: indentation δ of each fingertip, ``0 < δ ≤ 2r``.
-        radius: object radius R (thesis: 3 cm); finger_radius: r (thesis: 1 cm).
+        radius: object radius R; finger_radius: r (the thesis: ``thesis.RADIUS`` = 3 cm and
+            ``thesis.FINGER_RADIUS`` = 1 cm).
         object_shape: ``"cylinder"`` (:func:`~softgrasp_rs.patch.contact_patch_cylinder`,
             ``n_angle`` × ``n_axial`` samples) or ``"sphere"``
             (:func:`~softgrasp_rs.patch.contact_patch_sphere`, ``rings`` × ``sectors``).
