@@ -17,11 +17,12 @@ test-rust: ## unit, property and doc tests of the pure-Rust core crate
 	cargo test -p softgrasp-core --profile dev-opt
 
 .PHONY: lint
-lint: ## cargo fmt/clippy and ruff
+lint: ## what CI lints: cargo fmt/clippy (missing docs denied), ruff check/format, mypy
 	cargo fmt --all -- --check
-	cargo clippy --workspace --all-targets --profile dev-opt -- -D warnings
+	cargo clippy --workspace --all-targets --profile dev-opt --locked -- -D warnings
 	ruff check python tests benchmarks
 	ruff format --check python tests benchmarks
+	python -m mypy
 
 .PHONY: format
 format: ## apply cargo fmt and ruff format

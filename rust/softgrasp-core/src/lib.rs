@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! # softgrasp-core
 //!
 //! Pure-Rust kernel of `softgrasp_rs`: the *set-of-cones* soft-finger grasp model of

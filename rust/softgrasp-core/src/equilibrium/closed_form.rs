@@ -24,7 +24,7 @@
 //! `F_y = W/2`, with `F` at angle γ from `a`, gives `N(γ) = (W/2) cos γ / sin(γ − θ)`, whose
 //! derivative in γ is `−(W/2) cos θ / sin²(γ − θ) < 0`; so γ = β, the upper edge.
 
-use super::cylinder::ForceModel;
+use super::model::ForceModel;
 use crate::error::{Result, check_non_negative, check_positive};
 
 /// Half-angle β of the one cone that stands for `model` in the symmetric grasp: α = atan μ

@@ -10,50 +10,10 @@ use nalgebra::Vector2;
 use super::closed_form::{
     effective_half_angle, min_normal_force_closed_form, slip_angle_closed_form,
 };
+pub use super::model::ForceModel;
 use super::planar::{ContactForces, FingerContact, Load, least_squeeze};
 use crate::error::{Error, Result, check_finite, check_non_negative, check_positive};
 use crate::patch::{PressureProfile, arc_half_angle, disk_patch_from_arc};
-
-/// The contact models of grasp-force analysis.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum ForceModel {
-    /// One Coulomb cone at the arc centre (eq. 30).
-    Centre,
-    /// The thesis's resultant cone: the intersection of the arc's cones, half-angle α − ω
-    /// about the arc-centre normal (eq. 28–29).
-    Resultant,
-    /// One cone per patch point, normal pressure prescribed by the profile.
-    SetOfCones(PressureProfile),
-    /// One cone per patch point, pressure distribution free (least squeeze over all).
-    SetOfConesFree,
-}
-
-impl ForceModel {
-    /// Parses `"centre"` (alias `"center"`), `"resultant"`, `"set_of_cones"` (uniform
-    /// pressure), `"set_of_cones_uniform"`, `"set_of_cones_hertz"`, `"set_of_cones_winkler"`
-    /// and `"set_of_cones_free"`.
-    pub fn parse(name: &str) -> Option<Self> {
-        Some(match name {
-            "centre" | "center" => Self::Centre,
-            "resultant" => Self::Resultant,
-            "set_of_cones" | "set_of_cones_uniform" => Self::SetOfCones(PressureProfile::Uniform),
-            "set_of_cones_hertz" => Self::SetOfCones(PressureProfile::Hertz),
-            "set_of_cones_winkler" => Self::SetOfCones(PressureProfile::Winkler),
-            "set_of_cones_free" => Self::SetOfConesFree,
-            _ => return None,
-        })
-    }
-
-    /// Every model name [`ForceModel::parse`] accepts (canonical spellings).
-    pub const NAMES: [&'static str; 6] = [
-        "centre",
-        "resultant",
-        "set_of_cones",
-        "set_of_cones_hertz",
-        "set_of_cones_winkler",
-        "set_of_cones_free",
-    ];
-}
 
 /// The symmetric two-finger grasp of a cylinder, without its contact angle.
 #[derive(Debug, Clone, Copy, PartialEq)]
