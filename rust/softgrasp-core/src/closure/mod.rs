@@ -8,17 +8,24 @@
 //!   ball in the hull), `0` when not in force closure.
 //!
 //! All are computed by one expanding-polytope algorithm with rigorous two-sided bounds
-//! (module `depth`), stopping as soon as the question is settled.
+//! (module `depth`, on the hull of module `polytope`), stopping as soon as the question is
+//! settled. Modules by concept: `load` reads a set into the workspace, `rigorous` decides force
+//! closure and the margin, `epsilon` computes ε, `query` serves flat arrays and batches (the
+//! bindings' entry points, with the argument checks), `nguyen` the two-contact test.
 
 mod depth;
+mod epsilon;
+mod load;
 mod nguyen;
 mod polytope;
+mod query;
 mod rigorous;
 
 pub use nguyen::{nguyen_two_contacts, nguyen_two_contacts_xy};
+pub use query::{
+    ClosureQuery, check_wrench_array, check_wrench_shape, closure_query, closure_query_batch,
+};
 pub use rigorous::{
-    ClosureQuery, FC_TOL, MIN_MARGIN, check_wrench_array, check_wrench_shape,
-    closure_margin_planar, closure_margin_spatial, closure_query, closure_query_batch,
-    epsilon_planar, epsilon_spatial, force_closure_planar, force_closure_planar_with_margin,
-    force_closure_spatial,
+    FC_TOL, MIN_MARGIN, closure_margin_planar, closure_margin_spatial, epsilon_planar,
+    epsilon_spatial, force_closure_planar, force_closure_planar_with_margin, force_closure_spatial,
 };
