@@ -155,7 +155,7 @@ def f64(*xs: float) -> NDArray[np.float64]:
     return np.array(xs, dtype=np.float64)
 
 
-W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4)
+W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4, radius=3.0)
 DOWN = -0.5 * math.pi
 PTS2 = np.array([[3.0, 0.0], [-3.0, 0.0]])
 PTS3 = np.array([[3.0, 0.0, 0.0], [-3.0, 0.0, 0.0]])
@@ -170,6 +170,15 @@ SAMPLES = {
             np.zeros((2, 1, 1), bool), f64(0.1, 0.2), f64(0.5), f64(0.1), 3.0, "set_of_cones", 4
         )
     ],
+    "sweep_check": [
+        lambda: _core.sweep_check(f64(0.1, 0.2), f64(0.5), f64(0.1), 3.0, "set_of_cones", 4)
+    ],
+    "theta_max_map_check": [
+        lambda: _core.theta_max_map_check(f64(0.5), f64(0.1), 3.0, "set_of_cones", 1e-3, 4)
+    ],
+    "grasp_wrenches_2d": [lambda: _core.grasp_wrenches_2d("top", 3.0, 0.2, 0.5, 1, 0.5)],
+    "cone_edges_2d": [lambda: _core.cone_edges_2d((0.0, -1.0), 0.5)],
+    "check_output_size": [lambda: _core.check_output_size([2, 3], 8, 1 << 20)],
     "theta_max_map_into": [
         lambda: _core.theta_max_map_into(
             np.zeros((1, 1)), f64(0.5), f64(0.1), 3.0, "set_of_cones", 1e-3, 4

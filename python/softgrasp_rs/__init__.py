@@ -36,7 +36,7 @@ from softgrasp_rs.closure import (
 )
 from softgrasp_rs.forces import contact_forces, min_normal_force, slip_angle
 from softgrasp_rs.grasp import (
-    GRASP_MODELS,
+    GRASP_CONTACT_MODELS,
     ObjectPatch,
     SqueezeForces,
     contact_patch,
@@ -65,7 +65,7 @@ from softgrasp_rs.wrench import (
 
 __all__ = [
     "FC_TOL",
-    "GRASP_MODELS",
+    "GRASP_CONTACT_MODELS",
     "Fingertip",
     "GraspLabels",
     "Object",

@@ -7,6 +7,20 @@ import numpy as np
 from numpy.typing import NDArray
 
 __version__: str
+FC_TOL: float
+MAX_PATCH_SAMPLES: int
+PATCH_PROFILES: tuple[str, ...]
+CONTACT_MODELS: tuple[str, ...]
+GRASP_MODELS: tuple[str, ...]
+CLOSED_FORM_MODELS: tuple[str, ...]
+FORCE_MODELS: tuple[str, ...]
+SWEEP_MODELS: tuple[str, ...]
+SWEEP_DEFAULT_N_POINTS: int
+SWEEP_MIN_N_POINTS: int
+SWEEP_MAX_N_POINTS: int
+SWEEP_DEFAULT_TOL: float
+SWEEP_DEFAULT_MAX_BYTES: int
+SET_OF_CONES_MU_MAX: float
 
 def theta_max_closed_form(
     mu: NDArray[np.float64],
@@ -15,6 +29,18 @@ def theta_max_closed_form(
     model: str,
     asymmetric: bool = False,
 ) -> NDArray[np.float64]: ...
+def sweep_check(
+    theta: NDArray[np.float64],
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    n_points: int,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+    max_bytes: int | None = None,
+    out: NDArray[np.bool_] | None = None,
+) -> None: ...
 def sweep_into(
     out: NDArray[np.bool_],
     theta: NDArray[np.float64],
@@ -25,7 +51,18 @@ def sweep_into(
     n_points: int,
     n_threads: int | None = None,
     progress: Callable[[int, int], object] | None = None,
-    max_bytes: int = ...,
+    max_bytes: int | None = None,
+) -> None: ...
+def theta_max_map_check(
+    mu: NDArray[np.float64],
+    arc_length: NDArray[np.float64],
+    radius: float,
+    model: str,
+    tol: float,
+    n_points: int,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+    max_bytes: int | None = None,
 ) -> None: ...
 def theta_max_map_into(
     out: NDArray[np.float64],
@@ -37,8 +74,9 @@ def theta_max_map_into(
     n_points: int,
     n_threads: int | None = None,
     progress: Callable[[int, int], object] | None = None,
-    max_bytes: int = ...,
+    max_bytes: int | None = None,
 ) -> None: ...
+def check_output_size(shape: list[int], bytes_per_cell: int, max_bytes: int) -> int: ...
 def min_normal_force_array(
     weight: NDArray[np.float64],
     mu: NDArray[np.float64],
@@ -130,7 +168,8 @@ def contact_wrenches_2d(
     mu: float,
     model: str,
     centre: tuple[float, float],
-    torque_scale: float,
+    torque_scale: float | None = None,
+    torsion: float = 0.0,
 ) -> NDArray[np.float64]: ...
 def contact_wrenches_3d(
     points: NDArray[np.float64],
@@ -140,7 +179,7 @@ def contact_wrenches_3d(
     torsion: float,
     edges: int,
     centre: tuple[float, float, float],
-    torque_scale: float,
+    torque_scale: float | None = None,
 ) -> NDArray[np.float64]: ...
 def symmetric_grasp_2d(
     object_radius: float,
@@ -150,6 +189,16 @@ def symmetric_grasp_2d(
     mu: float,
     torque_scale: float,
 ) -> NDArray[np.float64]: ...
+def grasp_wrenches_2d(
+    model: str,
+    object_radius: float,
+    theta: float,
+    arc_length: float,
+    n_points: int,
+    mu: float,
+    torque_scale: float | None = None,
+) -> NDArray[np.float64]: ...
+def cone_edges_2d(normal: tuple[float, float], mu: float) -> NDArray[np.float64]: ...
 def cone_edges_3d(
     normal: tuple[float, float, float], mu: float, edges: int
 ) -> NDArray[np.float64]: ...
@@ -158,7 +207,7 @@ def tangent_basis(
 ) -> tuple[tuple[float, float, float], tuple[float, float, float]]: ...
 
 # objects, fingertips, patches and grasps on any shape (grasp.rs)
-GRASP_MODELS: list[str]
+GRASP_CONTACT_MODELS: tuple[str, ...]
 OBJECT_KINDS: list[str]
 
 @final

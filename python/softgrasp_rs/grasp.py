@@ -26,7 +26,7 @@ from softgrasp_rs.objects import Fingertip, Object
 from softgrasp_rs.patch import SpatialPatch
 
 __all__ = [
-    "GRASP_MODELS",
+    "GRASP_CONTACT_MODELS",
     "ObjectPatch",
     "SqueezeForces",
     "contact_patch",
@@ -34,8 +34,8 @@ __all__ = [
     "squeeze_forces",
 ]
 
-#: The grasp models (read from the kernel).
-GRASP_MODELS: tuple[str, ...] = tuple(_core.GRASP_MODELS)
+#: The contact models of grasps on objects (read from the kernel).
+GRASP_CONTACT_MODELS: tuple[str, ...] = tuple(_core.GRASP_CONTACT_MODELS)
 
 #: Default upper bound on a patch's samples: the centre and 4 rings of 8 (the layout
 #: ``PatchLayout::from_max_points`` picks).

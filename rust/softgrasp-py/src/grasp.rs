@@ -466,11 +466,6 @@ pub fn patch_layout(max_points: &Bound<'_, PyAny>) -> PyResult<(usize, usize)> {
     Ok((l.rings, l.sectors))
 }
 
-/// The names of the grasp models.
-pub fn grasp_model_names() -> Vec<&'static str> {
-    GraspModel::NAMES.to_vec()
-}
-
 /// The names of the object kinds (for documentation and checks).
 pub fn object_kind_names() -> Vec<&'static str> {
     [
