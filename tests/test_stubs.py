@@ -251,6 +251,11 @@ SAMPLES = {
         )  # None: one finger from above cannot hold a weight
     ],
     "patch_layout": [lambda: _core.patch_layout(16)],
+    "cast_rays": [
+        lambda: _core.cast_rays(
+            _core.Object.sphere(1.0), np.array([[0, 0, 5.0]]), np.array([[0, 0, -1.0]])
+        )
+    ],
     "evaluate_grasps_into": [
         lambda: _core.evaluate_grasps_into(
             np.zeros(1, bool),

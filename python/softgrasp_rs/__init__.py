@@ -18,11 +18,13 @@ from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
 from softgrasp_rs.batch import (
     GraspLabels,
+    cast_rays,
     evaluate_grasps,
     graspnet_fingertip,
     graspnet_labels,
     min_friction,
     poses_from_graspnet,
+    sample_antipodal,
 )
 from softgrasp_rs.closure import (
     FC_TOL,
@@ -75,6 +77,7 @@ __all__ = [
     "SqueezeForces",
     "SweepResult",
     "__version__",
+    "cast_rays",
     "closure_margin",
     "closure_margin_batch",
     "cone_edges",
@@ -101,6 +104,7 @@ __all__ = [
     "nguyen_two_contacts",
     "poses_from_graspnet",
     "reference",
+    "sample_antipodal",
     "set_of_cones_wrenches",
     "slip_angle",
     "squeeze_forces",

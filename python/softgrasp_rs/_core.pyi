@@ -297,6 +297,9 @@ def grasp_squeeze(
     load: list[float],
 ) -> tuple[float, NDArray[np.float64]] | None: ...
 def patch_layout(max_points: int) -> tuple[int, int]: ...
+def cast_rays(
+    obj: Object, origins: NDArray[np.float64], directions: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_]]: ...
 
 # grasp batches (batch.rs)
 def evaluate_grasps_into(

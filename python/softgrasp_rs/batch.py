@@ -28,11 +28,13 @@ from softgrasp_rs.objects import Fingertip, Object
 __all__ = [
     "GRASPNET_MU",
     "GraspLabels",
+    "cast_rays",
     "evaluate_grasps",
     "graspnet_fingertip",
     "graspnet_labels",
     "min_friction",
     "poses_from_graspnet",
+    "sample_antipodal",
 ]
 
 #: graspnetAPI's friction coefficients (``fc_list`` of its ``eval_utils.py``), descending.
@@ -304,3 +306,88 @@ def poses_from_graspnet(
         out[:, k, :3, 3] = t + centre
         out[:, k, 3, 3] = 1.0
     return out
+
+
+def cast_rays(
+    obj: Object, origins: ArrayLike, directions: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_]]:
+    """First hits of rays on ``obj``: ``(points, normals, hit)`` for ``origins`` and
+    ``directions`` of shape (n, 3); normals point into the object as seen from the ray; rows
+    that miss are NaN with ``hit`` False."""
+    if not isinstance(obj, Object):
+        raise TypeError(f"obj must be a softgrasp_rs.Object, got {type(obj).__name__}")
+    o = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 3)
+    d = np.ascontiguousarray(directions, dtype=np.float64).reshape(-1, 3)
+    return _core.cast_rays(obj._core, o, d)
+
+
+def sample_antipodal(
+    obj: Object,
+    n: int,
+    *,
+    mu: float = 0.5,
+    distance: float | None = None,
+    seed: int = 0,
+    max_tries: int = 50,
+) -> NDArray[np.float64]:
+    """Antipodal two-finger grasp candidates on ``obj`` (as Dex-Net samples them): a random
+    surface point ``p₁`` (a ray at a random direction and offset hitting the object), the ray
+    back through the object along its inward normal to the far surface point ``p₂``, kept if
+    the line ``p₁p₂`` lies inside both friction cones (half-angle ``atan μ``, point contacts).
+
+    Returns:
+        (n', 2, 4, 4) fingertip poses, ``n' ≤ n`` (fewer if ``max_tries·n`` rays find fewer):
+        each fingertip ``distance`` (default ``obj.length``) outside its contact, approaching
+        it along the grasp line (its +z), with a random roll about it.
+    """
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+        raise ValueError(f"n must be an integer >= 1, got {n!r}")
+    if not (isinstance(mu, (int, float)) and mu > 0 and np.isfinite(mu)):
+        raise ValueError(f"mu must be a finite number > 0, got {mu!r}")
+    rng = np.random.default_rng(seed)
+    length = obj.length
+    far = 3.0 * length
+    dist = length if distance is None else float(distance)
+    half = np.arctan(mu)
+    out: list[NDArray[np.float64]] = []
+    for _ in range(max_tries):
+        m = 4 * n
+        d = rng.normal(size=(m, 3))
+        d /= np.linalg.norm(d, axis=1, keepdims=True)
+        off = rng.normal(scale=0.5 * length, size=(m, 3))
+        off -= np.sum(off * d, axis=1, keepdims=True) * d
+        p1, n1, hit1 = cast_rays(obj, obj.centre + off - far * d, d)
+        k = np.flatnonzero(hit1)
+        p1, n1 = p1[k], n1[k]
+        p2, n2, hit2 = cast_rays(obj, p1 + 2.0 * far * n1, -n1)
+        k2 = np.flatnonzero(hit2)
+        p1, n1, p2, n2 = p1[k2], n1[k2], p2[k2], n2[k2]
+        line = p2 - p1
+        lengths = np.linalg.norm(line, axis=1)
+        ok = lengths > 1e-9 * length
+        line = line[ok] / lengths[ok, None]
+        p1, n1, p2, n2 = p1[ok], n1[ok], p2[ok], n2[ok]
+        a1 = np.arccos(np.clip(np.sum(n1 * line, axis=1), -1, 1))
+        a2 = np.arccos(np.clip(np.sum(n2 * -line, axis=1), -1, 1))
+        good = (a1 < half) & (a2 < half)
+        for q1, q2, u in zip(p1[good], p2[good], line[good], strict=True):
+            roll = rng.uniform(0, 2 * np.pi)
+            out.append(
+                np.stack([_approach(q1 - dist * u, u, roll), _approach(q2 + dist * u, -u, roll)])
+            )
+            if len(out) == n:
+                return np.array(out)
+    return np.array(out).reshape(-1, 2, 4, 4)
+
+
+def _approach(
+    position: NDArray[np.float64], z: NDArray[np.float64], roll: float
+) -> NDArray[np.float64]:
+    a = np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0])
+    x = np.cross(a, z)
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    c, s = np.cos(roll), np.sin(roll)
+    pose = np.eye(4)
+    pose[:3, 0], pose[:3, 1], pose[:3, 2], pose[:3, 3] = c * x + s * y, -s * x + c * y, z, position
+    return pose

@@ -459,6 +459,57 @@ pub fn grasp_squeeze<'py>(
     Ok(f.map(|f| (f.total, f.per_finger.into_pyarray(py))))
 }
 
+/// First hits of rays on an object: `(points (n, 3), normals (n, 3) into the object, hit (n,))`
+/// for `origins` and unit `directions` `(n, 3)`; rows that miss are NaN.
+#[pyfunction]
+pub fn cast_rays<'py>(
+    py: Python<'py>,
+    obj: &PyObject3,
+    origins: PyReadonlyArray2<'_, f64>,
+    directions: PyReadonlyArray2<'_, f64>,
+) -> PyResult<(
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<bool>>,
+)> {
+    let o = rows3("origins", &origins)?;
+    let d = rows3("directions", &directions)?;
+    if o.len() != d.len() {
+        return Err(PyValueError::new_err(format!(
+            "origins and directions must have the same length, got {} and {}",
+            o.len(),
+            d.len()
+        )));
+    }
+    if let Some(i) = o
+        .iter()
+        .chain(&d)
+        .position(|v| !v.iter().all(|x| x.is_finite()))
+    {
+        return Err(PyValueError::new_err(format!(
+            "origins and directions must be finite (row {})",
+            i % o.len().max(1)
+        )));
+    }
+    let reach = |p: &Vector3<f64>| (p - obj.inner.centre()).norm() + 2.0 * obj.inner.length();
+    let hits: Vec<Option<(Vector3<f64>, Vector3<f64>)>> = py.detach(|| {
+        o.iter()
+            .zip(&d)
+            .map(|(p, v)| {
+                let n = v.norm();
+                (n > 0.0)
+                    .then(|| obj.inner.cast_ray(p, &(v / n), reach(p)))
+                    .flatten()
+            })
+            .collect()
+    });
+    let nan = Vector3::repeat(f64::NAN);
+    let pts: Vec<_> = hits.iter().map(|h| h.map_or(nan, |x| x.0)).collect();
+    let ns: Vec<_> = hits.iter().map(|h| h.map_or(nan, |x| x.1)).collect();
+    let hit: Vec<bool> = hits.iter().map(Option::is_some).collect();
+    Ok((array3(py, &pts), array3(py, &ns), hit.into_pyarray(py)))
+}
+
 /// `(rings, sectors)` of the largest layout with at most `max_points` samples.
 #[pyfunction]
 pub fn patch_layout(max_points: &Bound<'_, PyAny>) -> PyResult<(usize, usize)> {

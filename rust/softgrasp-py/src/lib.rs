@@ -30,7 +30,8 @@ mod _core {
     use super::forces::{contact_forces, min_normal_force_array, slip_angle_array};
     #[pymodule_export]
     use super::grasp::{
-        PyFingertip, PyObject3, contact_patch, grasp_squeeze, grasp_wrenches, patch_layout,
+        PyFingertip, PyObject3, cast_rays, contact_patch, grasp_squeeze, grasp_wrenches,
+        patch_layout,
     };
     #[pymodule_export]
     use super::patch::{
