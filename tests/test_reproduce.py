@@ -12,15 +12,17 @@ import pytest
 
 from softgrasp_rs import thesis_data
 from softgrasp_rs.cli import main
-from softgrasp_rs.reproduce import TABLE_ORDER, VERDICTS, reproduce
+from softgrasp_rs.reproduce import CLAIM_TABLES, CLAIM_VERDICTS, TABLE_ORDER, VERDICTS, reproduce
 from softgrasp_rs.reproduce.records import last_digit_unit, verdict
 
 JSON_KEYS = {"table", "quantity", "thesis", "recomputed", "verdict", "note"}
 
 
-def _json(capsys, *args: str) -> list[dict]:
+def _json(capsys, *args: str, claims: bool = False) -> list[dict]:
+    """The number records (and the claims if ``claims``) of ``softgrasp reproduce``."""
     assert main(["reproduce", "--format", "json", *args]) == 0
-    return json.loads(capsys.readouterr().out)
+    records = json.loads(capsys.readouterr().out)
+    return records if claims else [r for r in records if r["kind"] == "number"]
 
 
 def _by_key(records: list[dict]) -> dict[tuple[str, str], dict]:
@@ -53,17 +55,26 @@ def test_text_output_groups_by_table_with_summary(capsys):
     assert "thesis" in out and "recomputed" in out and "verdict" in out
     assert "30A lowest arc-point model (°)" in out
     last = out.strip().splitlines()[-1]
-    assert last.endswith("numbers)") and "match" in last and "mismatch" in last
+    assert "numbers)" in last and "match" in last and "mismatch" in last
+    assert last.endswith("claims)") and "supported" in last and "refuted" in last
 
 
 def test_json_records_have_contract_keys_and_verdicts(capsys):
-    records = _json(capsys)
+    records = _json(capsys, claims=True)
     assert len(records) > 500
+    keys = set(records[0])
+    assert JSON_KEYS | {"kind", "convention", "convention_value", "thesis_line"} <= keys
     for r in records:
-        assert JSON_KEYS <= r.keys()
-        assert r["verdict"] in VERDICTS
-        assert isinstance(r["thesis"], float) and isinstance(r["recomputed"], float)
-    assert {r["table"] for r in records} == set(TABLE_ORDER)
+        assert set(r) == keys
+        if r["kind"] == "number":
+            assert r["verdict"] in VERDICTS
+            assert isinstance(r["thesis"], float) and isinstance(r["recomputed"], float)
+        else:
+            assert r["kind"] == "claim" and r["verdict"] in CLAIM_VERDICTS
+            assert isinstance(r["thesis_line"], int)
+    numbers = {r["table"] for r in records if r["kind"] == "number"}
+    assert numbers == set(TABLE_ORDER)
+    assert {r["table"] for r in records if r["kind"] == "claim"} == set(CLAIM_TABLES)
 
 
 def test_known_findings(baseline):
@@ -77,13 +88,13 @@ def test_known_findings(baseline):
         assert v[("Section 7.1", f"{tip} centre-point normal force")] == "match"
     assert v[("Table 3", "PLA coefficient of static friction")] == "rounding"
     assert v[("Table 3", "30A coefficient of static friction")] == "match"
-    assert v[("Section 7.1", "weight force of the 0.0255 kg cylinder")] == "mismatch"
+    assert v[("Section 7.1", "weight force of the 0.0255 kg cylinder")] == "convention"
     assert v[("Section 7.1", "15A max angle at the 30A normal force")] == "rounding"
     assert v[("Section 7.3", "30A centre-point θ_max")] == "rounding"
-    assert v[("Section 7.3", "15A lowest arc-point θ_max")] == "mismatch"
-    assert v[("Table 4", "15A ± max angle")] == "mismatch"
+    assert v[("Section 7.3", "15A lowest arc-point θ_max")] == "convention"
+    assert v[("Table 4", "15A ± max angle")] == "convention"
     assert v[("Table 6", "15A average test normal force")] == "match"
-    assert v[("Table 6", "30A average test normal force")] == "mismatch"
+    assert v[("Table 6", "30A average test normal force")] == "convention"
     assert all(r["verdict"] == "match" for k, r in baseline.items() if k[0] == "Table 13")
     assert all(r["verdict"] == "mismatch" for k, r in baseline.items() if k[0] == "Table 16")
     assert "fingers" in baseline[("Section 7.1", "30A centre-point normal force")]["note"]

@@ -11,15 +11,28 @@ from pathlib import Path
 
 from softgrasp_rs import thesis_data
 from softgrasp_rs.reproduce import (
+    claims,
+    conventions,
     experiment_tables,
     force_tables,
     forces_tables,
     nguyen_tables,
+    threed,
 )
-from softgrasp_rs.reproduce.derive import derive
+from softgrasp_rs.reproduce.derive import Derived, derive
 from softgrasp_rs.reproduce.records import VERDICTS, Record, verdict
 
-__all__ = ["TABLE_ORDER", "VERDICTS", "Record", "reproduce", "verdict"]
+__all__ = [
+    "CLAIM_TABLES",
+    "CLAIM_VERDICTS",
+    "TABLE_ORDER",
+    "VERDICTS",
+    "Claim",
+    "Record",
+    "findings",
+    "reproduce",
+    "verdict",
+]
 
 #: the groups in the order the thesis prints them
 TABLE_ORDER = (
@@ -47,6 +60,10 @@ TABLE_ORDER = (
     "Table 21",
     "Table 23",
 )
+#: the groups of the claim records (after the numbers)
+CLAIM_TABLES = (claims.CLAIMS, threed.THREE_D)
+CLAIM_VERDICTS = claims.CLAIM_VERDICTS
+Claim = claims.Claim
 
 
 def reproduce(data_dir: str | Path | None = None) -> list[Record]:
@@ -56,11 +73,26 @@ def reproduce(data_dir: str | Path | None = None) -> list[Record]:
         ThesisDataError: a raw-data file is missing or malformed.
     """
     data = thesis_data.load(data_dir)
+    return _numbers(derive(data), data)
+
+
+def findings(data_dir: str | Path | None = None) -> tuple[list[Record], list[Claim]]:
+    """The number records (:func:`reproduce`) and the claims (text and 3-D vs 2-D).
+
+    Raises:
+        ThesisDataError: a raw-data file is missing or malformed.
+    """
+    data = thesis_data.load(data_dir)
     d = derive(data)
+    return _numbers(d, data), claims.claims(d, data) + threed.claims(d, data)
+
+
+def _numbers(d: Derived, data: thesis_data.ThesisData) -> list[Record]:
     records = (
         experiment_tables.records(d, data)
         + force_tables.records(d, data)
         + forces_tables.records(d, data)
         + nguyen_tables.records(d)
     )
+    records = conventions.apply(records, conventions.columns(d, data))
     return sorted(records, key=lambda r: TABLE_ORDER.index(r.table))

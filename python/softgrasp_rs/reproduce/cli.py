@@ -1,10 +1,13 @@
 """``softgrasp reproduce``: print every recomputed thesis number next to the printed one.
 
 Text output groups the records by table (thesis order), one aligned row each; notes are
-numbered per table and printed under it. ``--format json`` prints a JSON list of records
-with keys ``table, quantity, thesis, recomputed, verdict, note`` (and ``thesis_printed,
-difference, unit, thesis_line, from_printed_intermediates``). Exit status 0 when the run
-completes (mismatches are findings), 2 on a malformed data file.
+numbered per table and printed under it; the claims follow. ``--format json`` prints a JSON
+list of records with keys ``kind`` (``"number"`` or ``"claim"``), ``table, quantity,
+thesis, recomputed, verdict, note`` (and ``thesis_printed, difference, unit, thesis_line,
+from_printed_intermediates, convention, convention_value``); a claim's ``thesis`` is its
+quoted words, its verdict one of ``supported, refuted, not testable``. ``--report DIR``
+also writes ``DIR/findings.md`` (and PNG figures if matplotlib is installed). Exit status 0
+when the run completes (mismatches are findings), 2 on a malformed data file.
 """
 
 from __future__ import annotations
@@ -15,7 +18,15 @@ import os
 import sys
 from collections import Counter
 
-from softgrasp_rs.reproduce import TABLE_ORDER, VERDICTS, Record, reproduce
+from softgrasp_rs.reproduce import (
+    CLAIM_TABLES,
+    CLAIM_VERDICTS,
+    TABLE_ORDER,
+    VERDICTS,
+    Claim,
+    Record,
+    findings,
+)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -32,24 +43,35 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="NAME",
         help="only this group, e.g. '5', 'Table 5', '7.1', 'Appendix 8' (repeatable)",
     )
+    parser.add_argument(
+        "--report",
+        metavar="DIR",
+        default=None,
+        help="also write DIR/findings.md (and PNG figures if matplotlib is installed)",
+    )
     parser.epilog = (
         "Verdicts: match = the printed value is the recomputation correctly rounded "
         "(|diff| <= half a unit of its last digit); rounding = it follows from the thesis's "
-        "own rounded intermediates (named in the note); mismatch = neither."
+        "own rounded intermediates (named in the note); convention = a variant found by the "
+        "convention search reproduces it (named in the note); mismatch = none of these. "
+        "Claims: supported, refuted or not testable."
     )
 
 
-def _selected(records: list[Record], tables: list[str] | None) -> list[Record]:
+_GROUPS = TABLE_ORDER + CLAIM_TABLES
+
+
+def _wanted(tables: list[str] | None) -> set[str]:
     if not tables:
-        return records
+        return set(_GROUPS)
     wanted = set()
     for name in tables:
         key = name.strip().lower()
-        hits = [t for t in TABLE_ORDER if t.lower() in (key, f"table {key}", f"section {key}")]
+        hits = [t for t in _GROUPS if t.lower() in (key, f"table {key}", f"section {key}")]
         if not hits:
-            raise ValueError(f"unknown table {name!r}; expected one of: {', '.join(TABLE_ORDER)}")
+            raise ValueError(f"unknown table {name!r}; expected one of: {', '.join(_GROUPS)}")
         wanted.update(hits)
-    return [r for r in records if r.table in wanted]
+    return wanted
 
 
 def _value(x: float, printed: str) -> str:
@@ -58,7 +80,8 @@ def _value(x: float, printed: str) -> str:
     return f"{x:.{decimals + 2}f}"
 
 
-def render_text(records: list[Record]) -> str:
+def render_text(records: list[Record], claims: list[Claim] | None = None) -> str:
+    claims = claims or []
     lines: list[str] = []
     width = max((len(r.quantity) + len(r.unit) + 3 for r in records), default=10)
     for table in TABLE_ORDER:
@@ -82,19 +105,44 @@ def render_text(records: list[Record]) -> str:
                 f"{r.difference:>+11.2g}  {r.verdict}{mark}"
             )
         lines += [f"    [{i}] {n}" for i, n in enumerate(notes, start=1)]
+    for table in CLAIM_TABLES:
+        claim_group = [c for c in claims if c.table == table]
+        if not claim_group:
+            continue
+        lines.append(f"\n{table}")
+        for c in claim_group:
+            lines.append(f"  line {c.line:>4}  {c.verdict:<12}  {c.quantity}")
+            lines.append(f"              “{c.quote}”")
+            lines.append(f"              {c.note}")
     counts = Counter(r.verdict for r in records)
-    lines.append(
-        "\n" + ", ".join(f"{counts.get(v, 0)} {v}" for v in VERDICTS) + f" ({len(records)} numbers)"
-    )
+    summary = ", ".join(f"{counts.get(v, 0)} {v}" for v in VERDICTS) + f" ({len(records)} numbers)"
+    if claims:
+        cc = Counter(c.verdict for c in claims)
+        summary += "; " + ", ".join(f"{cc.get(v, 0)} {v}" for v in CLAIM_VERDICTS)
+        summary += f" ({len(claims)} claims)"
+    lines.append("\n" + summary)
     return "\n".join(lines).lstrip("\n")
 
 
+def as_json(records: list[Record], claims: list[Claim]) -> list[dict[str, object]]:
+    """The JSON list: the number records, then the claims."""
+    return [r.as_dict() for r in records] + [c.as_dict() for c in claims]
+
+
 def run(args: argparse.Namespace) -> int:
-    records = _selected(reproduce(args.data), args.table)
+    wanted = _wanted(args.table)
+    all_records, all_claims = findings(args.data)
+    if args.report:
+        from softgrasp_rs.reproduce import report
+
+        path = report.write(args.report, all_records, all_claims, args.data)
+        print(f"wrote {path}", file=sys.stderr)
+    records = [r for r in all_records if r.table in wanted]
+    claims = [c for c in all_claims if c.table in wanted]
     if args.format == "json":
-        text = json.dumps([r.as_dict() for r in records], indent=1, ensure_ascii=False)
+        text = json.dumps(as_json(records, claims), indent=1, ensure_ascii=False)
     else:
-        text = render_text(records)
+        text = render_text(records, claims)
     try:
         print(text)
     except BrokenPipeError:  # e.g. `softgrasp reproduce | head`

@@ -11,7 +11,11 @@ Verdict rule (``u`` = one unit of the last digit the thesis prints, e.g. u = 0.0
   instead of 0.31593… N, N = 0.251 N in the 29.9° claim), used only when they are
   themselves reproduced from the raw data, or, for Table 10's μ, the per-trial tan θ_i
   rounded to the 4 decimals the thesis prints μ with.
-- **mismatch**: anything else. The note says which convention comes closest.
+- **convention**: not a match nor a rounding, but a variant of the computation found by the
+  convention search (:mod:`.conventions`: a slip or alternative convention such as SD for SE,
+  a transposed constant, another formula) reproduces it; the variant is ``convention``, its
+  value ``convention_value``, and the note says what the stated computation gives instead.
+- **mismatch**: anything else (the search found no variant).
 
 A tolerance of 1e-9·max(1, |thesis|) is added to u/2 for binary floating point only.
 """
@@ -21,7 +25,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-VERDICTS = ("match", "rounding", "mismatch")
+VERDICTS = ("match", "rounding", "convention", "mismatch")
 
 
 def last_digit_unit(printed: str) -> float:
@@ -41,12 +45,27 @@ def within_half_unit(printed: str, value: float | None) -> bool:
     return abs(value - thesis) <= 0.5 * last_digit_unit(printed) + slack
 
 
-def verdict(printed: str, recomputed: float, from_printed: float | None = None) -> str:
-    """The verdict rule of this module's docstring."""
+def verdict(
+    printed: str,
+    recomputed: float,
+    from_printed: float | None = None,
+    convention_value: float | None = None,
+    convention_holds: bool = False,
+) -> str:
+    """The verdict rule of this module's docstring.
+
+    ``convention_holds``: the convention search accepted ``convention_value`` for this number
+    under its rendering (rounded, truncated or digit-transposed); otherwise the convention
+    value must round to the printed text.
+    """
     if within_half_unit(printed, recomputed):
         return "match"
     if within_half_unit(printed, from_printed):
         return "rounding"
+    if convention_value is not None and (
+        convention_holds or within_half_unit(printed, convention_value)
+    ):
+        return "convention"
     return "mismatch"
 
 
@@ -66,6 +85,9 @@ class Record:
     note: str = ""
     line: int | None = None
     from_printed: float | None = None
+    convention: str | None = None
+    convention_value: float | None = None
+    convention_holds: bool = False
 
     @property
     def thesis(self) -> float:
@@ -77,11 +99,18 @@ class Record:
 
     @property
     def verdict(self) -> str:
-        return verdict(self.printed, self.recomputed, self.from_printed)
+        return verdict(
+            self.printed,
+            self.recomputed,
+            self.from_printed,
+            self.convention_value,
+            self.convention_holds,
+        )
 
     def as_dict(self) -> dict[str, object]:
         """The JSON record: ``table, quantity, thesis, recomputed, verdict, note`` and more."""
         return {
+            "kind": "number",
             "table": self.table,
             "quantity": self.quantity,
             "thesis": self.thesis,
@@ -93,4 +122,6 @@ class Record:
             "note": self.note,
             "thesis_line": self.line,
             "from_printed_intermediates": self.from_printed,
+            "convention": self.convention,
+            "convention_value": self.convention_value,
         }

@@ -1,0 +1,251 @@
+"""``softgrasp reproduce --report DIR``: ``DIR/findings.md`` (and PNG figures), generated from
+the records and claims of :func:`softgrasp_rs.reproduce.findings` only.
+
+Every number of the report is a record's or a claim's (formatted as the text output formats
+it, :func:`fmt`); the figures plot the same computations. Nothing is typed by hand.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+
+from softgrasp_rs import patch_law, thesis_data
+from softgrasp_rs.reproduce import CLAIM_TABLES, CLAIM_VERDICTS, TABLE_ORDER, VERDICTS, threed
+from softgrasp_rs.reproduce.claims import Claim
+from softgrasp_rs.reproduce.derive import SOFT, derive
+from softgrasp_rs.reproduce.records import Record
+
+REPORT = "findings.md"
+#: the groups that compare models, not printed numbers of a computation (no convention search)
+MODEL_COMPARISONS = ("Best model (fitted law)",)
+
+
+def fmt(x: float | None, printed: str) -> str:
+    """A recomputed value with two more decimals than the printed text (as the text output)."""
+    if x is None or not math.isfinite(x):
+        return "—"
+    decimals = len(printed.split(".", 1)[1]) if "." in printed else 0
+    return f"{x:.{decimals + 2}f}"
+
+
+def _md(text: str) -> str:
+    return text.replace("|", "\\|")
+
+
+def _counts(records: list[Record]) -> list[str]:
+    out = ["| group | " + " | ".join(VERDICTS) + " | numbers |", "|---" * (len(VERDICTS) + 2) + "|"]
+    total: Counter[str] = Counter()
+    for table in TABLE_ORDER:
+        c = Counter(r.verdict for r in records if r.table == table)
+        if not c:
+            continue
+        total += c
+        cells = " | ".join(str(c.get(v, 0)) for v in VERDICTS)
+        out.append(f"| {table} | {cells} | {sum(c.values())} |")
+    cells = " | ".join(str(total.get(v, 0)) for v in VERDICTS)
+    out.append(f"| **all** | {cells} | {sum(total.values())} |")
+    return out
+
+
+def _conventions(records: list[Record]) -> list[str]:
+    found: dict[str, list[Record]] = {}
+    for r in records:
+        if r.verdict == "convention" and r.convention:
+            found.setdefault(r.convention, []).append(r)
+    out = [
+        f"{len(found)} conventions explain {sum(len(v) for v in found.values())} numbers. "
+        "Each row: the printed number, the stated computation from the raw data, and the value "
+        "under the convention found (which renders to the printed digits).",
+        "",
+    ]
+    for label, rows in found.items():
+        out += [f"### {_md(label)}", ""]
+        out.append(f"Scope: {_md(_scope(rows[0].note))}")
+        out += ["", "| table | quantity | printed | stated computation | under the convention |"]
+        out.append("|---|---|---|---|---|")
+        for r in rows:
+            out.append(
+                f"| {r.table} | {_md(r.quantity)} | {r.printed} | {fmt(r.recomputed, r.printed)} "
+                f"| {fmt(r.convention_value, r.printed)} |"
+            )
+        out.append("")
+    return out
+
+
+def _scope(note: str) -> str:
+    m = re.search(r"scope: (.*?); (\d+ variants tried)", note)
+    return f"{m.group(1)} ({m.group(2)})" if m else ""
+
+
+def _unexplained(records: list[Record]) -> list[str]:
+    rows = [r for r in records if r.verdict == "mismatch" and r.table not in MODEL_COMPARISONS]
+    by_table: dict[str, list[Record]] = {}
+    for r in rows:
+        by_table.setdefault(r.table, []).append(r)
+    out = [
+        f"{len(rows)} printed numbers follow neither the stated computation nor any variant "
+        "the search tried:",
+        "",
+        "| table | numbers | largest difference | search |",
+        "|---|---|---|---|",
+    ]
+    for table, group in by_table.items():
+        worst = max(group, key=lambda r: abs(r.difference))
+        tried = worst.note.rsplit("convention search: ", 1)[-1]
+        out.append(
+            f"| {table} | {len(group)} | {worst.quantity}: {worst.printed} vs "
+            f"{fmt(worst.recomputed, worst.printed)} | {_md(tried)} |"
+        )
+    return out
+
+
+def _claims(claims: list[Claim], table: str) -> list[str]:
+    out = []
+    for c in claims:
+        if c.table != table:
+            continue
+        out += [
+            f"- **{c.verdict}** — {_md(c.quantity)} (line {c.line}: “{_md(c.quote)}”)",
+            f"  - {_md(c.note)}",
+        ]
+    return out
+
+
+def _corrections(records: list[Record], claims: list[Claim]) -> list[str]:
+    out = []
+    for r in records:
+        if r.verdict == "convention":
+            out.append(
+                f"- {r.table}, {r.quantity}: printed {r.printed}{r.unit and ' ' + r.unit}, the "
+                f"stated computation gives {fmt(r.recomputed, r.printed)} "
+                f"({_md(r.convention or '')})"
+            )
+    for c in claims:
+        if c.verdict == "refuted":
+            out.append(f"- line {c.line}, “{_md(c.quote)}”: refuted — {_md(c.quantity)}")
+    return out
+
+
+def write(
+    directory: str | Path,
+    records: list[Record],
+    claims: list[Claim],
+    data_dir: str | Path | None = None,
+) -> Path:
+    """Write ``findings.md`` (and figures) into ``directory``; returns the report's path."""
+    folder = Path(directory)
+    folder.mkdir(parents=True, exist_ok=True)
+    figures = _figures(folder, data_dir)
+    cc = Counter(c.verdict for c in claims)
+    vc = Counter(r.verdict for r in records)
+    lines = [
+        "# The thesis under the microscope: findings",
+        "",
+        "Generated by `softgrasp reproduce --report` from the raw data "
+        f"({'the shipped thesis data' if data_dir is None else f'`{data_dir}`'}); every number "
+        "below is a record of `softgrasp reproduce --format json`.",
+        "",
+        f"{len(records)} printed numbers: "
+        + ", ".join(f"{vc.get(v, 0)} {v}" for v in VERDICTS)
+        + f". {len(claims)} claims: "
+        + ", ".join(f"{cc.get(v, 0)} {v}" for v in CLAIM_VERDICTS)
+        + ".",
+        "",
+        "## Verdicts by table",
+        "",
+        *_counts(records),
+        "",
+        f"(The {', '.join(MODEL_COMPARISONS)} rows compare each model's prediction with the "
+        "measured slip arc: their mismatches are model errors, not arithmetic.)",
+        "",
+        "## Conventions found",
+        "",
+        *_conventions(records),
+        "## Numbers no convention explains",
+        "",
+        *_unexplained(records),
+        "",
+        "## Claims of the text",
+        "",
+        *_claims(claims, CLAIM_TABLES[0]),
+        "",
+        "## The 3-D experiment against the 2-D model",
+        "",
+        *_claims(claims, CLAIM_TABLES[1]),
+        "",
+        "## The patch-size law",
+        "",
+        *[f"- {_md(c.note)}" for c in claims if c.line == 780],
+        "",
+        "## What a reader of the thesis should correct",
+        "",
+        *_corrections(records, claims),
+        "",
+    ]
+    if figures:
+        lines += ["## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figures] + [""]
+    path = folder / REPORT
+    path.write_text("\n".join(lines), encoding="utf-8")
+    return path
+
+
+def _figures(folder: Path, data_dir: str | Path | None) -> list[Path]:
+    """PNG figures (empty if matplotlib is not installed)."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return []
+    data = thesis_data.load(data_dir)
+    d = derive(data)
+    out = []
+    pairs = patch_law.thesis_scale_pairs(data)
+    fits = patch_law.thesis_fits(data)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for tip, colour in zip(SOFT, ("C0", "C1"), strict=True):
+        force, arc = pairs[tip]
+        ax.plot(force, arc, "o", color=colour, ms=3, label=f"{tip} scale tests (eq. 24)")
+        grid = np.linspace(0.9 * np.min(force), 1.1 * np.max(force), 50)
+        f = fits[tip]["power"]
+        ax.plot(
+            grid,
+            patch_law.arc_length_from_force(f, grid),
+            "-",
+            color=colour,
+            label=f"{tip}: s = {f.k:.3f} N^{f.p:.3f}",
+        )
+        ax.axhline(d.arc_exp[tip], color=colour, ls=":", lw=1)
+    ax.set_xlabel("squeeze force N (N)")
+    ax.set_ylabel("arc length s (cm)")
+    ax.legend(fontsize=7)
+    ax.set_title("patch-size law (dotted: slip-experiment arcs)")
+    path = folder / "patch_law.png"
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    out.append(path)
+
+    geo = threed.geometry(d, data)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    labels = ["measured slip", "eq. 19 (centre)", "eq. 22 (lowest point)", "3-D patch (kernel)"]
+    x = np.arange(len(labels))
+    for i, g in enumerate(geo):
+        vals = [g.theta_exp, g.theta_max_eq19, g.theta_max_eq22, g.theta_max_3d]
+        ax.bar(x + 0.38 * i, np.degrees(vals), width=0.36, label=g.tip)
+    ax.set_xticks(x + 0.19, labels, fontsize=8)
+    ax.set_ylabel("angle (°)")
+    ax.set_title("θ_max: 2-D models, the 3-D patch and the measured slip angle")
+    ax.legend()
+    path = folder / "theta_max_3d.png"
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    out.append(path)
+    return out

@@ -1,0 +1,246 @@
+"""The 3-D experiment against the 2-D model: ball fingertips pressed into a cylinder's side.
+
+The thesis models each contact as an arc of length s (2-D). The experiment pressed 20 mm
+ball fingertips (r = 1 cm) into the side of the R = 3 cm cylinder: a 3-D patch. With the
+patch's planar half-angle ψ_max = s/(2R) (the arc seen in the side photographs), the
+fingertip's indentation is ``δ = R + r − (R cos ψ + √(r² − R² sin² ψ))``; the kernel builds
+the patch (:func:`softgrasp_rs.contact_patch_cylinder`) and its set-of-cones wrenches
+(:func:`softgrasp_rs.grasp_wrenches_3d`).
+
+- **θ_max** of the 3-D grasp: bisection on :func:`softgrasp_rs.force_closure` of the 3-D
+  wrenches, against eq. 19 (centre point) and eq. 22 (lowest arc point).
+- **Squeeze force** of the 3-D patch at the measured slip angle under a vertical weight:
+  for a prescribed pressure shape w_i over the patch points (uniform or Hertz), the least
+  total pressure P holds W/2 per finger with every point's friction at its cone limit,
+  P = (W/2)/Σ w_i (n_iy + μ|τ_iy|); the squeeze is the finger's total force along its axis.
+  Free pressures: the best single point (a linear-fractional minimum is at a vertex). The
+  same formula on the 2-D arc reproduces the kernel's ``min_normal_force`` (checked in
+  the tests), so the 2-D and 3-D numbers are computed the same way.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+import softgrasp_rs as sg
+from softgrasp_rs import patch_law
+from softgrasp_rs.reproduce.claims import Claim, _claim
+from softgrasp_rs.reproduce.derive import SOFT, Derived, theta_max_symmetric
+from softgrasp_rs.thesis_data import ThesisData
+
+THREE_D = "3-D vs 2-D"
+#: the fingertip radius (20 mm diameter, line 733), cm
+FINGER_RADIUS = 1.0
+#: bisection steps for θ_max (π/2 / 2^40 ≈ 1.4e-12 rad)
+STEPS = 40
+
+
+def indentation(arc_length: float, radius: float, finger_radius: float = FINGER_RADIUS) -> float:
+    """The indentation δ of a ball fingertip whose planar contact arc is ``arc_length``."""
+    psi = arc_length / (2 * radius)
+    d = radius * math.cos(psi) + math.sqrt(finger_radius**2 - (radius * math.sin(psi)) ** 2)
+    return radius + finger_radius - d
+
+
+def theta_max_3d(mu: float, depth: float, radius: float, edges: int = 8) -> float:
+    """Largest θ (rad) at which the 3-D two-patch grasp is in force closure (bisection)."""
+
+    def closed(theta: float) -> bool:
+        w = sg.grasp_wrenches_3d(theta, mu, depth, radius, FINGER_RADIUS, edges=edges)
+        return bool(sg.force_closure(w))
+
+    lo, hi = 0.0, 0.5 * math.pi - 1e-9
+    if not closed(lo):
+        return math.nan
+    if closed(hi):
+        return hi
+    for _ in range(STEPS):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if closed(mid) else (lo, mid)
+    return lo
+
+
+def squeeze(
+    angles: np.ndarray, weights: np.ndarray, weight: float, mu: float, theta: float
+) -> float:
+    """Least squeeze per finger (N) of a symmetric grasp whose right patch has points at polar
+    angles θ + ``angles`` with pressure shape ``weights`` (see the module docstring)."""
+    w = np.asarray(weights, dtype=float) / np.sum(weights)
+    a = theta + np.asarray(angles, dtype=float)
+    n = -np.stack([np.cos(a), np.sin(a)], axis=1)  # inward normals
+    tau = np.stack([-n[:, 1], n[:, 0]], axis=1)
+    support = float(np.sum(w * (n[:, 1] + mu * np.abs(tau[:, 1]))))
+    if support <= 0:
+        return math.inf
+    p = 0.5 * weight / support
+    t = mu * p * w * np.sign(tau[:, 1])
+    f = (p * w)[:, None] * n + t[:, None] * tau
+    axis = -np.array([math.cos(theta), math.sin(theta)])
+    return float(f.sum(axis=0) @ axis)
+
+
+def free_squeeze(angles: np.ndarray, weight: float, mu: float, theta: float) -> float:
+    """Least squeeze with free pressures: the best single patch point."""
+    return min(squeeze(np.array([a]), np.ones(1), weight, mu, theta) for a in np.unique(angles))
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """One soft fingertip's 3-D patch at the slip experiment's mean arc and angle."""
+
+    tip: str
+    arc: float
+    depth: float
+    axial_half_width: float
+    area: float
+    theta_exp: float
+    theta_max_3d: float
+    theta_max_eq22: float
+    theta_max_eq19: float
+    squeeze_3d: dict[str, float]
+    squeeze_2d: dict[str, float]
+    eq29: float
+    eq30: float
+    implied_force: float
+    slip_angle_at_implied: dict[str, float]
+
+
+def geometry(d: Derived, data: ThesisData) -> list[Geometry]:
+    """The 3-D computations for both soft fingertips."""
+    out = []
+    fits = patch_law.thesis_fits(data)
+    r, w = d.radius, d.weight
+    for tip in SOFT:
+        mu, th, s = d.mu[tip], d.theta_exp[tip], d.arc_exp[tip]
+        depth = indentation(s, r)
+        sq3, sq2 = {}, {}
+        for profile in ("uniform", "hertz"):
+            p = sg.contact_patch_cylinder(
+                r, FINGER_RADIUS, th, depth, n_angle=41, n_axial=21, profile=profile
+            )
+            pts = np.asarray(p.points)
+            ang = np.arctan2(pts[:, 1], pts[:, 0]) - th
+            sq3[profile] = squeeze(ang, np.asarray(p.weights), w, mu, th)
+            if profile == "uniform":
+                sq3["free"] = free_squeeze(ang, w, mu, th)
+                area = float(p.area)
+                half_width = float(np.max(pts[:, 2]))
+        for name, model in (
+            ("uniform", "set_of_cones"),
+            ("hertz", "set_of_cones_hertz"),
+            ("free", "set_of_cones_free"),
+        ):
+            sq2[name] = float(sg.min_normal_force(w, mu, th, s, r, model))
+        implied = float(patch_law.force_from_arc_length(fits[tip]["power"], s))
+        slip = {
+            m: float(sg.slip_angle(w, mu, implied, s, r, m, on_fail="nan"))
+            for m in ("set_of_cones", "set_of_cones_free", "resultant")
+        }
+        out.append(
+            Geometry(
+                tip,
+                s,
+                depth,
+                half_width,
+                area,
+                th,
+                theta_max_3d(mu, depth, r),
+                theta_max_symmetric(d, tip, "bottom"),
+                theta_max_symmetric(d, tip, "centre"),
+                sq3,
+                sq2,
+                d.normal_resultant[tip],
+                d.normal_centre[tip],
+                implied,
+                slip,
+            )
+        )
+    return out
+
+
+def claims(d: Derived, data: ThesisData) -> list[Claim]:
+    """The 2-D simplification as claims: θ_max (eq. 22), the squeeze force (eq. 29, eq. 30)."""
+    geo = geometry(d, data)
+    deg = math.degrees
+
+    def tipline(g: Geometry) -> str:
+        return (
+            f"{g.tip}: s = {g.arc:.4f} cm ⇒ indentation δ = {g.depth * 10:.3f} mm, patch "
+            f"{2 * g.axial_half_width:.3f} cm along the axis × {g.arc:.3f} cm around, area "
+            f"{g.area:.4f} cm²"
+        )
+
+    gap = max(abs(g.theta_max_3d - g.theta_max_eq22) for g in geo)
+    out = [
+        _claim(
+            "the 2-D arc model gives the 3-D grasp's θ_max (eq. 22)",
+            "modelled in two dimensions (2D)",
+            577,
+            deg(gap) < 0.01,
+            "criterion: 3-D force-closure limit within 0.01° of eq. 22; "
+            + "; ".join(
+                f"{tipline(g)}; 3-D θ_max {deg(g.theta_max_3d):.4f}° (bisection on "
+                f"force_closure(grasp_wrenches_3d)) vs eq. 22 {deg(g.theta_max_eq22):.4f}°"
+                f", eq. 19 {deg(g.theta_max_eq19):.4f}°, measured slip "
+                f"{deg(g.theta_exp):.2f}°"
+                for g in geo
+            ),
+            table=THREE_D,
+            value=deg(gap),
+            unit="°",
+        ),
+    ]
+    parts = []
+    in_range = True
+    for g in geo:
+        lo = min(g.squeeze_3d.values())
+        hi = max(g.squeeze_3d.values())
+        in_range &= lo - 1e-12 <= g.eq29 <= hi + 1e-12
+        parts.append(
+            f"{g.tip} at θ = {deg(g.theta_exp):.2f}°: 3-D patch squeeze uniform "
+            f"{g.squeeze_3d['uniform']:.4f}, Hertz {g.squeeze_3d['hertz']:.4f}, free pressures "
+            f"{g.squeeze_3d['free']:.4f} N (2-D arc: {g.squeeze_2d['uniform']:.4f}, "
+            f"{g.squeeze_2d['hertz']:.4f}, {g.squeeze_2d['free']:.4f} N); eq. 29 "
+            f"{g.eq29:.4f} N, eq. 30 {g.eq30:.4f} N; the slip arc implies {g.implied_force:.4f} N "
+            f"(fitted law), at which the 3-D patch slips at "
+            f"{deg(g.slip_angle_at_implied['set_of_cones']):.2f}° (prescribed pressure), "
+            f"{deg(g.slip_angle_at_implied['set_of_cones_free']):.2f}° (free) and the resultant "
+            f"cone at {deg(g.slip_angle_at_implied['resultant']):.2f}° (measured "
+            f"{deg(g.theta_exp):.2f}°)"
+        )
+    out.append(
+        Claim(
+            THREE_D,
+            "eq. 29 is the squeeze force of the real (3-D) patch",
+            "N = R \\cos(\\alpha - \\omega)",
+            886,
+            "supported" if in_range else "refuted",
+            "criterion: eq. 29 lies within the least squeeze forces of the 3-D patch over its "
+            "pressure distributions (free, uniform, Hertz); " + "; ".join(parts),
+            max(abs(g.eq29 - g.squeeze_3d["uniform"]) for g in geo),
+            "N",
+        )
+    )
+    eq30_gap = max(abs(g.eq30 - g.squeeze_3d[p]) for g in geo for p in ("uniform", "hertz"))
+    out.append(
+        Claim(
+            THREE_D,
+            "eq. 30 (two fingers) is the squeeze of the 3-D patch under symmetric pressure",
+            "W + N\\sin\\theta_{max} = \\mu N\\cos\\theta_{max}",
+            900,
+            "supported" if eq30_gap < 1e-9 else "refuted",
+            f"criterion: |eq. 30 − 3-D squeeze| < 1e-9 N for uniform and Hertz pressure; largest "
+            f"gap {eq30_gap:.1e} N; "
+            + "; ".join(
+                f"{g.tip}: eq. 30 {g.eq30:.6f} N, 3-D uniform "
+                f"{g.squeeze_3d['uniform']:.6f} N, Hertz {g.squeeze_3d['hertz']:.6f} N"
+                for g in geo
+            ),
+            eq30_gap,
+            "N",
+        )
+    )
+    return out
