@@ -128,6 +128,33 @@ def push_only_equilibrium(
     return closed, forces
 
 
+@dataclass(frozen=True)
+class EquilibriumCheck:
+    """Normal components n (N), cone margins μn − |t| (N) and the largest force/moment
+    residual of two contact forces."""
+
+    normal: list[float]
+    margin: list[float]
+    residual: float
+
+
+def equilibrium_check(
+    forces: np.ndarray, mu: float, theta: float, weight: float, radius: float
+) -> EquilibriumCheck:
+    """Normal components, cone margins μn − |t| and the equilibrium residual (force and
+    moment about the centre, the weight W down at the centre) of :func:`push_only_equilibrium`'s
+    forces."""
+    p = np.array([[radius, 0.0], [-radius * math.cos(theta), radius * math.sin(theta)]])
+    n = -p / radius
+    normal = [float(forces[i] @ n[i]) for i in range(2)]
+    tang = [float(forces[i] @ np.array([-n[i, 1], n[i, 0]])) for i in range(2)]
+    margin = [mu * normal[i] - abs(tang[i]) for i in range(2)]
+    total = forces.sum(axis=0) + np.array([0.0, -weight])
+    moment = sum(float(p[i, 0] * forces[i, 1] - p[i, 1] * forces[i, 0]) for i in range(2))
+    residual = float(max(np.max(np.abs(total)), abs(moment)))
+    return EquilibriumCheck(normal, margin, residual)
+
+
 def claims(d: Derived, data: ThesisData) -> list[Claim]:
     """Every claim, in thesis order."""
     out: list[Claim] = []
@@ -408,17 +435,15 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
     theta = 0.5 * (math.pi / 2 + limit)
     closed, forces = push_only_equilibrium(mu, theta, w, r)
     if forces is not None:
-        normals = [
-            float(np.dot(forces[0], [-1.0, 0.0])),
-            float(np.dot(forces[1], [math.cos(theta), -math.sin(theta)])),
-        ]
+        check = equilibrium_check(forces, mu, theta, w, r)
         evidence = (
             f"15A (μ = {mu:.4f}), left finger at θ = {deg(theta):.1f}° (> 90°, < 2 atan μ = "
             f"{deg(limit):.1f}°): kernel force closure {closed}; an explicit equilibrium with "
             f"W = {w:.4f} N: right finger force ({forces[0][0]:+.4f}, {forces[0][1]:+.4f}) N, "
-            f"left ({forces[1][0]:+.4f}, {forces[1][1]:+.4f}) N, normal components "
-            f"{normals[0]:.4f} and {normals[1]:.4f} N (both pushing), each inside its cone "
-            f"(|t| ≤ μ n), forces and moments balanced"
+            f"left ({forces[1][0]:+.4f}, {forces[1][1]:+.4f}) N; normal components "
+            f"{check.normal[0]:.4f} and {check.normal[1]:.4f} N (both pushing); "
+            f"μn − |t| = {check.margin[0]:.2e}, {check.margin[1]:.2e} N (inside or on "
+            f"the cones, to rounding); force and moment residual {check.residual:.1e}"
         )
     else:
         evidence = f"no push-only equilibrium at θ = {deg(theta):.1f}° (force closure {closed})"

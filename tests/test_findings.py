@@ -1,0 +1,315 @@
+"""The convention search, the claims, the 3-D comparison and ``--report`` (issue 13)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import softgrasp_rs as sg
+from softgrasp_rs import thesis_data
+from softgrasp_rs.cli import main
+from softgrasp_rs.reproduce import CLAIM_VERDICTS, findings, reproduce, threed
+from softgrasp_rs.reproduce import conventions as cv
+from softgrasp_rs.reproduce.claims import equilibrium_check, push_only_equilibrium
+from softgrasp_rs.reproduce.derive import derive
+from softgrasp_rs.reproduce.records import within_half_unit
+from softgrasp_rs.reproduce.report import fmt
+
+THESIS = Path(__file__).resolve().parents[1].parent / "shared" / "thesis.txt"
+
+
+@pytest.fixture(scope="module")
+def shipped():
+    return findings()
+
+
+@pytest.fixture
+def data_dir(tmp_path: Path) -> Path:
+    target = tmp_path / "lab"
+    shutil.copytree(thesis_data.shipped_data_dir(), target)
+    return target
+
+
+def _by_key(records):
+    return {(r.table, r.quantity): r for r in records}
+
+
+# ------------------------------------------------------------------ the engine, synthetic
+
+
+def _column(x: np.ndarray) -> cv.Column:
+    """A synthetic column with the generic slips: deg vs rad inside sin, one vs two fingers,
+    SE vs SD, a transposed constant."""
+    knobs = {
+        "unit": [cv.Option("", "rad"), cv.Option("degrees inside sin", "deg")],
+        "fingers": [cv.Option("", 2.0), cv.Option("one finger, not two", 1.0)],
+        "spread": cv.SPREAD,
+        "k": cv.constant_options("constant", "2.38"),
+        "render": cv.RENDER,
+    }
+
+    def evaluate(c: dict) -> list[float]:
+        a = np.radians(x) if c["unit"] == "rad" else x
+        return [
+            float(np.mean(np.sin(a))) * c["k"] / c["fingers"],
+            cv._se(np.sin(a) * c["k"], c["spread"]),
+            float(np.max(np.sin(a))) * c["k"],
+        ]
+
+    return cv.Column("synthetic", [("T", "mean"), ("T", "spread"), ("T", "max")], knobs, evaluate)
+
+
+def _printed(values: list[float], decimals: int = 4) -> list[str]:
+    return [f"{v:.{decimals}f}" for v in values]
+
+
+@pytest.mark.parametrize(
+    ("plant", "label"),
+    [
+        ({"unit": "deg"}, "degrees inside sin"),
+        ({"fingers": 1.0}, "one finger, not two"),
+        ({"spread": "sd"}, "SD instead of SE"),
+        ({"k": 2.83}, "constant 2.83 (digits of 2.38 transposed)"),
+        ({"fingers": 1.0, "spread": "sd"}, "one finger, not two; SD instead of SE"),
+    ],
+)
+def test_search_recovers_planted_slips(plant, label):
+    x = np.array([10.0, 20.0, 35.0, 50.0])
+    col = _column(x)
+    choice = {n: o[0].value for n, o in col.knobs.items()} | plant
+    texts = _printed(col.evaluate(choice))
+    stated = col.evaluate({n: o[0].value for n, o in col.knobs.items()})
+    todo = {
+        i for i, (t, v) in enumerate(zip(texts, stated, strict=True)) if not within_half_unit(t, v)
+    }
+    assert todo, "the planted slip must change a printed number"
+    found = cv.search(col, texts, todo)
+    assert {f.label for f in found} == {label}
+    assert all(f.scope == "column" and f.cost == len(plant) for f in found)
+
+
+def test_search_reports_none_and_truncation():
+    col = _column(np.array([10.0, 20.0, 35.0, 50.0]))
+    stated = col.evaluate({n: o[0].value for n, o in col.knobs.items()})
+    assert [f.scope for f in cv.search(col, ["9.9999", "9.9999", "9.9999"], {0, 1, 2})] == [
+        "none"
+    ] * 3
+    cut = [f"{math.floor(v * 1e4) / 1e4:.4f}" for v in stated]
+    todo = {i for i, t in enumerate(cut) if not within_half_unit(t, stated[i])}
+    found = cv.search(col, cut, todo)
+    assert found and {f.label for f in found} == {"printed truncated, not rounded"}
+
+
+def test_generators():
+    assert cv.transpositions("2.38") == ["2.83"]  # adjacent characters only
+    assert cv.transpositions("0.0255") == ["0.2055", "0.0525"]
+    assert "0.63390" in cv.digit_slips("0.63380")
+    assert dict((v, lab) for lab, v in cv.roundings(0.0255, [3]))[0.026].startswith("rounded")
+    assert dict((v, lab) for lab, v in cv.roundings(0.0255, [3]))[0.025].startswith("truncated")
+
+
+# ------------------------------------------------------------------ the thesis's conventions
+
+
+def test_conventions_found_in_the_thesis(shipped):
+    records, _ = shipped
+    v = _by_key(records)
+    expect = {
+        ("Table 7", "30A average test normal force"): "fingertip mass (g) 2.83",
+        ("Table 7", "15A average test normal force"): "fingertip mass (g) 2.83",
+        ("Table 6", "30A average test normal force"): "fingertip mass (g) 2.83",
+        ("Section 7.1", "weight force of the 0.0255 kg cylinder"): "cylinder mass truncated",
+        ("Table 4", "15A ± max angle"): "SD instead of SE",
+        ("Table 4", "PLA mean LF max angle"): "printed truncated",
+        ("Section 7.3", "15A lowest arc-point θ_max"): "s typed 0.63390 for 0.63380",
+        ("Appendix 8", "30A resultant-cone: average arc length"): "the printed arc column",
+        ("Section 7.1", "15A longest arc, centre-point test"): "the printed arc column",
+    }
+    for key, label in expect.items():
+        r = v[key]
+        assert r.verdict == "convention", key
+        assert r.convention.startswith(label), (key, r.convention)
+        assert not within_half_unit(r.printed, r.recomputed)
+        assert "the stated computation gives" in r.note
+    for r in records:
+        if r.verdict == "convention":
+            assert r.convention and r.convention_value is not None
+        elif r.verdict == "mismatch" and r.table.startswith("Table 1"):
+            assert "convention search: none of" in r.note
+    assert all(
+        v[(t, "trial  1: arc length")].verdict == "mismatch" for t in ("Table 16", "Table 19")
+    )
+
+
+def _column_of(path: Path, column: str) -> np.ndarray:
+    with path.open() as f:
+        return np.array([float(r[column]) for r in csv.DictReader(f)])
+
+
+def _rewrite(path: Path, column: str, values) -> None:
+    with path.open() as f:
+        rows = list(csv.DictReader(f))
+    for row, value in zip(rows, values, strict=True):
+        row[column] = repr(float(value))
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def test_planted_transposed_fingertip_mass_is_found_for_the_whole_column(data_dir):
+    """Table 17's readings 0.45 g heavier: the printed 0.294 N now needs a 2.83 g fingertip,
+    like the 30A one: the whole Table 6 column follows the transposed mass."""
+    path = data_dir / "table17_scale_resultant_15a.csv"
+    _rewrite(path, "scale_mass_g", _column_of(path, "scale_mass_g") + 0.45)
+    v = _by_key(reproduce(data_dir))
+    for tip in ("30A", "15A"):
+        r = v[("Table 6", f"{tip} average test normal force")]
+        assert r.verdict == "convention"
+        assert r.convention == "fingertip mass (g) 2.83 (digits of 2.38 transposed)"
+        assert "reproduces all 2 printed numbers" in r.note
+
+
+def test_planted_straight_distance_is_found(data_dir):
+    """Table 16's d2 rewritten so that the printed arc column is d1 − d2."""
+    path = data_dir / "table16_scale_resultant_30a.csv"
+    d1 = _column_of(path, "d1_cm")
+    printed = np.array(
+        [float(r["arc_length_cm"]) for r in cv.printed_table("table16_scale_resultant_30a.csv")]
+    )
+    _rewrite(path, "d2_cm", d1 - printed)
+    records = [r for r in reproduce(data_dir) if r.table == "Table 16"]
+    assert len(records) == 20
+    assert {r.verdict for r in records} == {"convention"}
+    assert {r.convention for r in records} == {"straight distance d1 − d2 instead of eq. 24"}
+
+
+def test_planted_rounded_mass_is_found(data_dir):
+    """A 0.0245 kg cylinder: the printed 0.245 N is its mass rounded to 0.025 kg."""
+    path = data_dir / "setup.csv"
+    path.write_text(path.read_text().replace("0.0255", "0.0245"))
+    r = _by_key(reproduce(data_dir))[("Section 7.1", "weight force of the 0.0255 kg cylinder")]
+    assert r.verdict == "convention"
+    assert r.convention == "cylinder mass rounded to 3 decimals (0.025)"
+    assert r.recomputed == pytest.approx(0.0245 * 9.81)
+
+
+# ------------------------------------------------------------------ claims
+
+
+def test_every_claim_quotes_its_line(shipped):
+    _, claims = shipped
+    assert len(claims) >= 15
+    if not THESIS.is_file():
+        pytest.skip(f"{THESIS} not available")
+    lines = THESIS.read_text(encoding="utf-8").splitlines()
+    for c in claims:
+        assert c.verdict in CLAIM_VERDICTS
+        assert c.quote in lines[c.line - 1], (c.line, c.quote)
+
+
+def test_key_claim_verdicts(shipped):
+    _, claims = shipped
+    v = {(c.line, c.quantity): c for c in claims}
+
+    def at(line: int, word: str):
+        (hit,) = [c for (ln, q), c in v.items() if ln == line and word in q]
+        return hit
+
+    assert at(1106, "over 90").verdict == "refuted"  # 30A: 79.5° and 87.7°
+    assert "79.5°" in at(1106, "over 90").note
+    assert at(1106, "push-only").verdict == "refuted"
+    assert at(780, "proportional").verdict == "refuted"
+    assert at(14, "squeeze force better").verdict == "supported"
+    assert at(943, "SE range").verdict == "refuted"
+    assert at(1051, "correspond").verdict == "not testable"
+    assert at(577, "θ_max").verdict == "supported"
+    assert at(900, "eq. 30").verdict == "supported"
+    assert at(886, "eq. 29").verdict == "refuted"
+
+
+@pytest.mark.parametrize("deg", [80.0, 94.0, 97.5])
+def test_push_only_equilibrium_beyond_90_degrees(deg):
+    mu, w, r = 1.1509, 0.2502, 3.0
+    theta = math.radians(deg)
+    closed, forces = push_only_equilibrium(mu, theta, w, r)
+    assert closed and forces is not None
+    check = equilibrium_check(forces, mu, theta, w, r)
+    assert min(check.normal) > 0
+    assert min(check.margin) > -1e-9
+    assert check.residual < 1e-9
+
+
+def test_no_push_only_equilibrium_beyond_nguyen():
+    closed, forces = push_only_equilibrium(1.1509, math.radians(99.0), 0.2502, 3.0)
+    assert not closed and forces is None
+
+
+# ------------------------------------------------------------------ 3-D vs 2-D
+
+
+def test_squeeze_formula_is_the_kernel_lp_in_2d():
+    w, mu, th, s, r = 0.2502, 0.831, 0.3, 0.399, 3.0
+    psi = s / (2 * r)
+    ang = np.linspace(-psi, psi, 33)
+    uniform = threed.squeeze(ang, np.ones(33), w, mu, th)
+    assert uniform == pytest.approx(sg.min_normal_force(w, mu, th, s, r, "set_of_cones"), rel=1e-9)
+    free = threed.free_squeeze(ang, w, mu, th)
+    assert free == pytest.approx(
+        sg.min_normal_force(w, mu, th, s, r, "set_of_cones_free"), rel=1e-9
+    )
+
+
+def test_indentation_gives_the_measured_arc():
+    for s in (0.399, 0.634):
+        depth = threed.indentation(s, 3.0)
+        psi, _ = sg.cylinder_patch_extent(3.0, 1.0, depth)
+        assert 2 * 3.0 * psi == pytest.approx(s, rel=1e-12)
+
+
+def test_theta_max_3d_against_eq22():
+    data = thesis_data.load()
+    geo = threed.geometry(derive(data), data)
+    for g in geo:
+        assert abs(g.theta_max_3d - g.theta_max_eq22) < 1e-6
+        assert g.theta_max_3d > g.theta_max_eq19 + 0.05
+        assert g.squeeze_3d["free"] < g.eq30 < g.eq29
+        assert g.squeeze_3d["uniform"] == pytest.approx(g.eq30, rel=1e-9)
+
+
+# ------------------------------------------------------------------ the report
+
+
+def test_report_numbers_are_the_json_records(capsys, tmp_path):
+    assert main(["reproduce", "--format", "json", "--report", str(tmp_path)]) == 0
+    records = json.loads(capsys.readouterr().out)
+    text = (tmp_path / "findings.md").read_text(encoding="utf-8")
+    numbers = [r for r in records if r["kind"] == "number"]
+    claims = [r for r in records if r["kind"] == "claim"]
+    counts = {v: sum(r["verdict"] == v for r in numbers) for v in ("match", "convention")}
+    assert f"{len(numbers)} printed numbers: {counts['match']} match" in text
+    assert f"{counts['convention']} convention" in text
+    conv = [r for r in numbers if r["verdict"] == "convention"]
+    assert conv
+    for r in conv:
+        row = (
+            f"| {r['table']} | {r['quantity'].replace('|', chr(92) + '|')} | "
+            f"{r['thesis_printed']} | {fmt(r['recomputed'], r['thesis_printed'])} | "
+            f"{fmt(r['convention_value'], r['thesis_printed'])} |"
+        )
+        assert row in text
+    for c in claims:
+        assert c["note"].replace("|", "\\|") in text
+        assert f"line {c['thesis_line']}" in text
+    # every decimal number of the claims section appears in some JSON note
+    section = text.split("## Claims of the text", 1)[1].split("## What a reader", 1)[0]
+    notes = " ".join(r["note"] for r in records)
+    for number in set(re.findall(r"\d+\.\d+", section)):
+        assert number in notes, number
