@@ -15,7 +15,7 @@ import pytest
 import softgrasp_rs as sg
 from softgrasp_rs import thesis_data
 from softgrasp_rs.cli import main
-from softgrasp_rs.reproduce import CLAIM_VERDICTS, findings, reproduce, threed
+from softgrasp_rs.reproduce import CLAIM_VERDICTS, findings, report, reproduce, threed
 from softgrasp_rs.reproduce import conventions as cv
 from softgrasp_rs.reproduce.claims import equilibrium_check, push_only_equilibrium
 from softgrasp_rs.reproduce.derive import derive
@@ -231,6 +231,9 @@ def test_key_claim_verdicts(shipped):
     assert at(943, "SE range").verdict == "refuted"
     assert at(1051, "correspond").verdict == "not testable"
     assert at(577, "θ_max").verdict == "supported"
+    assert at(577, "circle").verdict == "refuted"  # 15 % longer along the axis
+    assert at(834, "1 mm of the average").verdict == "supported"
+    assert at(857, "1 mm of each other").verdict == "refuted"
     assert at(900, "eq. 30").verdict == "supported"
     assert at(886, "eq. 29").verdict == "refuted"
 
@@ -291,6 +294,13 @@ def test_report_numbers_are_the_json_records(capsys, tmp_path):
     assert main(["reproduce", "--format", "json", "--report", str(tmp_path)]) == 0
     records = json.loads(capsys.readouterr().out)
     text = (tmp_path / "findings.md").read_text(encoding="utf-8")
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        pass
+    else:
+        assert (tmp_path / "patch_law.png").stat().st_size > 1000
+        assert "![theta_max_3d](theta_max_3d.png)" in text
     numbers = [r for r in records if r["kind"] == "number"]
     claims = [r for r in records if r["kind"] == "claim"]
     counts = {v: sum(r["verdict"] == v for r in numbers) for v in ("match", "convention")}
@@ -313,3 +323,17 @@ def test_report_numbers_are_the_json_records(capsys, tmp_path):
     notes = " ".join(r["note"] for r in records)
     for number in set(re.findall(r"\d+\.\d+", section)):
         assert number in notes, number
+
+
+def test_readme_findings_are_the_reports(tmp_path):
+    """Every decimal number of the README's findings section is in the generated report."""
+    readme = Path(__file__).resolve().parents[1] / "README.md"
+    text = readme.read_text(encoding="utf-8")
+    section = text.split("### Conventions, claims and the 3-D check", 1)[1]
+    section = section.split("Comparing the rigorous set-of-cones test", 1)[0]
+    records, claims = findings()
+
+    generated = report.write(tmp_path, records, claims, figures=False).read_text(encoding="utf-8")
+    numbers = set(re.findall(r"\d+\.\d+", section))
+    assert len(numbers) > 20
+    assert sorted(n for n in numbers if n not in generated) == []

@@ -220,24 +220,26 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
         )
     )
 
-    # line 834: single-finger arcs within about 1 mm of the average
+    # line 834: every kept trial's arc within about 1 mm of the average
     parts, ok = [], True
     for tip in SOFT:
         tr = d.main[tip]
+        dev = float(np.max(np.abs(tr.arc_average - tr.arc_average.mean())))
         single = np.concatenate([tr.arc_left, tr.arc_right])
-        dev = float(np.max(np.abs(single - single.mean())))
+        dev1 = float(np.max(np.abs(single - single.mean())))
         ok &= dev <= 0.1
         parts.append(
-            f"{tip}: largest |s − mean| = {dev * 10:.2f} mm over {single.size} finger arcs"
+            f"{tip}: largest |trial average − mean| = {dev * 10:.2f} mm over "
+            f"{tr.arc_average.size} trials (single fingers: {dev1 * 10:.2f} mm)"
         )
     out.append(
         _claim(
-            "every finger's arc within 1 mm of the average",
+            "every kept trial's arc within 1 mm of the average",
             "not within approximately 1mm of the average",
             834,
             ok,
-            "criterion: every single-finger arc (eq. 24) of tables 12/14 within 0.1 cm of "
-            "their mean; " + "; ".join(parts),
+            "criterion: every trial's average arc (eq. 24, both fingers) of tables 12/14 "
+            "within 0.1 cm of the population mean; " + "; ".join(parts),
         )
     )
 

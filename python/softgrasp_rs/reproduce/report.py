@@ -136,11 +136,13 @@ def write(
     records: list[Record],
     claims: list[Claim],
     data_dir: str | Path | None = None,
+    figures: bool = True,
 ) -> Path:
-    """Write ``findings.md`` (and figures) into ``directory``; returns the report's path."""
+    """Write ``findings.md`` (and, if ``figures`` and matplotlib is installed, its PNG
+    figures) into ``directory``; returns the report's path."""
     folder = Path(directory)
     folder.mkdir(parents=True, exist_ok=True)
-    figures = _figures(folder, data_dir)
+    pngs = _figures(folder, data_dir) if figures else []
     cc = Counter(c.verdict for c in claims)
     vc = Counter(r.verdict for r in records)
     lines = [
@@ -187,8 +189,8 @@ def write(
         *_corrections(records, claims),
         "",
     ]
-    if figures:
-        lines += ["## Figures", ""] + [f"![{f.stem}]({f.name})" for f in figures] + [""]
+    if pngs:
+        lines += ["## Figures", ""] + [f"![{f.stem}]({f.name})" for f in pngs] + [""]
     path = folder / REPORT
     path.write_text("\n".join(lines), encoding="utf-8")
     return path

@@ -173,8 +173,24 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"{g.area:.4f} cm²"
         )
 
-    gap = max(abs(g.theta_max_3d - g.theta_max_eq22) for g in geo)
+    aspect = [2 * g.axial_half_width / g.arc for g in geo]
     out = [
+        _claim(
+            "the flattened 3-D patch is a circle",
+            "the contact area would be in the shape of a circle when flattened",
+            577,
+            all(abs(a - 1) <= 0.05 for a in aspect),
+            "criterion: the patch's extent along the cylinder's axis within 5 % of its extent "
+            "around it (the measured arc); "
+            + "; ".join(
+                f"{tipline(g)}: aspect ratio {a:.3f}" for g, a in zip(geo, aspect, strict=True)
+            ),
+            table=THREE_D,
+            value=max(aspect),
+        )
+    ]
+    gap = max(abs(g.theta_max_3d - g.theta_max_eq22) for g in geo)
+    out += [
         _claim(
             "the 2-D arc model gives the 3-D grasp's θ_max (eq. 22)",
             "modelled in two dimensions (2D)",
