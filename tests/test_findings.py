@@ -129,8 +129,10 @@ def test_conventions_found_in_the_thesis(shipped):
         ("Table 4", "15A ± max angle"): "SD instead of SE",
         ("Table 4", "PLA mean LF max angle"): "printed truncated",
         ("Section 7.3", "15A lowest arc-point θ_max"): "s typed 0.63390 for 0.63380",
-        ("Appendix 8", "30A resultant-cone: average arc length"): "the printed arc column",
-        ("Section 7.1", "15A longest arc, centre-point test"): "the printed arc column",
+        ("Appendix 8", "30A resultant-cone: average arc length"): "arcs of tables 16–19 by R asin",
+        ("Section 7.1", "15A longest arc, centre-point test"): "arcs of tables 16–19 by R asin",
+        ("Table 16", "trial  1: arc length"): "R asin((d1 − d2)/R)",
+        ("Table 19", "trial 20: arc length"): "R asin((d1 − d2)/R)",
     }
     for key, label in expect.items():
         r = v[key]
@@ -143,9 +145,10 @@ def test_conventions_found_in_the_thesis(shipped):
             assert r.convention and r.convention_value is not None
         elif r.verdict == "mismatch" and r.table.startswith("Table 1"):
             assert "convention search: none of" in r.note
-    assert all(
-        v[(t, "trial  1: arc length")].verdict == "mismatch" for t in ("Table 16", "Table 19")
-    )
+    for t in ("Table 16", "Table 17", "Table 18", "Table 19"):
+        column = [r for r in records if r.table == t]
+        assert len(column) == 20 and {r.verdict for r in column} == {"convention"}
+        assert all("reproduces all 20 printed numbers" in r.note for r in column)
 
 
 def _column_of(path: Path, column: str) -> np.ndarray:

@@ -96,7 +96,7 @@ def test_known_findings(baseline):
     assert v[("Table 6", "15A average test normal force")] == "match"
     assert v[("Table 6", "30A average test normal force")] == "convention"
     assert all(r["verdict"] == "match" for k, r in baseline.items() if k[0] == "Table 13")
-    assert all(r["verdict"] == "mismatch" for k, r in baseline.items() if k[0] == "Table 16")
+    assert all(r["verdict"] == "convention" for k, r in baseline.items() if k[0] == "Table 16")
     assert "fingers" in baseline[("Section 7.1", "30A centre-point normal force")]["note"]
 
 

@@ -375,6 +375,8 @@ def _arc(d1: np.ndarray, d2: np.ndarray, radius: float, how: object) -> np.ndarr
         return radius * (np.arctan(d1 / radius) - np.arctan(d2 / radius))
     if how == "cos":  # horizontal distances read as x: R (acos(d2/R) − acos(d1/R)) by sin→cos
         return radius * (np.arccos(np.clip(d2 / radius, -1, 1)) - np.arccos(d1 / radius))
+    if how == "asin_of_difference":  # R asin((d1 − d2)/R): one asin of the difference
+        return radius * np.arcsin((d1 - d2) / radius)
     if how == "swapped":  # d1, d2 exchanged and the magnitude taken
         return np.abs(radius * (np.arcsin(d2 / radius) - np.arcsin(d1 / radius)))
     raise ValueError(how)
@@ -388,6 +390,10 @@ ARC_FORMULA = [
     Option("atan for asin", "tan"),
     Option("acos for asin", "cos"),
     Option("d1, d2 exchanged", "swapped"),
+    Option(
+        "R asin((d1 − d2)/R): the asin of the difference, not the difference of the asins",
+        "asin_of_difference",
+    ),
 ]
 
 
@@ -529,15 +535,22 @@ def _printed_arcs(model: str, tip: str) -> np.ndarray:
     return np.array([float(r["arc_length_cm"]) for r in printed_table(_SCALE[(model, tip)][1])])
 
 
-def _test_arcs(d: Derived, model: str, tip: str, source: object) -> np.ndarray:
+def _test_arcs(d: Derived, data: ThesisData, model: str, tip: str, source: object) -> np.ndarray:
+    """The per-trial arcs of a scale test: eq. 24, the printed column, or another formula."""
     if source == "printed":
         return _printed_arcs(model, tip)
-    return d.scale[(model, tip)].arcs
+    if source == "eq24":
+        return d.scale[(model, tip)].arcs
+    t = data.tables[f"scale_{model}_{tip.lower()}"]
+    return _arc(t["d1_cm"], t["d2_cm"], d.radius, source)
 
 
+#: where a scale-test statistic takes its per-trial arcs from: eq. 24 (stated), a related
+#: formula on the same d1, d2, or (last: an input that is itself derived) the printed column
 ARC_SOURCE = [
     Option("", "eq24"),
-    Option("the printed arc column of tables 16–19 (not eq. 24 of its d1, d2)", "printed"),
+    *[Option(f"arcs of tables 16–19 by {o.label}", o.value) for o in ARC_FORMULA[1:]],
+    Option("the printed arc column of tables 16–19", "printed"),
 ]
 
 
@@ -548,10 +561,12 @@ def _scale_summary_columns(d: Derived, data: ThesisData) -> list[Column]:
     for model, table in tables.items():
 
         def mean_arcs(c: dict, model=model) -> list[float]:
-            return [_avg(_test_arcs(d, model, tip, c["source"]), c["average"]) for tip in SOFT]
+            return [
+                _avg(_test_arcs(d, data, model, tip, c["source"]), c["average"]) for tip in SOFT
+            ]
 
         def se_arcs(c: dict, model=model) -> list[float]:
-            return [_se(_test_arcs(d, model, tip, c["source"]), c["spread"]) for tip in SOFT]
+            return [_se(_test_arcs(d, data, model, tip, c["source"]), c["spread"]) for tip in SOFT]
 
         def forces(c: dict, model=model) -> list[float]:
             return [
@@ -599,10 +614,10 @@ def _scale_summary_columns(d: Derived, data: ThesisData) -> list[Column]:
     pairs = [(model, tip) for model in ("resultant", "centre") for tip in SOFT]
 
     def a8_means(c: dict) -> list[float]:
-        return [_avg(_test_arcs(d, m, t, c["source"]), c["average"]) for m, t in pairs]
+        return [_avg(_test_arcs(d, data, m, t, c["source"]), c["average"]) for m, t in pairs]
 
     def a8_se(c: dict) -> list[float]:
-        return [_se(_test_arcs(d, m, t, c["source"]), c["spread"]) for m, t in pairs]
+        return [_se(_test_arcs(d, data, m, t, c["source"]), c["spread"]) for m, t in pairs]
 
     out += [
         Column(
@@ -628,7 +643,7 @@ def _section71_columns(d: Derived, data: ThesisData) -> list[Column]:
         out = []
         for model, tip in pairs:
             s_exp = d.arc_exp[tip]
-            s_test = float(np.mean(_test_arcs(d, model, tip, c["source"])))
+            s_test = float(np.mean(_test_arcs(d, data, model, tip, c["source"])))
             if c["rounded"]:
                 s_exp, s_test = round(s_exp, 3), round(s_test, 3)
             ref = s_exp if c["reference"] == "exp" else s_test
@@ -638,7 +653,7 @@ def _section71_columns(d: Derived, data: ThesisData) -> list[Column]:
     def ranges(c: dict) -> list[float]:
         out = []
         for model in ("resultant", "centre"):
-            a = _test_arcs(d, model, "15A", c["source"])
+            a = _test_arcs(d, data, model, "15A", c["source"])
             out += [float(np.min(a)), float(np.max(a))]
         return out
 
