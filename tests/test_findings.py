@@ -288,6 +288,8 @@ def test_theta_max_3d_against_eq22():
         assert g.theta_max_3d > g.theta_max_eq19 + 0.05
         assert g.squeeze_3d["free"] < g.eq30 < g.eq29
         assert g.squeeze_3d["uniform"] == pytest.approx(g.eq30, rel=1e-9)
+        # the kernel's general-object 3-D LP agrees with the lowest-point construction
+        assert g.lp_normal == pytest.approx(g.construction_normal, rel=1e-4)
 
 
 # ------------------------------------------------------------------ the report

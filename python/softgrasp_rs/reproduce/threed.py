@@ -16,6 +16,10 @@ the patch (:func:`softgrasp_rs.contact_patch_cylinder`) and its set-of-cones wre
   Free pressures: the best single point (a linear-fractional minimum is at a vertex). The
   same formula on the 2-D arc reproduces the kernel's ``min_normal_force`` (checked in
   the tests), so the 2-D and 3-D numbers are computed the same way.
+- **Cross-check by the kernel's general 3-D LP** (:func:`softgrasp_rs.squeeze_forces` on
+  ``Object.cylinder`` of the thesis's 2.5 cm width with ``Fingertip.ball`` patches): its least
+  normal force per finger with free pressures against the same construction on the same
+  patch samples (:func:`kernel_lp`).
 """
 
 from __future__ import annotations
@@ -36,6 +40,10 @@ THREE_D = "3-D vs 2-D"
 FINGER_RADIUS = 1.0
 #: bisection steps for θ_max (π/2 / 2^40 ≈ 1.4e-12 rad)
 STEPS = 40
+#: half the cylinder's width (2.5 cm, line 717), cm: the axial extent of the kernel's object
+HALF_WIDTH = 1.25
+#: patch samples of the kernel's general-object patches (the LP cross-check)
+LP_POINTS = 200
 
 
 def indentation(arc_length: float, radius: float, finger_radius: float = FINGER_RADIUS) -> float:
@@ -87,6 +95,42 @@ def free_squeeze(angles: np.ndarray, weight: float, mu: float, theta: float) -> 
     return min(squeeze(np.array([a]), np.ones(1), weight, mu, theta) for a in np.unique(angles))
 
 
+def _pose(phi: float, radius: float) -> np.ndarray:
+    """A ball fingertip's pose approaching the cylinder (axis z) radially at polar angle φ."""
+    z = -np.array([math.cos(phi), math.sin(phi), 0.0])
+    x = np.array([0.0, 0.0, 1.0])
+    t = np.eye(4)
+    t[:3, 0], t[:3, 1], t[:3, 2] = x, np.cross(z, x), z
+    t[:3, 3] = -(radius + FINGER_RADIUS + 0.5) * z
+    return t
+
+
+def kernel_lp(mu: float, theta: float, depth: float, radius: float, weight: float):
+    """The kernel's 3-D least-squeeze LP (:func:`softgrasp_rs.squeeze_forces`, free pressures
+    on every patch sample) for the symmetric grasp of a cylinder of the thesis's width by two
+    ball fingertips, and the same from this module's construction on the same patch samples:
+    (LP normal force per finger, construction's total normal force per finger), newtons."""
+    obj = sg.Object.cylinder(radius, HALF_WIDTH)
+    tip = sg.Fingertip.ball(FINGER_RADIUS)
+    poses = np.stack([_pose(theta, radius), _pose(math.pi - theta, radius)])
+    lp = sg.squeeze_forces(
+        obj,
+        tip,
+        poses,
+        depth,
+        mu,
+        weight=weight,
+        gravity=(0.0, -1.0, 0.0),
+        model="set_of_cones",
+        max_points=LP_POINTS,
+    )
+    patch = sg.contact_patch(obj, tip, poses[0], depth, max_points=LP_POINTS)
+    a = theta + float(np.min(np.arctan2(patch.points[:, 1], patch.points[:, 0]) - theta))
+    n = -np.array([math.cos(a), math.sin(a)])
+    total = 0.5 * weight / (n[1] + mu * abs(n[0]))
+    return (math.nan if lp is None else float(np.mean(lp.per_finger))), float(total)
+
+
 @dataclass(frozen=True)
 class Geometry:
     """One soft fingertip's 3-D patch at the slip experiment's mean arc and angle."""
@@ -106,6 +150,8 @@ class Geometry:
     eq30: float
     implied_force: float
     slip_angle_at_implied: dict[str, float]
+    lp_normal: float  # the kernel's 3-D LP, normal force per finger (free pressures)
+    construction_normal: float  # the same from the lowest-point construction
 
 
 def geometry(d: Derived, data: ThesisData) -> list[Geometry]:
@@ -156,6 +202,7 @@ def geometry(d: Derived, data: ThesisData) -> list[Geometry]:
                 d.normal_centre[tip],
                 implied,
                 slip,
+                *kernel_lp(mu, th, depth, r, w),
             )
         )
     return out
@@ -220,7 +267,11 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"{g.squeeze_3d['uniform']:.4f}, Hertz {g.squeeze_3d['hertz']:.4f}, free pressures "
             f"{g.squeeze_3d['free']:.4f} N (2-D arc: {g.squeeze_2d['uniform']:.4f}, "
             f"{g.squeeze_2d['hertz']:.4f}, {g.squeeze_2d['free']:.4f} N); eq. 29 "
-            f"{g.eq29:.4f} N, eq. 30 {g.eq30:.4f} N; the slip arc implies {g.implied_force:.4f} N "
+            f"{g.eq29:.4f} N, eq. 30 {g.eq30:.4f} N; the kernel's 3-D LP "
+            f"(squeeze_forces, {LP_POINTS}-sample patches) needs a normal force of "
+            f"{g.lp_normal:.5f} N per finger with free pressures, the lowest-point "
+            f"construction on the same samples {g.construction_normal:.5f} N; the slip arc "
+            f"implies {g.implied_force:.4f} N "
             f"(fitted law), at which the 3-D patch slips at "
             f"{deg(g.slip_angle_at_implied['set_of_cones']):.2f}° (prescribed pressure), "
             f"{deg(g.slip_angle_at_implied['set_of_cones_free']):.2f}° (free) and the resultant "
