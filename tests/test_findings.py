@@ -323,11 +323,15 @@ def test_report_numbers_are_the_json_records(capsys, tmp_path):
     for c in claims:
         assert c["note"].replace("|", "\\|") in text
         assert f"line {c['thesis_line']}" in text
-    # every decimal number of the claims section appears in some JSON note
+    # every decimal number from the claims on is a JSON record's (its note, printed or
+    # recomputed value)
     section = text.split("## Claims of the text", 1)[1].split("## What a reader", 1)[0]
-    notes = " ".join(r["note"] for r in records)
+    known = " ".join(r["note"] for r in records).split() + [
+        x for r in numbers for x in (r["thesis_printed"], fmt(r["recomputed"], r["thesis_printed"]))
+    ]
+    known_text = " ".join(known)
     for number in set(re.findall(r"\d+\.\d+", section)):
-        assert number in notes, number
+        assert number in known_text, number
 
 
 def test_readme_findings_are_the_reports(tmp_path):

@@ -34,7 +34,6 @@ from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
 import numpy as np
 
 from softgrasp_rs.reference import experiment as ex
-from softgrasp_rs.reference import theta_max as tm
 from softgrasp_rs.reproduce.build import printed, printed_table
 from softgrasp_rs.reproduce.derive import SOFT, Derived
 from softgrasp_rs.reproduce.records import Record, last_digit_unit, within_half_unit
@@ -701,18 +700,31 @@ def _section73_column(d: Derived) -> Column:
                 Option(f"s typed {t} for {s_text} in the {names[model]} θ_max", float(t))
                 for t in digit_slips(s_text) + transpositions(s_text)
             ]
+    knobs["unit"] = [
+        Option("", "rad"),
+        Option("s/2R (radians) added to atan μ in degrees unconverted", "mixed"),
+    ]
+    knobs["omega"] = [Option("", 2.0), Option("s/R instead of s/2R", 1.0)]
+    knobs["radius"] = [
+        Option("", d.radius),
+        Option(f"the diameter {2 * d.radius:g} cm for R", 2 * d.radius),
+    ]
     knobs["render"] = RENDER
 
     def evaluate(c: dict) -> list[float]:
         out = []
         for model in ("centre", "bottom", "top"):
             for tip in SOFT:
-                mu = c[f"mu_{tip}"]
+                alpha = math.atan(c[f"mu_{tip}"])
                 if model == "centre":
-                    out.append(math.degrees(float(tm.theta_max_centre(mu))))
+                    out.append(math.degrees(alpha))
                     continue
-                f = tm.theta_max_bottom if model == "bottom" else tm.theta_max_top
-                out.append(math.degrees(float(f(mu, c[f"s_{model}_{tip}"], d.radius))))
+                sign = 1.0 if model == "bottom" else -1.0
+                omega = c[f"s_{model}_{tip}"] / (c["omega"] * c["radius"])
+                if c["unit"] == "mixed":
+                    out.append(math.degrees(alpha) + sign * omega)
+                else:
+                    out.append(math.degrees(alpha + sign * omega))
         return out
 
     return Column("Section 7.3 θ_max worked examples", keys, knobs, evaluate)

@@ -15,7 +15,14 @@ from pathlib import Path
 import numpy as np
 
 from softgrasp_rs import patch_law, thesis_data
-from softgrasp_rs.reproduce import CLAIM_TABLES, CLAIM_VERDICTS, TABLE_ORDER, VERDICTS, threed
+from softgrasp_rs.reproduce import (
+    CLAIM_TABLES,
+    CLAIM_VERDICTS,
+    TABLE_ORDER,
+    VERDICTS,
+    conventions,
+    threed,
+)
 from softgrasp_rs.reproduce.claims import Claim
 from softgrasp_rs.reproduce.derive import SOFT, derive
 from softgrasp_rs.reproduce.records import Record
@@ -116,6 +123,26 @@ def _claims(claims: list[Claim], table: str) -> list[str]:
     return out
 
 
+def _law(records: list[Record]) -> list[str]:
+    """The model comparisons through the fitted law (the records of MODEL_COMPARISONS)."""
+    rows = [r for r in records if r.table in MODEL_COMPARISONS]
+    out = [
+        "Each model's predicted squeeze force turned into an arc length by the fitted law, "
+        "against the measured slip arc (and the squeeze force the measured arc implies):",
+        "",
+        "| quantity | thesis | through the law | evidence |",
+        "|---|---|---|---|",
+    ]
+    for r in rows:
+        evidence = r.note.split("; law", 1)[0] if r.note.startswith("N =") else r.note
+        evidence = evidence.split("closest model: ", 1)[-1]
+        out.append(
+            f"| {_md(r.quantity)} | {r.printed} | {fmt(r.recomputed, r.printed)} | "
+            f"{_md(evidence)} |"
+        )
+    return out
+
+
 def _corrections(records: list[Record], claims: list[Claim]) -> list[str]:
     out = []
     for r in records:
@@ -184,6 +211,8 @@ def write(
         "",
         *[f"- {_md(c.note)}" for c in claims if c.line == 780],
         "",
+        *_law(records),
+        "",
         "## What a reader of the thesis should correct",
         "",
         *_corrections(records, claims),
@@ -246,6 +275,26 @@ def _figures(folder: Path, data_dir: str | Path | None) -> list[Path]:
     ax.set_title("θ_max: 2-D models, the 3-D patch and the measured slip angle")
     ax.legend()
     path = folder / "theta_max_3d.png"
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    out.append(path)
+
+    fig, ax = plt.subplots(figsize=(5, 5))
+    for (model, tip), (table, _file) in conventions._SCALE.items():
+        t = data.tables[f"scale_{model}_{tip.lower()}"]
+        printed = conventions._printed_arcs(model, tip)
+        eq24 = conventions._arc(t["d1_cm"], t["d2_cm"], d.radius, "eq24")
+        slip = conventions._arc(t["d1_cm"], t["d2_cm"], d.radius, "asin_of_difference")
+        ax.plot(eq24, printed, "o", ms=3, label=f"{table}: eq. 24")
+        ax.plot(slip, printed, "k+", ms=4)
+    lims = [0.2, 0.75]
+    ax.plot(lims, lims, "k-", lw=0.8)
+    ax.set_xlabel("recomputed arc (cm); +: R asin((d1 − d2)/R)")
+    ax.set_ylabel("printed arc (cm)")
+    ax.set_title("tables 16–19: the printed arc column")
+    ax.legend(fontsize=7)
+    path = folder / "scale_arcs.png"
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
