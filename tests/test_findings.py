@@ -346,3 +346,15 @@ def test_readme_findings_are_the_reports(tmp_path):
     numbers = set(re.findall(r"\d+\.\d+", section))
     assert len(numbers) > 20
     assert sorted(n for n in numbers if n not in generated) == []
+
+
+def test_report_for_a_lab_with_fewer_trials(capsys, data_dir, tmp_path):
+    """A lab's own data with other trial counts: the run and the report complete."""
+    for name, keep in (("table16_scale_resultant_30a.csv", 11), ("table14_15a.csv", 8)):
+        path = data_dir / name
+        path.write_text("\n".join(path.read_text().splitlines()[:keep]) + "\n")
+    out = tmp_path / "report"
+    assert main(["reproduce", "--data", str(data_dir), "--report", str(out)]) == 0
+    text = (out / "findings.md").read_text(encoding="utf-8")
+    assert str(data_dir) in text and "## Claims of the text" in text
+    assert "claims)" in capsys.readouterr().out

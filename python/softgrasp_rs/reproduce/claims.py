@@ -214,8 +214,9 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             "directly proportional to the force applied",
             780,
             ok,
-            "criterion: exponent p = 1 inside the 95% CI of the law s = k N^p fitted to the 40 "
-            "scale-test pairs of each material (arcs by eq. 24); " + "; ".join(parts),
+            "criterion: exponent p = 1 inside the 95% CI of the law s = k N^p fitted to the "
+            f"{fits['30A']['power'].n} / {fits['15A']['power'].n} scale-test pairs of each "
+            "material (arcs by eq. 24); " + "; ".join(parts),
             value=fits["30A"]["power"].p,
         )
     )

@@ -283,9 +283,11 @@ def _figures(folder: Path, data_dir: str | Path | None) -> list[Path]:
     fig, ax = plt.subplots(figsize=(5, 5))
     for (model, tip), (table, _file) in conventions._SCALE.items():
         t = data.tables[f"scale_{model}_{tip.lower()}"]
-        printed = conventions._printed_arcs(model, tip)
         eq24 = conventions._arc(t["d1_cm"], t["d2_cm"], d.radius, "eq24")
         slip = conventions._arc(t["d1_cm"], t["d2_cm"], d.radius, "asin_of_difference")
+        printed = conventions._printed_arcs(model, tip)
+        n = min(printed.size, eq24.size)  # a lab's data may have other trial counts
+        eq24, slip, printed = eq24[:n], slip[:n], printed[:n]
         ax.plot(eq24, printed, "o", ms=3, label=f"{table}: eq. 24")
         ax.plot(slip, printed, "k+", ms=4)
     lims = [0.2, 0.75]
