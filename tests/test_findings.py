@@ -235,6 +235,11 @@ def test_key_claim_verdicts(shipped):
     assert at(1051, "correspond").verdict == "not testable"
     assert at(577, "θ_max").verdict == "supported"
     assert at(577, "circle").verdict == "refuted"  # 15 % longer along the axis
+    assert at(945, "agree").verdict == "supported"  # with eq. 24 arcs: 0.8 and 1.7 SE
+    assert at(959, "significantly").verdict == "supported"
+    assert at(1053, "widens").verdict == "supported"
+    assert at(965, "fluctuations").verdict == "refuted"
+    assert at(963, "little").verdict == "refuted"
     assert at(834, "1 mm of the average").verdict == "supported"
     assert at(857, "1 mm of each other").verdict == "refuted"
     assert at(900, "eq. 30").verdict == "supported"

@@ -155,6 +155,21 @@ def equilibrium_check(
     return EquilibriumCheck(normal, margin, residual)
 
 
+def _planar_theta_max(mu: float, arc: float, radius: float, steps: int = 40) -> float:
+    """θ_max (rad) of the planar two-arc grasp by bisection on the kernel's force closure."""
+
+    def closed(theta: float) -> bool:
+        return bool(sg.force_closure(sg.grasp_wrenches_2d(theta, mu, arc, radius)))
+
+    lo, hi = 0.0, 0.5 * math.pi - arc / (2 * radius) - 1e-9
+    if not closed(lo):
+        return math.nan
+    for _ in range(steps):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if closed(mid) else (lo, mid)
+    return lo
+
+
 def claims(d: Derived, data: ThesisData) -> list[Claim]:
     """Every claim, in thesis order."""
     out: list[Claim] = []
@@ -343,6 +358,71 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             within,
             "criterion: |predicted − test mean| ≤ 1 SE of the test (stated fingertip mass "
             f"{d.fingertip_mass_g} g); " + "; ".join(parts),
+        )
+    )
+
+    # lines 945 and 959: the test arcs against the slip arcs (eq. 24), in standard errors
+    z: dict[tuple[str, str], float] = {}
+    parts = []
+    for model in ("resultant", "centre"):
+        for tip in SOFT:
+            test_arcs = d.scale[(model, tip)].arcs
+            se_test = float(np.std(test_arcs, ddof=1) / math.sqrt(test_arcs.size))
+            exp = d.main[tip].arc_average
+            se_exp = float(np.std(exp, ddof=1) / math.sqrt(exp.size))
+            gap = float(np.mean(test_arcs)) - d.arc_exp[tip]
+            z[(model, tip)] = gap / math.hypot(se_test, se_exp)
+            parts.append(
+                f"{tip} {model} test: {float(np.mean(test_arcs)):.4f} − {d.arc_exp[tip]:.4f} = "
+                f"{gap:+.4f} cm ({abs(gap) / d.arc_exp[tip]:.1%}, {z[(model, tip)]:+.1f} "
+                "combined SE)"
+            )
+    evidence = "; ".join(parts)
+    out.append(
+        _claim(
+            "resultant-cone test arcs agree with the slip arcs",
+            "the arc lengths from the test are agreeable with the arc lengths measured",
+            945,
+            all(abs(z[("resultant", t)]) < 2 for t in SOFT),
+            "criterion: the resultant-cone scale-test mean arc (eq. 24) within 2 combined SE of "
+            "the slip-experiment mean arc; " + evidence,
+        )
+    )
+    out.append(
+        _claim(
+            "centre-point test errors significantly larger than the resultant-cone ones",
+            "significantly larger than the errors using the resultant cone theory",
+            959,
+            all(
+                abs(z[("centre", t)]) > 2 and abs(z[("centre", t)]) > abs(z[("resultant", t)])
+                for t in SOFT
+            ),
+            "criterion: each centre-point test arc more than 2 combined SE from the slip arc "
+            "and farther than the resultant-cone one; " + evidence,
+        )
+    )
+
+    # line 1053: the resultant cone widens the force-closure range (the 3-D kernel test is in
+    # the 3-D vs 2-D group; here the planar set of cones of the kernel against eq. 19)
+    parts, ok = [], True
+    for tip in SOFT:
+        s = d.arc_exp[tip]
+        wider = _planar_theta_max(d.mu[tip], s, r)
+        centre = float(tm.theta_max_centre(d.mu[tip]))
+        ok &= wider > centre
+        parts.append(
+            f"{tip}: kernel set-of-cones θ_max {deg(wider):.3f}° (bisection on "
+            f"force_closure(grasp_wrenches_2d)) vs centre point {deg(centre):.3f}° "
+            f"(+{deg(wider - centre):.3f}°)"
+        )
+    out.append(
+        _claim(
+            "the contact arc widens the force-closure range",
+            "increases the range of positions where the grasp is in force closure",
+            1053,
+            ok,
+            "criterion: the kernel's set-of-cones θ_max above the centre-point θ_max (eq. 19); "
+            + "; ".join(parts),
         )
     )
 
