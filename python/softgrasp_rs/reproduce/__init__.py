@@ -2,7 +2,10 @@
 
 :func:`reproduce` reads the raw CSVs (:mod:`softgrasp_rs.thesis_data`), recomputes through
 :mod:`softgrasp_rs.reference` (:mod:`.derive`), and compares with the printed values
-(:mod:`.thesis_values`, ``data/thesis_printed/``) under the verdict rule of :mod:`.records`.
+(:mod:`.thesis_values`, ``data/thesis_printed/``) under the verdict rule of :mod:`.records`;
+the convention search (:mod:`.conventions`) explains what it can of the mismatches.
+:func:`findings` adds the claims of the text (:mod:`.claims`) and the 3-D check of the 2-D
+model (:mod:`.threed`); :mod:`.report` writes them as ``findings.md``.
 """
 
 from __future__ import annotations

@@ -67,8 +67,6 @@ class Column:
     keys: list[Key]
     knobs: dict[str, list[Option]]
     evaluate: Callable[[dict[str, object]], Sequence[float]]
-    #: per key: a short text of the quantity's stated computation (for notes)
-    stated: str = ""
 
 
 @dataclass(frozen=True)
@@ -762,12 +760,3 @@ def columns(d: Derived, data: ThesisData) -> list[Column]:
         _section73_column(d),
         *_asymmetric_columns(d, data),
     ]
-
-
-def conventions_found(records: list[Record]) -> dict[str, list[Record]]:
-    """The records of each convention found (label → records), in record order."""
-    out: dict[str, list[Record]] = {}
-    for r in records:
-        if r.convention:
-            out.setdefault(r.convention, []).append(r)
-    return out
