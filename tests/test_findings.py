@@ -293,6 +293,10 @@ def test_theta_max_3d_against_eq22():
         assert g.theta_max_3d > g.theta_max_eq19 + 0.05
         assert g.squeeze_3d["free"] < g.eq30 < g.eq29
         assert g.squeeze_3d["uniform"] == pytest.approx(g.eq30, rel=1e-9)
+        # at slip the uniform patch's force is the centre cone's edge: |F| = N √(1 + μ²)
+        mu = math.tan(g.theta_max_eq19)
+        assert g.resultant_3d == pytest.approx(g.eq30 * math.hypot(1.0, mu), rel=1e-9)
+        assert g.resultant_3d < g.eq28
         # the kernel's general-object 3-D LP agrees with the lowest-point construction
         assert g.lp_normal == pytest.approx(g.construction_normal, rel=1e-4)
 

@@ -76,18 +76,27 @@ def squeeze(
 ) -> float:
     """Least squeeze per finger (N) of a symmetric grasp whose right patch has points at polar
     angles θ + ``angles`` with pressure shape ``weights`` (see the module docstring)."""
+    f = finger_force(angles, weights, weight, mu, theta)
+    axis = -np.array([math.cos(theta), math.sin(theta)])
+    return float(f @ axis) if np.all(np.isfinite(f)) else math.inf
+
+
+def finger_force(
+    angles: np.ndarray, weights: np.ndarray, weight: float, mu: float, theta: float
+) -> np.ndarray:
+    """The right finger's total contact force (x, y), N, in that least-squeeze equilibrium
+    (its norm is eq. 28's resultant force R); NaN where the patch cannot hold W/2."""
     w = np.asarray(weights, dtype=float) / np.sum(weights)
     a = theta + np.asarray(angles, dtype=float)
     n = -np.stack([np.cos(a), np.sin(a)], axis=1)  # inward normals
     tau = np.stack([-n[:, 1], n[:, 0]], axis=1)
     support = float(np.sum(w * (n[:, 1] + mu * np.abs(tau[:, 1]))))
     if support <= 0:
-        return math.inf
+        return np.full(2, math.nan)
     p = 0.5 * weight / support
     t = mu * p * w * np.sign(tau[:, 1])
     f = (p * w)[:, None] * n + t[:, None] * tau
-    axis = -np.array([math.cos(theta), math.sin(theta)])
-    return float(f.sum(axis=0) @ axis)
+    return f.sum(axis=0)
 
 
 def free_squeeze(angles: np.ndarray, weight: float, mu: float, theta: float) -> float:
@@ -105,7 +114,9 @@ def _pose(phi: float, radius: float) -> np.ndarray:
     return t
 
 
-def kernel_lp(mu: float, theta: float, depth: float, radius: float, weight: float):
+def kernel_lp(
+    mu: float, theta: float, depth: float, radius: float, weight: float
+) -> tuple[float, float]:
     """The kernel's 3-D least-squeeze LP (:func:`softgrasp_rs.squeeze_forces`, free pressures
     on every patch sample) for the symmetric grasp of a cylinder of the thesis's width by two
     ball fingertips, and the same from this module's construction on the same patch samples:
@@ -152,6 +163,8 @@ class Geometry:
     slip_angle_at_implied: dict[str, float]
     lp_normal: float  # the kernel's 3-D LP, normal force per finger (free pressures)
     construction_normal: float  # the same from the lowest-point construction
+    resultant_3d: float  # |contact force| of a finger, uniform pressure (eq. 28's R)
+    eq28: float
 
 
 def geometry(d: Derived, data: ThesisData) -> list[Geometry]:
@@ -171,6 +184,9 @@ def geometry(d: Derived, data: ThesisData) -> list[Geometry]:
             ang = np.arctan2(pts[:, 1], pts[:, 0]) - th
             sq3[profile] = squeeze(ang, np.asarray(p.weights), w, mu, th)
             if profile == "uniform":
+                resultant = float(
+                    np.linalg.norm(finger_force(ang, np.asarray(p.weights), w, mu, th))
+                )
                 sq3["free"] = free_squeeze(ang, w, mu, th)
                 area = float(p.area)
                 half_width = float(np.max(pts[:, 2]))
@@ -203,6 +219,8 @@ def geometry(d: Derived, data: ThesisData) -> list[Geometry]:
                 implied,
                 slip,
                 *kernel_lp(mu, th, depth, r, w),
+                resultant,
+                d.resultant[tip],
             )
         )
     return out
@@ -248,7 +266,8 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
                 f"{tipline(g)}; 3-D θ_max {deg(g.theta_max_3d):.4f}° (bisection on "
                 f"force_closure(grasp_wrenches_3d)) vs eq. 22 {deg(g.theta_max_eq22):.4f}°"
                 f", eq. 19 {deg(g.theta_max_eq19):.4f}°, measured slip "
-                f"{deg(g.theta_exp):.2f}°"
+                f"{deg(g.theta_exp):.2f}°; 3-D − eq. 22 = "
+                f"{deg(g.theta_max_3d - g.theta_max_eq22):+.1e}°"
                 for g in geo
             ),
             table=THREE_D,
@@ -267,7 +286,11 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"{g.squeeze_3d['uniform']:.4f}, Hertz {g.squeeze_3d['hertz']:.4f}, free pressures "
             f"{g.squeeze_3d['free']:.4f} N (2-D arc: {g.squeeze_2d['uniform']:.4f}, "
             f"{g.squeeze_2d['hertz']:.4f}, {g.squeeze_2d['free']:.4f} N); eq. 29 "
-            f"{g.eq29:.4f} N, eq. 30 {g.eq30:.4f} N; the kernel's 3-D LP "
+            f"{g.eq29:.4f} N, eq. 30 {g.eq30:.4f} N; 3-D − 2-D squeeze "
+            f"{g.squeeze_3d['uniform'] - g.squeeze_2d['uniform']:+.1e} (uniform), "
+            f"{g.squeeze_3d['free'] - g.squeeze_2d['free']:+.1e} N (free: the patch samples "
+            f"reach the arc's end); resultant force |F| of a finger {g.resultant_3d:.4f} N "
+            f"(3-D, uniform) vs eq. 28 {g.eq28:.4f} N; the kernel's 3-D LP "
             f"(squeeze_forces, {LP_POINTS}-sample patches) needs a normal force of "
             f"{g.lp_normal:.5f} N per finger with free pressures, the lowest-point "
             f"construction on the same samples {g.construction_normal:.5f} N; the slip arc "
