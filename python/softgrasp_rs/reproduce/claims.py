@@ -17,6 +17,7 @@ import numpy as np
 import softgrasp_rs as sg
 from softgrasp_rs import patch_law
 from softgrasp_rs.reference import theta_max as tm
+from softgrasp_rs.reproduce.build import printed
 from softgrasp_rs.reproduce.derive import SOFT, Derived, asymmetric_arc, theta_max_symmetric
 from softgrasp_rs.thesis_data import ThesisData
 
@@ -153,6 +154,20 @@ def equilibrium_check(
     moment = sum(float(p[i, 0] * forces[i, 1] - p[i, 1] * forces[i, 0]) for i in range(2))
     residual = float(max(np.max(np.abs(total)), abs(moment)))
     return EquilibriumCheck(normal, margin, residual)
+
+
+def _printed_gaps() -> str:
+    """Table 6's printed predicted and test forces, their gap in printed SEs."""
+    out = []
+    for tip in SOFT:
+        pred, force, se = (
+            float(printed(f"t6.{k}.{tip}")) for k in ("predicted", "force", "force_se")
+        )
+        out.append(
+            f"{tip} |{pred:g} − {force:g}| = {abs(pred - force):.3f} N = "
+            f"{abs(pred - force) / se:.1f} × ±{se:g}"
+        )
+    return ", ".join(out)
 
 
 def _planar_theta_max(mu: float, arc: float, radius: float, steps: int = 40) -> float:
@@ -357,7 +372,8 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             943,
             within,
             "criterion: |predicted − test mean| ≤ 1 SE of the test (stated fingertip mass "
-            f"{d.fingertip_mass_g} g); " + "; ".join(parts),
+            f"{d.fingertip_mass_g} g); " + "; ".join(parts) + "; with Table 6's printed "
+            "numbers: " + _printed_gaps(),
         )
     )
 
