@@ -132,6 +132,8 @@ def test_conventions_found_in_the_thesis(shipped):
         ("Appendix 8", "30A resultant-cone: average arc length"): "arcs of tables 16–19 by R asin",
         ("Section 7.1", "15A longest arc, centre-point test"): "arcs of tables 16–19 by R asin",
         ("Table 16", "trial  1: arc length"): "R asin((d1 − d2)/R)",
+        # equivalent explanations of a coarse column resolve to the upstream convention
+        ("Table 7", "15A ± test arc length"): "arcs of tables 16–19 by R asin",
         ("Table 19", "trial 20: arc length"): "R asin((d1 − d2)/R)",
     }
     for key, label in expect.items():

@@ -192,9 +192,18 @@ def _evaluate(column: Column, choice: dict) -> list[float]:
     return values
 
 
-def search(column: Column, texts: Sequence[str], unexplained: set[int]) -> list[Finding]:
+def search(
+    column: Column,
+    texts: Sequence[str],
+    unexplained: set[int],
+    established: Sequence[str] = (),
+) -> list[Finding]:
     """Findings for the numbers ``unexplained`` (indices into ``column.keys``) of a column
     whose printed texts are ``texts``.
+
+    Variants are tried by cost; among variants of equal cost, those naming a convention
+    already ``established`` for a whole column upstream (e.g. the arc formula of tables 16–19
+    for their means) come first, so that equivalent explanations resolve consistently.
 
     1. The cheapest variant reproducing every number of the column (scope ``"column"``).
     2. Otherwise the variant reproducing the most numbers, if it reproduces more than the
@@ -209,7 +218,11 @@ def search(column: Column, texts: Sequence[str], unexplained: set[int]) -> list[
     singles: dict[int, tuple[int, str, float]] = {}
     stated_hits = -1
     best: tuple[int, int, str, list[float], list[bool]] | None = None
-    for cost, label, choice in variants(column):
+    ordered = sorted(
+        variants(column),
+        key=lambda v: (v[0], not any(e and e in v[1] for e in established)),
+    )
+    for cost, label, choice in ordered:
         tried += 1
         values = _evaluate(column, choice)
         how = choice.get("render", "round")
@@ -257,13 +270,16 @@ def apply(records: list[Record], columns: list[Column]) -> list[Record]:
     search explains; the note of every searched mismatch says what was tried."""
     by_key = {(r.table, r.quantity): r for r in records}
     updated: dict[Key, Record] = {}
+    established: list[str] = []  # conventions found for whole columns, in search order
     for column in columns:
         present = [k for k in column.keys if k in by_key]
         if len(present) != len(column.keys):
             continue  # a lab's data with fewer trials: the column is incomplete
         texts = [by_key[k].printed for k in column.keys]
         todo = {i for i, k in enumerate(column.keys) if by_key[k].verdict == "mismatch"}
-        for f in search(column, texts, todo):
+        for f in search(column, texts, todo, established):
+            if f.scope == "column" and f.label not in established:
+                established.append(f.label)
             r = by_key[f.key]
             if f.scope == "none":
                 note = (
