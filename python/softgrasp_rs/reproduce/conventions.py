@@ -13,11 +13,13 @@ Scoring: a variant *reproduces* a printed number when its value renders to the p
 (rounded, truncated, or rounded with two adjacent digits swapped, by the ``render`` knob of
 every column). The search reports, per column,
 
-- the cheapest variant that reproduces **every** printed number of the column (ties: the
-  order of generation, stated computation first), or
-- if none does, per non-reproduced number the cheapest single-slip variant that reproduces
-  that number alone (reported as "this number only": the rest of the column follows the
-  stated computation), or none.
+- the cheapest variant that reproduces **every** printed number of the column (ties: a
+  variant naming a convention already found for a whole column upstream first, then the
+  order of generation), or
+- if none does, the variant reproducing the most numbers of the column, when it reproduces
+  more than the stated computation ("K of the N numbers"), and
+- for the numbers still unexplained, the cheapest single-slip variant that reproduces that
+  number alone (reported as "this number only"), or none.
 
 Only numbers whose verdict is still ``mismatch`` get a convention; every variant is scored
 against the whole column, and the count of variants tried is kept in the note.
