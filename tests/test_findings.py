@@ -196,6 +196,26 @@ def test_planted_straight_distance_is_found(data_dir):
     assert {r.convention for r in records} == {"straight distance d1 − d2 instead of eq. 24"}
 
 
+def test_planted_sd_for_se_is_found(data_dir):
+    """Every scale test's readings pulled towards their mean by √n: the printed ± of appendix 8
+    (and of tables 6–7) are now the SD of the readings, not their SE."""
+    for name in (
+        "16_scale_resultant_30a",
+        "17_scale_resultant_15a",
+        "18_scale_centre_30a",
+        "19_scale_centre_15a",
+    ):
+        path = data_dir / f"table{name}.csv"
+        m = _column_of(path, "scale_mass_g")
+        _rewrite(path, "scale_mass_g", m.mean() + (m - m.mean()) / math.sqrt(m.size))
+    records = reproduce(data_dir)
+    se = [r for r in records if r.table == "Appendix 8" and r.quantity.endswith("± scale reading")]
+    assert len(se) == 4
+    assert {r.verdict for r in se} == {"convention"}
+    assert {r.convention for r in se} == {"SD instead of SE"}
+    assert all("reproduces all 4 printed numbers" in r.note for r in se)
+
+
 def test_planted_rounded_mass_is_found(data_dir):
     """A 0.0245 kg cylinder: the printed 0.245 N is its mass rounded to 0.025 kg."""
     path = data_dir / "setup.csv"

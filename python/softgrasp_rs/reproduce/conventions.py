@@ -634,7 +634,25 @@ def _scale_summary_columns(d: Derived, data: ThesisData) -> list[Column]:
     def a8_se(c: dict) -> list[float]:
         return [_se(_test_arcs(d, data, m, t, c["source"]), c["spread"]) for m, t in pairs]
 
+    def a8_mass(c: dict) -> list[float]:
+        return [_avg(d.scale[(m, t)].masses, c["average"]) for m, t in pairs]
+
+    def a8_mass_se(c: dict) -> list[float]:
+        return [_se(d.scale[(m, t)].masses, c["spread"]) for m, t in pairs]
+
     out += [
+        Column(
+            "Appendix 8 average scale reading",
+            [("Appendix 8", f"{t} {_WORD[m]}: average scale reading") for m, t in pairs],
+            {"average": AVERAGE, "render": RENDER},
+            a8_mass,
+        ),
+        Column(
+            "Appendix 8 ± scale reading",
+            [("Appendix 8", f"{t} {_WORD[m]}: ± scale reading") for m, t in pairs],
+            {"spread": SPREAD, "render": RENDER},
+            a8_mass_se,
+        ),
         Column(
             "Appendix 8 average arc length",
             [("Appendix 8", f"{t} {_WORD[m]}: average arc length") for m, t in pairs],
