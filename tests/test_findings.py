@@ -216,6 +216,47 @@ def test_planted_sd_for_se_is_found(data_dir):
     assert all("reproduces all 4 printed numbers" in r.note for r in se)
 
 
+def test_planted_one_finger_is_found(data_dir):
+    """Half the cylinder's mass: the printed forces of Table 5 and section 7.1 now follow
+    from eq. 28–30 with one finger carrying the whole weight."""
+    path = data_dir / "setup.csv"
+    path.write_text(path.read_text().replace("0.0255", "0.01275"))
+    v = _by_key(reproduce(data_dir))
+    keys = [("Section 7.1", f"{t} centre-point normal force") for t in ("15A", "30A")]
+    keys += [
+        ("Table 5", f"{t} {q}")
+        for t in ("30A", "15A")
+        for q in ("resultant force R", "normal force N")
+    ]
+    for key in keys:
+        assert v[key].verdict == "convention", key
+        assert v[key].convention == "one finger, not two (the weight not shared)"
+        assert v[key].recomputed == pytest.approx(0.5 * v[key].convention_value)
+
+
+def test_planted_ratio_of_means_is_found(data_dir):
+    """Incline angles shifted so that the printed μ is tan of the mean angle (not the mean
+    of tan θ_i, eq. 23 as the thesis computes it)."""
+    path = data_dir / "table10_incline.csv"
+    with path.open() as f:
+        rows = list(csv.DictReader(f))
+    printed = {"PLA": 0.11687, "30A": 0.8310, "15A": 1.1509}
+    for tip, mu in printed.items():
+        mine = [r for r in rows if r["fingertip"] == tip]
+        mean = float(np.mean([float(r["angle_deg"]) for r in mine]))
+        for r in mine:
+            r["angle_deg"] = repr(float(r["angle_deg"]) - mean + math.degrees(math.atan(mu)))
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    v = _by_key(reproduce(data_dir))
+    for tip in ("30A", "15A"):
+        r = v[("Table 3", f"{tip} coefficient of static friction")]
+        assert r.verdict == "convention"
+        assert r.convention == "tan of the mean angle, not the mean of tan"
+
+
 def test_planted_rounded_mass_is_found(data_dir):
     """A 0.0245 kg cylinder: the printed 0.245 N is its mass rounded to 0.025 kg."""
     path = data_dir / "setup.csv"

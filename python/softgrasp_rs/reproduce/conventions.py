@@ -785,10 +785,101 @@ def _asymmetric_columns(d: Derived, data: ThesisData) -> list[Column]:
     return out
 
 
+FINGERS = [Option("", 2.0), Option("one finger, not two (the weight not shared)", 1.0)]
+TRIG_UNIT = [Option("", "rad"), Option("θ in degrees inside sin and cos", "deg")]
+
+
+def _force_columns(d: Derived, data: ThesisData) -> list[Column]:
+    """Table 5 (eq. 28–29) and the centre-point forces of section 7.1 (eq. 30)."""
+    weight = constant_options(
+        "W (N)", f"{d.weight:.10g}", [("= 0.245 N, the text's rounded weight", 0.245)]
+    )
+    omega = [Option("", 2.0), Option("ω = s/R instead of s/2R", 1.0)]
+
+    def theta(tip: str, c: dict) -> float:
+        t = d.theta_exp[tip]
+        return math.degrees(t) if c["unit"] == "deg" else t
+
+    def table5(c: dict) -> list[float]:
+        out = []
+        for tip in SOFT:
+            beta = math.atan(d.mu[tip]) - d.arc_exp[tip] / (c["omega"] * d.radius)
+            r = c["weight"] / (c["fingers"] * math.sin(beta - theta(tip, c)))
+            out += [r, r * math.cos(beta)]
+        return out
+
+    def centre(c: dict) -> list[float]:
+        out = []
+        for tip in ("15A", "30A"):
+            th = theta(tip, c)
+            out.append(c["weight"] / (c["fingers"] * (d.mu[tip] * math.cos(th) - math.sin(th))))
+        return out
+
+    t5_keys = [
+        ("Table 5", f"{tip} {what}")
+        for tip in SOFT
+        for what in ("resultant force R", "normal force N")
+    ]
+    return [
+        Column(
+            "Table 5 forces (eq. 28–29)",
+            t5_keys,
+            {
+                "fingers": FINGERS,
+                "unit": TRIG_UNIT,
+                "weight": weight,
+                "omega": omega,
+                "render": RENDER,
+            },
+            table5,
+        ),
+        Column(
+            "Section 7.1 centre-point normal forces (eq. 30)",
+            [("Section 7.1", f"{tip} centre-point normal force") for tip in ("15A", "30A")],
+            {"fingers": FINGERS, "unit": TRIG_UNIT, "weight": weight, "render": RENDER},
+            centre,
+        ),
+    ]
+
+
+def _mu_column(d: Derived, data: ThesisData) -> Column:
+    """Table 3's μ (eq. 23): the mean of tan θ_i, or tan of the mean angle (ratio of means)."""
+
+    def evaluate(c: dict) -> list[float]:
+        out = []
+        for tip in FINGERTIPS:
+            angles = np.radians(data.incline_angles_deg(tip))
+            if c["average"] == "tan_of_mean":
+                out.append(math.tan(float(np.mean(angles))))
+                continue
+            tans = np.tan(angles)
+            if c["round"] is not None:
+                tans = np.round(tans, c["round"])
+            out.append(_avg(tans, c["average"]))
+        return out
+
+    return Column(
+        "Table 3 μ (eq. 23)",
+        [("Table 3", f"{tip} coefficient of static friction") for tip in FINGERTIPS],
+        {
+            "average": [
+                *AVERAGE,
+                Option("tan of the mean angle, not the mean of tan", "tan_of_mean"),
+            ],
+            "round": [Option("", None)]
+            + [Option(f"each tan θ_i rounded to {n} decimals first", n) for n in (2, 3, 4, 5)],
+            "render": RENDER,
+        },
+        evaluate,
+    )
+
+
 def columns(d: Derived, data: ThesisData) -> list[Column]:
     """Every column the search knows, for the thesis's data (or a lab's, same format)."""
     return [
+        _mu_column(d, data),
         *_table4_columns(d, data),
+        *_force_columns(d, data),
         _weight_column(d, data),
         *_scale_columns(d, data),
         *_scale_summary_columns(d, data),
