@@ -144,14 +144,23 @@ def _law(records: list[Record]) -> list[str]:
 
 
 def _corrections(records: list[Record], claims: list[Claim]) -> list[str]:
+    """Per convention found, the numbers to correct (up to 6 listed); then refuted claims."""
     out = []
+    found: dict[str, list[Record]] = {}
     for r in records:
-        if r.verdict == "convention":
+        if r.verdict == "convention" and r.convention:
+            found.setdefault(r.convention, []).append(r)
+    for label, rows in found.items():
+        tables = ", ".join(dict.fromkeys(r.table for r in rows))
+        count = f"{len(rows)} number{'s' if len(rows) > 1 else ''}"
+        out.append(f"- {_md(label)} — {count} ({tables}); the stated computation:")
+        for r in rows[:6]:
             out.append(
-                f"- {r.table}, {r.quantity}: printed {r.printed}{r.unit and ' ' + r.unit}, the "
-                f"stated computation gives {fmt(r.recomputed, r.printed)} "
-                f"({_md(r.convention or '')})"
+                f"  - {r.table}, {_md(r.quantity)}: printed {r.printed}"
+                f"{r.unit and ' ' + r.unit}, should be {fmt(r.recomputed, r.printed)}"
             )
+        if len(rows) > 6:
+            out.append(f"  - … and {len(rows) - 6} more (see the table above)")
     for c in claims:
         if c.verdict == "refuted":
             out.append(f"- line {c.line}, “{_md(c.quote)}”: refuted — {_md(c.quantity)}")
