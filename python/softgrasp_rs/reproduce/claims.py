@@ -61,7 +61,7 @@ class Claim:
         }
 
 
-def _claim(
+def new_claim(
     quantity: str,
     quote: str,
     line: int,
@@ -72,6 +72,7 @@ def _claim(
     value: float | None = None,
     unit: str = "",
 ) -> Claim:
+    """A claim whose verdict is ``ok`` (True: supported, False: refuted, None: not testable)."""
     verdict = "not testable" if ok is None else ("supported" if ok else "refuted")
     return Claim(table, quantity, quote, line, verdict, note, value, unit)
 
@@ -216,7 +217,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"vs {err['centre']:.1%} (centre)"
         )
     out.append(
-        _claim(
+        new_claim(
             "resultant cone predicts the squeeze force better than the centre point",
             "predicted the normal force applied at the maximum angle before slipping "
             "more accurately",
@@ -239,7 +240,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"{'contains' if f.contains(1 / 3) else 'excludes'} Hertz's 1/3"
         )
     out.append(
-        _claim(
+        new_claim(
             "arc length directly proportional to the force",
             "directly proportional to the force applied",
             780,
@@ -264,7 +265,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"{tr.arc_average.size} trials (single fingers: {dev1 * 10:.2f} mm)"
         )
     out.append(
-        _claim(
+        new_claim(
             "every kept trial's arc within 1 mm of the average",
             "not within approximately 1mm of the average",
             834,
@@ -285,7 +286,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"({a.min():.3f}–{a.max():.3f} cm)"
         )
     out.append(
-        _claim(
+        new_claim(
             "trial-average arcs within 1 mm of each other",
             "approximately within 1mm of each other",
             857,
@@ -300,7 +301,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
     eq19 = float(tm.theta_max_centre(d.mu["PLA"]))
     gap = abs(eq19 - d.theta_exp["PLA"])
     out.append(
-        _claim(
+        new_claim(
             "PLA's low slip angle expected from its low μ",
             "was expected for such a hard material",
             861,
@@ -316,7 +317,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
     # line 906: centre-point forces smaller than resultant-cone forces
     pairs = [(tip, d.normal_centre[tip], d.normal_resultant[tip]) for tip in SOFT]
     out.append(
-        _claim(
+        new_claim(
             "centre-point forces below the resultant-cone forces",
             "These normal forces are smaller than",
             906,
@@ -332,7 +333,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
         and d.resultant["15A"] > d.resultant["30A"]
     )
     out.append(
-        _claim(
+        new_claim(
             "15A needs less normal force than 30A though its resultant force is larger",
             "exerting a lower normal force than the 30A",
             908,
@@ -357,7 +358,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"= {gap / t.force:+.1%}"
         )
     out.append(
-        _claim(
+        new_claim(
             "resultant-cone force similar to the scale-test force",
             "is similar to the normal force from the actual experiment",
             941,
@@ -366,7 +367,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
         )
     )
     out.append(
-        _claim(
+        new_claim(
             "predicted forces within the SE range of the test forces",
             "within the range the average normal forces during the test using the standard error",
             943,
@@ -395,7 +396,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             )
     evidence = "; ".join(parts)
     out.append(
-        _claim(
+        new_claim(
             "resultant-cone test arcs agree with the slip arcs",
             "the arc lengths from the test are agreeable with the arc lengths measured",
             945,
@@ -405,7 +406,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
         )
     )
     out.append(
-        _claim(
+        new_claim(
             "centre-point test errors significantly larger than the resultant-cone ones",
             "significantly larger than the errors using the resultant cone theory",
             959,
@@ -432,7 +433,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"(+{deg(wider - centre):.3f}°)"
         )
     out.append(
-        _claim(
+        new_claim(
             "the contact arc widens the force-closure range",
             "increases the range of positions where the grasp is in force closure",
             1053,
@@ -454,7 +455,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"prediction, {diff / se:.0f} SE of the scale test)"
         )
     out.append(
-        _claim(
+        new_claim(
             "little difference between the two models' forces",
             "little difference in the prediction",
             963,
@@ -478,7 +479,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
                 f"needed){'' if sig else ', not significant'}"
             )
     out.append(
-        _claim(
+        new_claim(
             "arc fluctuations follow the scale-reading fluctuations",
             "did correspond with the fluctuations in the normal force",
             965,
@@ -492,7 +493,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
     # line 1051: lowest arc-point θ_max larger than the measured slip angles
     limits = [(tip, theta_max_symmetric(d, tip, "bottom"), d.theta_exp[tip]) for tip in SOFT]
     out.append(
-        _claim(
+        new_claim(
             "Nguyen's lowest-point limit above the measured slip angles",
             "is larger than the maximum experimental angle",
             1051,
@@ -501,7 +502,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
         )
     )
     out.append(
-        _claim(
+        new_claim(
             "measured slip angles correspond to the resultant cone with Coulomb's law",
             "corresponded to the resultant cone's use with Coulomb's law",
             1051,
@@ -519,7 +520,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
         preds.append((tip, "centre", float(tm.theta_max_asymmetric_centre(d.mu[tip]))))
         preds.append((tip, "bottom", float(tm.theta_max_asymmetric_bottom(d.mu[tip], s, r))))
     out.append(
-        _claim(
+        new_claim(
             "both models predict over 90° for the soft fingertips",
             "predict that the left finger will be over 90 degrees above the horizontal",
             1106,
@@ -547,7 +548,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
     else:
         evidence = f"no push-only equilibrium at θ = {deg(theta):.1f}° (force closure {closed})"
     out.append(
-        _claim(
+        new_claim(
             "no push-only equilibrium beyond 90°",
             "cannot be applying a positive normal force while grasping the object in equilibrium",
             1106,

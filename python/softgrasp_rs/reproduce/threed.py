@@ -31,7 +31,7 @@ import numpy as np
 
 import softgrasp_rs as sg
 from softgrasp_rs import patch_law
-from softgrasp_rs.reproduce.claims import Claim, _claim
+from softgrasp_rs.reproduce.claims import Claim, new_claim
 from softgrasp_rs.reproduce.derive import SOFT, Derived, theta_max_symmetric
 from softgrasp_rs.thesis_data import ThesisData
 
@@ -240,7 +240,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
 
     aspect = [2 * g.axial_half_width / g.arc for g in geo]
     out = [
-        _claim(
+        new_claim(
             "the flattened 3-D patch is a circle",
             "the contact area would be in the shape of a circle when flattened",
             577,
@@ -256,7 +256,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
     ]
     gap = max(abs(g.theta_max_3d - g.theta_max_eq22) for g in geo)
     out += [
-        _claim(
+        new_claim(
             "the 2-D arc model gives the 3-D grasp's θ_max (eq. 22)",
             "modelled in two dimensions (2D)",
             577,
