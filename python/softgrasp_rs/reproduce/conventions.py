@@ -267,11 +267,20 @@ def search(
     return out
 
 
+#: groups whose "printed" value is a measurement a model is compared with, not the result of
+#: a computation of the thesis: their mismatches are model errors, not searched
+MODEL_COMPARISONS = ("Best model (fitted law)",)
+
+
 def apply(records: list[Record], columns: list[Column]) -> list[Record]:
     """``records`` with the convention of every still-mismatched number that a column's
     search explains; the note of every searched mismatch says what was tried."""
     by_key = {(r.table, r.quantity): r for r in records}
     updated: dict[Key, Record] = {}
+    for r in records:
+        if r.table in MODEL_COMPARISONS and r.verdict == "mismatch":
+            note = "a model's prediction against a measurement: no convention search"
+            updated[(r.table, r.quantity)] = replace(r, note=_join(r.note, note))
     established: list[str] = []  # conventions found for whole columns, in search order
     for column in columns:
         present = [k for k in column.keys if k in by_key]

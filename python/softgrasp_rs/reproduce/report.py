@@ -28,8 +28,7 @@ from softgrasp_rs.reproduce.derive import SOFT, derive
 from softgrasp_rs.reproduce.records import Record
 
 REPORT = "findings.md"
-#: the groups that compare models, not printed numbers of a computation (no convention search)
-MODEL_COMPARISONS = ("Best model (fitted law)",)
+MODEL_COMPARISONS = conventions.MODEL_COMPARISONS
 
 
 def fmt(x: float | None, printed: str) -> str:
@@ -135,7 +134,7 @@ def _law(records: list[Record]) -> list[str]:
     ]
     for r in rows:
         evidence = r.note.split("; law", 1)[0] if r.note.startswith("N =") else r.note
-        evidence = evidence.split("closest model: ", 1)[-1]
+        evidence = evidence.split("closest model: ", 1)[-1].split("; a model's", 1)[0]
         out.append(
             f"| {_md(r.quantity)} | {r.printed} | {fmt(r.recomputed, r.printed)} | "
             f"{_md(evidence)} |"
