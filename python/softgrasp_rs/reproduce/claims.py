@@ -560,4 +560,4 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             unit="°",
         )
     )
-    return out
+    return sorted(out, key=lambda c: c.line)  # thesis order
