@@ -641,6 +641,13 @@ CASES = [
             ),
             ("batch graspnet", lambda: sg.poses_from_graspnet(np.zeros((1, 9))), ValueError, "17"),
             ("batch pad", lambda: sg.graspnet_fingertip(height=-0.02), ValueError, "half_extents"),
+            (
+                "batch rays",
+                lambda: sg.cast_rays(_SPH, [[0, 0, NAN]], [[0, 0, -1.0]]),
+                ValueError,
+                "finite",
+            ),
+            ("batch antipodal", lambda: sg.sample_antipodal(_SPH, 0), ValueError, "n must"),
         ]
     ],
 ]
@@ -687,6 +694,8 @@ def test_every_public_callable_is_covered():
         "graspnet_labels": "batch labels",
         "poses_from_graspnet": "batch graspnet",
         "graspnet_fingertip": "batch pad",
+        "cast_rays": "batch rays",
+        "sample_antipodal": "batch antipodal",
     }
     public = [
         n

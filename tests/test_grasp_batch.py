@@ -231,3 +231,19 @@ def test_bad_poses_and_friction_searches_are_refused():
         sg.min_friction(obj, tip, good, 0.2, mu_max=0.0)
     with pytest.raises(ValueError, match="tol"):
         sg.min_friction(obj, tip, good, 0.2, tol=-1.0)
+
+
+def test_antipodal_samples_are_antipodal_and_mostly_in_closure(bunny):
+    poses = sg.sample_antipodal(bunny, 60, mu=0.4, seed=1)
+    assert poses.shape == (60, 2, 4, 4)
+    # Fingers face each other along one line.
+    z0, z1 = poses[:, 0, :3, 2], poses[:, 1, :3, 2]
+    np.testing.assert_allclose(np.sum(z0 * z1, axis=1), -1.0, atol=1e-12)
+    tip = sg.Fingertip.ball(0.05, "hertz")
+    soft = sg.evaluate_grasps(bunny, tip, poses, 0.02, 0.4, model="soft_finger")
+    assert soft.valid.mean() > 0.9
+    # Antipodal at μ with point contacts is Nguyen's soft-finger closure (8-edge cones are
+    # slightly smaller than the circular ones, so a few on the edge may fail).
+    assert soft.force_closure[soft.valid].mean() > 0.6
+    rays = sg.cast_rays(bunny, poses[:, 0, :3, 3], poses[:, 0, :3, 2])
+    assert rays[2].all()
