@@ -205,3 +205,49 @@ def plot_grasp(*args: Any, **kwargs: Any) -> Path:
     from softgrasp_rs._plot3d import plot_grasp as draw
 
     return draw(*args, **kwargs)
+
+
+def plot_labels(path: Path, out_dir: Path, dpi: int = 150, n_best: int = 3) -> list[Path]:
+    """Figures of a ``softgrasp grasp`` label file: ``labels_histogram.png`` (the least μ for
+    force closure, or ε, over the valid grasps) and ``best_grasps.png`` (the ``n_best``
+    grasps of largest ε drawn on the mesh)."""
+    import softgrasp_rs as sg
+    from softgrasp_rs.cli.grasp import _fingertip
+
+    plt = _pyplot()
+    with np.load(path, allow_pickle=False) as f:
+        data = {k: f[k] for k in f.files}
+    out_dir.mkdir(parents=True, exist_ok=True)
+    valid = data["valid"]
+    fig, ax = plt.subplots(figsize=(5.0, 3.4))
+    if "min_friction" in data:
+        m = data["min_friction"][valid]
+        finite = m[np.isfinite(m)]
+        ax.hist(finite, bins=40, color="0.4")
+        ax.set_xlabel(f"least μ for force closure ({np.isinf(m).sum()} never close)")
+    else:
+        ax.hist(data["epsilon"][valid], bins=40, color="0.4")
+        ax.set_xlabel("ε (Ferrari–Canny)")
+    ax.set_ylabel("grasps")
+    ax.set_title(
+        f"{Path(str(data['mesh_path'])).name}: {int(valid.sum())} valid grasps", fontsize=9
+    )
+    hist = out_dir / "labels_histogram.png"
+    fig.savefig(hist, dpi=dpi, bbox_inches="tight")
+    plt.close(fig)
+    obj = sg.Object.from_file(str(data["mesh_path"]), scale=float(data["scale"]))
+    tip = _fingertip(str(data["fingertip"]), str(data["profile"]))
+    eps = np.where(valid, data["epsilon"], -1.0)
+    best = np.argsort(-eps)[:n_best]
+    poses = data["poses"][best].reshape(-1, 4, 4)
+    out = plot_grasp(
+        obj,
+        tip,
+        poses,
+        float(data["depth"]),
+        float(data["mu"][0]),
+        out_dir / "best_grasps.png",
+        title=f"best {len(best)} grasps by ε",
+        dpi=dpi,
+    )
+    return [hist, out]

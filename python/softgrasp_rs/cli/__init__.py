@@ -1,4 +1,4 @@
-"""The ``softgrasp`` command line: ``softgrasp reproduce | sweep | plot | forces``.
+"""The ``softgrasp`` command line: ``softgrasp reproduce | sweep | plot | forces | grasp``.
 
 Each sub-command lives in its own module of this package (``reproduce`` in
 :mod:`softgrasp_rs.reproduce.cli`), which provides two functions:
@@ -25,6 +25,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "sweep": ("softgrasp_rs.cli.sweep", "force-closure sweep over a (theta, mu, s) grid"),
     "plot": ("softgrasp_rs.cli.plot", "PNG figures from a sweep file"),
     "forces": ("softgrasp_rs.cli.forces", "squeeze force and slip angle under each model"),
+    "grasp": ("softgrasp_rs.cli.grasp", "label a grasp dataset on a mesh (set of cones)"),
 }
 
 

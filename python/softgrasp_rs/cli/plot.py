@@ -1,5 +1,7 @@
 """``softgrasp plot FILE``: PNG figures from a sweep file (``softgrasp sweep`` or
-:meth:`softgrasp_rs.sweep.SweepResult.save`); the figures are :mod:`softgrasp_rs.plot`'s."""
+:meth:`softgrasp_rs.sweep.SweepResult.save`) or a label file (``softgrasp grasp``: the
+least-μ histogram and the best grasps on the mesh); the figures are
+:mod:`softgrasp_rs.plot`'s."""
 
 from __future__ import annotations
 
@@ -9,7 +11,9 @@ from pathlib import Path
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``softgrasp plot``."""
-    parser.add_argument("file", type=Path, help="a .npz file written by 'softgrasp sweep'")
+    parser.add_argument(
+        "file", type=Path, help="a .npz file written by 'softgrasp sweep' or 'softgrasp grasp'"
+    )
     parser.add_argument(
         "--out-dir", type=Path, default=Path("."), help="folder for the PNGs (default: .)"
     )
@@ -18,8 +22,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Write the figures; exit status 0."""
-    from softgrasp_rs.plot import write_figures
+    import numpy as np
 
-    for p in write_figures(args.file, args.out_dir, args.dpi):
+    from softgrasp_rs.plot import plot_labels, write_figures
+
+    with np.load(args.file, allow_pickle=False) as f:
+        labels = "valid" in f.files and "poses" in f.files
+    draw = plot_labels if labels else write_figures
+    for p in draw(args.file, args.out_dir, args.dpi):
         print(f"wrote {p}")
     return 0
