@@ -349,8 +349,89 @@ struct Sampler<'a> {
     pose: &'a TipPose,
     dir: Vector3<f64>,
     tol: f64,
-    /// On a mesh: the triangles in the box the sampling rays sweep (one BVH query).
-    tris: Option<Vec<u32>>,
+    /// On a mesh: the triangles in the box the sampling rays sweep (one BVH query), binned
+    /// by their footprint in the fingertip's x–y plane.
+    bins: Option<RayBins>,
+}
+
+/// Triangles binned on a `G × G` grid over the fingertip's footprint `[−f, f]²`: a ray along
+/// the approach at `(u, v)` can only hit the triangles of its cell.
+struct RayBins {
+    f: f64,
+    /// Start of each cell's run in `tris` (`G² + 1` offsets).
+    start: Vec<u32>,
+    tris: Vec<u32>,
+}
+
+/// Cells per side of [`RayBins`].
+const BINS: usize = 8;
+
+impl RayBins {
+    fn new(object: &Object, pose: &TipPose, f: f64, candidates: &[u32]) -> Option<Self> {
+        let mesh = object.trimesh()?;
+        let verts = mesh.vertices();
+        let cell = |x: f64| {
+            (((x + f) / (2.0 * f)) * BINS as f64)
+                .floor()
+                .clamp(0.0, (BINS - 1) as f64) as usize
+        };
+        let mut spans = Vec::with_capacity(candidates.len());
+        let mut count = vec![0u32; BINS * BINS + 1];
+        for &tri in candidates {
+            let idx = mesh.indices().get(tri as usize)?;
+            let q =
+                idx.map(|k| pose.to_tip(&crate::convert::vector3_from_parry(verts[k as usize])));
+            let (lo_x, hi_x) = (
+                q[0].x.min(q[1].x).min(q[2].x),
+                q[0].x.max(q[1].x).max(q[2].x),
+            );
+            let (lo_y, hi_y) = (
+                q[0].y.min(q[1].y).min(q[2].y),
+                q[0].y.max(q[1].y).max(q[2].y),
+            );
+            if hi_x < -f || lo_x > f || hi_y < -f || lo_y > f {
+                continue;
+            }
+            let span = (cell(lo_x), cell(hi_x), cell(lo_y), cell(hi_y));
+            for i in span.0..=span.1 {
+                for j in span.2..=span.3 {
+                    count[i * BINS + j + 1] += 1;
+                }
+            }
+            spans.push((tri, span));
+        }
+        for k in 1..count.len() {
+            count[k] += count[k - 1];
+        }
+        let mut fill = count.clone();
+        let mut tris = vec![0u32; *count.last()? as usize];
+        for (tri, span) in spans {
+            for i in span.0..=span.1 {
+                for j in span.2..=span.3 {
+                    let c = i * BINS + j;
+                    tris[fill[c] as usize] = tri;
+                    fill[c] += 1;
+                }
+            }
+        }
+        Some(Self {
+            f,
+            start: count,
+            tris,
+        })
+    }
+
+    /// The triangles a ray at `uv` may hit, `None` outside the footprint.
+    fn at(&self, uv: Vector2<f64>) -> Option<&[u32]> {
+        let (f, g) = (self.f, BINS as f64);
+        if !(uv.x.abs() <= f && uv.y.abs() <= f) {
+            return None;
+        }
+        let i = (((uv.x + f) / (2.0 * f)) * g).floor().clamp(0.0, g - 1.0) as usize;
+        let j = (((uv.y + f) / (2.0 * f)) * g).floor().clamp(0.0, g - 1.0) as usize;
+        let c = i * BINS + j;
+        Some(&self.tris[self.start[c] as usize..self.start[c + 1] as usize])
+    }
 }
 
 impl<'a> Sampler<'a> {
@@ -374,7 +455,9 @@ impl<'a> Sampler<'a> {
             pose,
             dir: pose.approach(),
             tol: 1e-9 * tip.scale(),
-            tris: object.triangles_in(&(lo - pad), &(hi + pad)),
+            bins: object
+                .triangles_in(&(lo - pad), &(hi + pad))
+                .and_then(|c| RayBins::new(object, pose, f, &c)),
         }
     }
 
@@ -388,10 +471,10 @@ impl<'a> Sampler<'a> {
     fn probe(&self, uv: Vector2<f64>) -> Option<(f64, Option<Sample>)> {
         let t = self.tip.thickness();
         let origin = self.pose.to_object(&Vector3::new(uv.x, uv.y, -t));
-        let (p, n) = match &self.tris {
-            Some(tris) => self
+        let (p, n) = match &self.bins {
+            Some(bins) => self
                 .object
-                .cast_ray_among(tris, &origin, &self.dir, 2.0 * t)?,
+                .cast_ray_among(bins.at(uv)?, &origin, &self.dir, 2.0 * t)?,
             None => self.object.cast_ray(&origin, &self.dir, 2.0 * t)?,
         };
         let d = self.tip.signed_distance(&self.pose.to_tip(&p));
