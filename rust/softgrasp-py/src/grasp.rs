@@ -459,6 +459,13 @@ pub fn grasp_squeeze<'py>(
     Ok(f.map(|f| (f.total, f.per_finger.into_pyarray(py))))
 }
 
+/// `(points, normals, hit)` of [`cast_rays`].
+type RayHits<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<bool>>,
+);
+
 /// First hits of rays on an object: `(points (n, 3), normals (n, 3) into the object, hit (n,))`
 /// for `origins` and unit `directions` `(n, 3)`; rows that miss are NaN.
 #[pyfunction]
@@ -467,11 +474,7 @@ pub fn cast_rays<'py>(
     obj: &PyObject3,
     origins: PyReadonlyArray2<'_, f64>,
     directions: PyReadonlyArray2<'_, f64>,
-) -> PyResult<(
-    Bound<'py, PyArray2<f64>>,
-    Bound<'py, PyArray2<f64>>,
-    Bound<'py, PyArray1<bool>>,
-)> {
+) -> PyResult<RayHits<'py>> {
     let o = rows3("origins", &origins)?;
     let d = rows3("directions", &directions)?;
     if o.len() != d.len() {
