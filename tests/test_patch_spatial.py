@@ -36,12 +36,14 @@ def test_sphere_cap_area_and_points(big_r, small_r, depth, theta):
     np.testing.assert_allclose(p.normals, -p.points / big_r, atol=1e-13)
     # The outer ring is the cap's edge: on the fingertip sphere.
     np.testing.assert_allclose(np.linalg.norm(p.points[-10:] - c, axis=1), small_r, rtol=1e-10)
-    # Uniform weights are area fractions: ring bands split evenly among sectors.
+    # Uniform weights are consistent area loads ∫ L_k dA (hats in the polar angle a), split
+    # evenly among sectors.
     assert p.weights.sum() == pytest.approx(1.0, abs=1e-13)
     alpha = math.acos(cos_a)
     h = alpha / 5
-    band = 2 * math.pi * big_r**2 * (math.cos(h * 2.5) - math.cos(h * 3.5))
-    assert p.weights[1 + 2 * 10] == pytest.approx(band / 10 / p.area, rel=1e-12)
+    hat, _ = quad(lambda a: (1 - abs(a - 3 * h) / h) * math.sin(a), 2 * h, 4 * h)
+    band = 2 * math.pi * big_r**2 * hat
+    assert p.weights[1 + 2 * 10] == pytest.approx(band / 10 / p.area, rel=1e-10)
 
 
 def test_sphere_edge_matches_reference_boundary():
@@ -114,7 +116,8 @@ def test_cylinder_rejects_a_patch_past_the_cap():
 
 
 def test_hertz_and_winkler_need_interior_samples():
-    with pytest.raises(ValueError, match=r"patch.s edge"):
-        sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.5, n_angle=2, profile="hertz")
+    # Spatial weights are consistent loads ∫ p L_i dA: edge-only grids still carry the force.
+    p = sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.5, n_angle=2, profile="hertz")
+    assert p.weights.sum() == pytest.approx(1.0) and np.all(p.weights > 0)
     with pytest.raises(ValueError, match=r"patch.s edge"):
         sg.contact_patch_2d(3.0, 1.0, 0.0, 0.5, 2, profile="winkler")

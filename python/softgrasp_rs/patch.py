@@ -23,7 +23,8 @@ Conventions (shared with :mod:`softgrasp_rs.reference.patch`):
   (``n_points = 1`` gives the centre point only);
 - normals are unit vectors pointing *into* the object;
 - weights are each sample's share of the normal force, summing to 1: planar
-  ``w_i ∝ p(u_i)``, spatial ``w_i ∝ p(x_i) A_i`` (``A_i`` the sample's cell area), for the
+  ``w_i ∝ p(u_i)``, spatial ``w_i ∝ ∫ p L_i dA`` (consistent loads: ``L_i`` the sample's
+  piecewise-linear hat, so the weights integrate the pressure exactly), for the
   pressure profiles ``"uniform"``, ``"hertz"`` (semi-elliptic, eq. 14–15, zero at the patch
   edge) and ``"winkler"`` (proportional to the local overlap depth: how far the point lies
   inside the undeformed fingertip, eq. 16).

@@ -71,12 +71,9 @@ proptest! {
         let (r_obj, r_tip, h) = (3.0, 1.0, 4.0);
         let result = cylinder_patch_from_depth(r_obj, h, r_tip, theta, depth, n_angle, n_axial, PROFILES[k]);
         // With 2 columns or 2 rows every sample is on the patch's edge, where Hertz and
-        // Winkler pressures vanish: that is an error, not a silent set of weights.
-        if k != 0 && (n_angle == 2 || n_axial == 2) {
-            prop_assert!(result.is_err());
-            return Ok(());
-        }
+        // Winkler pressures vanish; the consistent loads ∫ p L_i dA still share the force.
         let p = result.unwrap();
+        prop_assert!(p.weights.iter().all(|&w| w >= 0.0));
         let d = r_obj + r_tip - depth;
         let ext = cylinder_patch_extent(r_obj, r_tip, depth).unwrap();
         let cos_psi = (r_obj * r_obj + d * d - r_tip * r_tip) / (2.0 * r_obj * d);

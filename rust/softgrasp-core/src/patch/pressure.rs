@@ -4,7 +4,8 @@
 //! normalised to sum 1, with `p` the pressure profile and `A_i` the piece of the patch the
 //! sample stands for. Planar arc samples are evenly spaced in angle and stand for equal
 //! lengths, so there `w_i ∝ p(u_i)` (the convention of `softgrasp_rs.reference.patch`);
-//! spatial samples carry their cell's area (see [`super::spatial`]).
+//! spatial samples carry their *consistent load* `w_i ∝ ∫ p L_i dA` (see [`hat_rule`] and
+//! [`super::spatial`]), so that the weights integrate the pressure exactly.
 //!
 //! Profiles (section 2.6 of the thesis):
 //! - [`PressureProfile::Uniform`]: constant pressure.
@@ -103,6 +104,94 @@ pub(crate) fn simpson(f: impl Fn(f64) -> f64, a: f64, b: f64, k: usize) -> f64 {
         s += f(a + j as f64 * h) * if j % 2 == 1 { 4.0 } else { 2.0 };
     }
     s * h / 3.0
+}
+
+/// Gauss–Legendre rule with 6 points on `[−1, 1]`: `(node, weight)`.
+const GAUSS6: [(f64, f64); 6] = [
+    (-0.932_469_514_203_152, 0.171_324_492_379_170_4),
+    (-0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
+    (-0.238_619_186_083_196_9, 0.467_913_934_572_691),
+    (0.238_619_186_083_196_9, 0.467_913_934_572_691),
+    (0.661_209_386_466_264_5, 0.360_761_573_048_138_6),
+    (0.932_469_514_203_152, 0.171_324_492_379_170_4),
+];
+/// Gauss–Legendre rule with 3 points on `[−1, 1]` (for patches with very many cells).
+const GAUSS3: [(f64, f64); 3] = [
+    (-0.774_596_669_241_483_4, 0.555_555_555_555_555_6),
+    (0.0, 0.888_888_888_888_889),
+    (0.774_596_669_241_483_4, 0.555_555_555_555_555_6),
+];
+
+/// Cells above which [`hat_rule`] uses 3 Gauss points per cell instead of 6.
+pub(crate) const MANY_CELLS: usize = 4096;
+
+/// One quadrature point of a [`hat_rule`]: its coordinate, its weight, and the (up to two)
+/// hat functions that do not vanish there, as `(node index, value)`.
+pub(crate) type HatPoint = (f64, f64, [(usize, f64); 2]);
+
+/// A quadrature of `[lo, hi]` for the *consistent loads* of piecewise-linear hat functions
+/// on `nodes` (sorted, `nodes[0] = lo`, last = `hi`; one node ⇒ its hat is 1 everywhere):
+/// `Σ_q q·L_k(x_q)·f(x_q) ≈ ∫ f L_k dx` for every node `k`. Each cell gets Gauss–Legendre
+/// points (6, or 3 with `coarse`); with `sqrt_lo` / `sqrt_hi` the end cells are mapped by
+/// `x = end ∓ ℓ s²`, which makes an integrand with a square-root zero at that end (Hertz's
+/// `√(1 − ρ²)` at the patch's edge) smooth, so it is integrated to round-off too.
+///
+/// Since the hats sum to 1, the loads sum to the rule for `∫ f`: weights `w_k ∝ ∫ p L_k dA`
+/// integrate the pressure exactly, and `Σ w_k g(x_k)` is `∫ p·ĝ dA` with `ĝ` the linear
+/// interpolant of `g` (exact for `g` linear along the coordinate, e.g. `|r|` on a flat disc).
+pub(crate) fn hat_rule(
+    nodes: &[f64],
+    lo: f64,
+    hi: f64,
+    sqrt_lo: bool,
+    sqrt_hi: bool,
+    coarse: bool,
+) -> Vec<HatPoint> {
+    let gauss: &[(f64, f64)] = if coarse { &GAUSS3 } else { &GAUSS6 };
+    let mut out = Vec::with_capacity(gauss.len() * nodes.len().max(2));
+    // Points of `[x0, x1]`, with the square-root map towards an end if asked.
+    let mut cell =
+        |x0: f64, x1: f64, s_lo: bool, s_hi: bool, hats: &dyn Fn(f64) -> [(usize, f64); 2]| {
+            let len = x1 - x0;
+            if len <= 0.0 {
+                return;
+            }
+            for &(g, q) in gauss {
+                let s = 0.5 * (1.0 + g);
+                let (x, dx) = if s_hi && !s_lo {
+                    (x1 - len * s * s, len * s * q)
+                } else if s_lo && !s_hi {
+                    (x0 + len * s * s, len * s * q)
+                } else {
+                    (x0 + len * s, 0.5 * len * q)
+                };
+                out.push((x, dx, hats(x)));
+            }
+        };
+    if nodes.len() <= 1 {
+        let one = |_: f64| [(0, 1.0), (0, 0.0)];
+        let mid = 0.5 * (lo + hi);
+        if sqrt_lo || sqrt_hi {
+            cell(lo, mid, sqrt_lo, false, &one);
+            cell(mid, hi, false, sqrt_hi, &one);
+        } else {
+            cell(lo, hi, false, false, &one);
+        }
+        return out;
+    }
+    let last = nodes.len() - 2;
+    for k in 0..=last {
+        let (x0, x1) = (
+            if k == 0 { lo } else { nodes[k] },
+            if k == last { hi } else { nodes[k + 1] },
+        );
+        let hats = |x: f64| {
+            let l1 = ((x - x0) / (x1 - x0)).clamp(0.0, 1.0);
+            [(k, 1.0 - l1), (k + 1, l1)]
+        };
+        cell(x0, x1, sqrt_lo && k == 0, sqrt_hi && k == last, &hats);
+    }
+    out
 }
 
 /// Scales `w` to sum 1. If every sample lies on the patch's edge (`all_on_edge`), a
@@ -228,6 +317,40 @@ mod tests {
         w.clear();
         arc_weights(2, PressureProfile::Hertz, true, |_| 0.0, &mut w).unwrap();
         assert_eq!(w, vec![0.5, 0.5]);
+    }
+
+    #[test]
+    fn hat_rule_gives_consistent_loads() {
+        // ∫_0^1 √(1 − x) L_k dx over nodes 0, ½, 1 (closed forms), with the square-root end.
+        let rule = hat_rule(&[0.0, 0.5, 1.0], 0.0, 1.0, false, true, false);
+        let mut w = [0.0; 3];
+        for (x, q, hats) in rule {
+            for (k, l) in hats {
+                w[k] += q * l * (1.0 - x).sqrt();
+            }
+        }
+        let total: f64 = w.iter().sum();
+        assert!((total - 2.0 / 3.0).abs() < 1e-10, "{total}");
+        // The last hat: ∫_½^1 √(1 − x)(2x − 1) dx = (2/15)·2^{-1/2}.
+        let last = 2.0 / 15.0 * 0.5f64.sqrt();
+        assert!((w[2] - last).abs() < 1e-10, "{} vs {last}", w[2]);
+        // Exact for polynomials (3 Gauss points per cell).
+        let rule = hat_rule(&[-1.0, 0.0, 1.0], -1.0, 1.0, false, false, true);
+        let mut m = [0.0; 3];
+        for (x, q, hats) in rule {
+            for (k, l) in hats {
+                m[k] += q * l * x * x;
+            }
+        }
+        // ∫_{-1}^{0} x²(−x) dx = 1/4, ∫ x²(1 − |x|) = 2·(1/3 − 1/4) = 1/6.
+        assert!((m[0] - 0.25).abs() < 1e-14 && (m[1] - 1.0 / 6.0).abs() < 1e-14);
+        assert!((m[2] - 0.25).abs() < 1e-14);
+        // One node: its hat is 1 over the whole domain, square-root ends on both sides.
+        let one: f64 = hat_rule(&[0.0], -1.0, 1.0, true, true, false)
+            .iter()
+            .map(|(x, q, h)| q * h[0].1 * (1.0 - x * x).sqrt())
+            .sum();
+        assert!((one - std::f64::consts::FRAC_PI_2).abs() < 1e-7, "{one}");
     }
 
     #[test]

@@ -6,9 +6,16 @@
 //! so the 3-D patches reduce to the planar ones in the `z = 0` section. The fingertip ball of
 //! radius `r` is centred at `(R + r − δ)u`; the patch is the part of the object's surface inside
 //! the undeformed fingertip. Normals are unit vectors pointing **into** the object. Weights are
-//! each sample's share of the normal force, `w_i ∝ p(x_i)·A_i` with `A_i` the area of the
-//! sample's cell (see [`super::pressure`]), summing to 1; for the uniform profile they are the
-//! cells' area fractions.
+//! each sample's share of the normal force, summing to 1: its *consistent load*
+//! `w_i ∝ ∫ p L_i dA` with `L_i` the piecewise-linear hat of sample `i` in the patch's sampling
+//! coordinates (see [`super::pressure::hat_rule`]), integrated by Gauss–Legendre rules to
+//! round-off. The loads sum to `∫ p dA` exactly, so an edge sample (zero pressure, but half a
+//! cell of pressure next to it) no longer biases the resultant as `p(x_i)·A_i` did (3–7 % at
+//! the default sample counts). Sums `Σ w_i g(x_i)` are `∫ p ĝ dA / ∫ p dA` with `ĝ` the linear
+//! interpolant of `g`: second order, and exact on a sphere's cap for the torsion lever
+//! `R sin a`'s linear part. On a cylinder's grid the lever `|r|` is a cone, not bilinear in
+//! the grid coordinates, so the weights are moment-fitted to integrate it exactly too
+//! ([`fit_first_moment`]).
 
 use nalgebra::Vector3;
 use parry3d_f64::math::{Pose, Vector as PVector};
@@ -16,14 +23,14 @@ use parry3d_f64::query::{self, PointQuery};
 use parry3d_f64::shape::{Ball, Cylinder, Shape};
 
 use super::planar::{check_sample_count, disk_indentation, out_of_range};
-use super::pressure::{PressureProfile, normalise, sample_cell, sample_coordinate, simpson};
+use super::pressure::{
+    MANY_CELLS, PressureProfile, hat_rule, normalise, sample_coordinate, simpson,
+};
 use crate::convert::{vector3_from_parry, vector3_to_parry};
 use crate::error::{Error, Result, check_finite, check_positive, fmt_num};
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-/// Sub-intervals (halved) of the Simpson rule for a cylinder cell's area.
-const CELL_SIMPSON: usize = 2;
 /// Sub-intervals (halved) of the Simpson rule for a cylinder patch's area.
 const AREA_SIMPSON: usize = 256;
 
@@ -226,20 +233,17 @@ pub fn sphere_patch_from_depth(
         (u * ca + (e2 * cp + e3 * sp) * sa) * rr
     };
     let mut points = Vec::with_capacity(1 + rings * sectors);
-    let mut bands = Vec::with_capacity(1 + rings); // polar band [a0, a1] of each ring
     let h = if rings == 0 {
         alpha
     } else {
         alpha / rings as f64
     };
     points.push(at(0.0, 0.0));
-    bands.push((0.0, if rings == 0 { alpha } else { 0.5 * h }));
     for k in 1..=rings {
         let a = h * k as f64;
         for j in 0..sectors {
             points.push(at(a, 2.0 * PI * j as f64 / sectors as f64));
         }
-        bands.push((a - 0.5 * h, (a + 0.5 * h).min(alpha)));
     }
     let normals = points.iter().map(|p| -p / rr).collect();
 
@@ -248,25 +252,30 @@ pub fn sphere_patch_from_depth(
         ind.check_on_boundary(points.last().expect("rings > 0"))?;
     }
 
-    // Weight of a sample: its pressure times its cell's area (its band split among sectors),
-    // in units of R² (cos a0 − cos a1 = 2 sin((a1 + a0)/2) sin((a1 − a0)/2), no cancellation).
-    let band_area =
-        |(a0, a1): (f64, f64)| 4.0 * PI * (0.5 * (a1 + a0)).sin() * (0.5 * (a1 - a0)).sin();
-    let mut weights = Vec::with_capacity(points.len());
-    weights.push(band_area(bands[0]) * profile.density(0.0, || ind.overlap(&points[0])));
-    for (k, &band) in bands.iter().enumerate().skip(1) {
-        let rho = h * k as f64 / alpha;
-        for q in &points[1 + (k - 1) * sectors..1 + k * sectors] {
-            let cell = band_area(band) / sectors as f64;
-            weights.push(cell * profile.density(rho * rho, || ind.overlap(q)));
+    // Consistent loads (see `hat_rule`): ring k carries ∫ p(a) L_k(a) 2πR² sin a da, with L_k
+    // the piecewise-linear hat of ring k in the polar angle a, split evenly among its sectors
+    // (the pressure depends on a alone). In units of 2πR²; Hertz's √(1 − (a/α)²) is smooth
+    // after the square-root map of the edge cell.
+    let nodes: Vec<f64> = (0..=rings).map(|k| h * k as f64).collect();
+    let coarse = rings > MANY_CELLS;
+    let mut loads = vec![0.0; rings + 1];
+    let mut areas = vec![0.0; rings + 1];
+    for (a, q, hats) in hat_rule(&nodes, 0.0, alpha, false, true, coarse) {
+        let rho = if alpha > 0.0 { a / alpha } else { 0.0 };
+        let dens = profile.density(rho * rho, || ind.overlap(&at(a, 0.0)));
+        let da = q * a.sin();
+        for (k, l) in hats {
+            loads[k] += da * l * dens;
+            areas[k] += da * l;
         }
     }
-    let areas: Vec<f64> = std::iter::once(band_area(bands[0]))
-        .chain(
-            (1..=rings)
-                .flat_map(|k| std::iter::repeat_n(band_area(bands[k]) / sectors as f64, sectors)),
-        )
-        .collect();
+    let spread = |v: &[f64]| -> Vec<f64> {
+        std::iter::once(v[0])
+            .chain((1..=rings).flat_map(|k| std::iter::repeat_n(v[k] / sectors as f64, sectors)))
+            .collect()
+    };
+    let mut weights = spread(&loads);
+    let areas = spread(&areas);
     normalise(&mut weights, profile, "rings", false, |i| areas[i])?;
     let area = 2.0 * PI * rr * rr * geo.one_minus_cos;
     finite_patch(
@@ -278,6 +287,38 @@ pub fn sphere_patch_from_depth(
         },
         object_radius,
     )
+}
+
+/// Cells per direction of the fine rule behind [`fit_first_moment`] on a cylinder patch
+/// (even, so that the patch centre, where the lever `|r|` has its kink, is a cell corner).
+const FIT_CELLS: usize = 16;
+
+/// Moment fitting: tilts normalised weights `w` to `w_k (1 + λ (g_k − ḡ))`, `ḡ = Σ w g`, so
+/// that they keep summing to 1 and reproduce `target = ∫ p g dA / ∫ p dA` exactly. `g` is the
+/// lever of the torsion integral, which the hats integrate only to `O(h²)` on a cylinder
+/// patch's grid (the cone `|r|` is not bilinear in the grid coordinates: 2–4 % at 9 × 5). Left
+/// as is if the tilt would change a weight by more than 50 % (too few samples to fit; never at
+/// the default sample counts).
+fn fit_first_moment(w: &mut [f64], g: &[f64], target: f64) {
+    let mean: f64 = w.iter().zip(g).map(|(w, g)| w * g).sum();
+    let var: f64 = w
+        .iter()
+        .zip(g)
+        .map(|(w, g)| w * (g - mean) * (g - mean))
+        .sum();
+    if !(var > 0.0 && target.is_finite()) {
+        return;
+    }
+    let lambda = (target - mean) / var;
+    // A tilt of more than ±50 % means too few samples to fit (e.g. all on one lever).
+    if g.iter().any(|&gk| (lambda * (gk - mean)).abs() > 0.5) {
+        return;
+    }
+    w.iter_mut()
+        .zip(g)
+        .for_each(|(wk, &gk)| *wk *= 1.0 + lambda * (gk - mean));
+    let total: f64 = w.iter().sum();
+    w.iter_mut().for_each(|wk| *wk /= total);
 }
 
 /// The patch computed for `R = 1`, scaled to `R = k`: points by `k`, the area by `k²`. The
@@ -405,26 +446,24 @@ pub fn cylinder_patch_from_depth(
 
     // Clustered column coordinate t ∈ [−π/2, π/2], ψ = ψ_max sin t; dA = R ψ_max cos t dt dz.
     let is_end = |i: usize| n_angle > 1 && (i == 0 || i == n_angle - 1);
+    let t_nodes: Vec<f64> = (0..n_angle)
+        .map(|i| FRAC_PI_2 * sample_coordinate(i, n_angle))
+        .collect();
+    let v_nodes: Vec<f64> = (0..n_axial)
+        .map(|j| sample_coordinate(j, n_axial))
+        .collect();
     let mut points = Vec::new();
-    let mut cells = Vec::new(); // ((t0, t1), (v0, v1)) of each point
-    let mut rho2 = Vec::new(); // squared elliptic patch coordinate of each point (Hertz)
-    for i in 0..n_angle {
-        let t = FRAC_PI_2 * sample_coordinate(i, n_angle);
-        let (t0, t1) = sample_cell(i, n_angle);
-        let tc = (FRAC_PI_2 * t0, FRAC_PI_2 * t1);
-        let s = t.sin();
-        let psi = psi_max * s;
+    let mut index = Vec::with_capacity(n_angle * n_axial); // sample of grid node (i, j)
+    for (i, &t) in t_nodes.iter().enumerate() {
+        let psi = psi_max * t.sin();
         if is_end(i) {
+            index.extend(std::iter::repeat_n(points.len(), n_axial));
             points.push(at(psi, 0.0));
-            cells.push((tc, (-1.0, 1.0)));
-            rho2.push(1.0);
             continue;
         }
-        for j in 0..n_axial {
-            let v = sample_coordinate(j, n_axial);
+        for &v in &v_nodes {
+            index.push(points.len());
             points.push(at(psi, zh(psi) * v));
-            cells.push((tc, sample_cell(j, n_axial)));
-            rho2.push(s * s + v * v * (1.0 - s * s));
         }
     }
     let normals = points
@@ -437,20 +476,65 @@ pub fn cylinder_patch_from_depth(
         ind.check_on_boundary(points.last().expect("n_angle > 1"))?;
     }
 
-    // Weight of a sample: its pressure times its cell's area (in units of R·h_0, so that
-    // tiny or huge lengths do not underflow or overflow the normalised weights).
-    let cell_area = |((t0, t1), (v0, v1)): ((f64, f64), (f64, f64))| {
-        let column = |t: f64| psi_max * t.cos() * zr(psi_max * t.sin()) * (v1 - v0);
-        simpson(column, t0, t1, CELL_SIMPSON)
-    };
-    let mut weights = Vec::with_capacity(points.len());
-    for ((q, &cell), &rho2) in points.iter().zip(&cells).zip(&rho2) {
-        weights.push(cell_area(cell) * profile.density(rho2, || ind.overlap(q)));
+    // Consistent loads (see `hat_rule`): grid node (i, j) carries ∫∫ p L_i(t) L_j(v) dA with
+    // bilinear hats in (t, v) and dA = R h_0 ψ_max cos t · z_r(ψ) dt dv (in units of R·h_0, so
+    // that tiny or huge lengths do not underflow or overflow the normalised weights); an end
+    // column's nodes are one point and pool their loads. In (t, v) Hertz's profile is
+    // cos t·√(1 − v²): its square-root zero at v = ±1 is mapped away.
+    let coarse = n_angle.saturating_mul(n_axial) > MANY_CELLS;
+    let rule_t = hat_rule(&t_nodes, -FRAC_PI_2, FRAC_PI_2, false, false, coarse);
+    let rule_v = hat_rule(&v_nodes, -1.0, 1.0, true, true, coarse);
+    let mut weights = vec![0.0; points.len()];
+    let mut areas = vec![0.0; points.len()];
+    for &(t, qt, hats_t) in &rule_t {
+        let s = t.sin();
+        let psi = psi_max * s;
+        let jac = qt * psi_max * t.cos() * zr(psi);
+        for &(v, qv, hats_v) in &rule_v {
+            let dens = profile.density(s * s + v * v * (1.0 - s * s), || {
+                ind.overlap(&at(psi, zh(psi) * v))
+            });
+            let da = jac * qv;
+            for (ni, li) in hats_t {
+                for (nj, lj) in hats_v {
+                    let k = index[ni * n_axial + nj];
+                    weights[k] += da * li * lj * dens;
+                    areas[k] += da * li * lj;
+                }
+            }
+        }
     }
-    let all_on_edge = n_angle == 2 || n_axial == 2;
-    normalise(&mut weights, profile, "n_axial", all_on_edge, |i| {
-        cell_area(cells[i])
-    })?;
+    normalise(&mut weights, profile, "n_axial", false, |i| areas[i])?;
+    if !coarse {
+        // The torsion integrand: the tangential lever of a point about the contact normal.
+        let lever = |p: &Vector3<f64>| {
+            let n = -Vector3::new(p.x, p.y, 0.0) / rr;
+            let t = (-u).cross(&(p - u * rr));
+            (t - n * n.dot(&t)).norm()
+        };
+        let fine_t: Vec<f64> = (0..=FIT_CELLS)
+            .map(|i| FRAC_PI_2 * sample_coordinate(i, FIT_CELLS + 1))
+            .collect();
+        let fine_v: Vec<f64> = (0..=FIT_CELLS)
+            .map(|j| sample_coordinate(j, FIT_CELLS + 1))
+            .collect();
+        let fine_v = hat_rule(&fine_v, -1.0, 1.0, true, true, false);
+        let (mut force, mut moment) = (0.0, 0.0);
+        for (t, qt, _) in hat_rule(&fine_t, -FRAC_PI_2, FRAC_PI_2, false, false, false) {
+            let s = t.sin();
+            let psi = psi_max * s;
+            let jac = qt * psi_max * t.cos() * zr(psi);
+            for &(v, qv, _) in &fine_v {
+                let q = at(psi, zh(psi) * v);
+                let dens =
+                    jac * qv * profile.density(s * s + v * v * (1.0 - s * s), || ind.overlap(&q));
+                force += dens;
+                moment += dens * lever(&q);
+            }
+        }
+        let levers: Vec<f64> = points.iter().map(lever).collect();
+        fit_first_moment(&mut weights, &levers, moment / force);
+    }
     let area = 2.0
         * rr
         * ext.half_height
