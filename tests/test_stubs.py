@@ -197,6 +197,17 @@ SAMPLES = {
         lambda: _core.nguyen_two_contacts((0.0, 0.0), (1.0, 0.0), (1.0, 0.0), (-1.0, 0.0), 0.5)
     ],
     "contact_patch_2d": [lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, 5)],
+    "max_torsion": [
+        lambda: _core.max_torsion(*_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5, 1.0)
+    ],
+    "limit_surface": [
+        lambda: _core.limit_surface(
+            *_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5, 1.0, 8
+        )
+    ],
+    "mujoco_friction": [
+        lambda: _core.mujoco_friction(*_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5)
+    ],
     "contact_patch_arc": [lambda: _core.contact_patch_arc(3.0, 0.2, 0.5, 5, "hertz")],
     "contact_patch_sphere": [lambda: _core.contact_patch_sphere(3.0, 1.0, 0.2, 0.3, 2, 4)],
     "contact_patch_cylinder": [lambda: _core.contact_patch_cylinder(3.0, 5.0, 1.0, 0.2, 0.3, 3, 3)],

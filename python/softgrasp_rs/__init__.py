@@ -9,6 +9,8 @@ consistent unit (the thesis uses cm), forces in newtons.
 
 - :mod:`softgrasp_rs.reference` -- readable NumPy reference of every thesis formula.
 - :func:`theta_max_closed_form` -- the thesis's θ_max closed forms, computed by the kernel.
+- :func:`max_torsion`, :func:`limit_surface`, :func:`mujoco_friction` -- soft-contact models
+  of a patch (:mod:`softgrasp_rs.soft_contact`).
 """
 
 from __future__ import annotations
@@ -36,6 +38,7 @@ from softgrasp_rs.patch import (
     contact_patch_sphere,
     cylinder_patch_extent,
 )
+from softgrasp_rs.soft_contact import limit_surface, max_torsion, mujoco_friction
 from softgrasp_rs.sweep import SweepResult, sweep, theta_max
 from softgrasp_rs.wrench import (
     cone_edges,
@@ -68,7 +71,10 @@ __all__ = [
     "force_closure_batch",
     "grasp_wrenches_2d",
     "grasp_wrenches_3d",
+    "limit_surface",
+    "max_torsion",
     "min_normal_force",
+    "mujoco_friction",
     "nguyen_two_contacts",
     "reference",
     "set_of_cones_wrenches",

@@ -156,3 +156,29 @@ def cone_edges_3d(
 def tangent_basis(
     normal: tuple[float, float, float],
 ) -> tuple[tuple[float, float, float], tuple[float, float, float]]: ...
+
+# contact_model: torsion, limit surfaces and MuJoCo coefficients of a spatial patch.
+_Vec3 = tuple[float, float, float]
+_Frame = tuple[_Vec3, _Vec3, _Vec3, _Vec3]
+
+def max_torsion(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    mu: float,
+    normal_force: float,
+) -> tuple[float, float, _Vec3, _Frame]: ...
+def limit_surface(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    mu: float,
+    normal_force: float,
+    n_directions: int,
+) -> tuple[NDArray[np.float64], float, float, float, float, _Frame]: ...
+def mujoco_friction(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    mu: float,
+) -> tuple[float, float, float]: ...

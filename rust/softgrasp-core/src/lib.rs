@@ -12,6 +12,7 @@
 
 pub mod closure;
 pub mod cone;
+pub mod contact_model;
 pub mod convert;
 pub mod equilibrium;
 pub mod error;

@@ -4,6 +4,7 @@
 //! exceptions) and calls the core; all numerics live in `softgrasp-core`.
 
 mod closure;
+mod contact_model;
 mod convert;
 mod errors;
 mod forces;
@@ -22,6 +23,8 @@ mod _core {
         closure_margin, closure_margin_batch, closure_tolerance, epsilon_quality,
         epsilon_quality_batch, force_closure, force_closure_batch, nguyen_two_contacts,
     };
+    #[pymodule_export]
+    use super::contact_model::{limit_surface, max_torsion, mujoco_friction};
     #[pymodule_export]
     use super::forces::{contact_forces, min_normal_force_array, slip_angle_array};
     #[pymodule_export]

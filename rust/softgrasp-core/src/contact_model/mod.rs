@@ -1,0 +1,212 @@
+//! Soft-contact models computed from a contact patch: the torsion a patch resists
+//! ([`torsion`]), its friction limit surface ([`limit_surface`]), and the coefficients that
+//! simulators take for it ([`simulator`]).
+//!
+//! Every result comes from the patch's set of cones (section 4 of the thesis) at a normal
+//! force `N`: sample `i` at `x_i`, with inward unit normal `n_i` and weight `w_i` (`Σ w = 1`),
+//! carries the normal load `p_i = N w_i` along `n_i` and a friction force `f_i` in its tangent
+//! plane (`f_i · n_i = 0`) inside its Coulomb disc `|f_i| ≤ μ p_i` (the cross-section of its
+//! cone at that load). The patch's generalised friction load is taken in its
+//! [`PatchFrame`]: the centre of pressure `c = Σ w_i x_i`, the mean normal
+//! `n̄ = Σ w_i n_i / |Σ w_i n_i|` and a tangent basis `(e_1, e_2)` of `n̄`:
+//!
+//! ```text
+//! f_x = Σ e_1 · f_i,   f_y = Σ e_2 · f_i,   τ_n = Σ n̄ · ((x_i − c) × f_i) = Σ t_i · f_i,
+//! t_i = n̄ × (x_i − c)
+//! ```
+//!
+//! The set of reachable `(f_x, f_y, τ_n)` is the Minkowski sum of the discs' images, a convex
+//! body with support function `h(d) = Σ μ p_i |P_i (d_x e_1 + d_y e_2 + d_τ t_i)|`,
+//! `P_i = I − n_i n_iᵀ` (each disc contributes its radius times the length of the direction
+//! projected on its plane): Goyal, Ruina & Papadopoulos's limit surface ("Planar sliding with
+//! dry friction", Wear 1991), here over a curved 3-D patch. The friction components along `n̄`
+//! (non-zero where the normals tilt away from `n̄`) are left free: they change the normal
+//! resultant `N·|Σ w n|` by second-order amounts and do not enter the three loads.
+
+pub mod limit_surface;
+pub mod simulator;
+pub mod torsion;
+
+pub use limit_surface::{LimitSurface, limit_surface};
+pub use simulator::{MujocoFriction, mujoco_friction};
+pub use torsion::{Torsion, max_torsion};
+
+use nalgebra::Vector3;
+
+use crate::cone::tangent_basis;
+use crate::error::{Error, Result, check_non_negative, check_positive, fmt_num};
+use crate::patch::SpatialPatch;
+
+/// The frame in which a patch's friction loads are measured (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PatchFrame {
+    /// Centre of pressure `c = Σ w_i x_i` (the torque's reference point).
+    pub centre: Vector3<f64>,
+    /// Unit mean normal `n̄`, into the object (the torsion axis).
+    pub normal: Vector3<f64>,
+    /// First tangent `e_1 ⊥ n̄`, towards the first sample off the axis.
+    pub e1: Vector3<f64>,
+    /// Second tangent `e_2 = n̄ × e_1`.
+    pub e2: Vector3<f64>,
+    /// `|Σ w_i n_i|` ≤ 1: the normal resultant per unit `N` (1 on a flat patch).
+    pub normal_share: f64,
+}
+
+/// A validated patch with its frame: the disc radii per unit `μN` and each sample's lever.
+#[derive(Debug, Clone)]
+pub(crate) struct Discs {
+    pub frame: PatchFrame,
+    /// Normalised weights `w_i` (sum 1).
+    pub weights: Vec<f64>,
+    pub normals: Vec<Vector3<f64>>,
+    /// Torsion levers `t_i = n̄ × (x_i − c)`.
+    pub levers: Vec<Vector3<f64>>,
+    /// Length scale of the patch, `max |x_i − c|` (0 for a one-point patch).
+    pub scale: f64,
+}
+
+impl Discs {
+    /// Checks `patch` and builds its frame. Errors name what is wrong: an empty patch,
+    /// mismatched lengths, non-finite values, negative or all-zero weights, non-unit
+    /// normals, or normals that cancel.
+    pub(crate) fn new(patch: &SpatialPatch) -> Result<Self> {
+        let n = patch.points.len();
+        if n == 0 {
+            return Err(Error::invalid("patch", "has no sample point"));
+        }
+        if patch.normals.len() != n || patch.weights.len() != n {
+            return Err(Error::invalid(
+                "patch",
+                format!(
+                    "points, normals and weights differ in length ({n}, {}, {})",
+                    patch.normals.len(),
+                    patch.weights.len()
+                ),
+            ));
+        }
+        let finite = |v: &Vector3<f64>| v.iter().all(|c| c.is_finite());
+        if !patch.points.iter().all(finite) {
+            return Err(Error::invalid("patch", "points must be finite"));
+        }
+        if !patch.normals.iter().all(finite) {
+            return Err(Error::invalid("patch", "normals must be finite"));
+        }
+        if let Some(w) = patch
+            .weights
+            .iter()
+            .find(|w| !(w.is_finite() && **w >= 0.0))
+        {
+            return Err(Error::invalid(
+                "patch",
+                format!("weights must be finite and >= 0, got {}", fmt_num(*w)),
+            ));
+        }
+        if let Some(m) = patch
+            .normals
+            .iter()
+            .map(|v| v.norm())
+            .find(|m| (m - 1.0).abs() > 1e-6)
+        {
+            return Err(Error::invalid(
+                "patch",
+                format!(
+                    "normals must be unit vectors, got one of length {}",
+                    fmt_num(m)
+                ),
+            ));
+        }
+        let total: f64 = patch.weights.iter().sum();
+        if !(total > 0.0 && total.is_finite()) {
+            return Err(Error::invalid("patch", "weights must not all be zero"));
+        }
+        let weights: Vec<f64> = patch.weights.iter().map(|w| w / total).collect();
+        let centre = patch
+            .points
+            .iter()
+            .zip(&weights)
+            .fold(Vector3::zeros(), |acc, (x, w)| acc + x * *w);
+        let mean = patch
+            .normals
+            .iter()
+            .zip(&weights)
+            .fold(Vector3::zeros(), |acc, (v, w)| acc + v * *w);
+        let normal_share = mean.norm();
+        if normal_share < 1e-9 {
+            return Err(Error::invalid(
+                "patch",
+                "its normals cancel (no mean normal to twist about)",
+            ));
+        }
+        let normal = mean / normal_share;
+        let scale = patch
+            .points
+            .iter()
+            .map(|x| (x - centre).norm())
+            .fold(0.0, f64::max);
+        // e_1 towards the first sample off the axis: tied to the patch, so that the frame
+        // (and the limit surface's samples) turn with the patch.
+        let (e1, e2) = patch
+            .points
+            .iter()
+            .map(|x| {
+                let r = x - centre;
+                r - normal * normal.dot(&r)
+            })
+            .find(|r| r.norm() > 1e-9 * scale)
+            .map(|r| {
+                let e1 = r.normalize();
+                (e1, normal.cross(&e1))
+            })
+            .unwrap_or_else(|| tangent_basis(&normal));
+        let levers: Vec<Vector3<f64>> = patch
+            .points
+            .iter()
+            .map(|x| normal.cross(&(x - centre)))
+            .collect();
+        Ok(Self {
+            frame: PatchFrame {
+                centre,
+                normal,
+                e1,
+                e2,
+                normal_share,
+            },
+            weights,
+            normals: patch.normals.clone(),
+            levers,
+            scale,
+        })
+    }
+
+    /// Support function per unit `μN` and its maximiser: `h(d) = Σ w_i |P_i g_i|` with
+    /// `g_i = d_x e_1 + d_y e_2 + d_τ t_i`, and the load `(f_x, f_y, τ_n)` (per unit `μN`) of
+    /// the friction forces `f_i = w_i P_i g_i / |P_i g_i|` that attain it.
+    pub(crate) fn support(&self, d: [f64; 3]) -> (f64, [f64; 3]) {
+        let base = self.frame.e1 * d[0] + self.frame.e2 * d[1];
+        let (mut h, mut load) = (0.0, [0.0; 3]);
+        for ((w, n), t) in self.weights.iter().zip(&self.normals).zip(&self.levers) {
+            let g = base + t * d[2];
+            let pg = g - n * n.dot(&g);
+            let m = pg.norm();
+            if m > 0.0 {
+                h += w * m;
+                let f = pg * (w / m);
+                load[0] += self.frame.e1.dot(&f);
+                load[1] += self.frame.e2.dot(&f);
+                load[2] += t.dot(&f);
+            }
+        }
+        (h, load)
+    }
+}
+
+/// Checks `μ ≥ 0` and `N > 0` (finite).
+pub(crate) fn check_load(mu: f64, normal_force: f64) -> Result<()> {
+    check_non_negative("mu", mu)?;
+    check_positive("normal_force", normal_force)
+}
+
+/// The [`PatchFrame`] of a patch (after the checks of the contact-model functions).
+pub fn patch_frame(patch: &SpatialPatch) -> Result<PatchFrame> {
+    Ok(Discs::new(patch)?.frame)
+}

@@ -1,0 +1,127 @@
+//! Bindings of `softgrasp_core::contact_model`: torsion, limit surfaces and MuJoCo
+//! coefficients of a spatial patch given as numpy arrays `(points, normals, weights)`.
+//! The GIL is released.
+
+use nalgebra::Vector3;
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+use softgrasp_core::SpatialPatch;
+use softgrasp_core::contact_model::{self, PatchFrame};
+
+use crate::convert::{as_rows, as_slice, count, same_len};
+use crate::errors::to_py_err;
+
+/// A 3-vector as a Python tuple.
+type Vec3 = (f64, f64, f64);
+/// `(centre, normal, e1, e2)` of a patch frame.
+type Frame = (Vec3, Vec3, Vec3, Vec3);
+
+fn vec3(v: &Vector3<f64>) -> Vec3 {
+    (v.x, v.y, v.z)
+}
+
+fn frame(f: &PatchFrame) -> Frame {
+    (vec3(&f.centre), vec3(&f.normal), vec3(&f.e1), vec3(&f.e2))
+}
+
+fn patch(
+    points: &PyReadonlyArray2<'_, f64>,
+    normals: &PyReadonlyArray2<'_, f64>,
+    weights: &PyReadonlyArray1<'_, f64>,
+) -> PyResult<SpatialPatch> {
+    let p = as_rows("points", points, 3)?;
+    let n = as_rows("normals", normals, 3)?;
+    let w = as_slice("weights", weights)?;
+    same_len(
+        "number of rows",
+        &[
+            ("points", p.len() / 3),
+            ("normals", n.len() / 3),
+            ("weights", w.len()),
+        ],
+    )?;
+    let rows = |s: &[f64]| -> Vec<Vector3<f64>> {
+        s.chunks_exact(3)
+            .map(|c| Vector3::new(c[0], c[1], c[2]))
+            .collect()
+    };
+    Ok(SpatialPatch {
+        points: rows(p),
+        normals: rows(n),
+        weights: w.to_vec(),
+        area: 0.0,
+    })
+}
+
+/// `(tau_max, gamma, centre_of_rotation, (centre, normal, e1, e2))` of a patch.
+#[pyfunction]
+#[pyo3(signature = (points, normals, weights, mu, normal_force))]
+pub fn max_torsion(
+    py: Python<'_>,
+    points: PyReadonlyArray2<'_, f64>,
+    normals: PyReadonlyArray2<'_, f64>,
+    weights: PyReadonlyArray1<'_, f64>,
+    mu: f64,
+    normal_force: f64,
+) -> PyResult<(f64, f64, Vec3, Frame)> {
+    let p = patch(&points, &normals, &weights)?;
+    let t = py
+        .detach(|| contact_model::max_torsion(&p, mu, normal_force))
+        .map_err(to_py_err)?;
+    Ok((
+        t.tau_max,
+        t.gamma,
+        vec3(&t.centre_of_rotation),
+        frame(&t.frame),
+    ))
+}
+
+/// `(samples (K, 3), force_max, torque_max, fit_error, tau_max, frame)` of a patch.
+#[pyfunction]
+#[pyo3(signature = (points, normals, weights, mu, normal_force, n_directions))]
+#[allow(clippy::type_complexity)]
+pub fn limit_surface<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    normals: PyReadonlyArray2<'py, f64>,
+    weights: PyReadonlyArray1<'py, f64>,
+    mu: f64,
+    normal_force: f64,
+    n_directions: &Bound<'_, PyAny>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, f64, f64, Frame)> {
+    let k = count(n_directions, "n_directions", 0)?;
+    let p = patch(&points, &normals, &weights)?;
+    let ls = py
+        .detach(|| contact_model::limit_surface(&p, mu, normal_force, k))
+        .map_err(to_py_err)?;
+    let flat: Vec<f64> = ls.samples.iter().flatten().copied().collect();
+    let samples = Array2::from_shape_vec((ls.samples.len(), 3), flat)
+        .expect("K × 3")
+        .into_pyarray(py);
+    Ok((
+        samples,
+        ls.force_max,
+        ls.torque_max,
+        ls.fit_error,
+        ls.tau_max,
+        frame(&ls.frame),
+    ))
+}
+
+/// MuJoCo `(sliding, torsional, rolling)` friction of a patch.
+#[pyfunction]
+#[pyo3(signature = (points, normals, weights, mu))]
+pub fn mujoco_friction(
+    py: Python<'_>,
+    points: PyReadonlyArray2<'_, f64>,
+    normals: PyReadonlyArray2<'_, f64>,
+    weights: PyReadonlyArray1<'_, f64>,
+    mu: f64,
+) -> PyResult<(f64, f64, f64)> {
+    let p = patch(&points, &normals, &weights)?;
+    let m = py
+        .detach(|| contact_model::mujoco_friction(&p, mu))
+        .map_err(to_py_err)?;
+    Ok((m.sliding, m.torsional, m.rolling))
+}
