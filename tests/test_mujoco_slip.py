@@ -1,0 +1,109 @@
+"""The exported MuJoCo coefficients checked in MuJoCo itself: a thesis fingertip (a 1 cm ball)
+pressed with N into the side of the 3 cm cylinder through a ``<pair condim="4">`` written by
+:func:`softgrasp_rs.soft_contact.mujoco_attributes`, a torque about the contact normal ramped
+until the fingertip spins; the slip torque against the patch's τ_max.
+
+MuJoCo's elliptic cone for condim 4 is ``f_n ≥ √((f_1² + f_2²)/μ² + τ²/μ_t²)``: the limit
+surface ellipsoid with semi-axes μN and γN, so with ``μ_t = γ = τ_max/N`` a pure twist slips at
+τ_max. Its friction is a *soft* constraint: without the noslip solver (or a large
+``impratio``) the fingertip creeps at any torque, and "slip" by a velocity threshold comes far
+too early (the creep users report for held objects). Lengths in metres (the kernel is
+scale-invariant), forces in newtons.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import softgrasp_rs as sg
+from softgrasp_rs import patch_law
+from softgrasp_rs import soft_contact as sc
+
+mujoco = pytest.importorskip("mujoco")
+
+R, r = 0.03, 0.01  # the thesis's cylinder and fingertip, metres
+
+
+def slip_ratio(pair: str, tau_max: float, normal_force: float, **option: str) -> float:
+    """τ at which the fingertip's spin about the normal exceeds 1e-3 rad/s, over ``tau_max``,
+    with the torque ramped from 0 to 2 τ_max in 2 s after 0.2 s of settling under N."""
+    opts = " ".join(f'{k}="{v}"' for k, v in {"cone": "elliptic", **option}.items())
+    xml = f"""
+<mujoco>
+  <option timestep="5e-4" gravity="0 0 0" {opts}/>
+  <worldbody>
+    <geom name="object" type="cylinder" size="{R} 0.05" contype="0" conaffinity="0"/>
+    <body name="tip" pos="{R + r - 1e-4} 0 0">
+      <freejoint/>
+      <geom name="tip" type="sphere" size="{r}" mass="0.02" contype="0" conaffinity="0"/>
+    </body>
+  </worldbody>
+  <contact>{pair}</contact>
+</mujoco>"""
+    m = mujoco.MjModel.from_xml_string(xml)
+    d = mujoco.MjData(m)
+    d.xfrc_applied[1, 0] = -normal_force  # press along −x, into the cylinder's side
+    for _ in range(400):
+        mujoco.mj_step(m, d)
+    steps = 4000
+    force = np.zeros(6)
+    for k in range(steps):
+        d.xfrc_applied[1, 3] = 2.0 * tau_max * k / steps  # torque about the normal (x)
+        mujoco.mj_step(m, d)
+        if abs(d.qvel[3]) > 1e-3:
+            mujoco.mj_contactForce(m, d, 0, force)
+            assert force[0] == pytest.approx(normal_force, rel=1e-3)
+            return d.xfrc_applied[1, 3] / tau_max
+    return math.inf
+
+
+@pytest.fixture(scope="module")
+def thesis_contact():
+    """The 30A fingertip at N = 0.3 N (the scale tests' range): δ from the fitted patch law."""
+    fit = patch_law.thesis_fits()["30A"]["power"]
+    mu = sc.thesis_friction()["30A"]
+    n = 0.3
+    s_cm = fit.k * n**fit.p
+    depth = float(sc.depth_from_arc_length(s_cm / 100.0, R, r))
+    patch = sg.contact_patch_cylinder(R, r, 0.0, depth, profile="hertz")
+    return patch, mu, n
+
+
+def test_elliptic_cone_slips_at_tau_max(thesis_contact):
+    patch, mu, n = thesis_contact
+    tau = sg.max_torsion(patch, mu, n)
+    pair = sc.mujoco_attributes(patch, mu, condim=4, element="pair", geoms=("object", "tip"))
+    ratio = slip_ratio(pair, tau, n, noslip_iterations="10")
+    assert ratio == pytest.approx(1.0, abs=0.01)
+
+
+def test_soft_friction_creeps_without_noslip(thesis_contact):
+    patch, mu, n = thesis_contact
+    tau = sg.max_torsion(patch, mu, n)
+    pair = sc.mujoco_attributes(patch, mu, condim=4, element="pair", geoms=("object", "tip"))
+    assert slip_ratio(pair, tau, n) < 0.5
+    # A larger impratio (harder friction than normal) still creeps.
+    assert slip_ratio(pair, tau, n, impratio="10") < 0.5
+
+
+def test_condim_6_adds_nothing_to_pure_torsion(thesis_contact):
+    patch, mu, n = thesis_contact
+    tau = sg.max_torsion(patch, mu, n)
+    pair = sc.mujoco_attributes(patch, mu, condim=6, element="pair", geoms=("object", "tip"))
+    assert slip_ratio(pair, tau, n, noslip_iterations="10") == pytest.approx(1.0, abs=0.01)
+
+
+@pytest.mark.parametrize("condim", [4, 6])
+def test_pyramidal_cone_splits_the_normal_force_among_its_edge_pairs(thesis_contact, condim):
+    """MuJoCo's pyramidal cone has ``condim − 1`` pairs of edges ``n ± μ_i t_i`` whose forces
+    sum to the normal force; with no tangential load the solver shares N evenly among the
+    pairs, so a pure twist slips at ``μ_t N / (condim − 1)``: τ_max/3 for condim 4, τ_max/5
+    for condim 6 (measured with MuJoCo 4.0). Export torsion for the elliptic cone."""
+    patch, mu, n = thesis_contact
+    tau = sg.max_torsion(patch, mu, n)
+    pair = sc.mujoco_attributes(patch, mu, condim=condim, element="pair", geoms=("object", "tip"))
+    ratio = slip_ratio(pair, tau, n, cone="pyramidal", noslip_iterations="10")
+    assert ratio == pytest.approx(1.0 / (condim - 1), abs=0.01)
