@@ -552,6 +552,37 @@ CASES = [
             ),
         ]
     ],
+    # soft contact (tests/test_soft_contact.py has the full set)
+    (
+        "torsion planar",
+        lambda: sg.max_torsion(sg.contact_patch_2d(3, 1, 0, 0.2, 5), 0.5),
+        TypeError,
+        "planar",
+    ),
+    (
+        "torsion mu<0",
+        lambda: sg.max_torsion(sg.contact_patch_sphere(3, 1, 0, 0.2), -1),
+        ValueError,
+        "mu",
+    ),
+    (
+        "torsion N=0",
+        lambda: sg.max_torsion(sg.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 0.0),
+        ValueError,
+        "normal_force",
+    ),
+    (
+        "limit surface K",
+        lambda: sg.limit_surface(sg.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 1.0, 2),
+        ValueError,
+        "n_directions",
+    ),
+    (
+        "mujoco NaN",
+        lambda: sg.mujoco_friction(sg.contact_patch_sphere(3, 1, 0, 0.2), NAN),
+        ValueError,
+        "mu",
+    ),
 ]
 
 
@@ -591,6 +622,9 @@ def test_every_public_callable_is_covered():
         "contact_patch": "obj patch",
         "grasp_wrenches": "obj grasp",
         "squeeze_forces": "obj squeeze",
+        "max_torsion": "torsion",
+        "limit_surface": "limit surface",
+        "mujoco_friction": "mujoco",
     }
     public = [
         n

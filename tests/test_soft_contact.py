@@ -241,3 +241,18 @@ NAN_PATCH = SpatialPatch(SPATIAL.points * np.nan, SPATIAL.normals, SPATIAL.weigh
 def test_bad_input_is_a_clear_error(call, exc, match):
     with pytest.raises(exc, match=match):
         call()
+
+
+def test_patches_of_any_object_are_accepted():
+    """``contact_patch(obj, tip, pose, depth)`` patches (duck-typed: points, normals, weights)."""
+    obj = sg.Object.box([0.05, 0.05, 0.05])
+    tip = sg.Fingertip.ball(0.01, "hertz")
+    pose = np.eye(4)
+    pose[:3, 3] = [0.0, 0.0, 0.07]
+    pose[:3, :3] = np.diag([1.0, -1.0, -1.0])  # approach along −z onto the top face
+    p = sg.contact_patch(obj, tip, pose, 0.001)
+    a = math.sqrt(0.001 * (0.02 - 0.001))
+    tau = sg.max_torsion(p, 0.5)
+    # That sampler's own weights set the accuracy (its layout and pressure rule, not these).
+    assert tau == pytest.approx(ref.torsion_flat_disc("hertz", a, 0.5, 1.0), rel=0.15)
+    assert sg.limit_surface(p, 0.5).fit_error < 0.1
