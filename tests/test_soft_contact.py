@@ -256,3 +256,25 @@ def test_patches_of_any_object_are_accepted():
     # That sampler's own weights set the accuracy (its layout and pressure rule, not these).
     assert tau == pytest.approx(ref.torsion_flat_disc("hertz", a, 0.5, 1.0), rel=0.15)
     assert sg.limit_surface(p, 0.5).fit_error < 0.1
+
+
+def test_planar_patches_get_a_limit_curve():
+    p = sg.contact_patch_2d(3.0, 1.0, 0.3, 0.2, 33, "hertz")
+    c = sc.limit_curve(p, 0.5, 2.0, 64)
+    assert c.samples.shape == (64, 2)
+    # Each sample attains the zonotope's support function in its direction.
+    t = np.stack([-p.normals[:, 1], p.normals[:, 0]], axis=1)
+    ebar = np.array([-c.normal[1], c.normal[0]])
+    r = p.points - c.centre
+    a, m = t @ ebar, r[:, 0] * t[:, 1] - r[:, 1] * t[:, 0]
+    for phi in np.linspace(0, 2 * np.pi, 17):
+        d = np.array([math.cos(phi), math.sin(phi) / c.tau_max])
+        h = 0.5 * 2.0 * p.weights @ np.abs(d[0] * a + d[1] * m)
+        assert np.all(c.samples @ d <= h * (1 + 1e-12))
+    # The arc resists a twist only through its curvature: τ_max = O(μN R β²).
+    beta = p.arc_length / 6.0
+    assert 0 < c.tau_max < 0.5 * 2.0 * 3.0 * beta**2
+    with pytest.raises(TypeError, match="planar"):
+        sc.limit_curve(sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2), 0.5)
+    with pytest.raises(ValueError, match="mu"):
+        sc.limit_curve(p, -0.5)

@@ -208,6 +208,9 @@ SAMPLES = {
             *_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5, 1.0, 8
         )
     ],
+    "limit_curve": [
+        lambda: _core.limit_curve(*_core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, 5)[:3], 0.5, 1.0, 8)
+    ],
     "mujoco_friction": [
         lambda: _core.mujoco_friction(*_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5)
     ],

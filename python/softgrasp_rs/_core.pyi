@@ -268,6 +268,16 @@ def limit_surface(
     normal_force: float,
     n_directions: int,
 ) -> tuple[NDArray[np.float64], float, float, float, float, _Frame]: ...
+def limit_curve(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    mu: float,
+    normal_force: float,
+    n_directions: int,
+) -> tuple[
+    NDArray[np.float64], float, float, float, float, tuple[float, float], tuple[float, float]
+]: ...
 def mujoco_friction(
     points: NDArray[np.float64],
     normals: NDArray[np.float64],

@@ -12,7 +12,8 @@ projection on sample i's tangent plane, ``g_i = d_x e_1 + d_y e_2 + d_τ n̄ × 
   two variables, solved by the kernel), and the torsional coefficient ``γ = τ_max / N``
   (eq. 6, Table 1) of :func:`torsion`;
 - :func:`limit_surface` -- points of the surface and the best-fit ellipsoid
-  ``(f_x² + f_y²)/F² + τ²/T² = 1`` with its worst relative radial error;
+  ``(f_x² + f_y²)/F² + τ²/T² = 1`` with its worst relative radial error; planar patches get
+  the analogous curve of ``(f_t, τ_z)`` (:func:`limit_curve`);
 - :func:`torsion_law` -- τ_max(N) and γ(N) as the patch grows with the squeeze (a fitted
   :mod:`~softgrasp_rs.patch_law` or Hertz), and the exponent of ``τ ∝ N^(1+q)``;
 - :func:`mujoco_friction`, :func:`mujoco_attributes` -- MuJoCo ``condim`` 4/6 coefficients.
@@ -34,11 +35,13 @@ from softgrasp_rs import _core
 from softgrasp_rs.patch_law import PatchLawFit
 
 __all__ = [
+    "LimitCurve",
     "LimitSurface",
     "PatchFrame",
     "Torsion",
     "TorsionLaw",
     "depth_from_arc_length",
+    "limit_curve",
     "limit_surface",
     "max_torsion",
     "mujoco_attributes",
@@ -125,7 +128,8 @@ def _arrays(patch: object) -> tuple[NDArray[np.float64], NDArray[np.float64], ND
     if points.ndim == 2 and points.shape[1] == 2:
         raise TypeError(
             "a planar patch (points of shape (n, 2)) has no torsion about its normal: pass a "
-            "spatial patch (contact_patch_sphere, contact_patch_cylinder)"
+            "spatial patch (contact_patch_sphere, contact_patch_cylinder); limit_curve takes "
+            "planar ones"
         )
     for name, a in (("points", points), ("normals", normals)):
         if a.ndim != 2 or a.shape[1] != 3:
@@ -189,6 +193,57 @@ def limit_surface(
     )
     samples.flags.writeable = False
     return LimitSurface(samples, float(f), float(t), float(err), float(tau), _frame(frame))
+
+
+@dataclass(frozen=True)
+class LimitCurve:
+    """A planar patch's friction limit curve of ``(f_t, τ_z)`` and its fitted ellipse.
+
+    Attributes:
+        samples: (K, 2) loads ``(f_t, τ_z)`` on the curve: ``f_t`` along the mean tangent
+            (the mean inward normal turned by +90°), ``τ_z`` about the out-of-plane axis
+            through :attr:`centre`.
+        force_max, torque_max: the minimax ellipse's semi-axes; fit_error: its worst
+            relative radial error (large: on an arc f_t and τ_z are coupled).
+        tau_max: the exact largest τ_z at f_t = 0 (``O(μN R β²)`` on a disk).
+        centre: centre of pressure; normal: mean inward normal.
+    """
+
+    samples: NDArray[np.float64]
+    force_max: float
+    torque_max: float
+    fit_error: float
+    tau_max: float
+    centre: NDArray[np.float64]
+    normal: NDArray[np.float64]
+
+
+def limit_curve(
+    patch: object, mu: float, normal_force: float = 1.0, n_directions: int = 64
+) -> LimitCurve:
+    """The planar analogue of :func:`limit_surface` for a ``PlanarPatch``: every sample's
+    friction is a segment ``|s_i| ≤ μ N w_i`` along its tangent, their loads ``(f_t, τ_z)``
+    a convex polygon, sampled in ``n_directions`` directions of scaled loads
+    ``(f_t/μN, τ_z/τ_max)``. Friction along a straight patch has no in-plane moment; an arc's
+    comes from its curvature."""
+    arrays = []
+    for name in ("points", "normals", "weights"):
+        if not hasattr(patch, name):
+            raise TypeError(f"patch must be a planar patch, got {type(patch).__name__}")
+        arrays.append(np.ascontiguousarray(getattr(patch, name), dtype=np.float64))
+    p, n, w = arrays
+    if p.ndim != 2 or p.shape[1] != 2:
+        raise TypeError(
+            f"limit_curve needs a planar patch (points of shape (n, 2)), got {p.shape}: use "
+            "limit_surface for a spatial one"
+        )
+    samples, f, t, err, tau, c, nn = _core.limit_curve(
+        p, n, w, _real("mu", mu), _real("normal_force", normal_force), n_directions
+    )
+    samples.flags.writeable = False
+    return LimitCurve(
+        samples, float(f), float(t), float(err), float(tau), np.array(c), np.array(nn)
+    )
 
 
 def mujoco_friction(patch: object, mu: float) -> tuple[float, float, float]:

@@ -1,13 +1,14 @@
 //! Bindings of `softgrasp_core::contact_model`: torsion, limit surfaces and MuJoCo
-//! coefficients of a spatial patch given as numpy arrays `(points, normals, weights)`.
+//! coefficients of a spatial patch, and the limit curve of a planar one, given as numpy arrays
+//! `(points, normals, weights)`.
 //! The GIL is released.
 
-use nalgebra::Vector3;
+use nalgebra::{Vector2, Vector3};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
-use softgrasp_core::SpatialPatch;
 use softgrasp_core::contact_model::{self, PatchFrame};
+use softgrasp_core::{PlanarPatch, SpatialPatch};
 
 use crate::convert::{as_rows, as_slice, count, same_len};
 use crate::errors::to_py_err;
@@ -124,4 +125,67 @@ pub fn mujoco_friction(
         .detach(|| contact_model::mujoco_friction(&p, mu))
         .map_err(to_py_err)?;
     Ok((m.sliding, m.torsional, m.rolling))
+}
+
+/// `(samples (K, 2), force_max, torque_max, fit_error, tau_max, centre, normal)` of a planar
+/// patch's limit curve.
+#[pyfunction]
+#[pyo3(signature = (points, normals, weights, mu, normal_force, n_directions))]
+#[allow(clippy::type_complexity)]
+pub fn limit_curve<'py>(
+    py: Python<'py>,
+    points: PyReadonlyArray2<'py, f64>,
+    normals: PyReadonlyArray2<'py, f64>,
+    weights: PyReadonlyArray1<'py, f64>,
+    mu: f64,
+    normal_force: f64,
+    n_directions: &Bound<'_, PyAny>,
+) -> PyResult<(
+    Bound<'py, PyArray2<f64>>,
+    f64,
+    f64,
+    f64,
+    f64,
+    (f64, f64),
+    (f64, f64),
+)> {
+    let k = count(n_directions, "n_directions", 0)?;
+    let p = as_rows("points", &points, 2)?;
+    let n = as_rows("normals", &normals, 2)?;
+    let w = as_slice("weights", &weights)?;
+    same_len(
+        "number of rows",
+        &[
+            ("points", p.len() / 2),
+            ("normals", n.len() / 2),
+            ("weights", w.len()),
+        ],
+    )?;
+    let rows = |s: &[f64]| -> Vec<Vector2<f64>> {
+        s.chunks_exact(2)
+            .map(|c| Vector2::new(c[0], c[1]))
+            .collect()
+    };
+    let patch = PlanarPatch {
+        points: rows(p),
+        normals: rows(n),
+        weights: w.to_vec(),
+        arc_length: 0.0,
+    };
+    let c = py
+        .detach(|| contact_model::limit_curve(&patch, mu, normal_force, k))
+        .map_err(to_py_err)?;
+    let flat: Vec<f64> = c.samples.iter().flatten().copied().collect();
+    let samples = Array2::from_shape_vec((c.samples.len(), 2), flat)
+        .expect("K × 2")
+        .into_pyarray(py);
+    Ok((
+        samples,
+        c.force_max,
+        c.torque_max,
+        c.fit_error,
+        c.tau_max,
+        (c.centre.x, c.centre.y),
+        (c.normal.x, c.normal.y),
+    ))
 }

@@ -25,7 +25,7 @@ mod _core {
         epsilon_quality_batch, force_closure, force_closure_batch, nguyen_two_contacts,
     };
     #[pymodule_export]
-    use super::contact_model::{limit_surface, max_torsion, mujoco_friction};
+    use super::contact_model::{limit_curve, limit_surface, max_torsion, mujoco_friction};
     #[pymodule_export]
     use super::forces::{contact_forces, min_normal_force_array, slip_angle_array};
     #[pymodule_export]

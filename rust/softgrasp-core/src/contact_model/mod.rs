@@ -1,6 +1,6 @@
 //! Soft-contact models computed from a contact patch: the torsion a patch resists
-//! ([`torsion`]), its friction limit surface ([`limit_surface`]), and the coefficients that
-//! simulators take for it ([`simulator`]).
+//! ([`torsion`]), its friction limit surface ([`limit_surface`]; planar patches: the curve of
+//! [`limit_curve`]), and the coefficients that simulators take for it ([`simulator`]).
 //!
 //! Every result comes from the patch's set of cones (section 4 of the thesis) at a normal
 //! force `N`: sample `i` at `x_i`, with inward unit normal `n_i` and weight `w_i` (`Σ w = 1`),
@@ -23,10 +23,12 @@
 //! (non-zero where the normals tilt away from `n̄`) are left free: they change the normal
 //! resultant `N·|Σ w n|` by second-order amounts and do not enter the three loads.
 
+pub mod limit_curve;
 pub mod limit_surface;
 pub mod simulator;
 pub mod torsion;
 
+pub use limit_curve::{LimitCurve, limit_curve};
 pub use limit_surface::{LimitSurface, limit_surface};
 pub use simulator::{MujocoFriction, mujoco_friction};
 pub use torsion::{Torsion, max_torsion};
