@@ -278,3 +278,23 @@ def test_planar_patches_get_a_limit_curve():
         sc.limit_curve(sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2), 0.5)
     with pytest.raises(ValueError, match="mu"):
         sc.limit_curve(p, -0.5)
+
+
+def test_hertz_law_from_youngs_modulus():
+    """A sphere: s = 2a, a = (3NR_e/4E*)^(1/3); the torsion then grows as N^(4/3)."""
+    e, nu, big_r, r = 100.0, 0.5, 3.0, 1.0  # N/cm²: a soft rubber
+    law = sc.hertz_patch_law(e, big_r, r, nu, "sphere")
+    re = big_r * r / (big_r + r)
+    n = 0.5
+    a = (3 * n * re / (4 * e / (1 - nu**2))) ** (1 / 3)
+    assert law.k * n**law.p == pytest.approx(2 * a, rel=1e-12)
+    tl = sc.torsion_law(law, 1.0, [0.2, 0.5, 1.0, 2.0], object_shape="sphere")
+    assert tl.q == pytest.approx(1 / 3, abs=0.01)
+    # Hertz's own torsion on the contact disc: (3π/16) μ N a.
+    assert tl.tau_max[1] == pytest.approx(3 * math.pi / 16 * n * a, rel=0.02)
+    cyl = sc.hertz_patch_law(e, big_r, r, nu, "cylinder")
+    assert cyl.k < law.k  # flat along its axis: the ellipse spreads along z, narrower across
+    with pytest.raises(ValueError, match="young_modulus"):
+        sc.hertz_patch_law(-1.0)
+    with pytest.raises(ValueError, match="poisson"):
+        sc.hertz_patch_law(1.0, poisson=0.7)

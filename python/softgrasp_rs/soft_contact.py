@@ -41,6 +41,7 @@ __all__ = [
     "Torsion",
     "TorsionLaw",
     "depth_from_arc_length",
+    "hertz_patch_law",
     "limit_curve",
     "limit_surface",
     "max_torsion",
@@ -299,6 +300,46 @@ def depth_from_arc_length(
     return big_r + r - (big_r * np.cos(beta) + np.sqrt(disc))
 
 
+def hertz_patch_law(
+    young_modulus: float,
+    object_radius: float = 3.0,
+    finger_radius: float = 1.0,
+    poisson: float = 0.5,
+    object_shape: str = "cylinder",
+) -> PatchLawFit:
+    """The patch-size law ``s = k N^(1/3)`` of Hertz's theory (eq. 14) for an elastic ball
+    fingertip (Young's modulus E, Poisson's ratio ν; ``E* = E/(1 − ν²)``) on a rigid sphere or
+    cylinder's side: ``s`` is the section arc ``2a_x`` of the contact ellipse.
+
+    Sphere: ``a = (3 N R_e / 4E*)^(1/3)``, ``R_e = R r/(R + r)``. Cylinder: principal relative
+    radii ``R'_x = R r/(R + r)`` (the section) and ``R'_y = r`` (along the axis), Greenwood's
+    equivalent radius ``√(R'_x R'_y)`` for ``√(a_x a_y)`` and ``a_x/a_y ≈ (R'_x/R'_y)^(2/3)``
+    (Johnson, *Contact Mechanics*, §4.2; within a few per cent for these ratios). Units: E in
+    force per length², lengths in the unit of the radii.
+    """
+    e = float(young_modulus)
+    nu = float(poisson)
+    if not (math.isfinite(e) and e > 0):
+        raise ValueError(f"young_modulus must be finite and > 0, got {young_modulus}")
+    if not -1.0 < nu <= 0.5:
+        raise ValueError(f"poisson must be in (-1, 0.5], got {poisson}")
+    big_r, r = float(object_radius), float(finger_radius)
+    if not (big_r > 0 and r > 0 and math.isfinite(big_r) and math.isfinite(r)):
+        raise ValueError("object_radius and finger_radius must be finite and > 0")
+    e_star = e / (1.0 - nu * nu)
+    rx = big_r * r / (big_r + r)
+    if object_shape == "sphere":
+        a1 = (3.0 * rx / (4.0 * e_star)) ** (1.0 / 3.0)
+    elif object_shape == "cylinder":
+        re = math.sqrt(rx * r)
+        a1 = (3.0 * re / (4.0 * e_star)) ** (1.0 / 3.0) * (rx / r) ** (1.0 / 3.0)
+    else:
+        raise ValueError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
+    k = 2.0 * a1
+    third = 1.0 / 3.0
+    return PatchLawFit(k, third, (third, third), (k, k), 1.0, 0, 0, 0.0, 0.0, True)
+
+
 @dataclass(frozen=True)
 class TorsionLaw:
     """τ_max and γ against the squeeze force, and their power law ``γ = γ_1 N^q``.
@@ -333,9 +374,10 @@ def torsion_law(
     """τ_max(N) and γ(N) of a ball fingertip on a cylinder's side or a sphere as the patch
     grows with the squeeze: the section arc ``s = k N^p`` of a fitted law
     (:class:`~softgrasp_rs.patch_law.PatchLawFit`, e.g. ``patch_law.thesis_fits()["30A"]
-    ["power"]``, or the Hertz form) gives δ(N) (:func:`depth_from_arc_length`), the patch at δ
-    its γ. ``γ = γ_1 N^q`` is fitted in log space; the patch grows like ``s`` so ``q ≈ p`` and
-    ``τ_max ∝ N^(1+p)`` (the power law of Xydas & Kao, 1999)."""
+    ["power"]``, its Hertz form, or :func:`hertz_patch_law` from Young's modulus) gives
+    δ(N) (:func:`depth_from_arc_length`), the patch at δ its γ. ``γ = γ_1 N^q`` is fitted in
+    log space; the patch grows like ``s`` so ``q ≈ p`` and ``τ_max ∝ N^(1+p)`` (the power law
+    of Xydas & Kao, 1999). Extra keyword arguments (sample counts) go to the patch."""
     from softgrasp_rs.patch import contact_patch_cylinder, contact_patch_sphere
 
     forces = np.atleast_1d(np.asarray(normal_force, dtype=np.float64))
