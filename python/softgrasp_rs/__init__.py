@@ -18,6 +18,14 @@ from __future__ import annotations
 from softgrasp_rs import reference
 from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
+from softgrasp_rs.batch import (
+    GraspLabels,
+    evaluate_grasps,
+    graspnet_fingertip,
+    graspnet_labels,
+    min_friction,
+    poses_from_graspnet,
+)
 from softgrasp_rs.closure import (
     FC_TOL,
     closure_margin,
@@ -62,6 +70,7 @@ __all__ = [
     "FC_TOL",
     "GRASP_MODELS",
     "Fingertip",
+    "GraspLabels",
     "Object",
     "ObjectPatch",
     "PlanarPatch",
@@ -82,16 +91,24 @@ __all__ = [
     "cylinder_patch_extent",
     "epsilon_quality",
     "epsilon_quality_batch",
+    "evaluate_grasps",
     "force_closure",
     "force_closure_batch",
     "grasp_wrenches",
     "grasp_wrenches_2d",
     "grasp_wrenches_3d",
+<<<<<<< HEAD
     "limit_surface",
     "max_torsion",
+=======
+    "graspnet_fingertip",
+    "graspnet_labels",
+    "min_friction",
+>>>>>>> main
     "min_normal_force",
     "mujoco_friction",
     "nguyen_two_contacts",
+    "poses_from_graspnet",
     "reference",
     "set_of_cones_wrenches",
     "slip_angle",
