@@ -97,14 +97,11 @@ __all__ = [
     "grasp_wrenches",
     "grasp_wrenches_2d",
     "grasp_wrenches_3d",
-<<<<<<< HEAD
-    "limit_surface",
-    "max_torsion",
-=======
     "graspnet_fingertip",
     "graspnet_labels",
+    "limit_surface",
+    "max_torsion",
     "min_friction",
->>>>>>> main
     "min_normal_force",
     "mujoco_friction",
     "nguyen_two_contacts",

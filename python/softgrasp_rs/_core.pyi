@@ -249,7 +249,40 @@ def grasp_squeeze(
 ) -> tuple[float, NDArray[np.float64]] | None: ...
 def patch_layout(max_points: int) -> tuple[int, int]: ...
 
-<<<<<<< HEAD
+# grasp batches (batch.rs)
+def evaluate_grasps_into(
+    valid: NDArray[np.bool_],
+    force_closure: NDArray[np.bool_],
+    epsilon: NDArray[np.float64],
+    obj: Object,
+    tip: Fingertip,
+    poses: NDArray[np.float64],
+    depth: float,
+    mu: float,
+    model: str,
+    edges: int,
+    rings: int,
+    sectors: int,
+    with_epsilon: bool,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+) -> None: ...
+def min_friction_into(
+    out: NDArray[np.float64],
+    obj: Object,
+    tip: Fingertip,
+    poses: NDArray[np.float64],
+    depth: float,
+    model: str,
+    edges: int,
+    rings: int,
+    sectors: int,
+    mu_max: float,
+    tol: float,
+    n_threads: int | None = None,
+    progress: Callable[[int, int], object] | None = None,
+) -> None: ...
+
 # contact_model: torsion, limit surfaces and MuJoCo coefficients of a spatial patch.
 _Vec3 = tuple[float, float, float]
 _Frame = tuple[_Vec3, _Vec3, _Vec3, _Vec3]
@@ -285,38 +318,3 @@ def mujoco_friction(
     weights: NDArray[np.float64],
     mu: float,
 ) -> tuple[float, float, float]: ...
-=======
-# grasp batches (batch.rs)
-def evaluate_grasps_into(
-    valid: NDArray[np.bool_],
-    force_closure: NDArray[np.bool_],
-    epsilon: NDArray[np.float64],
-    obj: Object,
-    tip: Fingertip,
-    poses: NDArray[np.float64],
-    depth: float,
-    mu: float,
-    model: str,
-    edges: int,
-    rings: int,
-    sectors: int,
-    with_epsilon: bool,
-    n_threads: int | None = None,
-    progress: Callable[[int, int], object] | None = None,
-) -> None: ...
-def min_friction_into(
-    out: NDArray[np.float64],
-    obj: Object,
-    tip: Fingertip,
-    poses: NDArray[np.float64],
-    depth: float,
-    model: str,
-    edges: int,
-    rings: int,
-    sectors: int,
-    mu_max: float,
-    tol: float,
-    n_threads: int | None = None,
-    progress: Callable[[int, int], object] | None = None,
-) -> None: ...
->>>>>>> main
