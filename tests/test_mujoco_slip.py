@@ -8,8 +8,8 @@ surface ellipsoid with semi-axes μN and γN, so with ``μ_t = γ = τ_max/N`` a
 τ_max. Its friction is a *soft* constraint: without the noslip solver (or a large
 ``impratio``) the fingertip creeps at any torque, and "slip" by a velocity threshold comes far
 too early (the creep users report for held objects). Under combined loads MuJoCo follows its
-ellipsoid, which overstates the set of cones' capacity near pure sliding. Lengths in metres (the kernel is
-scale-invariant), forces in newtons.
+ellipsoid, which overstates the set of cones' capacity near pure sliding. Lengths in metres
+(the kernel is scale-invariant), forces in newtons.
 """
 
 from __future__ import annotations
