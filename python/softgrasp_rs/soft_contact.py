@@ -129,8 +129,8 @@ def _arrays(patch: object) -> tuple[NDArray[np.float64], NDArray[np.float64], ND
     if points.ndim == 2 and points.shape[1] == 2:
         raise TypeError(
             "a planar patch (points of shape (n, 2)) has no torsion about its normal: pass a "
-            "spatial patch (contact_patch_sphere, contact_patch_cylinder); limit_curve takes "
-            "planar ones"
+            "spatial patch (contact_patch_sphere, contact_patch_cylinder); "
+            "soft_contact.limit_curve takes planar ones"
         )
     for name, a in (("points", points), ("normals", normals)):
         if a.ndim != 2 or a.shape[1] != 3:

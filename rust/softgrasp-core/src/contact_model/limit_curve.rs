@@ -1,4 +1,4 @@
-//! The planar analogue of [`super::limit_surface`]: the friction loads `(f_t, τ_z)` a planar
+//! The planar analogue of [`mod@super::limit_surface`]: the friction loads `(f_t, τ_z)` a planar
 //! patch (the thesis's 2-D model, [`PlanarPatch`]) carries at normal force `N`.
 //!
 //! Sample `i` at `x_i` with inward unit normal `n_i` carries `p_i = N w_i` and a friction

@@ -1,6 +1,6 @@
 //! Soft-contact models computed from a contact patch: the torsion a patch resists
-//! ([`torsion`]), its friction limit surface ([`limit_surface`]; planar patches: the curve of
-//! [`limit_curve`]), and the coefficients that simulators take for it ([`simulator`]).
+//! ([`torsion`]), its friction limit surface ([`mod@limit_surface`]; planar patches: the curve of
+//! [`mod@limit_curve`]), and the coefficients that simulators take for it ([`simulator`]).
 //!
 //! Every result comes from the patch's set of cones (section 4 of the thesis) at a normal
 //! force `N`: sample `i` at `x_i`, with inward unit normal `n_i` and weight `w_i` (`Σ w = 1`),

@@ -4,7 +4,7 @@
 //! normalised to sum 1, with `p` the pressure profile and `A_i` the piece of the patch the
 //! sample stands for. Planar arc samples are evenly spaced in angle and stand for equal
 //! lengths, so there `w_i ∝ p(u_i)` (the convention of `softgrasp_rs.reference.patch`);
-//! spatial samples carry their *consistent load* `w_i ∝ ∫ p L_i dA` (see [`hat_rule`] and
+//! spatial samples carry their *consistent load* `w_i ∝ ∫ p L_i dA` (see `hat_rule` and
 //! [`super::spatial`]), so that the weights integrate the pressure exactly.
 //!
 //! Profiles (section 2.6 of the thesis):

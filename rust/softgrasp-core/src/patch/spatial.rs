@@ -8,14 +8,14 @@
 //! the undeformed fingertip. Normals are unit vectors pointing **into** the object. Weights are
 //! each sample's share of the normal force, summing to 1: its *consistent load*
 //! `w_i ∝ ∫ p L_i dA` with `L_i` the piecewise-linear hat of sample `i` in the patch's sampling
-//! coordinates (see [`super::pressure::hat_rule`]), integrated by Gauss–Legendre rules to
+//! coordinates (see `pressure::hat_rule`), integrated by Gauss–Legendre rules to
 //! round-off. The loads sum to `∫ p dA` exactly, so an edge sample (zero pressure, but half a
 //! cell of pressure next to it) no longer biases the resultant as `p(x_i)·A_i` did (3–7 % at
 //! the default sample counts). Sums `Σ w_i g(x_i)` are `∫ p ĝ dA / ∫ p dA` with `ĝ` the linear
 //! interpolant of `g`: second order, and exact on a sphere's cap for the torsion lever
 //! `R sin a`'s linear part. On a cylinder's grid the lever `|r|` is a cone, not bilinear in
 //! the grid coordinates, so the weights are moment-fitted to integrate it exactly too
-//! ([`fit_first_moment`]).
+//! (`fit_first_moment`).
 
 use nalgebra::Vector3;
 use parry3d_f64::math::{Pose, Vector as PVector};
