@@ -55,7 +55,7 @@ def random_grasps(obj, n: int, fingers: int, seed: int, spread: float = 0.1) -> 
 def test_batch_is_the_loop_of_single_grasps_bit_for_bit(bunny):
     tip = sg.Fingertip.ball(0.08, "hertz")
     poses = random_grasps(bunny, 24, 3, seed=1)
-    for model in sg.GRASP_MODELS:
+    for model in sg.GRASP_CONTACT_MODELS:
         lab = sg.evaluate_grasps(bunny, tip, poses, 0.03, 0.5, model=model, max_points=17)
         for b in range(len(poses)):
             try:

@@ -20,11 +20,13 @@ from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
 from softgrasp_rs.batch import (
     GraspLabels,
+    cast_rays,
     evaluate_grasps,
     graspnet_fingertip,
     graspnet_labels,
     min_friction,
     poses_from_graspnet,
+    sample_antipodal,
 )
 from softgrasp_rs.closure import (
     FC_TOL,
@@ -38,7 +40,7 @@ from softgrasp_rs.closure import (
 )
 from softgrasp_rs.forces import contact_forces, min_normal_force, slip_angle
 from softgrasp_rs.grasp import (
-    GRASP_MODELS,
+    GRASP_CONTACT_MODELS,
     ObjectPatch,
     SqueezeForces,
     contact_patch,
@@ -68,7 +70,7 @@ from softgrasp_rs.wrench import (
 
 __all__ = [
     "FC_TOL",
-    "GRASP_MODELS",
+    "GRASP_CONTACT_MODELS",
     "Fingertip",
     "GraspLabels",
     "Object",
@@ -78,6 +80,7 @@ __all__ = [
     "SqueezeForces",
     "SweepResult",
     "__version__",
+    "cast_rays",
     "closure_margin",
     "closure_margin_batch",
     "cone_edges",
@@ -107,6 +110,7 @@ __all__ = [
     "nguyen_two_contacts",
     "poses_from_graspnet",
     "reference",
+    "sample_antipodal",
     "set_of_cones_wrenches",
     "slip_angle",
     "squeeze_forces",
