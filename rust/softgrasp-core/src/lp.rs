@@ -14,10 +14,14 @@
 //! (which cannot cycle) after a run of degenerate pivots; outside Bland's rule the leaving row
 //! is chosen by Harris's two-pass ratio test (the largest pivot among near-ties). At the end
 //! of each phase the tableau is rebuilt from the original matrix for the final basis and the
-//! phase resumed if round-off had hidden an improving column. At the optimum the basic variables
-//! are recomputed from the *original* constraint matrix with an LU solve, so the returned
-//! point satisfies the constraints to rounding error rather than to the accumulated error of
-//! the tableau updates.
+//! phase resumed if round-off had hidden an improving column (a tableau with no pivot since its
+//! last rebuild is not rebuilt again). At the optimum the basic variables are recomputed from
+//! the *original* constraint matrix (`B x_B = b`: the rebuild's refined `B⁻¹b`, or an LU solve
+//! after later pivots), so the returned point satisfies the constraints to rounding error
+//! rather than to the accumulated error of the tableau updates.
+//!
+//! `benchmarks/lp` compares this solver with `microlp` and `clarabel` on the package's
+//! squeeze-force programs (README, "The linear program").
 //!
 //! Tolerances: a pivot element must exceed [`PIVOT_TOL`] in magnitude; a reduced cost counts
 //! as negative below `−`[`COST_TOL`]; the problem is declared infeasible when the phase-1
@@ -157,6 +161,12 @@ struct Tableau {
     /// Standardised original matrix (`m × n_cols`, column-major via nalgebra) and rhs.
     a0: DMatrix<f64>,
     b0: DVector<f64>,
+    /// The nonzeros `(row, value)` of each column of `a0` (its columns are sparse: a slack or
+    /// an artificial is one entry, a point-force edge a handful).
+    a0_cols: Vec<Vec<(usize, f64)>>,
+    /// `B⁻¹b` of the current basis while the tableau is the one [`Tableau::reinvert`] rebuilt
+    /// (no pivot since); `None` otherwise.
+    fresh: Option<DVector<f64>>,
     pivots: usize,
     /// Phase 2 has started (artificials are at zero and must stay there).
     phase2: bool,
@@ -215,6 +225,14 @@ impl Tableau {
             }
         }
         z[first_art..n_cols].fill(0.0);
+        let a0_cols = (0..n_cols)
+            .map(|j| {
+                (0..m)
+                    .filter(|&i| a0[(i, j)] != 0.0)
+                    .map(|i| (i, a0[(i, j)]))
+                    .collect()
+            })
+            .collect();
         Self {
             m,
             n,
@@ -225,6 +243,8 @@ impl Tableau {
             basis,
             a0,
             b0,
+            a0_cols,
+            fresh: None,
             pivots: 0,
             phase2: false,
         }
@@ -263,6 +283,7 @@ impl Tableau {
         }
         self.basis[r] = c;
         self.pivots += 1;
+        self.fresh = None;
     }
 
     /// Runs simplex iterations on columns `< col_limit`. Returns `false` if unbounded.
@@ -399,16 +420,7 @@ impl Tableau {
         // Phase 2 reduced costs.
         let mut cost = vec![0.0; self.n_cols];
         cost[..self.n].copy_from_slice(&lp.c);
-        self.z = vec![0.0; w];
-        self.z[..self.n_cols].copy_from_slice(&cost);
-        for i in 0..self.m {
-            let cb = cost[self.basis[i]];
-            if cb != 0.0 {
-                for j in 0..w {
-                    self.z[j] -= cb * self.t[i * w + j];
-                }
-            }
-        }
+        self.reduced_costs(&cost);
         if !self.iterate_refreshed(&cost)? {
             return Ok(LpOutcome::Unbounded);
         }
@@ -431,38 +443,95 @@ impl Tableau {
             if !self.iterate(self.first_art)? {
                 return Ok(false);
             }
-            if !self.reinvert(cost) || self.z[..self.first_art].iter().all(|&r| r >= -COST_TOL) {
+            // A tableau rebuilt with no pivot since needs only its reduced costs for `cost`.
+            let rebuilt = if self.fresh.is_some() {
+                self.reduced_costs(cost);
+                true
+            } else {
+                self.reinvert(cost)
+            };
+            if !rebuilt || self.z[..self.first_art].iter().all(|&r| r >= -COST_TOL) {
                 break;
             }
         }
         Ok(true)
     }
 
-    /// Rebuilds the tableau `B⁻¹[A | b]` and reduced costs `c − c_Bᵀ B⁻¹A` of the current
-    /// basis from the original matrix (an LU solve), discarding the round-off accumulated by
-    /// the pivots. Returns `false` (tableau unchanged) if the basis matrix is singular.
-    fn reinvert(&mut self, cost: &[f64]) -> bool {
-        let w = self.w();
+    /// The basis matrix `B`: the columns of the original matrix of the basic variables.
+    fn basis_matrix(&self) -> DMatrix<f64> {
         let mut bm = DMatrix::zeros(self.m, self.m);
         for (k, &j) in self.basis.iter().enumerate() {
             bm.set_column(k, &self.a0.column(j));
         }
-        let mut rhs = DMatrix::zeros(self.m, w);
-        rhs.view_mut((0, 0), (self.m, self.n_cols))
-            .copy_from(&self.a0);
-        rhs.set_column(self.n_cols, &self.b0);
-        let Some(sol) = bm.lu().solve(&rhs) else {
+        bm
+    }
+
+    /// Rebuilds the tableau `B⁻¹[A | b]` and reduced costs `c − c_Bᵀ B⁻¹A` of the current
+    /// basis from the original matrix, discarding the round-off accumulated by the pivots:
+    /// `B⁻¹` by Gauss–Jordan elimination ([`invert`]), applied to the sparse columns of `A`
+    /// (`m` × the nonzeros of `A` products, against `m²` × columns for a dense solve: a
+    /// quarter of the cost on a 71-row prescribed-pressure program), and `B⁻¹b` refined once
+    /// against `B`. Returns `false` (tableau unchanged) if the basis matrix is singular.
+    fn reinvert(&mut self, cost: &[f64]) -> bool {
+        let w = self.w();
+        let m = self.m;
+        // The basis matrix, row by row.
+        let mut bm = vec![0.0; m * m];
+        for (k, &j) in self.basis.iter().enumerate() {
+            for &(i, v) in &self.a0_cols[j] {
+                bm[i * m + k] = v;
+            }
+        }
+        let Some(binv) = invert(&bm, m) else {
             return false;
         };
-        if sol.iter().any(|v| !v.is_finite()) {
+        // B⁻¹b, with one step of iterative refinement (x += B⁻¹(b − Bx)).
+        let apply = |mat: &[f64], v: &[f64]| -> Vec<f64> {
+            (0..m)
+                .map(|i| {
+                    mat[i * m..(i + 1) * m]
+                        .iter()
+                        .zip(v)
+                        .map(|(a, b)| a * b)
+                        .sum()
+                })
+                .collect()
+        };
+        let b0 = self.b0.as_slice();
+        let mut xb = apply(&binv, b0);
+        let resid: Vec<f64> = apply(&bm, &xb).iter().zip(b0).map(|(a, b)| b - a).collect();
+        for (x, d) in xb.iter_mut().zip(apply(&binv, &resid)) {
+            *x += d;
+        }
+        if binv.iter().chain(&xb).any(|v| !v.is_finite()) {
             return false;
         }
-        for i in 0..self.m {
-            for j in 0..w {
-                self.t[i * w + j] = sol[(i, j)];
+        let xb = DVector::from_vec(xb);
+        // Row i of the tableau is (row i of B⁻¹)·A: each entry a short sum over the nonzeros
+        // of one column of A.
+        for (i, row) in self.t.chunks_exact_mut(w).enumerate() {
+            let b = &binv[i * m..(i + 1) * m];
+            for (t, nz) in row.iter_mut().zip(&self.a0_cols) {
+                *t = nz.iter().map(|&(k, v)| b[k] * v).sum();
             }
-            self.t[i * w + self.basis[i]] = 1.0;
         }
+        for (i, &x) in xb.iter().enumerate() {
+            self.t[i * w + self.n_cols] = x;
+        }
+        // The basic columns are exactly the unit vectors.
+        for (k, &j) in self.basis.iter().enumerate() {
+            for i in 0..self.m {
+                self.t[i * w + j] = if i == k { 1.0 } else { 0.0 };
+            }
+        }
+        self.fresh = Some(xb);
+        self.reduced_costs(cost);
+        true
+    }
+
+    /// Reduced costs `c − c_Bᵀ T` of the tableau `T` for the cost `cost`.
+    fn reduced_costs(&mut self, cost: &[f64]) {
+        let w = self.w();
         self.z = vec![0.0; w];
         self.z[..self.n_cols].copy_from_slice(cost);
         for i in 0..self.m {
@@ -476,7 +545,6 @@ impl Tableau {
         for &j in &self.basis {
             self.z[j] = 0.0;
         }
-        true
     }
 
     /// The phase-1 objective (sum of the artificials) at the current basis, with the basic
@@ -501,12 +569,16 @@ impl Tableau {
         if self.m == 0 {
             return;
         }
-        let mut bm = DMatrix::zeros(self.m, self.m);
-        for (k, &j) in self.basis.iter().enumerate() {
-            bm.set_column(k, &self.a0.column(j));
-        }
-        let Some(sol) = bm.lu().solve(&self.b0) else {
-            return;
+        let solved;
+        let sol = match &self.fresh {
+            Some(xb) => xb,
+            None => {
+                let Some(x) = self.basis_matrix().lu().solve(&self.b0) else {
+                    return;
+                };
+                solved = x;
+                &solved
+            }
         };
         let tol = 1e-9 * (1.0 + self.b0.amax());
         if sol.iter().any(|v| !v.is_finite() || *v < -tol) {
@@ -525,6 +597,49 @@ impl Tableau {
             xs.copy_from_slice(&cand);
         }
     }
+}
+
+/// The inverse of the `m × m` matrix `a` (row-major), by Gauss–Jordan elimination with
+/// partial pivoting; `None` if a pivot column is exactly zero (a singular matrix).
+fn invert(a: &[f64], m: usize) -> Option<Vec<f64>> {
+    // The augmented rows [A | I], 2m wide.
+    let w = 2 * m;
+    let mut g = vec![0.0; m * w];
+    for i in 0..m {
+        g[i * w..i * w + m].copy_from_slice(&a[i * m..(i + 1) * m]);
+        g[i * w + m + i] = 1.0;
+    }
+    for k in 0..m {
+        let p = (k..m).max_by(|&i, &j| g[i * w + k].abs().total_cmp(&g[j * w + k].abs()))?;
+        if g[p * w + k] == 0.0 {
+            return None;
+        }
+        if p != k {
+            for j in 0..w {
+                g.swap(p * w + j, k * w + j);
+            }
+        }
+        let (before, rest) = g.split_at_mut(k * w);
+        let (pivot_row, after) = rest.split_at_mut(w);
+        let inv = 1.0 / pivot_row[k];
+        for v in &mut pivot_row[k..] {
+            *v *= inv;
+        }
+        // Columns < k of the pivot row are zero: eliminate over columns k.. only.
+        for row in before.chunks_exact_mut(w).chain(after.chunks_exact_mut(w)) {
+            let f = row[k];
+            if f != 0.0 {
+                for (v, &pv) in row[k..].iter_mut().zip(&pivot_row[k..]) {
+                    *v -= f * pv;
+                }
+            }
+        }
+    }
+    Some(
+        (0..m)
+            .flat_map(|i| g[i * w + m..(i + 1) * w].iter().copied())
+            .collect(),
+    )
 }
 
 #[cfg(test)]
@@ -584,11 +699,80 @@ mod tests {
     }
 
     #[test]
+    fn no_constraints() {
+        let (x, f) = optimal(LinearProgram::new(vec![1.0, 0.0]).solve().unwrap());
+        assert_eq!((x, f), (vec![0.0, 0.0], 0.0));
+        assert_eq!(
+            LinearProgram::new(vec![-1.0]).solve().unwrap(),
+            LpOutcome::Unbounded
+        );
+    }
+
+    #[test]
     fn bad_rows_are_rejected() {
         let mut lp = LinearProgram::new(vec![1.0, 1.0]);
         assert!(lp.add_eq(vec![1.0], 1.0).is_err());
         assert!(lp.add_le(vec![1.0, f64::NAN], 1.0).is_err());
         assert!(LinearProgram::new(vec![f64::INFINITY]).solve().is_err());
+    }
+
+    #[test]
+    fn gauss_jordan_inverse() {
+        // A permuted, badly scaled 4 × 4 (partial pivoting needed: a zero leading entry).
+        let a = [
+            0.0, 2.0, 1.0, 0.0, //
+            1e-3, 0.0, 0.0, 1.0, //
+            3.0, 1.0, 0.0, 0.0, //
+            0.0, 0.0, 5e3, 1.0,
+        ];
+        let inv = invert(&a, 4).unwrap();
+        for i in 0..4 {
+            for j in 0..4 {
+                let p: f64 = (0..4).map(|k| a[i * 4 + k] * inv[k * 4 + j]).sum();
+                let expect = if i == j { 1.0 } else { 0.0 };
+                assert!((p - expect).abs() < 1e-12, "({i}, {j}): {p}");
+            }
+        }
+        // Two equal rows: singular.
+        assert!(invert(&[1.0, 2.0, 1.0, 2.0], 2).is_none());
+        assert_eq!(invert(&[], 0), Some(vec![]));
+    }
+
+    #[test]
+    fn many_zero_rhs_equalities() {
+        // The prescribed-pressure shape: x_i + y_i = w_i P for many i (artificials at zero in
+        // phase 1), Σ x_i − Σ y_i = 1, minimise P. With Σ w_i = 1, x_i = w_i P, y_i = 0 at
+        // P = 1.
+        let k = 40;
+        let n = 2 * k + 1;
+        let mut lp = LinearProgram::new((0..n).map(|j| f64::from(j == n - 1)).collect());
+        let weights: Vec<f64> = (0..k)
+            .map(|i| (i + 1) as f64 / (k * (k + 1) / 2) as f64)
+            .collect();
+        for (i, w) in weights.iter().enumerate() {
+            let mut r = vec![0.0; n];
+            r[2 * i] = 1.0;
+            r[2 * i + 1] = 1.0;
+            r[n - 1] = -w;
+            lp.add_eq(r, 0.0).unwrap();
+        }
+        let r: Vec<f64> = (0..n)
+            .map(|j| {
+                if j == n - 1 {
+                    0.0
+                } else if j % 2 == 0 {
+                    1.0
+                } else {
+                    -1.0
+                }
+            })
+            .collect();
+        lp.add_eq(r, 1.0).unwrap();
+        let (x, f) = optimal(lp.solve().unwrap());
+        assert!((f - 1.0).abs() < 1e-12, "{f}");
+        for (i, w) in weights.iter().enumerate() {
+            assert!((x[2 * i] - w).abs() < 1e-12 && x[2 * i + 1].abs() < 1e-12);
+        }
     }
 
     proptest! {
