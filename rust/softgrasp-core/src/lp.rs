@@ -257,30 +257,28 @@ impl Tableau {
 
     fn pivot(&mut self, r: usize, c: usize) {
         let w = self.w();
-        let p = self.t[r * w + c];
-        for j in 0..w {
-            self.t[r * w + j] /= p;
+        // Row slices (no index arithmetic in the inner loops, which then vectorise); the same
+        // operations in the same order as the textbook element-wise update.
+        let (above, rest) = self.t.split_at_mut(r * w);
+        let (prow, below) = rest.split_at_mut(w);
+        let p = prow[c];
+        for v in prow.iter_mut() {
+            *v /= p;
         }
-        self.t[r * w + c] = 1.0;
-        for i in 0..self.m {
-            if i == r {
-                continue;
-            }
-            let f = self.t[i * w + c];
+        prow[c] = 1.0;
+        let prow = &*prow;
+        let eliminate = |row: &mut [f64]| {
+            let f = row[c];
             if f != 0.0 {
-                for j in 0..w {
-                    self.t[i * w + j] -= f * self.t[r * w + j];
+                for (v, &pv) in row.iter_mut().zip(prow) {
+                    *v -= f * pv;
                 }
-                self.t[i * w + c] = 0.0;
+                row[c] = 0.0;
             }
-        }
-        let f = self.z[c];
-        if f != 0.0 {
-            for j in 0..w {
-                self.z[j] -= f * self.t[r * w + j];
-            }
-            self.z[c] = 0.0;
-        }
+        };
+        above.chunks_exact_mut(w).for_each(eliminate);
+        below.chunks_exact_mut(w).for_each(eliminate);
+        eliminate(&mut self.z);
         self.basis[r] = c;
         self.pivots += 1;
         self.fresh = None;
