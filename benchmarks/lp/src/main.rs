@@ -274,12 +274,24 @@ fn frame(d: [f64; 3]) -> ([f64; 3], [f64; 3]) {
 /// sphere, each a sunflower patch of points with inward normals, every point's Coulomb cone
 /// replaced by `k` unit edges, squeeze axis the inward normal at the patch centre, load
 /// `force` and `torque` (about the centre) of unit size.
-fn spatial_program(fingers: &[Finger3], k: usize, force: [f64; 3], torque: [f64; 3]) -> Program {
+///
+/// `squeeze = false` gives instead the program of `grasp::squeeze_forces` (the least total
+/// normal force): edges of unit normal force `ν + μ t`, objective the sum of their
+/// coefficients, the six wrench rows only.
+fn spatial_program(
+    fingers: &[Finger3],
+    k: usize,
+    force: [f64; 3],
+    torque: [f64; 3],
+    squeeze: bool,
+) -> Program {
     let n_edge: usize = fingers.iter().map(|f| f.n_points * k).sum();
-    let nv = n_edge + 1;
-    let s_var = nv - 1;
-    let mut c = vec![0.0; nv];
-    c[s_var] = 1.0;
+    let nv = n_edge + usize::from(squeeze);
+    let s_var = n_edge;
+    let mut c = vec![f64::from(!squeeze); nv];
+    if squeeze {
+        c[s_var] = 1.0;
+    }
     let mut rows = vec![vec![0.0; nv]; 6];
     let mut le = Vec::new();
     let mut col = 0;
@@ -289,7 +301,9 @@ fn spatial_program(fingers: &[Finger3], k: usize, force: [f64; 3], torque: [f64;
         let (u, v) = frame(d);
         let axis = [-d[0], -d[1], -d[2]];
         let mut sq = vec![0.0; nv];
-        sq[s_var] = -1.0;
+        if squeeze {
+            sq[s_var] = -1.0;
+        }
         for i in 0..f.n_points {
             let r = f.omega * ((i as f64 + 0.5) / f.n_points as f64).sqrt();
             let phi = i as f64 * golden;
@@ -301,7 +315,7 @@ fn spatial_program(fingers: &[Finger3], k: usize, force: [f64; 3], torque: [f64;
             let p: [f64; 3] = std::array::from_fn(|a| r.cos() * d[a] + r.sin() * t[a]);
             let nu = [-p[0], -p[1], -p[2]];
             let (t1, t2) = frame(nu);
-            let h = 1.0_f64.hypot(f.mu);
+            let h = if squeeze { 1.0_f64.hypot(f.mu) } else { 1.0 };
             for j in 0..k {
                 let psi = 2.0 * std::f64::consts::PI * j as f64 / k as f64;
                 let e: [f64; 3] = std::array::from_fn(|a| {
@@ -316,7 +330,9 @@ fn spatial_program(fingers: &[Finger3], k: usize, force: [f64; 3], torque: [f64;
                 col += 1;
             }
         }
-        le.push((sq, 0.0));
+        if squeeze {
+            le.push((sq, 0.0));
+        }
     }
     let b = [
         -force[0], -force[1], -force[2], -torque[0], -torque[1], -torque[2],
@@ -382,7 +398,18 @@ fn spatial_case(
     force: [f64; 3],
     torque: [f64; 3],
 ) -> Case {
-    let program = spatial_program(fingers, k, force, torque);
+    spatial_case_with(name, fingers, k, force, torque, true)
+}
+
+fn spatial_case_with(
+    name: &str,
+    fingers: &[Finger3],
+    k: usize,
+    force: [f64; 3],
+    torque: [f64; 3],
+    squeeze: bool,
+) -> Case {
+    let program = spatial_program(fingers, k, force, torque, squeeze);
     Case {
         name: format!(
             "{name} ({} var, {} row)",
@@ -492,6 +519,22 @@ fn cases() -> Vec<Case> {
             [0.05, 0.02, 0.1],
         ),
         spatial_case("3-D 5 x 64 x 8, weight only", &five(64), 8, g3, [0.0; 3]),
+        spatial_case_with(
+            "3-D total normal force, 2 x 45 x 8",
+            &pair(45, 0.2, 0.8, 0.3),
+            8,
+            [0.2, 0.1, -1.0],
+            [0.02, 0.03, 0.01],
+            false,
+        ),
+        spatial_case_with(
+            "3-D total normal force, 5 x 64 x 8",
+            &five(64),
+            8,
+            [0.3, -0.2, -1.0],
+            [0.05, 0.02, 0.1],
+            false,
+        ),
     ]
 }
 
