@@ -20,14 +20,14 @@ test-rust: ## unit, property and doc tests of the pure-Rust core crate
 lint: ## what CI lints: cargo fmt/clippy (missing docs denied), ruff check/format, mypy
 	cargo fmt --all -- --check
 	cargo clippy --workspace --all-targets --profile dev-opt --locked -- -D warnings
-	ruff check python tests benchmarks
-	ruff format --check python tests benchmarks
+	ruff check python tests benchmarks examples
+	ruff format --check python tests benchmarks examples
 	python -m mypy
 
 .PHONY: format
 format: ## apply cargo fmt and ruff format
 	cargo fmt --all
-	ruff format python tests benchmarks
+	ruff format python tests benchmarks examples
 
 .PHONY: bench
 bench: ## release build, then the ratio-printing benchmarks (slow; not run in CI)
