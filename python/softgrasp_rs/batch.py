@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _layout
+from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _layout, _poses
 from softgrasp_rs.objects import Fingertip, Object
 
 __all__ = [
@@ -64,16 +64,7 @@ class GraspLabels:
 
 
 def _batch_poses(poses: ArrayLike) -> NDArray[np.float64]:
-    try:
-        a = np.ascontiguousarray(poses, dtype=np.float64)
-    except (TypeError, ValueError) as e:
-        raise TypeError(f"poses must be an array of real numbers: {e}") from None
-    if a.ndim != 4 or a.shape[2:] != (4, 4):
-        raise ValueError(
-            "poses must have shape (B, F, 4, 4) (B grasps of F fingertip transforms), got "
-            f"{a.shape}"
-        )
-    return a
+    return _poses(poses, batched=True)
 
 
 def _progress(progress: object) -> Callable[[int, int], object] | None:

@@ -75,17 +75,20 @@ def _check(obj: object, tip: object) -> None:
         raise TypeError(f"tip must be a softgrasp_rs.Fingertip, got {type(tip).__name__}")
 
 
-def _poses(value: ArrayLike, name: str = "poses") -> NDArray[np.float64]:
+def _poses(value: ArrayLike, name: str = "poses", *, batched: bool = False) -> NDArray[np.float64]:
+    """Fingertip poses as a contiguous float64 array: (F, 4, 4) — a single (4, 4) pose is
+    lifted — or, ``batched``, (B, F, 4, 4)."""
     try:
         a = np.ascontiguousarray(value, dtype=np.float64)
     except (TypeError, ValueError) as e:
         raise TypeError(f"{name} must be an array of real numbers: {e}") from None
-    if a.ndim == 2:
+    if not batched and a.ndim == 2:
         a = a[None]
-    if a.ndim != 3 or a.shape[1:] != (4, 4):
+    ndim, shape = (4, "(B, F, 4, 4) (B grasps of F") if batched else (3, "(F, 4, 4) (one per")
+    if a.ndim != ndim or a.shape[-2:] != (4, 4):
         raise ValueError(
-            f"{name} must have shape (F, 4, 4) (one 4 × 4 rigid transform per fingertip), "
-            f"got {np.shape(value)}"
+            f"{name} must have shape {shape} fingertip 4 × 4 rigid transforms), got "
+            f"{np.shape(value)}"
         )
     return a
 

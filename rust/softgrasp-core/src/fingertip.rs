@@ -174,12 +174,6 @@ impl Fingertip {
         self.parry
             .distance_to_local_point(vector3_to_parry(p), false)
     }
-
-    /// Characteristic size of the contact in the patch's plane: the radius of its face
-    /// (ball, capsule) or the pad's half-diagonal (box); the scale of patch tolerances.
-    pub fn scale(&self) -> f64 {
-        self.size()
-    }
 }
 
 #[cfg(test)]

@@ -219,15 +219,28 @@ pub fn contact_wrenches_spatial(
     torque_scale: f64,
     out: &mut Vec<Vector6<f64>>,
 ) -> Result<()> {
+    check_spatial_contact(point, normal, kind, mu, m, centre, torque_scale)?;
+    push_spatial_point(point, normal, kind, mu, m, centre, torque_scale, out);
+    Ok(())
+}
+
+/// The checks of one spatial contact (see [`contact_wrenches_spatial`]).
+fn check_spatial_contact(
+    point: &Vector3<f64>,
+    normal: &Vector3<f64>,
+    kind: ContactKind,
+    mu: f64,
+    m: usize,
+    centre: &Vector3<f64>,
+    torque_scale: f64,
+) -> Result<()> {
     check_frame(mu, torque_scale, centre.as_slice())?;
     check_cone_edge_count(m)?;
     kind.check()?;
     check_contact(
         &[point.x, point.y, point.z],
         &[normal.x, normal.y, normal.z],
-    )?;
-    push_spatial_point(point, normal, kind, mu, m, centre, torque_scale, out);
-    Ok(())
+    )
 }
 
 /// As [`contact_wrenches_spatial`], with the cone's first edge towards `tangent` (projected
@@ -250,13 +263,7 @@ pub fn contact_wrenches_spatial_along(
     torque_scale: f64,
     out: &mut Vec<Vector6<f64>>,
 ) -> Result<()> {
-    check_frame(mu, torque_scale, centre.as_slice())?;
-    check_cone_edge_count(m)?;
-    kind.check()?;
-    check_contact(
-        &[point.x, point.y, point.z],
-        &[normal.x, normal.y, normal.z],
-    )?;
+    check_spatial_contact(point, normal, kind, mu, m, centre, torque_scale)?;
     tangent
         .iter()
         .try_for_each(|&x| check_finite("tangent", x))?;

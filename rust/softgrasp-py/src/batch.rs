@@ -15,26 +15,10 @@ use softgrasp_core::sweep::chunk::{resolve_threads, thread_pool};
 use crate::convert::count;
 use crate::errors::to_py_err;
 use crate::grasp::{PyFingertip, PyObject3};
+use crate::sweep::between;
 
 /// Grasps per thread in one chunk (progress and Ctrl-C are served between chunks).
 const GRASPS_PER_THREAD: usize = 128;
-
-/// Reports progress, then checks Ctrl-C; any error carries `cells_done` (finished grasps).
-fn between(
-    py: Python<'_>,
-    progress: Option<&Bound<'_, PyAny>>,
-    done: usize,
-    total: usize,
-) -> PyResult<()> {
-    let tag = |e: PyErr| {
-        let _ = e.value(py).setattr("cells_done", done);
-        e
-    };
-    if let Some(cb) = progress {
-        cb.call1((done, total)).map_err(tag)?;
-    }
-    py.check_signals().map_err(tag)
-}
 
 /// Every pose of a `(B, F, 4, 4)` array, grasp by grasp; errors name the grasp and finger.
 fn all_poses(a: &PyReadonlyArray4<'_, f64>) -> PyResult<(Vec<TipPose>, usize)> {

@@ -100,7 +100,7 @@ fn contiguous<'a, T: Element, D: Dimension>(
 
 /// Reports `progress(done, total)` (if given), then checks for a pending Ctrl-C; in this order
 /// so that a caller counting progress knows exactly which cells are finished when interrupted.
-fn between(
+pub(crate) fn between(
     py: Python<'_>,
     progress: Option<&Bound<'_, PyAny>>,
     done: usize,

@@ -454,7 +454,7 @@ impl<'a> Sampler<'a> {
             tip,
             pose,
             dir: pose.approach(),
-            tol: 1e-9 * tip.scale(),
+            tol: 1e-9 * tip.size(),
             bins: object
                 .triangles_in(&(lo - pad), &(hi + pad))
                 .and_then(|c| RayBins::new(object, pose, f, &c)),
