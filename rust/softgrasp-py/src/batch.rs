@@ -20,18 +20,28 @@ use crate::sweep::between;
 /// Grasps per thread in one chunk (progress and Ctrl-C are served between chunks).
 const GRASPS_PER_THREAD: usize = 128;
 
-/// Every pose of a `(B, F, 4, 4)` array, grasp by grasp; errors name the grasp and finger.
-fn all_poses(a: &PyReadonlyArray4<'_, f64>) -> PyResult<(Vec<TipPose>, usize)> {
+/// The shape `(B, F)` of a `(B, F, 4, 4)` pose array.
+fn pose_shape(a: &PyReadonlyArray4<'_, f64>) -> PyResult<(usize, usize)> {
     let s = a.shape();
     if s[2] != 4 || s[3] != 4 {
         return Err(PyValueError::new_err(format!(
             "poses must have shape (B, F, 4, 4) (B grasps of F fingertip transforms), got {s:?}"
         )));
     }
+    Ok((s[0], s[1]))
+}
+
+/// The poses of grasps `range`, grasp by grasp; errors name the grasp and fingertip.
+/// Converted chunk by chunk, so a batch costs no memory beyond its chunk's poses.
+fn poses_of(
+    a: &PyReadonlyArray4<'_, f64>,
+    range: std::ops::Range<usize>,
+) -> PyResult<Vec<TipPose>> {
+    let fingers = a.shape()[1];
     let a = a.as_array();
-    let mut out = Vec::with_capacity(s[0] * s[1]);
-    for b in 0..s[0] {
-        for f in 0..s[1] {
+    let mut out = Vec::with_capacity(range.len() * fingers);
+    for b in range {
+        for f in 0..fingers {
             let mut m = [0.0; 16];
             for (k, x) in m.iter_mut().enumerate() {
                 *x = a[[b, f, k / 4, k % 4]];
@@ -41,7 +51,15 @@ fn all_poses(a: &PyReadonlyArray4<'_, f64>) -> PyResult<(Vec<TipPose>, usize)> {
             out.push(p);
         }
     }
-    Ok((out, s[1]))
+    Ok(out)
+}
+
+/// Checks every pose before any work (bad input fails the call, not a grasp).
+fn check_poses(a: &PyReadonlyArray4<'_, f64>, b: usize) -> PyResult<()> {
+    let step = 4096;
+    (0..b)
+        .step_by(step)
+        .try_for_each(|s| poses_of(a, s..(s + step).min(b)).map(drop))
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -94,8 +112,9 @@ pub fn evaluate_grasps_into(
 ) -> PyResult<()> {
     let sp = spec(model, mu, edges, depth, rings, sectors, with_epsilon)?;
     batch::check_batch_mu(mu).map_err(to_py_err)?;
-    let (ps, fingers) = all_poses(&poses)?;
-    let b = check_batch(ps.len(), fingers, &sp, tip.core()).map_err(to_py_err)?;
+    let (n, fingers) = pose_shape(&poses)?;
+    let b = check_batch(n * fingers, fingers, &sp, tip.core()).map_err(to_py_err)?;
+    check_poses(&poses, b)?;
     let (v, f, e) = (
         valid
             .as_slice_mut()
@@ -128,13 +147,14 @@ pub fn evaluate_grasps_into(
     while start < b {
         let end = (start + chunk).min(b);
         let out = &mut labels[..end - start];
+        let ps = poses_of(&poses, start..end)?;
         py.detach(|| {
             batch::evaluate(
                 obj.core(),
                 tip.core(),
                 &ps,
                 fingers,
-                start..end,
+                0..end - start,
                 &sp,
                 &pool,
                 out,
@@ -173,8 +193,9 @@ pub fn min_friction_into(
 ) -> PyResult<()> {
     let sp = spec(model, 0.0, edges, depth, rings, sectors, false)?;
     check_friction_search(mu_max, tol).map_err(to_py_err)?;
-    let (ps, fingers) = all_poses(&poses)?;
-    let b = check_batch(ps.len(), fingers, &sp, tip.core()).map_err(to_py_err)?;
+    let (n, fingers) = pose_shape(&poses)?;
+    let b = check_batch(n * fingers, fingers, &sp, tip.core()).map_err(to_py_err)?;
+    check_poses(&poses, b)?;
     let o = out
         .as_slice_mut()
         .map_err(|_| PyValueError::new_err("out must be contiguous"))?;
@@ -189,13 +210,14 @@ pub fn min_friction_into(
     while start < b {
         let end = (start + chunk).min(b);
         let piece = &mut o[start..end];
+        let ps = poses_of(&poses, start..end)?;
         py.detach(|| {
             batch::min_friction_batch(
                 obj.core(),
                 tip.core(),
                 &ps,
                 fingers,
-                start..end,
+                0..end - start,
                 &sp,
                 mu_max,
                 tol,
