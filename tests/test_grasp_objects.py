@@ -362,3 +362,31 @@ def test_the_readme_mesh_example_prints_the_kernels_numbers():
     ]
     for s in shown:
         assert s in readme, s
+
+
+def test_capsule_fingertips_touch_along_their_side():
+    # A capsule of zero length is a ball: the same patch.
+    obj = sg.Object.from_trimesh(load("bunny.obj"))
+    pose = aimed(obj.centre, [0.2, 0.3, 1.0], 3.0)
+    ball = sg.contact_patch(obj, sg.Fingertip.ball(0.1), pose, 0.03)
+    cap0 = sg.contact_patch(obj, sg.Fingertip.capsule(0.1, 0.0), pose, 0.03)
+    # (parry's iterative shape cast for capsules vs the closed-form ball sweep: ~1e-6)
+    np.testing.assert_allclose(cap0.points, ball.points, atol=1e-5)
+    assert cap0.area == pytest.approx(ball.area, rel=1e-4)
+    # A capsule across a cylinder's axis (its x axis along z) touches a longer strip than a
+    # ball does; every sample is inside it and the edge ring on its surface.
+    cyl = sg.Object.cylinder(3.0, 5.0)
+    across = approach([10.0, 0, 0], [-1.0, 0, 0])
+    assert abs(across[2, 0]) > 0.99 or abs(across[1, 0]) > 0.99
+    cap = sg.Fingertip.capsule(0.5, 1.0)
+    p = sg.contact_patch(cyl, cap, across, 0.2, max_points=129)
+    b = sg.contact_patch(cyl, sg.Fingertip.ball(0.5), across, 0.2, max_points=129)
+    assert p.area > 2 * b.area
+    x_axis, centre = p.pose[:3, 0], p.pose[:3, 3]
+
+    def dist(q):  # distance to the capsule's segment
+        t = np.clip((q - centre) @ x_axis, -1.0, 1.0)
+        return np.linalg.norm(q - centre - np.outer(t, x_axis), axis=1)
+
+    assert np.all(dist(p.points) <= 0.5 + 1e-8)
+    np.testing.assert_allclose(np.sort(dist(p.points))[-8:], 0.5, atol=1e-6)

@@ -12,8 +12,8 @@
 //! at azimuths `2πj/sectors` from the fingertip's x axis. Along each sector the patch's edge
 //! is found by root finding (to 1e-9 of the fingertip's size), so the last ring lies on the
 //! patch's edge: the patch's extremes are always samples, whatever the sample count. The
-//! layout is centred on the first-touch point (for box pads, on the centroid of the edge
-//! points where that is far from it: a flat pad on a flat face first touches anywhere). Ring `k`
+//! layout is centred on the first-touch point (for capsules and box pads, on the centroid of
+//! the edge points where that is far from it: a line or face contact first touches anywhere). Ring `k`
 //! of sector `j` is at radius `ρ_j·k/rings`, `ρ_j` the edge's radius. The patch must be
 //! star-shaped about its centre as seen along the approach (true on convex objects and on
 //! smooth surfaces at moderate depths); samples that miss the patch inside a sector are
@@ -190,10 +190,10 @@ pub fn object_patch(
         out
     };
     let mut edges = find_edges(centre_uv, centre);
-    // A flat pad pressed on a flat face first touches at an arbitrary point of it, often a
-    // corner: where that is far off the patch's middle, re-centre the layout on the centroid
-    // of the edge points. (Round fingertips keep the first touch as the centre sample, so the
-    // patch's cones contain the point contact's.)
+    // A flat pad on a flat face, or a capsule along a cylinder, first touches at an arbitrary
+    // point of a face or line contact, often its end: where that is far off the patch's
+    // middle, re-centre the layout on the centroid of the edge points. (Ball fingertips keep
+    // the first touch as the centre sample, so the patch's cones contain the point contact's.)
     if !edges.is_empty() {
         let k = edges.len() as f64;
         let mean_rho = edges.iter().map(|e| e.0).sum::<f64>() / k;
@@ -204,7 +204,7 @@ pub fn object_patch(
                 let phi = dphi * j as f64;
                 acc + Vector2::new(phi.cos(), phi.sin()) * (e.0 / k)
             });
-        if matches!(tip.tip_shape(), TipShape::Box { .. })
+        if !matches!(tip.tip_shape(), TipShape::Ball { .. })
             && shift.norm() > RECENTRE * mean_rho
             && let Some(s) = sampler.sample(centre_uv + shift)
         {
