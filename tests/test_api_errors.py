@@ -643,6 +643,13 @@ CASES = [
             ("batch pad", lambda: sg.graspnet_fingertip(height=-0.02), ValueError, "half_extents"),
         ]
     ],
+    (
+        "rays lengths",
+        lambda: sg.cast_rays(_SPH, np.zeros((2, 3)), np.zeros((3, 3))),
+        ValueError,
+        "same length",
+    ),
+    ("antipodal n<1", lambda: sg.sample_antipodal(_SPH, -1), ValueError, "n must be"),
     # soft contact (tests/test_soft_contact.py has the full set)
     (
         "torsion planar",
@@ -718,6 +725,8 @@ def test_every_public_callable_is_covered():
         "graspnet_labels": "batch labels",
         "poses_from_graspnet": "batch graspnet",
         "graspnet_fingertip": "batch pad",
+        "cast_rays": "rays",
+        "sample_antipodal": "antipodal",
         "max_torsion": "torsion",
         "limit_surface": "limit surface",
         "mujoco_friction": "mujoco",
