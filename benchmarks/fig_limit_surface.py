@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import softgrasp_rs as sg
-from softgrasp_rs import patch_law
+from softgrasp_rs import patch_law, thesis
 from softgrasp_rs import soft_contact as sc
 from softgrasp_rs.reference import limit_surface as ref
 
@@ -45,7 +45,7 @@ def section(patch, mu, n, k=181):
 
 def main() -> None:
     fits = patch_law.thesis_fits()
-    mus = sc.thesis_friction()
+    mus = {tip.name: tip.mu for tip in thesis.FINGERTIPS}
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
     for ax, tip in zip(axes[:2], ("30A", "15A"), strict=True):
         fit = fits[tip]["power"]

@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 import softgrasp_rs as sg
-from softgrasp_rs import patch_law
+from softgrasp_rs import patch_law, thesis
 from softgrasp_rs import soft_contact as sc
 
 mujoco = pytest.importorskip("mujoco")
@@ -65,7 +65,7 @@ def slip_ratio(pair: str, tau_max: float, normal_force: float, **option: str) ->
 def thesis_contact():
     """The 30A fingertip at N = 0.3 N (the scale tests' range): δ from the fitted patch law."""
     fit = patch_law.thesis_fits()["30A"]["power"]
-    mu = sc.thesis_friction()["30A"]
+    mu = thesis.fingertip("30A").mu
     n = 0.3
     s_cm = fit.k * n**fit.p
     depth = float(sc.depth_from_arc_length(s_cm / 100.0, R, r))

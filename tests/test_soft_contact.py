@@ -15,7 +15,7 @@ from scipy.optimize import linprog
 from scipy.spatial.transform import Rotation
 
 import softgrasp_rs as sg
-from softgrasp_rs import patch_law
+from softgrasp_rs import patch_law, thesis
 from softgrasp_rs import soft_contact as sc
 from softgrasp_rs.patch import SpatialPatch
 from softgrasp_rs.reference import limit_surface as ref
@@ -199,7 +199,7 @@ def test_mujoco_friction_and_attributes():
 @pytest.mark.parametrize("tip", ["30A", "15A"])
 def test_torsion_grows_as_n_to_one_plus_p(tip):
     fit = patch_law.thesis_fits()[tip]["power"]
-    mu = sc.thesis_friction()[tip]
+    mu = thesis.fingertip(tip).mu
     law = sc.torsion_law(fit, mu, np.geomspace(0.15, 0.4, 6))
     # γ grows like the patch: q within a few per cent of the law's p.
     assert law.q == pytest.approx(fit.p, rel=0.05)

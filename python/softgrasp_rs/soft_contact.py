@@ -47,7 +47,6 @@ __all__ = [
     "max_torsion",
     "mujoco_attributes",
     "mujoco_friction",
-    "thesis_friction",
     "torsion",
     "torsion_law",
 ]
@@ -402,14 +401,3 @@ def torsion_law(
     g = np.array(gammas)
     q, log_g1 = np.polyfit(np.log(forces), np.log(g), 1)
     return TorsionLaw(forces, arcs, depths, g * forces, g, float(math.exp(log_g1)), float(q))
-
-
-def thesis_friction() -> dict[str, float]:
-    """μ of the thesis's fingertips (``"PLA"``, ``"30A"``, ``"15A"``): the mean of eq. 23 over
-    the incline trials of table 10."""
-    from softgrasp_rs import thesis_data
-    from softgrasp_rs.reference.experiment import mu_from_incline
-
-    t = thesis_data.load().tables["incline"]
-    mu = mu_from_incline(np.radians(t["angle_deg"]))
-    return {tip: float(np.mean(mu[t["fingertip"] == tip])) for tip in ("PLA", "30A", "15A")}
