@@ -298,3 +298,15 @@ def test_hertz_law_from_youngs_modulus():
         sc.hertz_patch_law(-1.0)
     with pytest.raises(ValueError, match="poisson"):
         sc.hertz_patch_law(1.0, poisson=0.7)
+
+
+def test_readme_soft_contact_example():
+    """The values printed in the README's soft-contact section are the kernel's."""
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    p = sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, profile="hertz")
+    tau = f"{round(sg.max_torsion(p, 0.8, normal_force=2.0), 4)}"
+    err = f"{round(sg.limit_surface(p, 0.8, 2.0).fit_error, 3)}"
+    assert f"# N·cm\n{tau}\n" in text
+    assert f"round(ls.fit_error, 3)\n{err}\n" in text

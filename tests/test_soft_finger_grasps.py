@@ -9,9 +9,10 @@ import pytest
 
 import softgrasp_rs as sg
 from softgrasp_rs import soft_contact as sc
+from softgrasp_rs import thesis
 from softgrasp_rs.soft_finger import compare_grasp_models, soft_finger_wrenches
 
-MU = 0.83  # the 30A fingertip (table 10)
+MU = thesis.fingertip("30A").mu
 
 
 def test_gamma_comes_from_the_patch():

@@ -20,9 +20,9 @@
 //! `(8/15) μNa`.
 //!
 //! The minimisation is convex in two variables: Newton's method on the smoothed
-//! `Σ w_i √(|P_i(t_i − λ)|² + ε²)` with ε shrunk from `10⁻² ℓ` to `10⁻¹³ ℓ` (ℓ the patch's
+//! `Σ w_i √(|P_i(t_i − λ)|² + ε²)` with ε shrunk from `10⁻² ℓ` to `10⁻¹² ℓ` (ℓ the patch's
 //! size), with a backtracking line search; the returned value is the unsmoothed sum at the
-//! final `λ` (an upper bound within `10⁻¹³ μNℓ` of the minimum).
+//! final `λ` (an upper bound within `10⁻¹² μNℓ` of the minimum).
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 
