@@ -236,4 +236,5 @@ def test_cli_modules_live_in_one_package():
         "sweep": "softgrasp_rs.cli.sweep",
         "plot": "softgrasp_rs.cli.plot",
         "forces": "softgrasp_rs.cli.forces",
+        "grasp": "softgrasp_rs.cli.grasp",
     }
