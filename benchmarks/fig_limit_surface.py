@@ -70,7 +70,7 @@ def main() -> None:
     forces = np.geomspace(0.1, 1.0, 12)
     for tip, colour in (("30A", "C0"), ("15A", "C3")):
         for kind, style in (("power", "-"), ("hertz", ":")):
-            law = sc.torsion_law(fits[tip][kind], mus[tip], forces)
+            law = sc.torsion_law(fits[tip][kind], mus[tip], forces, 3.0, 1.0)
             ax.loglog(
                 forces,
                 law.gamma,

@@ -200,7 +200,7 @@ def test_mujoco_friction_and_attributes():
 def test_torsion_grows_as_n_to_one_plus_p(tip):
     fit = patch_law.thesis_fits()[tip]["power"]
     mu = thesis.fingertip(tip).mu
-    law = sc.torsion_law(fit, mu, np.geomspace(0.15, 0.4, 6))
+    law = sc.torsion_law(fit, mu, np.geomspace(0.15, 0.4, 6), thesis.RADIUS, thesis.FINGER_RADIUS)
     # γ grows like the patch: q within a few per cent of the law's p.
     assert law.q == pytest.approx(fit.p, rel=0.05)
     assert np.all(np.diff(law.gamma) > 0) and np.all(np.diff(law.tau_max) > 0)
@@ -288,16 +288,16 @@ def test_hertz_law_from_youngs_modulus():
     n = 0.5
     a = (3 * n * re / (4 * e / (1 - nu**2))) ** (1 / 3)
     assert law.k * n**law.p == pytest.approx(2 * a, rel=1e-12)
-    tl = sc.torsion_law(law, 1.0, [0.2, 0.5, 1.0, 2.0], object_shape="sphere")
+    tl = sc.torsion_law(law, 1.0, [0.2, 0.5, 1.0, 2.0], big_r, r, object_shape="sphere")
     assert tl.q == pytest.approx(1 / 3, abs=0.01)
     # Hertz's own torsion on the contact disc: (3π/16) μ N a.
     assert tl.tau_max[1] == pytest.approx(3 * math.pi / 16 * n * a, rel=0.02)
     cyl = sc.hertz_patch_law(e, big_r, r, nu, "cylinder")
     assert cyl.k < law.k  # flat along its axis: the ellipse spreads along z, narrower across
     with pytest.raises(ValueError, match="young_modulus"):
-        sc.hertz_patch_law(-1.0)
+        sc.hertz_patch_law(-1.0, big_r, r)
     with pytest.raises(ValueError, match="poisson"):
-        sc.hertz_patch_law(1.0, poisson=0.7)
+        sc.hertz_patch_law(1.0, big_r, r, poisson=0.7)
 
 
 def test_readme_soft_contact_example():

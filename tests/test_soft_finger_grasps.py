@@ -13,6 +13,7 @@ from softgrasp_rs import thesis
 from softgrasp_rs.soft_finger import compare_grasp_models, soft_finger_wrenches
 
 MU = thesis.fingertip("30A").mu
+THESIS = (thesis.RADIUS, thesis.FINGER_RADIUS)
 
 
 def test_gamma_comes_from_the_patch():
@@ -43,10 +44,10 @@ def test_the_models_agree_at_small_angles_and_part_near_nguyens_limit():
     has the larger ε."""
     limit = math.atan(MU)
     for deg in (0, 15, 30):
-        c = compare_grasp_models(math.radians(deg), MU, 0.05)
+        c = compare_grasp_models(math.radians(deg), MU, 0.05, *THESIS)
         assert c.set_of_cones_closure and c.soft_finger_closure
         assert c.set_of_cones_epsilon > c.soft_finger_epsilon > 0
-    past = compare_grasp_models(limit + math.radians(1.0), MU, 0.05)
+    past = compare_grasp_models(limit + math.radians(1.0), MU, 0.05, *THESIS)
     assert past.set_of_cones_closure and not past.soft_finger_closure
-    beyond = compare_grasp_models(limit + math.radians(10.0), MU, 0.05)
+    beyond = compare_grasp_models(limit + math.radians(10.0), MU, 0.05, *THESIS)
     assert not beyond.set_of_cones_closure and not beyond.soft_finger_closure

@@ -285,7 +285,7 @@ def mujoco_attributes(
 
 
 def depth_from_arc_length(
-    arc_length: ArrayLike, radius: float = 3.0, finger_radius: float = 1.0
+    arc_length: ArrayLike, radius: float, finger_radius: float
 ) -> NDArray[np.float64]:
     """The indentation δ of a ball fingertip (radius r) into a cylinder or sphere (radius R)
     whose section arc is ``s``: ``β = s/(2R)`` and ``d = R cos β + √(r² − R² sin² β)``,
@@ -301,8 +301,8 @@ def depth_from_arc_length(
 
 def hertz_patch_law(
     young_modulus: float,
-    object_radius: float = 3.0,
-    finger_radius: float = 1.0,
+    object_radius: float,
+    finger_radius: float,
     poisson: float = 0.5,
     object_shape: str = "cylinder",
 ) -> PatchLawFit:
@@ -364,8 +364,8 @@ def torsion_law(
     fit: PatchLawFit,
     mu: float,
     normal_force: ArrayLike,
-    radius: float = 3.0,
-    finger_radius: float = 1.0,
+    radius: float,
+    finger_radius: float,
     object_shape: str = "cylinder",
     profile: str = "hertz",
     **patch_kwargs: int,
