@@ -47,7 +47,6 @@ __all__ = [
     "max_torsion",
     "mujoco_attributes",
     "mujoco_friction",
-    "thesis_friction",
     "torsion",
     "torsion_law",
 ]
@@ -286,7 +285,7 @@ def mujoco_attributes(
 
 
 def depth_from_arc_length(
-    arc_length: ArrayLike, radius: float = 3.0, finger_radius: float = 1.0
+    arc_length: ArrayLike, radius: float, finger_radius: float
 ) -> NDArray[np.float64]:
     """The indentation δ of a ball fingertip (radius r) into a cylinder or sphere (radius R)
     whose section arc is ``s``: ``β = s/(2R)`` and ``d = R cos β + √(r² − R² sin² β)``,
@@ -302,8 +301,8 @@ def depth_from_arc_length(
 
 def hertz_patch_law(
     young_modulus: float,
-    object_radius: float = 3.0,
-    finger_radius: float = 1.0,
+    object_radius: float,
+    finger_radius: float,
     poisson: float = 0.5,
     object_shape: str = "cylinder",
 ) -> PatchLawFit:
@@ -365,8 +364,8 @@ def torsion_law(
     fit: PatchLawFit,
     mu: float,
     normal_force: ArrayLike,
-    radius: float = 3.0,
-    finger_radius: float = 1.0,
+    radius: float,
+    finger_radius: float,
     object_shape: str = "cylinder",
     profile: str = "hertz",
     **patch_kwargs: int,
@@ -402,14 +401,3 @@ def torsion_law(
     g = np.array(gammas)
     q, log_g1 = np.polyfit(np.log(forces), np.log(g), 1)
     return TorsionLaw(forces, arcs, depths, g * forces, g, float(math.exp(log_g1)), float(q))
-
-
-def thesis_friction() -> dict[str, float]:
-    """μ of the thesis's fingertips (``"PLA"``, ``"30A"``, ``"15A"``): the mean of eq. 23 over
-    the incline trials of table 10."""
-    from softgrasp_rs import thesis_data
-    from softgrasp_rs.reference.experiment import mu_from_incline
-
-    t = thesis_data.load().tables["incline"]
-    mu = mu_from_incline(np.radians(t["angle_deg"]))
-    return {tip: float(np.mean(mu[t["fingertip"] == tip])) for tip in ("PLA", "30A", "15A")}
