@@ -114,31 +114,13 @@ pub fn grasp_patches(g: &Grasp<'_>) -> Result<Vec<ObjectPatch>> {
         .collect()
 }
 
-/// The torsion coefficient γ of a patch at friction `mu` (a length): `γ = μ Σ w_i ρ_i`, with
-/// `ρ_i` the distance of sample `i` from the patch's normal axis through its pressure centre
-/// `Σ w_i p_i` (along the first-touch normal). It is the largest torque per unit normal force
-/// that friction forces circling the axis resist (Table 1's soft finger, `τ_max = γN`); on a
-/// flat circular patch of radius `a` it is `(2/3)μa` under uniform pressure and `(3π/16)μa`
-/// under Hertz's.
+/// The torsion coefficient γ of a patch at friction `mu` (a length): the largest torque about
+/// the patch's normal per unit normal force that its set of cones resists with no net
+/// tangential force (Table 1's soft finger, `τ_max = γN`; exact, see
+/// [`crate::contact_model::max_torsion`]). On a flat circular patch of radius `a` it is
+/// `(2/3)μa` under uniform pressure and `(3π/16)μa` under Hertz's.
 pub fn torsion_coefficient(patch: &ObjectPatch, mu: f64) -> Result<f64> {
-    check_non_negative("mu", mu)?;
-    let p = &patch.patch;
-    let n = patch.touch.normal;
-    let c = p
-        .points
-        .iter()
-        .zip(&p.weights)
-        .fold(Vector3::zeros(), |s, (q, &w)| s + q * w);
-    let arm: f64 = p
-        .points
-        .iter()
-        .zip(&p.weights)
-        .map(|(q, &w)| {
-            let d = q - c;
-            w * (d - n * d.dot(&n)).norm()
-        })
-        .sum();
-    Ok(mu * arm)
+    Ok(crate::contact_model::max_torsion(&patch.patch, mu, 1.0)?.gamma)
 }
 
 /// The contacts of a grasp under `model` (see the module docs).
