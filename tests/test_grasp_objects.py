@@ -180,8 +180,8 @@ def test_patch_edges_lie_on_the_fingertip_and_weights_sum_to_one():
         np.testing.assert_allclose(np.linalg.norm(p.normals, axis=1), 1.0)
         # the pressed fingertip went `depth` past the first touch along its approach
         assert np.dot(p.contact_normal, pose[:3, 2]) > 0
-        if profile == "hertz":
-            assert np.all(p.weights[-8:] == 0)
+        if profile == "hertz":  # consistent loads: the edge ring carries less than the next
+            assert 0 < p.weights[-8:].sum() < p.weights[-16:-8].sum()
 
 
 def test_box_pad_on_a_box_gives_the_overlap_rectangle():

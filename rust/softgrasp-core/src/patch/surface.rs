@@ -21,15 +21,16 @@
 //!
 //! Normals are the object's surface normals at the samples, pointing into the object (on a
 //! mesh: its smooth corner normals interpolated in the triangle hit, sharp edges kept; see
-//! [`crate::object::mesh`]). Each sample stands for its polar cell, whose area on the
-//! surface is its area in the x–y plane divided by `|n·a|` (`a` the approach). Weights are `p_i·A_i` normalised to
-//! sum 1 ([`super::pressure`]): Hertz in the radial coordinate `k/rings` (zero on the edge),
-//! Winkler the sample's depth inside the undeformed fingertip. The patch's area is the sum of
-//! the cell areas.
+//! [`crate::object::mesh`]). Weights are consistent loads: along a sector of edge radius
+//! `ρ`, sample `k` stands for the hat function `L_k` of the radial coordinate `t = r/ρ`, so
+//! its area in the x–y plane is `ρ²Δφ ∫ L_k t dt` (on the surface: divided by `|n·a|`, `a` the
+//! approach) and its load `∫ p L_k dA` with `p` the pressure: Hertz `√(1 − t²)` (zero on the
+//! edge), Winkler the depth inside the undeformed fingertip (at the sample), uniform 1;
+//! normalised to sum 1 ([`super::pressure`]). The patch's area is the sum of the sample areas.
 
 use nalgebra::{Vector2, Vector3};
 
-use super::pressure::normalise;
+use super::pressure::{normalise, simpson};
 use super::spatial::SpatialPatch;
 use crate::error::{Error, Result, check_finite, fmt_num};
 use crate::fingertip::{Fingertip, TipShape};
@@ -217,48 +218,29 @@ pub fn object_patch(
     let mut points = Vec::with_capacity(layout.len());
     let mut normals = Vec::with_capacity(layout.len());
     let mut areas = Vec::with_capacity(layout.len());
-    let mut rho2 = Vec::with_capacity(layout.len());
+    let mut hertz = Vec::with_capacity(layout.len());
     let mut depths = Vec::with_capacity(layout.len());
-    // The centre's cell: the disc of radius half a ring spacing (the full patch if no rings).
-    let centre_uv_area = if rings == 0 {
-        0.0
-    } else {
-        edges
-            .iter()
-            .map(|&(rho, _)| 0.5 * (0.5 * rho / rings as f64).powi(2) * dphi)
-            .sum()
-    };
-    let push = |s: Sample,
-                uv_area: f64,
-                r2: f64,
-                pts: &mut Vec<_>,
-                ns: &mut Vec<_>,
-                ars: &mut Vec<_>,
-                rs: &mut Vec<_>,
-                ds: &mut Vec<_>| {
-        pts.push(s.point);
-        ns.push(s.normal);
-        ars.push(uv_area / s.cos.max(MIN_COS));
-        rs.push(r2);
-        ds.push(s.depth);
+    // Consistent loads: along a sector of edge radius ρ, sample k stands for the hat function
+    // L_k of the radial coordinate t = r/ρ (1 at t_k = k/rings, 0 at its neighbours), so its
+    // area is ρ²Δφ ∫ L_k t dt and its Hertz load ρ²Δφ ∫ L_k t √(1 − t²) dt; the loads integrate
+    // any pressure linear in t exactly (and a patch's torsion lever along each sector).
+    let moments: Vec<(f64, f64)> = (0..=rings).map(|k| hat_moments(k, rings)).collect();
+    let mut push = |s: Sample, rho2_dphi: f64, k: usize| {
+        let cos = s.cos.max(MIN_COS);
+        points.push(s.point);
+        normals.push(s.normal);
+        areas.push(rho2_dphi * moments[k].0 / cos);
+        hertz.push(rho2_dphi * moments[k].1 / cos);
+        depths.push(s.depth);
     };
     push(
         centre,
-        centre_uv_area,
-        0.0,
-        &mut points,
-        &mut normals,
-        &mut areas,
-        &mut rho2,
-        &mut depths,
+        edges.iter().map(|e| e.0 * e.0).sum::<f64>() * dphi,
+        0,
     );
     for k in 1..=rings {
         let t = k as f64 / rings as f64;
         for (j, &(rho, edge)) in edges.iter().enumerate() {
-            let h = rho / rings as f64;
-            let r0 = (k as f64 - 0.5) * h;
-            let r1 = ((k as f64 + 0.5) * h).min(rho);
-            let uv_area = 0.5 * (r1 * r1 - r0 * r0) * dphi;
             let s = if k == rings {
                 Some(edge)
             } else {
@@ -266,27 +248,17 @@ pub fn object_patch(
                 sampler.sample(centre_uv + Vector2::new(phi.cos(), phi.sin()) * (rho * t))
             };
             if let Some(s) = s {
-                push(
-                    s,
-                    uv_area,
-                    t * t,
-                    &mut points,
-                    &mut normals,
-                    &mut areas,
-                    &mut rho2,
-                    &mut depths,
-                );
+                push(s, rho * rho * dphi, k);
             }
         }
     }
     let area: f64 = areas.iter().sum();
     let profile = tip.profile();
-    let mut weights: Vec<f64> = areas
-        .iter()
-        .zip(&rho2)
-        .zip(&depths)
-        .map(|((&a, &r2), &d)| a * profile.density(r2, || d))
-        .collect();
+    let mut weights: Vec<f64> = match profile {
+        PressureProfile::Uniform => areas.clone(),
+        PressureProfile::Hertz => hertz,
+        PressureProfile::Winkler => areas.iter().zip(&depths).map(|(a, d)| a * d).collect(),
+    };
     let fallback = |i: usize| areas[i];
     if profile == PressureProfile::Uniform || area > 0.0 {
         normalise(&mut weights, profile, "max_points", false, fallback)?;
@@ -311,6 +283,38 @@ pub fn object_patch(
         touch,
         pressed,
     })
+}
+
+/// `(∫ L_k t dt, ∫ L_k t √(1 − t²) dt)` over `[0, 1]` for the hat function `L_k` of node
+/// `t_k = k/rings` (composite Simpson; the element ending at `t = 1`, where √(1 − t²) has an
+/// infinite slope, in the variable `u = √(1 − t)`). `rings = 0`: zero (the centre alone).
+fn hat_moments(k: usize, rings: usize) -> (f64, f64) {
+    if rings == 0 {
+        return (0.0, 0.0);
+    }
+    let n = rings as f64;
+    let tk = k as f64 / n;
+    let hat = |t: f64| (1.0 - (t - tk).abs() * n).max(0.0);
+    let mut area = 0.0;
+    let mut load = 0.0;
+    for (a, b) in [(tk - 1.0 / n, tk), (tk, tk + 1.0 / n)] {
+        if a < -1e-12 || b > 1.0 + 1e-12 {
+            continue;
+        }
+        let (a, b) = (a.max(0.0), b.min(1.0));
+        area += simpson(|t| hat(t) * t, a, b, 8);
+        if b < 1.0 - 1e-12 {
+            load += simpson(|t| hat(t) * t * (1.0 - t * t).max(0.0).sqrt(), a, b, 16);
+        } else {
+            // t = 1 − u², dt = 2u du: smooth in u.
+            let g = |u: f64| {
+                let t = 1.0 - u * u;
+                hat(t) * t * (u * u * (2.0 - u * u)).max(0.0).sqrt() * 2.0 * u
+            };
+            load += simpson(g, 0.0, (1.0 - a).sqrt(), 32);
+        }
+    }
+    (area, load)
 }
 
 /// Checks `0 < depth < thickness`.
@@ -622,6 +626,40 @@ mod tests {
         let l = PatchLayout::new(2, 4).unwrap();
         for d in [0.0, -1.0, 2.0, f64::NAN] {
             assert!(object_patch(&obj, &tip, &down(10.0), d, l).is_err(), "{d}");
+        }
+    }
+
+    #[test]
+    fn hat_moments_integrate_the_area_and_hertz_load() {
+        for rings in [1, 2, 3, 7, 16] {
+            let (a, h): (f64, f64) = (0..=rings)
+                .map(|k| hat_moments(k, rings))
+                .fold((0.0, 0.0), |s, m| (s.0 + m.0, s.1 + m.1));
+            assert!((a - 0.5).abs() < 1e-12, "{rings} {a}");
+            assert!((h - 1.0 / 3.0).abs() < 1e-6, "{rings} {h}");
+        }
+    }
+
+    #[test]
+    fn torsion_of_flat_ball_patches_is_the_textbook_value() {
+        // A ball pressed into a huge sphere: a flat disc of radius a = √(2rδ − δ²).
+        let obj = Object::sphere(1e4).unwrap();
+        let (r, delta) = (1.0, 0.1);
+        let a = (2.0f64 * r * delta - delta * delta).sqrt();
+        for (profile, want) in [
+            (PressureProfile::Uniform, 2.0 / 3.0),
+            (PressureProfile::Hertz, 3.0 * PI / 16.0),
+        ] {
+            let tip = Fingertip::ball(r, profile).unwrap();
+            let pose = down(1e4 + 5.0);
+            let p =
+                object_patch(&obj, &tip, &pose, delta, PatchLayout::new(4, 8).unwrap()).unwrap();
+            let t = crate::contact_model::max_torsion(&p.patch, 1.0, 1.0).unwrap();
+            let got = t.gamma / a;
+            assert!(
+                (got / want - 1.0).abs() < 1e-2,
+                "{profile:?}: {got} vs {want}"
+            );
         }
     }
 
