@@ -126,14 +126,25 @@ fn query_generic<const D: usize>(ws: &mut Workspace<D>, flat: &[f64], q: Closure
     }
 }
 
-/// Evaluates `q` on one row-major wrench array (`dim` = 3 or 6), after [`check_wrench_array`].
+/// Evaluates `q` on one row-major wrench array (`dim` = 3 or 6), with the checks of
+/// [`check_wrench_array`] (same errors).
+///
+/// The shape is checked first; finiteness only when the answer is 0 (a non-finite entry always
+/// gives 0, never force closure), so a valid set is read once, as in [`closure_query_batch`].
 pub fn closure_query(flat: &[f64], dim: usize, q: ClosureQuery) -> Result<f64> {
-    check_wrench_array(flat, dim)?;
-    Ok(if dim == 3 {
+    check_wrench_array(&flat[..flat.len().min(dim)], dim)?;
+    if !flat.len().is_multiple_of(dim) {
+        return check_wrench_array(flat, dim).map(|()| 0.0);
+    }
+    let out = if dim == 3 {
         with3(|ws| query_generic(ws, flat, q))
     } else {
         with6(|ws| query_generic(ws, flat, q))
-    })
+    };
+    if !(out > 0.0 && out.is_finite()) {
+        check_wrench_array(flat, dim)?;
+    }
+    Ok(out)
 }
 
 /// Evaluates `q` on a batch of `flat.len() / (rows·dim)` wrench sets of `rows` rows each,
@@ -208,4 +219,35 @@ pub fn closure_query_batch(
         ));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn single_set_errors_are_those_of_the_full_check() {
+        // A force-closure set with one bad entry: refused, naming the row, for every query.
+        let mut w = vec![
+            1.0, 0.5, -0.5, 1.0, -0.5, 0.5, -1.0, 0.5, 0.5, -1.0, -0.5, -0.5,
+        ];
+        assert_eq!(
+            closure_query(&w, 3, ClosureQuery::ForceClosure).unwrap(),
+            1.0
+        );
+        for bad in [f64::NAN, f64::INFINITY] {
+            w[7] = bad;
+            for q in [
+                ClosureQuery::ForceClosure,
+                ClosureQuery::Epsilon,
+                ClosureQuery::Margin,
+            ] {
+                let e = closure_query(&w, 3, q).unwrap_err().to_string();
+                assert_eq!(e, format!("wrenches must be finite, got {bad} in row 2"));
+            }
+        }
+        assert!(closure_query(&w[..11], 3, ClosureQuery::Epsilon).is_err());
+        assert!(closure_query(&[], 3, ClosureQuery::Epsilon).is_err());
+        assert!(closure_query(&w[..12], 4, ClosureQuery::Epsilon).is_err());
+    }
 }
