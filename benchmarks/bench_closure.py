@@ -249,11 +249,17 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def per_call_rows(cases: np.ndarray, reps: int) -> None:
     """Per-call cost of one Python call on a (128, 3) set (P2, N = 32) against the batch API's
-    per-set time measured in the same run (issue 9: within 0.5 µs)."""
+    per-set time measured in the same run (issue 9: within 0.5 µs).
+
+    Both are the *fastest* of ``max(reps, 41)`` interleaved repetitions of 20 passes over the
+    64 sets: on a shared machine the minimum is the cost of the call, the median mostly the
+    neighbours' load.
+    """
     sets = [planar_set(t, m, 32) for t, m in cases]
     batch = np.stack(sets)
     assert batch.shape[1:] == (128, 3)
-    print(f"\nper-call overhead on a (128, 3) set (P2 N=32), median of {reps} repetitions")
+    reps = max(reps, 41)
+    print(f"\nper-call overhead on a (128, 3) set (P2 N=32), fastest of {reps} repetitions")
     head = f"{'call':<26}{'per call':>10}{'batch/set':>11}{'overhead':>10}{'ratio':>8}"
     print(head)
     print("-" * len(head))
@@ -261,18 +267,18 @@ def per_call_rows(cases: np.ndarray, reps: int) -> None:
         ("force_closure", sg.force_closure, sg.force_closure_batch),
         ("epsilon_quality", sg.epsilon_quality, sg.epsilon_quality_batch),
     ):
-        timers = {"one": per_set(one, sets, 200)}
+        timers = {"one": per_set(one, sets, 20)}
 
-        def run(f: Callable[[np.ndarray], object] = many, k: int = 200) -> None:
+        def run(f: Callable[[np.ndarray], object] = many, k: int = 20) -> None:
             for _ in range(k):
                 f(batch)
 
-        timers["many"] = (run, 200 * len(batch))
+        timers["many"] = (run, 20 * len(batch))
         samples: dict[str, list[float]] = {k: [] for k in timers}
         for _ in range(reps):
             for key, (fn, n_calls) in timers.items():
                 samples[key].append(median_time(fn, n_calls, 1))
-        t_one, t_many = (float(np.median(samples[k])) for k in ("one", "many"))
+        t_one, t_many = (min(samples[k]) for k in ("one", "many"))
         us = 1e6
         print(
             f"{name + ' (128x3)':<26}{t_one * us:>10.3f}{t_many * us:>11.3f}"
