@@ -15,6 +15,7 @@ GRASP_MODELS: tuple[str, ...]
 CLOSED_FORM_MODELS: tuple[str, ...]
 FORCE_MODELS: tuple[str, ...]
 SWEEP_MODELS: tuple[str, ...]
+FORCE_DEFAULT_N_POINTS: int
 SWEEP_DEFAULT_N_POINTS: int
 SWEEP_MIN_N_POINTS: int
 SWEEP_MAX_N_POINTS: int

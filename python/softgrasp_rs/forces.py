@@ -55,6 +55,9 @@ __all__ = [
 
 #: every model name accepted by the functions of this module ("center" is an alias of "centre")
 FORCE_MODELS: tuple[str, ...] = _core.FORCE_MODELS
+#: patch points per finger of the set-of-cones models by default (the kernel's): enough to
+#: resolve the pressure along the arc; force closure needs only the ends (sweeps default to 8)
+DEFAULT_N_POINTS: int = _core.FORCE_DEFAULT_N_POINTS
 DOWN = -0.5 * math.pi
 
 
@@ -117,7 +120,7 @@ def min_normal_force(
     model: str = "resultant",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
 ) -> float | NDArray[np.float64]:
     """Least squeeze force per finger (newtons) that holds the object (eq. 28–30).
 
@@ -161,7 +164,7 @@ def slip_angle(
     model: str = "resultant",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
     on_fail: str = "raise",
 ) -> float | NDArray[np.float64]:
     """Largest contact angle θ (radians) before slip at a squeeze of ``normal_force`` per finger.
@@ -251,7 +254,7 @@ def contact_forces(
     model: str = "set_of_cones_free",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
 ) -> ContactForces | None:
     """The contact forces of the least-squeeze equilibrium (always by the linear program),
     or ``None`` if no squeeze force holds the object. Arguments as in
@@ -285,7 +288,7 @@ def squeeze_force_map(
     model: str = "resultant",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
 ) -> NDArray[np.float64]:
     """Least squeeze force per unit weight, N/W, on the grid θ × μ × s (shape
     ``(len θ, len μ, len s)``); ``inf`` where nothing holds.
@@ -310,7 +313,7 @@ def slip_angle_map(
     model: str = "resultant",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
 ) -> NDArray[np.float64]:
     """Slip angle (radians) on the grid μ × s × W/N (shape ``(len μ, len s, len W/N)``).
 

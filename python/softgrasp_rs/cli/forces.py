@@ -48,7 +48,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="direction of the weight, degrees from +x (default -90: straight down)",
     )
     parser.add_argument(
-        "--n-points", type=int, default=33, help="patch points per finger (set of cones)"
+        "--n-points",
+        type=int,
+        default=forces.DEFAULT_N_POINTS,
+        help=f"patch points per finger (set of cones; default {forces.DEFAULT_N_POINTS})",
     )
     parser.add_argument(
         "--model",

@@ -80,6 +80,10 @@ mod _core {
             names(&softgrasp_core::equilibrium::ForceModel::NAMES)?,
         )?;
         m.add("SWEEP_MODELS", names(&sweep::SWEEP_MODELS)?)?;
+        m.add(
+            "FORCE_DEFAULT_N_POINTS",
+            softgrasp_core::equilibrium::cylinder::DEFAULT_N_POINTS,
+        )?;
         m.add("SWEEP_DEFAULT_N_POINTS", sweep::DEFAULT_N_POINTS)?;
         m.add("SWEEP_MIN_N_POINTS", sweep::MIN_N_POINTS)?;
         m.add("SWEEP_MAX_N_POINTS", sweep::MAX_N_POINTS)?;

@@ -15,6 +15,11 @@ use super::planar::{ContactForces, FingerContact, Load, least_squeeze};
 use crate::error::{Error, Result, check_finite, check_non_negative, check_positive};
 use crate::patch::{PressureProfile, arc_half_angle, disk_patch_from_arc};
 
+/// Patch points per finger of the set-of-cones force models by default: enough to resolve
+/// the pressure along the arc (force closure needs only the arc ends, see
+/// [`crate::sweep::DEFAULT_N_POINTS`]).
+pub const DEFAULT_N_POINTS: usize = 33;
+
 /// The symmetric two-finger grasp of a cylinder, without its contact angle.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CylinderGrasp {
@@ -41,7 +46,7 @@ impl CylinderGrasp {
             mu,
             arc_length,
             radius,
-            n_points: 33,
+            n_points: DEFAULT_N_POINTS,
         }
     }
 
