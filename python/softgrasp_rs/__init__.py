@@ -16,6 +16,16 @@ from __future__ import annotations
 from softgrasp_rs import reference
 from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
+from softgrasp_rs.batch import (
+    GraspLabels,
+    cast_rays,
+    evaluate_grasps,
+    graspnet_fingertip,
+    graspnet_labels,
+    min_friction,
+    poses_from_graspnet,
+    sample_antipodal,
+)
 from softgrasp_rs.closure import (
     FC_TOL,
     closure_margin,
@@ -27,6 +37,15 @@ from softgrasp_rs.closure import (
     nguyen_two_contacts,
 )
 from softgrasp_rs.forces import contact_forces, min_normal_force, slip_angle
+from softgrasp_rs.grasp import (
+    GRASP_CONTACT_MODELS,
+    ObjectPatch,
+    SqueezeForces,
+    contact_patch,
+    grasp_wrenches,
+    squeeze_forces,
+)
+from softgrasp_rs.objects import Fingertip, Object
 from softgrasp_rs.patch import (
     PlanarPatch,
     SpatialPatch,
@@ -48,14 +67,22 @@ from softgrasp_rs.wrench import (
 
 __all__ = [
     "FC_TOL",
+    "GRASP_CONTACT_MODELS",
+    "Fingertip",
+    "GraspLabels",
+    "Object",
+    "ObjectPatch",
     "PlanarPatch",
     "SpatialPatch",
+    "SqueezeForces",
     "SweepResult",
     "__version__",
+    "cast_rays",
     "closure_margin",
     "closure_margin_batch",
     "cone_edges",
     "contact_forces",
+    "contact_patch",
     "contact_patch_2d",
     "contact_patch_arc",
     "contact_patch_cylinder",
@@ -64,15 +91,23 @@ __all__ = [
     "cylinder_patch_extent",
     "epsilon_quality",
     "epsilon_quality_batch",
+    "evaluate_grasps",
     "force_closure",
     "force_closure_batch",
+    "grasp_wrenches",
     "grasp_wrenches_2d",
     "grasp_wrenches_3d",
+    "graspnet_fingertip",
+    "graspnet_labels",
+    "min_friction",
     "min_normal_force",
     "nguyen_two_contacts",
+    "poses_from_graspnet",
     "reference",
+    "sample_antipodal",
     "set_of_cones_wrenches",
     "slip_angle",
+    "squeeze_forces",
     "sweep",
     "tangent_basis",
     "theta_max",

@@ -197,3 +197,11 @@ def write_figures(path: Path, out_dir: Path, dpi: int = 150) -> list[Path]:
         plot_theta_max(data, out_dir / "theta_max.png", dpi),
         plot_region(data, out_dir / "force_closure_region.png", dpi),
     ]
+
+
+def plot_grasp(*args: Any, **kwargs: Any) -> Path:
+    """A grasp in 3-D to PNG (object, patches, cone edges): see
+    :func:`softgrasp_rs._plot3d.plot_grasp`."""
+    from softgrasp_rs._plot3d import plot_grasp as draw
+
+    return draw(*args, **kwargs)

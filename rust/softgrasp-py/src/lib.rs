@@ -3,10 +3,12 @@
 //! This crate only converts (numpy ↔ slices, strings ↔ enums, core errors ↔ Python
 //! exceptions) and calls the core; all numerics live in `softgrasp-core`.
 
+mod batch;
 mod closure;
 mod convert;
 mod errors;
 mod forces;
+mod grasp;
 mod patch;
 mod sweep;
 mod theta_max;
@@ -18,12 +20,19 @@ use pyo3::prelude::*;
 #[pymodule(gil_used = false)]
 mod _core {
     #[pymodule_export]
+    use super::batch::{evaluate_grasps_into, min_friction_into};
+    #[pymodule_export]
     use super::closure::{
         closure_margin, closure_margin_batch, closure_tolerance, epsilon_quality,
         epsilon_quality_batch, force_closure, force_closure_batch, nguyen_two_contacts,
     };
     #[pymodule_export]
     use super::forces::{contact_forces, min_normal_force_array, slip_angle_array};
+    #[pymodule_export]
+    use super::grasp::{
+        PyFingertip, PyObject3, cast_rays, contact_patch, grasp_squeeze, grasp_wrenches,
+        patch_layout,
+    };
     #[pymodule_export]
     use super::patch::{
         contact_patch_2d, contact_patch_arc, contact_patch_cylinder, contact_patch_sphere,
@@ -90,6 +99,11 @@ mod _core {
         m.add("SWEEP_DEFAULT_TOL", sweep::DEFAULT_TOL)?;
         m.add("SWEEP_DEFAULT_MAX_BYTES", sweep::DEFAULT_MAX_BYTES)?;
         m.add("SET_OF_CONES_MU_MAX", sweep::MU_MAX)?;
+        m.add(
+            "GRASP_CONTACT_MODELS",
+            names(&softgrasp_core::grasp::GraspModel::NAMES)?,
+        )?;
+        m.add("OBJECT_KINDS", super::grasp::object_kind_names())?;
         Ok(())
     }
 }
