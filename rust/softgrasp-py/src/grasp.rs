@@ -462,6 +462,7 @@ pub fn grasp_squeeze<'py>(
 /// First hits of rays on an object: `(points (n, 3), normals (n, 3) into the object, hit (n,))`
 /// for `origins` and unit `directions` `(n, 3)`; rows that miss are NaN.
 #[pyfunction]
+#[allow(clippy::type_complexity)]
 pub fn cast_rays<'py>(
     py: Python<'py>,
     obj: &PyObject3,
