@@ -237,3 +237,23 @@ def test_cli_modules_live_in_one_package():
         "plot": "softgrasp_rs.cli.plot",
         "forces": "softgrasp_rs.cli.forces",
     }
+
+
+def test_force_checks_are_the_kernels():
+    from softgrasp_rs import forces
+
+    f64 = lambda *v: np.array(v, dtype=np.float64)  # noqa: E731
+    for args, message in [
+        ((f64(-1.0), f64(0.5), f64(0.2), f64(0.1)), "weight must be >= 0"),
+        ((f64(1.0), f64(np.nan), f64(0.2), f64(0.1)), "mu must be >= 0"),
+        ((f64(1.0), f64(0.5), f64(1.6), f64(0.1)), "theta"),
+    ]:
+        with pytest.raises(ValueError, match=message):
+            _core.min_normal_force_array(*args, 3.0, "centre", -math.pi / 2, 5)
+        with pytest.raises(ValueError, match=message):
+            forces.min_normal_force(*(float(a[0]) for a in args), 3.0, "centre")
+    with pytest.raises(ValueError, match=r"unknown model 'hertz': expected one of \('centre'"):
+        forces.min_normal_force(1.0, 0.5, 0.2, 0.1, 3.0, "hertz")
+    with pytest.raises(ValueError, match="normal_force must be > 0"):
+        forces.slip_angle(1.0, 0.5, 0.0, 0.1, 3.0, "centre")
+    assert forces.DEFAULT_N_POINTS == _core.FORCE_DEFAULT_N_POINTS == 33

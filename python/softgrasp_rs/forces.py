@@ -90,12 +90,15 @@ def _finite(name: str, value: ArrayLike) -> NDArray[np.float64]:
 
 
 def _settings(model: object, radius: float, load_angle: float, n_points: object):
-    """The validated ``(model name, n_points, radius, load_angle)`` of the array functions."""
+    """``(model, n_points, radius, load_angle)`` coerced for the array functions; the kernel
+    checks the model name, the count and every value (same messages)."""
+    if not isinstance(model, str):
+        raise TypeError(f"model must be a string, got {type(model).__name__}")
     return (
-        _model(model),
-        _n_points(n_points),
-        _scalar("radius", radius, positive),
-        _scalar("load_angle", load_angle, _finite),
+        model,
+        n_points,
+        _scalar("radius", radius, as_float_array),
+        _scalar("load_angle", load_angle, as_float_array),
     )
 
 
@@ -147,10 +150,10 @@ def min_normal_force(
     """
     name, n, r, psi = _settings(model, radius, load_angle, n_points)
     shape, (w, m, t, s) = _broadcast(
-        non_negative("weight", weight),
-        non_negative("mu", mu),
-        _finite("theta", theta),
-        non_negative("arc_length", arc_length),
+        as_float_array("weight", weight),
+        as_float_array("mu", mu),
+        as_float_array("theta", theta),
+        as_float_array("arc_length", arc_length),
     )
     return _out(shape, _core.min_normal_force_array(w, m, t, s, r, name, psi, n))
 
@@ -189,10 +192,10 @@ def slip_angle(
         raise ValueError(f"on_fail must be 'raise' or 'nan', got {on_fail!r}")
     name, n, r, psi = _settings(model, radius, load_angle, n_points)
     shape, (w, m, nf, s) = _broadcast(
-        non_negative("weight", weight),
-        non_negative("mu", mu),
-        positive("normal_force", normal_force),
-        non_negative("arc_length", arc_length),
+        as_float_array("weight", weight),
+        as_float_array("mu", mu),
+        as_float_array("normal_force", normal_force),
+        as_float_array("arc_length", arc_length),
     )
     out = _core.slip_angle_array(w, m, nf, s, r, name, psi, n)
     if on_fail == "raise" and np.any(np.isnan(out)):
@@ -259,16 +262,16 @@ def contact_forces(
     """The contact forces of the least-squeeze equilibrium (always by the linear program),
     or ``None`` if no squeeze force holds the object. Arguments as in
     :func:`min_normal_force` (scalars)."""
-    name = _model(model)
+    name, n, r, psi = _settings(model, radius, load_angle, n_points)
     d = _core.contact_forces(
-        _scalar("weight", weight, non_negative),
-        _scalar("mu", mu, non_negative),
-        _scalar("theta", theta, _finite),
-        _scalar("arc_length", arc_length, non_negative),
-        _scalar("radius", radius, positive),
+        _scalar("weight", weight, as_float_array),
+        _scalar("mu", mu, as_float_array),
+        _scalar("theta", theta, as_float_array),
+        _scalar("arc_length", arc_length, as_float_array),
+        r,
         name,
-        _scalar("load_angle", load_angle, _finite),
-        _n_points(n_points),
+        psi,
+        n,
     )
     return None if d is None else ContactForces(**d)
 

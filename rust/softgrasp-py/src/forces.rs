@@ -15,8 +15,8 @@ use crate::errors::to_py_err;
 fn force_model(name: &str) -> PyResult<ForceModel> {
     ForceModel::parse(name).ok_or_else(|| {
         PyValueError::new_err(format!(
-            "unknown model {name:?}: expected one of {:?}",
-            ForceModel::NAMES
+            "unknown model '{name}': expected one of ('{}')",
+            ForceModel::NAMES.join("', '")
         ))
     })
 }
