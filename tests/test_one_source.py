@@ -245,7 +245,7 @@ def test_force_checks_are_the_kernels():
     f64 = lambda *v: np.array(v, dtype=np.float64)  # noqa: E731
     for args, message in [
         ((f64(-1.0), f64(0.5), f64(0.2), f64(0.1)), "weight must be >= 0"),
-        ((f64(1.0), f64(np.nan), f64(0.2), f64(0.1)), "mu must be >= 0"),
+        ((f64(1.0), f64(np.nan), f64(0.2), f64(0.1)), "mu must be finite, got NaN"),
         ((f64(1.0), f64(0.5), f64(1.6), f64(0.1)), "theta"),
     ]:
         with pytest.raises(ValueError, match=message):
@@ -257,3 +257,22 @@ def test_force_checks_are_the_kernels():
     with pytest.raises(ValueError, match="normal_force must be > 0"):
         forces.slip_angle(1.0, 0.5, 0.0, 0.1, 3.0, "centre")
     assert forces.DEFAULT_N_POINTS == _core.FORCE_DEFAULT_N_POINTS == 33
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"object_radius": NAN}, "object_radius must be finite, got NaN"),
+        ({"finger_radius": -1.0}, "finger_radius must be > 0, got -1"),
+        ({"depth": 2.5}, r"depth must be in \(0, 2r\] = \(0, 2\] .*cannot indent"),
+        ({"profile": "gauss"}, r"unknown profile 'gauss': expected one of \('uniform'"),
+    ],
+)
+def test_patch_checks_are_the_kernels(kwargs, message):
+    args = {"object_radius": 3.0, "finger_radius": 1.0, "theta": 0.2, "depth": 0.3}
+    args.update(kwargs)
+    profile = args.pop("profile", "uniform")
+    with pytest.raises(ValueError, match=message):
+        sg.contact_patch_2d(**args, n_points=5, profile=profile)
+    with pytest.raises(ValueError, match=message):
+        _core.contact_patch_2d(*args.values(), 5, profile)

@@ -33,13 +33,13 @@ Angles in radians; lengths in any consistent unit (the thesis: cm, R = 3, r = 1)
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
 from softgrasp_rs import _core
+from softgrasp_rs._validate import real
 
 __all__ = [
     "PATCH_PROFILES",
@@ -113,19 +113,8 @@ class SpatialPatch:
 
 
 def _number(name: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
-    x = float(value)
-    if not math.isfinite(x):
-        raise ValueError(f"{name} must be finite, got {x}")
-    return x
-
-
-def _positive(name: str, value: object) -> float:
-    x = _number(name, value)
-    if x <= 0.0:
-        raise ValueError(f"{name} must be > 0, got {x}")
-    return x
+    """``value`` as a float (TypeError unless a real number); the kernel checks its range."""
+    return real(name, value)
 
 
 #: Most samples a patch may have (the kernel's ``MAX_PATCH_SAMPLES``).
@@ -133,6 +122,9 @@ MAX_PATCH_SAMPLES: int = _core.MAX_PATCH_SAMPLES
 
 
 def _count(name: str, value: object, minimum: int) -> int:
+    # The one check left on this side: the public and the compiled layer word a bad count
+    # differently ("n_points must be >= 1" here, "invalid n_points: ..." from the bindings'
+    # conversion), and both wordings are pinned by the tests.
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
         raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
     if value < minimum:
@@ -143,19 +135,9 @@ def _count(name: str, value: object, minimum: int) -> int:
 
 
 def _profile(profile: object) -> str:
-    if profile not in PATCH_PROFILES:
-        raise ValueError(f"unknown profile {profile!r}: expected one of {PATCH_PROFILES}")
-    return str(profile)
-
-
-def _depth(depth: object, finger_radius: float) -> float:
-    d = _number("depth", depth)
-    if not 0.0 < d <= 2.0 * finger_radius:
-        raise ValueError(
-            f"depth must be in (0, 2r] = (0, {2.0 * finger_radius:g}] (r = finger_radius: the "
-            f"fingertip cannot indent by more than its diameter), got {d}"
-        )
-    return d
+    if not isinstance(profile, str):
+        raise TypeError(f"profile must be a string, got {type(profile).__name__}")
+    return profile  # the kernel checks the name
 
 
 def _planar(arrays: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]):
@@ -199,10 +181,9 @@ def contact_patch_2d(
         ValueError: a value outside its domain (the message says which and what is allowed).
         TypeError: a non-number, or a non-integer ``n_points``.
     """
-    r_obj = _positive("object_radius", object_radius)
-    r_tip = _positive("finger_radius", finger_radius)
-    th = _number("theta", theta)
-    d = _depth(depth, r_tip)
+    # Values (radii > 0, 0 < δ ≤ 2r, δ < R + r, the profile) are checked by the kernel.
+    r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
+    th, d = _number("theta", theta), _number("depth", depth)
     n = _count("n_points", n_points, 1)
     return _planar(_core.contact_patch_2d(r_obj, r_tip, th, d, n, _profile(profile)))
 
@@ -226,14 +207,8 @@ def contact_patch_arc(
         n_points: samples ≥ 1 (both arc ends included), as in :func:`contact_patch_2d`.
         profile: ``"uniform"``, ``"hertz"`` or ``"winkler"``.
     """
-    r_obj = _positive("object_radius", object_radius)
-    th = _number("theta", theta)
-    s = _number("arc_length", arc_length)
-    if not 0.0 <= s <= 2.0 * math.pi * r_obj:
-        raise ValueError(
-            f"arc_length must be in [0, 2πR] = [0, {2.0 * math.pi * r_obj:g}] (at most the "
-            f"circumference), got {s}"
-        )
+    r_obj, th = _number("object_radius", object_radius), _number("theta", theta)
+    s = _number("arc_length", arc_length)  # 0 <= s <= 2πR: checked by the kernel
     n = _count("n_points", n_points, 1)
     return _planar(_core.contact_patch_arc(r_obj, th, s, n, _profile(profile)))
 
@@ -263,10 +238,8 @@ def contact_patch_sphere(
         rings: ≥ 0 (0: the centre point only); sectors: ≥ 1.
         profile: ``"uniform"``, ``"hertz"`` or ``"winkler"``.
     """
-    r_obj = _positive("object_radius", object_radius)
-    r_tip = _positive("finger_radius", finger_radius)
-    th = _number("theta", theta)
-    d = _depth(depth, r_tip)
+    r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
+    th, d = _number("theta", theta), _number("depth", depth)
     k = _count("rings", rings, 0)
     m = _count("sectors", sectors, 1)
     return _spatial(_core.contact_patch_sphere(r_obj, r_tip, th, d, k, m, _profile(profile)))
@@ -301,13 +274,11 @@ def contact_patch_cylinder(
         half_height: the cylinder's half-height (must exceed the patch's axial half-extent
             ``√(δ(2r − δ))``); default: long enough, ``R + 2r``.
     """
-    r_obj = _positive("object_radius", object_radius)
-    r_tip = _positive("finger_radius", finger_radius)
-    th = _number("theta", theta)
-    d = _depth(depth, r_tip)
+    r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
+    th, d = _number("theta", theta), _number("depth", depth)
     na = _count("n_angle", n_angle, 1)
     nz = _count("n_axial", n_axial, 1)
-    h = r_obj + 2.0 * r_tip if half_height is None else _positive("half_height", half_height)
+    h = r_obj + 2.0 * r_tip if half_height is None else _number("half_height", half_height)
     return _spatial(_core.contact_patch_cylinder(r_obj, h, r_tip, th, d, na, nz, _profile(profile)))
 
 
@@ -316,6 +287,5 @@ def cylinder_patch_extent(
 ) -> tuple[float, float]:
     """Closed-form ``(ψ_max, z_max)`` of a ball fingertip's patch on a cylinder's side:
     ``cos ψ_max = (R² + d² − r²)/(2Rd)`` and ``z_max = √(δ(2r − δ))``."""
-    r_obj = _positive("object_radius", object_radius)
-    r_tip = _positive("finger_radius", finger_radius)
-    return _core.cylinder_patch_extent(r_obj, r_tip, _depth(depth, r_tip))
+    r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
+    return _core.cylinder_patch_extent(r_obj, r_tip, _number("depth", depth))

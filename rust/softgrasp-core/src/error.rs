@@ -102,10 +102,11 @@ pub fn fmt_num(x: f64) -> String {
 
 /// Checks that `value` is finite and `>= 0`.
 pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
-    if !value.is_finite() || value < 0.0 {
+    check_finite(name, value)?;
+    if value < 0.0 {
         return Err(Error::argument(
             name,
-            format!("{name} must be >= 0 (and finite), got {}", fmt_num(value)),
+            format!("{name} must be >= 0, got {}", fmt_num(value)),
         ));
     }
     Ok(())
@@ -113,10 +114,11 @@ pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
 
 /// Checks that `value` is finite and `> 0`.
 pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
-    if !value.is_finite() || value <= 0.0 {
+    check_finite(name, value)?;
+    if value <= 0.0 {
         return Err(Error::argument(
             name,
-            format!("{name} must be > 0 (and finite), got {}", fmt_num(value)),
+            format!("{name} must be > 0, got {}", fmt_num(value)),
         ));
     }
     Ok(())

@@ -27,7 +27,7 @@ type PatchArrays<'py> = (
 fn profile(name: &str) -> PyResult<PressureProfile> {
     PressureProfile::parse(name).ok_or_else(|| {
         PyValueError::new_err(format!(
-            "unknown profile {name:?}: expected one of 'uniform', 'hertz', 'winkler'"
+            "unknown profile '{name}': expected one of ('uniform', 'hertz', 'winkler')"
         ))
     })
 }

@@ -247,11 +247,13 @@ pub(crate) fn disk_indentation(
             ),
         ));
     }
-    if !depth.is_finite() || depth <= 0.0 || depth > 2.0 * finger_radius {
-        return Err(Error::invalid(
+    check_finite("depth", depth)?;
+    if depth <= 0.0 || depth > 2.0 * finger_radius {
+        return Err(Error::argument(
             "depth",
             format!(
-                "must be finite and in (0, 2r] = (0, {}] (r = finger_radius), got {}",
+                "depth must be in (0, 2r] = (0, {}] (r = finger_radius: the fingertip cannot \
+                 indent by more than its diameter), got {}",
                 fmt_num(2.0 * finger_radius),
                 fmt_num(depth)
             ),
