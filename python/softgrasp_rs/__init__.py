@@ -8,12 +8,14 @@ Units: radians in the API (degrees only at the CLI and in printed tables), lengt
 consistent unit (the thesis uses cm), forces in newtons.
 
 - :mod:`softgrasp_rs.reference` -- readable NumPy reference of every thesis formula.
+- :mod:`softgrasp_rs.thesis` -- the thesis's presets (R, r, W, the three fingertips).
+- :mod:`softgrasp_rs.errors` -- :class:`TooLargeError` and the package's exception base.
 - :func:`theta_max_closed_form` -- the thesis's θ_max closed forms, computed by the kernel.
 """
 
 from __future__ import annotations
 
-from softgrasp_rs import reference
+from softgrasp_rs import errors, reference, thesis
 from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
 from softgrasp_rs.batch import (
@@ -36,6 +38,7 @@ from softgrasp_rs.closure import (
     force_closure_batch,
     nguyen_two_contacts,
 )
+from softgrasp_rs.errors import SoftgraspError, TooLargeError
 from softgrasp_rs.forces import contact_forces, min_normal_force, slip_angle
 from softgrasp_rs.grasp import (
     GRASP_CONTACT_MODELS,
@@ -73,9 +76,11 @@ __all__ = [
     "Object",
     "ObjectPatch",
     "PlanarPatch",
+    "SoftgraspError",
     "SpatialPatch",
     "SqueezeForces",
     "SweepResult",
+    "TooLargeError",
     "__version__",
     "cast_rays",
     "closure_margin",
@@ -91,6 +96,7 @@ __all__ = [
     "cylinder_patch_extent",
     "epsilon_quality",
     "epsilon_quality_batch",
+    "errors",
     "evaluate_grasps",
     "force_closure",
     "force_closure_batch",
@@ -110,6 +116,7 @@ __all__ = [
     "squeeze_forces",
     "sweep",
     "tangent_basis",
+    "thesis",
     "theta_max",
     "theta_max_closed_form",
 ]
