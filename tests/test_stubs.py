@@ -178,6 +178,9 @@ SAMPLES = {
     ],
     "grasp_wrenches_2d": [lambda: _core.grasp_wrenches_2d("top", 3.0, 0.2, 0.5, 1, 0.5)],
     "cone_edges_2d": [lambda: _core.cone_edges_2d((0.0, -1.0), 0.5)],
+    "effective_half_angle_array": [
+        lambda: _core.effective_half_angle_array(f64(0.5), f64(0.1), 3.0, "resultant")
+    ],
     "check_output_size": [lambda: _core.check_output_size([2, 3], 8, 1 << 20)],
     "theta_max_map_into": [
         lambda: _core.theta_max_map_into(

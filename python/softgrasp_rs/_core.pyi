@@ -88,6 +88,9 @@ def min_normal_force_array(
     load_angle: float,
     n_points: int,
 ) -> NDArray[np.float64]: ...
+def effective_half_angle_array(
+    mu: NDArray[np.float64], arc_length: NDArray[np.float64], radius: float, model: str
+) -> NDArray[np.float64]: ...
 def slip_angle_array(
     weight: NDArray[np.float64],
     mu: NDArray[np.float64],

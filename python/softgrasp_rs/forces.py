@@ -214,12 +214,9 @@ def effective_half_angle(mu: ArrayLike, arc_length: ArrayLike, radius: float, mo
     (``"set_of_cones_free"``), ω = s/(2R). Prescribed-pressure models have none (ValueError).
     """
     name = _model(model)
-    alpha = np.arctan(non_negative("mu", mu))
-    omega = non_negative("arc_length", arc_length) / (2.0 * _scalar("radius", radius, positive))
-    sign = {"centre": 0.0, "resultant": -1.0, "set_of_cones_free": 1.0}.get(name)
-    if sign is None:
-        raise ValueError(f"model {name!r} has no single effective cone")
-    return alpha + sign * omega
+    shape, (m, s) = _broadcast(as_float_array("mu", mu), as_float_array("arc_length", arc_length))
+    r = _scalar("radius", radius, as_float_array)
+    return _out(shape, _core.effective_half_angle_array(m, s, r, name))  # the kernel's eq. 28
 
 
 @dataclass(frozen=True)

@@ -197,3 +197,30 @@ pub fn contact_forces<'py>(
     )?;
     Ok(Some(d))
 }
+
+/// Effective cone half-angle β (radians) of a point-cone model for each (μ, s) pair (equal
+/// length 1-D arrays): eq. 28 (resultant), atan μ (centre), α + ω (free set of cones);
+/// ValueError for a prescribed-pressure model, which has none.
+#[pyfunction]
+pub fn effective_half_angle_array<'py>(
+    py: Python<'py>,
+    mu: PyReadonlyArray1<'py, f64>,
+    arc_length: PyReadonlyArray1<'py, f64>,
+    radius: f64,
+    model: &str,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let parsed = force_model(model)?;
+    let mu = as_slice("mu", &mu)?;
+    let s = as_slice("arc_length", &arc_length)?;
+    same_len("length", &[("mu", mu.len()), ("arc_length", s.len())])?;
+    let mut out = Vec::with_capacity(mu.len());
+    for (&m, &a) in mu.iter().zip(s) {
+        let beta = softgrasp_core::equilibrium::effective_half_angle(parsed, m, a, radius)
+            .map_err(to_py_err)?
+            .ok_or_else(|| {
+                PyValueError::new_err(format!("model '{model}' has no single effective cone"))
+            })?;
+        out.push(beta);
+    }
+    Ok(out.into_pyarray(py))
+}

@@ -27,7 +27,9 @@ mod _core {
         epsilon_quality_batch, force_closure, force_closure_batch, nguyen_two_contacts,
     };
     #[pymodule_export]
-    use super::forces::{contact_forces, min_normal_force_array, slip_angle_array};
+    use super::forces::{
+        contact_forces, effective_half_angle_array, min_normal_force_array, slip_angle_array,
+    };
     #[pymodule_export]
     use super::grasp::{
         PyFingertip, PyObject3, cast_rays, contact_patch, grasp_squeeze, grasp_wrenches,
