@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, scalar
 
-FC_TOL: float = _core.closure_tolerance()
+FC_TOL: float = _core.FC_TOL
 """Tolerance of the rigorous test on the closure margin (unit-free), see the module docs."""
 
 _F64 = np.dtype(np.float64)
