@@ -16,11 +16,13 @@ const PARALLEL_MIN_VALUES: usize = 1 << 17;
 /// What to compute for a flat wrench array.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ClosureQuery {
-    /// [`force_closure_planar`] / [`force_closure_spatial`] (1.0 or 0.0).
+    /// [`force_closure_planar`](super::force_closure_planar) /
+    /// [`force_closure_spatial`](super::force_closure_spatial) (1.0 or 0.0).
     ForceClosure,
-    /// [`epsilon_planar`] / [`epsilon_spatial`].
+    /// [`epsilon_planar`](super::epsilon_planar) / [`epsilon_spatial`](super::epsilon_spatial).
     Epsilon,
-    /// [`closure_margin_planar`] / [`closure_margin_spatial`].
+    /// [`closure_margin_planar`](super::closure_margin_planar) /
+    /// [`closure_margin_spatial`](super::closure_margin_spatial).
     Margin,
 }
 
