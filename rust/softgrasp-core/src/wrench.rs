@@ -616,6 +616,25 @@ pub fn planar_cone_edges_checked(normal: Vector2<f64>, mu: f64) -> Result<[Vecto
     Ok(planar_cone_edges(normal, mu))
 }
 
+/// Checks that computed wrenches (flat) are finite: finite inputs can still overflow, e.g. a
+/// torque `|p − c|·μ/L` for μ near `f64::MAX`.
+///
+/// # Errors
+/// An [`Error::InvalidInput`] naming `mu`, which says how to avoid it.
+pub fn check_finite_wrenches(flat: &[f64], mu: f64) -> Result<()> {
+    if flat.iter().all(|x| x.is_finite()) {
+        return Ok(());
+    }
+    Err(Error::invalid(
+        "mu",
+        format!(
+            "the wrenches overflow the floating-point range (mu = {}, or points far from the \
+             centre for the torque scale): use a smaller mu or rescale the lengths",
+            crate::error::fmt_num(mu)
+        ),
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

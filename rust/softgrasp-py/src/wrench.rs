@@ -5,7 +5,6 @@
 use nalgebra::{Vector2, Vector3, Vector6};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use softgrasp_core::wrench::{
     ContactKind, GraspModel, contact_wrenches_planar, contact_wrenches_spatial,
@@ -250,15 +249,8 @@ pub fn tangent_basis(normal: Triple) -> PyResult<(Triple, Triple)> {
     Ok(((t1.x, t1.y, t1.z), (t2.x, t2.y, t2.z)))
 }
 
-/// `flat`, or a ValueError naming `mu` if a wrench overflowed (finite inputs can give an
-/// infinite torque `|p − c|·μ/L` for μ near `f64::MAX`).
+/// `flat`, or the core's ValueError naming `mu` if a wrench overflowed.
 fn finite_wrenches(flat: Vec<f64>, mu: f64) -> PyResult<Vec<f64>> {
-    if flat.iter().all(|x| x.is_finite()) {
-        return Ok(flat);
-    }
-    Err(PyValueError::new_err(format!(
-        "invalid mu: the wrenches overflow the floating-point range (mu = {}, or points far \
-         from the centre for the torque scale): use a smaller mu or rescale the lengths",
-        softgrasp_core::error::fmt_num(mu)
-    )))
+    softgrasp_core::wrench::check_finite_wrenches(&flat, mu).map_err(to_py_err)?;
+    Ok(flat)
 }
