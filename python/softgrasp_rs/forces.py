@@ -33,14 +33,13 @@ Units: angles in radians, forces in newtons, ``arc_length`` in the unit of ``rad
 from __future__ import annotations
 
 import math
-import numbers
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs._validate import as_float_array, positive
 
 __all__ = [
     "FORCE_MODELS",
@@ -70,23 +69,11 @@ def _model(model: object) -> str:
     return name
 
 
-def _n_points(n_points: object) -> int:
-    if isinstance(n_points, bool) or not isinstance(n_points, numbers.Integral):
-        raise TypeError(f"n_points must be an integer, got {n_points!r}")
-    if n_points < 1:
-        raise ValueError(f"n_points must be >= 1, got {n_points}")
-    return int(n_points)
-
-
 def _scalar(name: str, value: ArrayLike, check) -> float:
     arr = check(name, value)
     if arr.ndim != 0:
         raise ValueError(f"{name} must be a scalar, got shape {arr.shape}")
     return float(arr)
-
-
-def _finite(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    return finite(name, as_float_array(name, value))
 
 
 def _settings(model: object, radius: float, load_angle: float, n_points: object):
@@ -297,9 +284,9 @@ def squeeze_force_map(
     per unit weight serves every weight: multiply by W for newtons. Cells where |θ| + s/(2R)
     ≥ π/2 (the arcs would meet) raise ValueError: choose the axes inside that range.
     """
-    t = _axis("theta", theta, _finite)
-    m = _axis("mu", mu, non_negative)
-    s = _axis("arc_length", arc_length, non_negative)
+    t = _axis("theta", theta, as_float_array)  # values: checked by the kernel
+    m = _axis("mu", mu, as_float_array)
+    s = _axis("arc_length", arc_length, as_float_array)
     tt, mm, ss = np.meshgrid(t, m, s, indexing="ij")
     out = min_normal_force(1.0, mm, tt, ss, radius, model, load_angle=load_angle, n_points=n_points)
     return np.asarray(out, dtype=np.float64)
@@ -321,8 +308,9 @@ def slip_angle_map(
     (``weight_per_force`` > 0, the weight per newton of squeeze per finger). NaN marks the
     cells where that squeeze holds the weight at no admissible contact angle.
     """
-    m = _axis("mu", mu, non_negative)
-    s = _axis("arc_length", arc_length, non_negative)
+    m = _axis("mu", mu, as_float_array)  # values: checked by the kernel
+    s = _axis("arc_length", arc_length, as_float_array)
+    # W/N is this map's own argument (the kernel sees W = W/N and N = 1): checked here.
     q = _axis("weight_per_force", weight_per_force, positive)
     mm, ss, qq = np.meshgrid(m, s, q, indexing="ij")
     out = slip_angle(
