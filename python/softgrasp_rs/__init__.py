@@ -11,6 +11,8 @@ consistent unit (the thesis uses cm), forces in newtons.
 - :mod:`softgrasp_rs.thesis` -- the thesis's presets (R, r, W, the three fingertips).
 - :mod:`softgrasp_rs.errors` -- :class:`TooLargeError` and the package's exception base.
 - :func:`theta_max_closed_form` -- the thesis's θ_max closed forms, computed by the kernel.
+- :func:`max_torsion`, :func:`limit_surface`, :func:`mujoco_friction` -- soft-contact models
+  of a patch (:mod:`softgrasp_rs.soft_contact`).
 """
 
 from __future__ import annotations
@@ -58,6 +60,7 @@ from softgrasp_rs.patch import (
     contact_patch_sphere,
     cylinder_patch_extent,
 )
+from softgrasp_rs.soft_contact import limit_surface, max_torsion, mujoco_friction
 from softgrasp_rs.sweep import SweepResult, sweep, theta_max
 from softgrasp_rs.wrench import (
     cone_edges,
@@ -105,8 +108,11 @@ __all__ = [
     "grasp_wrenches_3d",
     "graspnet_fingertip",
     "graspnet_labels",
+    "limit_surface",
+    "max_torsion",
     "min_friction",
     "min_normal_force",
+    "mujoco_friction",
     "nguyen_two_contacts",
     "poses_from_graspnet",
     "reference",

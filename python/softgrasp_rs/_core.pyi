@@ -338,3 +338,39 @@ def min_friction_into(
     n_threads: int | None = None,
     progress: Callable[[int, int], object] | None = None,
 ) -> None: ...
+
+# contact_model: torsion, limit surfaces and MuJoCo coefficients of a spatial patch.
+_Vec3 = tuple[float, float, float]
+_Frame = tuple[_Vec3, _Vec3, _Vec3, _Vec3]
+
+def max_torsion(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    mu: float,
+    normal_force: float,
+) -> tuple[float, float, _Vec3, _Frame]: ...
+def limit_surface(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    mu: float,
+    normal_force: float,
+    n_directions: int,
+) -> tuple[NDArray[np.float64], float, float, float, float, _Frame]: ...
+def limit_curve(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    mu: float,
+    normal_force: float,
+    n_directions: int,
+) -> tuple[
+    NDArray[np.float64], float, float, float, float, tuple[float, float], tuple[float, float]
+]: ...
+def mujoco_friction(
+    points: NDArray[np.float64],
+    normals: NDArray[np.float64],
+    weights: NDArray[np.float64],
+    mu: float,
+) -> tuple[float, float, float]: ...

@@ -5,6 +5,7 @@
 
 mod batch;
 mod closure;
+mod contact_model;
 mod convert;
 mod errors;
 mod forces;
@@ -26,6 +27,8 @@ mod _core {
         closure_margin, closure_margin_batch, closure_tolerance, epsilon_quality,
         epsilon_quality_batch, force_closure, force_closure_batch, nguyen_two_contacts,
     };
+    #[pymodule_export]
+    use super::contact_model::{limit_curve, limit_surface, max_torsion, mujoco_friction};
     #[pymodule_export]
     use super::forces::{
         contact_forces, effective_half_angle_array, min_normal_force_array, slip_angle_array,
