@@ -42,10 +42,10 @@ def test_the_models_agree_at_small_angles_and_part_near_nguyens_limit():
     has the larger ε."""
     limit = math.atan(MU)
     for deg in (0, 15, 30):
-        c = compare_grasp_models(math.radians(deg), MU, 0.05)
+        c = compare_grasp_models(math.radians(deg), MU, 0.05, 3.0, 1.0)
         assert c.set_of_cones_closure and c.soft_finger_closure
         assert c.set_of_cones_epsilon > c.soft_finger_epsilon > 0
-    past = compare_grasp_models(limit + math.radians(1.0), MU, 0.05)
+    past = compare_grasp_models(limit + math.radians(1.0), MU, 0.05, 3.0, 1.0)
     assert past.set_of_cones_closure and not past.soft_finger_closure
-    beyond = compare_grasp_models(limit + math.radians(10.0), MU, 0.05)
+    beyond = compare_grasp_models(limit + math.radians(10.0), MU, 0.05, 3.0, 1.0)
     assert not beyond.set_of_cones_closure and not beyond.soft_finger_closure

@@ -286,7 +286,7 @@ def mujoco_attributes(
 
 
 def depth_from_arc_length(
-    arc_length: ArrayLike, radius: float = 3.0, finger_radius: float = 1.0
+    arc_length: ArrayLike, radius: float, finger_radius: float
 ) -> NDArray[np.float64]:
     """The indentation δ of a ball fingertip (radius r) into a cylinder or sphere (radius R)
     whose section arc is ``s``: ``β = s/(2R)`` and ``d = R cos β + √(r² − R² sin² β)``,
