@@ -126,7 +126,13 @@ def test_grid_too_large_error_is_too_large_error():
     from softgrasp_rs.sweep import GridTooLargeError
 
     assert GridTooLargeError is errors.TooLargeError is errors.GridTooLargeError
-    assert issubclass(errors.TooLargeError, (errors.SoftgraspError, ValueError, MemoryError))
+    for base in (errors.SoftgraspError, ValueError, MemoryError):
+        assert issubclass(errors.TooLargeError, base)
+    from softgrasp_rs.thesis_data import ThesisDataError
+
+    assert issubclass(ThesisDataError, errors.SoftgraspError) and issubclass(
+        ThesisDataError, ValueError
+    )
     with pytest.raises(errors.TooLargeError, match="max_bytes"):
         _core.check_output_size([10**6, 10**6], 8, 1 << 30)
 

@@ -10,6 +10,8 @@ the kernel or from the Python layer's array coercion alike. The package's own cl
   :class:`ValueError` (a bad argument) and a :class:`MemoryError`.
 - :data:`GridTooLargeError`: the former name of :class:`TooLargeError` for sweeps, the same
   class.
+- :class:`softgrasp_rs.thesis_data.ThesisDataError`: a malformed raw-data CSV file (a
+  ValueError naming the file and line), also a :class:`SoftgraspError`.
 
 This module imports nothing from the package (the kernel raises :class:`TooLargeError` by
 importing it from here).

@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from softgrasp_rs import thesis
+from softgrasp_rs.errors import SoftgraspError
 
 __all__ = [
     "FILES",
@@ -88,7 +89,7 @@ _SETUP_QUANTITIES = (
 )
 
 
-class ThesisDataError(ValueError):
+class ThesisDataError(SoftgraspError, ValueError):
     """A raw-data CSV file is missing or malformed (the message names file and line)."""
 
 
