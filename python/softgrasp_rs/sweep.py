@@ -205,7 +205,9 @@ def sweep(
         arc_length: contact arc lengths s, 0 ≤ s ≤ 2πR, 1-D (any order), unit of ``radius``.
         radius: object radius R > 0 (the thesis: ``thesis.RADIUS``, 3 cm).
         model: ``"centre"``, ``"top"``, ``"bottom"`` (closed forms) or ``"set_of_cones"``.
-        n_points: patch points per finger for ``"set_of_cones"`` (arc ends included).
+        n_points: patch points per finger for ``"set_of_cones"``, arc ends included:
+            ``2 <= n_points <= 4096`` (:data:`MIN_N_POINTS`, :data:`MAX_N_POINTS`), checked for
+            every model; one point would be the arc centre, i.e. ``model="centre"``.
         n_threads: kernel threads; None = all cores. Results do not depend on it.
         progress: called as ``progress(cells_done, cells_total)`` between chunks.
         scheduler: a Dask scheduler address (``"tcp://host:port"``) or a
@@ -311,7 +313,8 @@ def theta_max(
         model: one of :data:`MODELS`.
         tol: accuracy of set-of-cones values in radians (ignored by closed forms), > 0; at
             least 16·max(1, μ)·1e-15 for set-of-cones.
-        n_points: patch points per finger (set-of-cones only).
+        n_points: patch points per finger (set-of-cones only; ``2 <= n_points <= 4096`` as in
+            :func:`sweep`).
         n_threads, progress, scheduler, max_bytes: as in :func:`sweep`.
 
     Returns:
