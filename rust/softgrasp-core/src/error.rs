@@ -63,6 +63,30 @@ impl Error {
     }
 }
 
+/// A float as Python's `repr` shows it (`1.0`, `0.25`, `1e+20`, `nan`), for messages that
+/// read the same whichever layer raised them.
+pub fn py_float(x: f64) -> String {
+    if x.is_nan() {
+        return "nan".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "inf" } else { "-inf" }.into();
+    }
+    let a = x.abs();
+    if a != 0.0 && !(1e-4..1e16).contains(&a) {
+        let e = format!("{x:e}");
+        let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
+        let exp: i32 = exp.parse().unwrap_or(0);
+        return format!(
+            "{mantissa}e{}{:02}",
+            if exp < 0 { '-' } else { '+' },
+            exp.abs()
+        );
+    }
+    let s = format!("{x}");
+    if s.contains('.') { s } else { format!("{s}.0") }
+}
+
 /// A shape as Python prints a tuple: `(3,)`, `(2, 4, 3)`, `()`.
 ///
 /// # Example

@@ -3,6 +3,7 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
+pub use crate::error::py_float;
 use crate::error::{Error, Result};
 
 /// Default ceiling on the bytes a sweep or map may allocate for its output (4 GiB).
@@ -70,30 +71,6 @@ impl Grid {
     pub fn n_cells(&self) -> usize {
         self.theta.len() * self.mu.len() * self.arc_length.len()
     }
-}
-
-/// A float as Python's `repr` shows it (`1.0`, `0.25`, `1e+20`, `nan`), for messages that
-/// read the same whichever layer raised them.
-pub fn py_float(x: f64) -> String {
-    if x.is_nan() {
-        return "nan".into();
-    }
-    if x.is_infinite() {
-        return if x > 0.0 { "inf" } else { "-inf" }.into();
-    }
-    let a = x.abs();
-    if a != 0.0 && !(1e-4..1e16).contains(&a) {
-        let e = format!("{x:e}");
-        let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
-        let exp: i32 = exp.parse().unwrap_or(0);
-        return format!(
-            "{mantissa}e{}{:02}",
-            if exp < 0 { '-' } else { '+' },
-            exp.abs()
-        );
-    }
-    let s = format!("{x}");
-    if s.contains('.') { s } else { format!("{s}.0") }
 }
 
 /// `min` and `max` of a non-empty finite axis.
