@@ -15,6 +15,7 @@ GRASP_MODELS: tuple[str, ...]
 CLOSED_FORM_MODELS: tuple[str, ...]
 FORCE_MODELS: tuple[str, ...]
 SWEEP_MODELS: tuple[str, ...]
+FORCE_DEFAULT_N_POINTS: int
 SWEEP_DEFAULT_N_POINTS: int
 SWEEP_MIN_N_POINTS: int
 SWEEP_MAX_N_POINTS: int
@@ -86,6 +87,9 @@ def min_normal_force_array(
     model: str,
     load_angle: float,
     n_points: int,
+) -> NDArray[np.float64]: ...
+def effective_half_angle_array(
+    mu: NDArray[np.float64], arc_length: NDArray[np.float64], radius: float, model: str
 ) -> NDArray[np.float64]: ...
 def slip_angle_array(
     weight: NDArray[np.float64],

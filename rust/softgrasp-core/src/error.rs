@@ -63,6 +63,30 @@ impl Error {
     }
 }
 
+/// A float as Python's `repr` shows it (`1.0`, `0.25`, `1e+20`, `nan`), for messages that
+/// read the same whichever layer raised them.
+pub fn py_float(x: f64) -> String {
+    if x.is_nan() {
+        return "nan".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "inf" } else { "-inf" }.into();
+    }
+    let a = x.abs();
+    if a != 0.0 && !(1e-4..1e16).contains(&a) {
+        let e = format!("{x:e}");
+        let (mantissa, exp) = e.split_once('e').unwrap_or((&e, "0"));
+        let exp: i32 = exp.parse().unwrap_or(0);
+        return format!(
+            "{mantissa}e{}{:02}",
+            if exp < 0 { '-' } else { '+' },
+            exp.abs()
+        );
+    }
+    let s = format!("{x}");
+    if s.contains('.') { s } else { format!("{s}.0") }
+}
+
 /// A shape as Python prints a tuple: `(3,)`, `(2, 4, 3)`, `()`.
 ///
 /// # Example
@@ -102,10 +126,11 @@ pub fn fmt_num(x: f64) -> String {
 
 /// Checks that `value` is finite and `>= 0`.
 pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
-    if !value.is_finite() || value < 0.0 {
+    check_finite(name, value)?;
+    if value < 0.0 {
         return Err(Error::argument(
             name,
-            format!("{name} must be >= 0 (and finite), got {}", fmt_num(value)),
+            format!("{name} must be >= 0, got {}", fmt_num(value)),
         ));
     }
     Ok(())
@@ -113,10 +138,11 @@ pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
 
 /// Checks that `value` is finite and `> 0`.
 pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
-    if !value.is_finite() || value <= 0.0 {
+    check_finite(name, value)?;
+    if value <= 0.0 {
         return Err(Error::argument(
             name,
-            format!("{name} must be > 0 (and finite), got {}", fmt_num(value)),
+            format!("{name} must be > 0, got {}", fmt_num(value)),
         ));
     }
     Ok(())

@@ -30,7 +30,9 @@ mod _core {
     #[pymodule_export]
     use super::contact_model::{limit_curve, limit_surface, max_torsion, mujoco_friction};
     #[pymodule_export]
-    use super::forces::{contact_forces, min_normal_force_array, slip_angle_array};
+    use super::forces::{
+        contact_forces, effective_half_angle_array, min_normal_force_array, slip_angle_array,
+    };
     #[pymodule_export]
     use super::grasp::{
         PyFingertip, PyObject3, cast_rays, contact_patch, grasp_squeeze, grasp_wrenches,
@@ -92,6 +94,10 @@ mod _core {
             names(&softgrasp_core::equilibrium::ForceModel::NAMES)?,
         )?;
         m.add("SWEEP_MODELS", names(&sweep::SWEEP_MODELS)?)?;
+        m.add(
+            "FORCE_DEFAULT_N_POINTS",
+            softgrasp_core::equilibrium::cylinder::DEFAULT_N_POINTS,
+        )?;
         m.add("SWEEP_DEFAULT_N_POINTS", sweep::DEFAULT_N_POINTS)?;
         m.add("SWEEP_MIN_N_POINTS", sweep::MIN_N_POINTS)?;
         m.add("SWEEP_MAX_N_POINTS", sweep::MAX_N_POINTS)?;
