@@ -9,6 +9,8 @@ consistent unit (the thesis uses cm), forces in newtons.
 
 - :mod:`softgrasp_rs.reference` -- readable NumPy reference of every thesis formula.
 - :func:`theta_max_closed_form` -- the thesis's θ_max closed forms, computed by the kernel.
+- :func:`max_torsion`, :func:`limit_surface`, :func:`mujoco_friction` -- soft-contact models
+  of a patch (:mod:`softgrasp_rs.soft_contact`).
 """
 
 from __future__ import annotations
@@ -18,11 +20,13 @@ from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
 from softgrasp_rs.batch import (
     GraspLabels,
+    cast_rays,
     evaluate_grasps,
     graspnet_fingertip,
     graspnet_labels,
     min_friction,
     poses_from_graspnet,
+    sample_antipodal,
 )
 from softgrasp_rs.closure import (
     FC_TOL,
@@ -36,7 +40,7 @@ from softgrasp_rs.closure import (
 )
 from softgrasp_rs.forces import contact_forces, min_normal_force, slip_angle
 from softgrasp_rs.grasp import (
-    GRASP_MODELS,
+    GRASP_CONTACT_MODELS,
     ObjectPatch,
     SqueezeForces,
     contact_patch,
@@ -53,6 +57,7 @@ from softgrasp_rs.patch import (
     contact_patch_sphere,
     cylinder_patch_extent,
 )
+from softgrasp_rs.soft_contact import limit_surface, max_torsion, mujoco_friction
 from softgrasp_rs.sweep import SweepResult, sweep, theta_max
 from softgrasp_rs.wrench import (
     cone_edges,
@@ -65,7 +70,7 @@ from softgrasp_rs.wrench import (
 
 __all__ = [
     "FC_TOL",
-    "GRASP_MODELS",
+    "GRASP_CONTACT_MODELS",
     "Fingertip",
     "GraspLabels",
     "Object",
@@ -75,6 +80,7 @@ __all__ = [
     "SqueezeForces",
     "SweepResult",
     "__version__",
+    "cast_rays",
     "closure_margin",
     "closure_margin_batch",
     "cone_edges",
@@ -96,11 +102,15 @@ __all__ = [
     "grasp_wrenches_3d",
     "graspnet_fingertip",
     "graspnet_labels",
+    "limit_surface",
+    "max_torsion",
     "min_friction",
     "min_normal_force",
+    "mujoco_friction",
     "nguyen_two_contacts",
     "poses_from_graspnet",
     "reference",
+    "sample_antipodal",
     "set_of_cones_wrenches",
     "slip_angle",
     "squeeze_forces",

@@ -14,6 +14,15 @@ pub enum Error {
         /// What was wrong and what is allowed.
         message: String,
     },
+    /// An argument is outside its allowed domain, with a message that reads on its own and
+    /// starts with (or names) the argument: `"mu must be >= 0, got -1"`.
+    #[error("{message}")]
+    Argument {
+        /// Name of the offending argument, as the user spells it.
+        name: &'static str,
+        /// The whole message: the argument, what was wrong and what is allowed.
+        message: String,
+    },
     /// The geometry of the request is impossible (e.g. an indentation deeper than the fingertip).
     #[error("geometry error: {0}")]
     Geometry(String),
@@ -34,6 +43,40 @@ impl Error {
         Self::InvalidInput {
             name,
             message: message.into(),
+        }
+    }
+
+    /// Shorthand for [`Error::Argument`]: `message` is shown as it is.
+    pub fn argument(name: &'static str, message: impl Into<String>) -> Self {
+        Self::Argument {
+            name,
+            message: message.into(),
+        }
+    }
+
+    /// The name of the offending argument, if the error is about one.
+    pub fn argument_name(&self) -> Option<&'static str> {
+        match self {
+            Self::InvalidInput { name, .. } | Self::Argument { name, .. } => Some(name),
+            _ => None,
+        }
+    }
+}
+
+/// A shape as Python prints a tuple: `(3,)`, `(2, 4, 3)`, `()`.
+///
+/// # Example
+/// ```
+/// use softgrasp_core::error::py_shape;
+/// assert_eq!(py_shape(&[3]), "(3,)");
+/// assert_eq!(py_shape(&[2, 4, 3]), "(2, 4, 3)");
+/// ```
+pub fn py_shape(shape: &[usize]) -> String {
+    match shape {
+        [one] => format!("({one},)"),
+        _ => {
+            let parts: Vec<String> = shape.iter().map(usize::to_string).collect();
+            format!("({})", parts.join(", "))
         }
     }
 }
@@ -60,9 +103,9 @@ pub fn fmt_num(x: f64) -> String {
 /// Checks that `value` is finite and `>= 0`.
 pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() || value < 0.0 {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             name,
-            format!("must be finite and >= 0, got {}", fmt_num(value)),
+            format!("{name} must be >= 0 (and finite), got {}", fmt_num(value)),
         ));
     }
     Ok(())
@@ -71,9 +114,9 @@ pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
 /// Checks that `value` is finite and `> 0`.
 pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() || value <= 0.0 {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             name,
-            format!("must be finite and > 0, got {}", fmt_num(value)),
+            format!("{name} must be > 0 (and finite), got {}", fmt_num(value)),
         ));
     }
     Ok(())
@@ -82,9 +125,9 @@ pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
 /// Checks that `value` is finite.
 pub fn check_finite(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() {
-        return Err(Error::invalid(
+        return Err(Error::argument(
             name,
-            format!("must be finite, got {}", fmt_num(value)),
+            format!("{name} must be finite, got {}", fmt_num(value)),
         ));
     }
     Ok(())

@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! # softgrasp-core
 //!
 //! Pure-Rust kernel of `softgrasp_rs`: the *set-of-cones* soft-finger grasp model of
@@ -12,6 +13,7 @@
 
 pub mod closure;
 pub mod cone;
+pub mod contact_model;
 pub mod convert;
 pub mod equilibrium;
 pub mod error;
