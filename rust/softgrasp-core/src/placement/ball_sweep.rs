@@ -4,17 +4,21 @@
 //! touches a triangle when `c(t)` enters the triangle's Minkowski sum with the ball: the slab
 //! of the triangle's face offset by `±r`, the cylinders of radius `r` around its edges and the
 //! balls of radius `r` at its vertices. Each is a linear or quadratic equation in `t`; the
-//! earliest root over the triangles the BVH finds in the swept box is the touch. (parry's
+//! earliest root over the triangles, found best-first in the BVH, is the touch. (parry's
 //! general shape cast does the same by iteration and is several times slower on meshes.)
 
 use nalgebra::Vector3;
-use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::bounding_volume::BoundingVolume;
+use parry3d_f64::partitioning::BvhNode;
+use parry3d_f64::query::{Ray, RayCast};
 use parry3d_f64::shape::TriMesh;
 
 use crate::convert::{vector3_from_parry, vector3_to_parry};
 
 /// The earliest touch `(t, point on the mesh)` with `0 ≤ t ≤ max_t`, if any; `t = 0` if the
-/// ball starts overlapping a triangle.
+/// ball starts overlapping a triangle. A best-first BVH search: a node's cost is the time the
+/// centre's ray enters the node's box loosened by `r`, so nodes beyond the best touch so far
+/// are never opened.
 pub(super) fn ball_sweep(
     mesh: &TriMesh,
     c0: &Vector3<f64>,
@@ -22,23 +26,24 @@ pub(super) fn ball_sweep(
     r: f64,
     max_t: f64,
 ) -> Option<(f64, Vector3<f64>)> {
-    let c1 = c0 + d * max_t;
-    let lo = c0.inf(&c1).add_scalar(-r);
-    let hi = c0.sup(&c1).add_scalar(r);
-    let aabb = Aabb::new(vector3_to_parry(&lo), vector3_to_parry(&hi));
+    let origin = vector3_to_parry(c0);
+    let ray = Ray::new(origin, vector3_to_parry(d));
     let verts = mesh.vertices();
-    let mut best: Option<(f64, Vector3<f64>)> = None;
-    for tri in mesh.bvh().intersect_aabb(&aabb) {
-        let Some(idx) = mesh.indices().get(tri as usize) else {
-            continue;
-        };
+    let node_cost = |node: &BvhNode, best: f64| -> f64 {
+        // Solid: a box the centre starts in is entered at t = 0.
+        node.aabb()
+            .loosened(r)
+            .cast_local_ray(&ray, best, true)
+            .unwrap_or(f64::MAX)
+    };
+    let leaf_cost = |tri: u32, best: f64| -> Option<(f64, Vector3<f64>)> {
+        let idx = mesh.indices().get(tri as usize)?;
         let v = idx.map(|k| vector3_from_parry(verts[k as usize]));
-        let limit = best.map_or(max_t, |b| b.0);
-        if let Some(hit) = sweep_triangle(c0, d, r, &v, limit) {
-            best = Some(hit);
-        }
-    }
-    best
+        sweep_triangle(c0, d, r, &v, best)
+    };
+    mesh.bvh()
+        .find_best(max_t, node_cost, leaf_cost)
+        .map(|(_, hit)| hit)
 }
 
 /// Earliest touch with one triangle no later than `max_t`.

@@ -122,6 +122,9 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
     let dir = pose.approach();
     let mut reach =
         (pose.translation - object.centre()).norm() + 2.0 * (object.length() + tip.size());
+    if let (Some(mesh), TipShape::Ball { radius }) = (object.trimesh(), tip.tip_shape()) {
+        return ball_touch(object, mesh, pose, &dir, radius, reach);
+    }
     // The fingertip's front point on its axis reaches the surface where the axis does, so the
     // touch comes no later: a cheap ray cast bounds the shape cast (on a mesh it prunes the
     // BVH to the triangles just ahead of the fingertip).
@@ -132,9 +135,6 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
             // (with slack for the shape cast's iterative tolerance)
             reach = axis_hit - half + 0.01 * tip.size();
         }
-    }
-    if let (Some(mesh), TipShape::Ball { radius }) = (object.trimesh(), tip.tip_shape()) {
-        return ball_touch(object, mesh, pose, &dir, radius, reach);
     }
     let opts = ShapeCastOptions {
         max_time_of_impact: reach,
