@@ -8,6 +8,8 @@ Units: radians in the API (degrees only at the CLI and in printed tables), lengt
 consistent unit (the thesis uses cm), forces in newtons.
 
 - :mod:`softgrasp_rs.reference` -- readable NumPy reference of every thesis formula.
+- :mod:`softgrasp_rs.thesis` -- the thesis's presets (R, r, W, the three fingertips).
+- :mod:`softgrasp_rs.errors` -- :class:`TooLargeError` and the package's exception base.
 - :func:`theta_max_closed_form` -- the thesis's θ_max closed forms, computed by the kernel.
 - :func:`max_torsion`, :func:`limit_surface`, :func:`mujoco_friction` -- soft-contact models
   of a patch (:mod:`softgrasp_rs.soft_contact`).
@@ -15,7 +17,7 @@ consistent unit (the thesis uses cm), forces in newtons.
 
 from __future__ import annotations
 
-from softgrasp_rs import reference
+from softgrasp_rs import errors, reference, thesis
 from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
 from softgrasp_rs.batch import (
@@ -38,6 +40,7 @@ from softgrasp_rs.closure import (
     force_closure_batch,
     nguyen_two_contacts,
 )
+from softgrasp_rs.errors import SoftgraspError, TooLargeError
 from softgrasp_rs.forces import contact_forces, min_normal_force, slip_angle
 from softgrasp_rs.grasp import (
     GRASP_CONTACT_MODELS,
@@ -76,9 +79,11 @@ __all__ = [
     "Object",
     "ObjectPatch",
     "PlanarPatch",
+    "SoftgraspError",
     "SpatialPatch",
     "SqueezeForces",
     "SweepResult",
+    "TooLargeError",
     "__version__",
     "cast_rays",
     "closure_margin",
@@ -94,6 +99,7 @@ __all__ = [
     "cylinder_patch_extent",
     "epsilon_quality",
     "epsilon_quality_batch",
+    "errors",
     "evaluate_grasps",
     "force_closure",
     "force_closure_batch",
@@ -116,6 +122,7 @@ __all__ = [
     "squeeze_forces",
     "sweep",
     "tangent_basis",
+    "thesis",
     "theta_max",
     "theta_max_closed_form",
 ]

@@ -33,14 +33,13 @@ Units: angles in radians, forces in newtons, ``arc_length`` in the unit of ``rad
 from __future__ import annotations
 
 import math
-import numbers
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs._validate import as_float_array, positive
 
 __all__ = [
     "FORCE_MODELS",
@@ -55,6 +54,9 @@ __all__ = [
 
 #: every model name accepted by the functions of this module ("center" is an alias of "centre")
 FORCE_MODELS: tuple[str, ...] = _core.FORCE_MODELS
+#: patch points per finger of the set-of-cones models by default (the kernel's): enough to
+#: resolve the pressure along the arc; force closure needs only the ends (sweeps default to 8)
+DEFAULT_N_POINTS: int = _core.FORCE_DEFAULT_N_POINTS
 DOWN = -0.5 * math.pi
 
 
@@ -67,14 +69,6 @@ def _model(model: object) -> str:
     return name
 
 
-def _n_points(n_points: object) -> int:
-    if isinstance(n_points, bool) or not isinstance(n_points, numbers.Integral):
-        raise TypeError(f"n_points must be an integer, got {n_points!r}")
-    if n_points < 1:
-        raise ValueError(f"n_points must be >= 1, got {n_points}")
-    return int(n_points)
-
-
 def _scalar(name: str, value: ArrayLike, check) -> float:
     arr = check(name, value)
     if arr.ndim != 0:
@@ -82,17 +76,16 @@ def _scalar(name: str, value: ArrayLike, check) -> float:
     return float(arr)
 
 
-def _finite(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    return finite(name, as_float_array(name, value))
-
-
 def _settings(model: object, radius: float, load_angle: float, n_points: object):
-    """The validated ``(model name, n_points, radius, load_angle)`` of the array functions."""
+    """``(model, n_points, radius, load_angle)`` coerced for the array functions; the kernel
+    checks the model name, the count and every value (same messages)."""
+    if not isinstance(model, str):
+        raise TypeError(f"model must be a string, got {type(model).__name__}")
     return (
-        _model(model),
-        _n_points(n_points),
-        _scalar("radius", radius, positive),
-        _scalar("load_angle", load_angle, _finite),
+        model,
+        n_points,
+        _scalar("radius", radius, as_float_array),
+        _scalar("load_angle", load_angle, as_float_array),
     )
 
 
@@ -117,7 +110,7 @@ def min_normal_force(
     model: str = "resultant",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
 ) -> float | NDArray[np.float64]:
     """Least squeeze force per finger (newtons) that holds the object (eq. 28–30).
 
@@ -144,10 +137,10 @@ def min_normal_force(
     """
     name, n, r, psi = _settings(model, radius, load_angle, n_points)
     shape, (w, m, t, s) = _broadcast(
-        non_negative("weight", weight),
-        non_negative("mu", mu),
-        _finite("theta", theta),
-        non_negative("arc_length", arc_length),
+        as_float_array("weight", weight),
+        as_float_array("mu", mu),
+        as_float_array("theta", theta),
+        as_float_array("arc_length", arc_length),
     )
     return _out(shape, _core.min_normal_force_array(w, m, t, s, r, name, psi, n))
 
@@ -161,7 +154,7 @@ def slip_angle(
     model: str = "resultant",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
     on_fail: str = "raise",
 ) -> float | NDArray[np.float64]:
     """Largest contact angle θ (radians) before slip at a squeeze of ``normal_force`` per finger.
@@ -186,10 +179,10 @@ def slip_angle(
         raise ValueError(f"on_fail must be 'raise' or 'nan', got {on_fail!r}")
     name, n, r, psi = _settings(model, radius, load_angle, n_points)
     shape, (w, m, nf, s) = _broadcast(
-        non_negative("weight", weight),
-        non_negative("mu", mu),
-        positive("normal_force", normal_force),
-        non_negative("arc_length", arc_length),
+        as_float_array("weight", weight),
+        as_float_array("mu", mu),
+        as_float_array("normal_force", normal_force),
+        as_float_array("arc_length", arc_length),
     )
     out = _core.slip_angle_array(w, m, nf, s, r, name, psi, n)
     if on_fail == "raise" and np.any(np.isnan(out)):
@@ -208,12 +201,9 @@ def effective_half_angle(mu: ArrayLike, arc_length: ArrayLike, radius: float, mo
     (``"set_of_cones_free"``), ω = s/(2R). Prescribed-pressure models have none (ValueError).
     """
     name = _model(model)
-    alpha = np.arctan(non_negative("mu", mu))
-    omega = non_negative("arc_length", arc_length) / (2.0 * _scalar("radius", radius, positive))
-    sign = {"centre": 0.0, "resultant": -1.0, "set_of_cones_free": 1.0}.get(name)
-    if sign is None:
-        raise ValueError(f"model {name!r} has no single effective cone")
-    return alpha + sign * omega
+    shape, (m, s) = _broadcast(as_float_array("mu", mu), as_float_array("arc_length", arc_length))
+    r = _scalar("radius", radius, as_float_array)
+    return _out(shape, _core.effective_half_angle_array(m, s, r, name))  # the kernel's eq. 28
 
 
 @dataclass(frozen=True)
@@ -251,21 +241,21 @@ def contact_forces(
     model: str = "set_of_cones_free",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
 ) -> ContactForces | None:
     """The contact forces of the least-squeeze equilibrium (always by the linear program),
     or ``None`` if no squeeze force holds the object. Arguments as in
     :func:`min_normal_force` (scalars)."""
-    name = _model(model)
+    name, n, r, psi = _settings(model, radius, load_angle, n_points)
     d = _core.contact_forces(
-        _scalar("weight", weight, non_negative),
-        _scalar("mu", mu, non_negative),
-        _scalar("theta", theta, _finite),
-        _scalar("arc_length", arc_length, non_negative),
-        _scalar("radius", radius, positive),
+        _scalar("weight", weight, as_float_array),
+        _scalar("mu", mu, as_float_array),
+        _scalar("theta", theta, as_float_array),
+        _scalar("arc_length", arc_length, as_float_array),
+        r,
         name,
-        _scalar("load_angle", load_angle, _finite),
-        _n_points(n_points),
+        psi,
+        n,
     )
     return None if d is None else ContactForces(**d)
 
@@ -285,7 +275,7 @@ def squeeze_force_map(
     model: str = "resultant",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
 ) -> NDArray[np.float64]:
     """Least squeeze force per unit weight, N/W, on the grid θ × μ × s (shape
     ``(len θ, len μ, len s)``); ``inf`` where nothing holds.
@@ -294,9 +284,9 @@ def squeeze_force_map(
     per unit weight serves every weight: multiply by W for newtons. Cells where |θ| + s/(2R)
     ≥ π/2 (the arcs would meet) raise ValueError: choose the axes inside that range.
     """
-    t = _axis("theta", theta, _finite)
-    m = _axis("mu", mu, non_negative)
-    s = _axis("arc_length", arc_length, non_negative)
+    t = _axis("theta", theta, as_float_array)  # values: checked by the kernel
+    m = _axis("mu", mu, as_float_array)
+    s = _axis("arc_length", arc_length, as_float_array)
     tt, mm, ss = np.meshgrid(t, m, s, indexing="ij")
     out = min_normal_force(1.0, mm, tt, ss, radius, model, load_angle=load_angle, n_points=n_points)
     return np.asarray(out, dtype=np.float64)
@@ -310,7 +300,7 @@ def slip_angle_map(
     model: str = "resultant",
     *,
     load_angle: float = DOWN,
-    n_points: int = 33,
+    n_points: int = DEFAULT_N_POINTS,
 ) -> NDArray[np.float64]:
     """Slip angle (radians) on the grid μ × s × W/N (shape ``(len μ, len s, len W/N)``).
 
@@ -318,8 +308,9 @@ def slip_angle_map(
     (``weight_per_force`` > 0, the weight per newton of squeeze per finger). NaN marks the
     cells where that squeeze holds the weight at no admissible contact angle.
     """
-    m = _axis("mu", mu, non_negative)
-    s = _axis("arc_length", arc_length, non_negative)
+    m = _axis("mu", mu, as_float_array)  # values: checked by the kernel
+    s = _axis("arc_length", arc_length, as_float_array)
+    # W/N is this map's own argument (the kernel sees W = W/N and N = 1): checked here.
     q = _axis("weight_per_force", weight_per_force, positive)
     mm, ss, qq = np.meshgrid(m, s, q, indexing="ij")
     out = slip_angle(
