@@ -204,7 +204,8 @@ pub fn min_friction_into(
     }
     let n = threads(n_threads.as_ref())?;
     let pool = thread_pool(n).map_err(to_py_err)?;
-    let chunk = (GRASPS_PER_THREAD / 8).max(1) * n;
+    // (a least-μ search costs ~15 force-closure tests: smaller chunks keep Ctrl-C prompt)
+    let chunk = (GRASPS_PER_THREAD / 2) * n;
     between(py, progress.as_ref(), 0, b)?;
     let mut start = 0;
     while start < b {
