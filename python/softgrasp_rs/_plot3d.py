@@ -13,6 +13,7 @@ from numpy.typing import ArrayLike
 
 from softgrasp_rs.grasp import contact_patch
 from softgrasp_rs.objects import Fingertip, Object
+from softgrasp_rs.wrench import cone_edges
 
 
 def plot_grasp(
@@ -63,12 +64,7 @@ def plot_grasp(
         )
         step = max(1, len(p) // cones_per_patch)
         for q, n in zip(p.points[::step], p.normals[::step], strict=True):
-            t1 = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
-            t1 /= np.linalg.norm(t1)
-            t2 = np.cross(n, t1)
-            for k in range(8):
-                a = 2 * np.pi * k / 8
-                e = n + mu * (np.cos(a) * t1 + np.sin(a) * t2)
+            for e in cone_edges(n, mu, 8):
                 e = e / np.linalg.norm(e) * cone_len
                 ax.plot(*np.stack([q - e, q]).T, color=c, lw=0.5, alpha=0.7)
         cp, cn = p.contact_point, p.contact_normal

@@ -115,8 +115,8 @@ def evaluate_grasps(
     """
     _check(obj, tip)
     p = _batch_poses(poses)
-    _progress(progress)
     if scheduler is not None:
+        _progress(progress)  # (the local path's kernel checks it)
         from softgrasp_rs._dask_batch import evaluate_on_cluster
 
         return evaluate_on_cluster(
@@ -191,7 +191,6 @@ def min_friction(
     """
     _check(obj, tip)
     p = _batch_poses(poses)
-    _progress(progress)
     rings, sectors = _layout(max_points)
     out = np.full(p.shape[0], np.nan)
     try:

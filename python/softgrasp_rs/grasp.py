@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs.objects import Fingertip, Object
-from softgrasp_rs.patch import SpatialPatch
+from softgrasp_rs.patch import SpatialPatch, _frozen
 
 __all__ = [
     "GRASP_CONTACT_MODELS",
@@ -95,11 +95,6 @@ def _poses(value: ArrayLike, name: str = "poses", *, batched: bool = False) -> N
 
 def _layout(max_points: int) -> tuple[int, int]:
     return _core.patch_layout(max_points)
-
-
-def _frozen(a: NDArray[np.float64]) -> NDArray[np.float64]:
-    a.flags.writeable = False
-    return a
 
 
 def contact_patch(

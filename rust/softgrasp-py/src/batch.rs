@@ -15,7 +15,7 @@ use softgrasp_core::sweep::chunk::{resolve_threads, thread_pool};
 use crate::convert::count;
 use crate::errors::to_py_err;
 use crate::grasp::{PyFingertip, PyObject3};
-use crate::sweep::between;
+use crate::sweep::{between, progress_arg};
 
 /// Grasps per thread in one chunk (progress and Ctrl-C are served between chunks).
 const GRASPS_PER_THREAD: usize = 128;
@@ -142,7 +142,8 @@ pub fn evaluate_grasps_into(
         };
         chunk.min(b)
     ];
-    between(py, progress.as_ref(), 0, b)?;
+    let progress = progress_arg(progress.as_ref())?;
+    between(py, progress, 0, b)?;
     let mut start = 0;
     while start < b {
         let end = (start + chunk).min(b);
@@ -166,7 +167,7 @@ pub fn evaluate_grasps_into(
             e[start + k] = l.epsilon;
         }
         start = end;
-        between(py, progress.as_ref(), end, b)?;
+        between(py, progress, end, b)?;
     }
     Ok(())
 }
@@ -206,7 +207,8 @@ pub fn min_friction_into(
     let pool = thread_pool(n).map_err(to_py_err)?;
     // (a least-μ search costs ~15 force-closure tests: smaller chunks keep Ctrl-C prompt)
     let chunk = (GRASPS_PER_THREAD / 2) * n;
-    between(py, progress.as_ref(), 0, b)?;
+    let progress = progress_arg(progress.as_ref())?;
+    between(py, progress, 0, b)?;
     let mut start = 0;
     while start < b {
         let end = (start + chunk).min(b);
@@ -227,7 +229,7 @@ pub fn min_friction_into(
             )
         });
         start = end;
-        between(py, progress.as_ref(), end, b)?;
+        between(py, progress, end, b)?;
     }
     Ok(())
 }

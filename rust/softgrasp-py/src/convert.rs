@@ -5,7 +5,7 @@ use numpy::{PyReadonlyArray, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyBool;
-use softgrasp_core::ContactModel;
+use softgrasp_core::{ContactModel, PressureProfile};
 
 /// A count argument (`n_points`, `edges`, `n_threads`, ...) as `usize`: a Python int of at
 /// least `min` (TypeError if not an int; ValueError naming the argument and its minimum if
@@ -104,6 +104,15 @@ pub fn closed_form_model(name: &str) -> PyResult<ContactModel> {
     ContactModel::parse(name).ok_or_else(|| {
         PyValueError::new_err(format!(
             "unknown model '{name}': expected one of ('centre', 'top', 'bottom')"
+        ))
+    })
+}
+
+/// A pressure profile by name (`"uniform"`, `"hertz"`, `"winkler"`), or the ValueError users see.
+pub fn profile(name: &str) -> PyResult<PressureProfile> {
+    PressureProfile::parse(name).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "unknown profile '{name}': expected one of ('uniform', 'hertz', 'winkler')"
         ))
     })
 }

@@ -14,19 +14,11 @@ use pyo3::prelude::*;
 use softgrasp_core::fingertip::{Fingertip as CoreTip, TipShape};
 use softgrasp_core::grasp::{self, Grasp, GraspModel};
 use softgrasp_core::object::{Object as CoreObject, ObjectKind};
-use softgrasp_core::patch::{PatchLayout, PressureProfile, object_patch};
+use softgrasp_core::patch::{PatchLayout, object_patch};
 use softgrasp_core::placement::TipPose;
 
-use crate::convert::count;
+use crate::convert::{self, count};
 use crate::errors::to_py_err;
-
-fn profile(name: &str) -> PyResult<PressureProfile> {
-    PressureProfile::parse(name).ok_or_else(|| {
-        PyValueError::new_err(format!(
-            "unknown profile {name:?}: expected one of 'uniform', 'hertz', 'winkler'"
-        ))
-    })
-}
 
 fn vec3(name: &str, v: Vec<f64>) -> PyResult<Vector3<f64>> {
     match v.as_slice() {
@@ -271,7 +263,7 @@ impl PyFingertip {
     #[staticmethod]
     #[pyo3(signature = (radius, profile = "uniform"))]
     fn ball(radius: f64, profile: &str) -> PyResult<Self> {
-        let inner = CoreTip::ball(radius, self::profile(profile)?).map_err(to_py_err)?;
+        let inner = CoreTip::ball(radius, convert::profile(profile)?).map_err(to_py_err)?;
         Ok(Self { inner })
     }
 
@@ -280,7 +272,7 @@ impl PyFingertip {
     #[pyo3(signature = (radius, half_length, profile = "uniform"))]
     fn capsule(radius: f64, half_length: f64, profile: &str) -> PyResult<Self> {
         let inner =
-            CoreTip::capsule(radius, half_length, self::profile(profile)?).map_err(to_py_err)?;
+            CoreTip::capsule(radius, half_length, convert::profile(profile)?).map_err(to_py_err)?;
         Ok(Self { inner })
     }
 
@@ -289,7 +281,8 @@ impl PyFingertip {
     #[pyo3(name = "box", signature = (half_extents, profile = "uniform"))]
     fn cuboid(half_extents: Vec<f64>, profile: &str) -> PyResult<Self> {
         let h = vec3("half_extents", half_extents)?;
-        let inner = CoreTip::cuboid([h.x, h.y, h.z], self::profile(profile)?).map_err(to_py_err)?;
+        let inner =
+            CoreTip::cuboid([h.x, h.y, h.z], convert::profile(profile)?).map_err(to_py_err)?;
         Ok(Self { inner })
     }
 

@@ -7,13 +7,12 @@
 use nalgebra::{Vector2, Vector3};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use softgrasp_core::patch::{
-    self, PlanarPatch, PressureProfile, SpatialPatch, cylinder_patch_extent as core_extent,
+    self, PlanarPatch, SpatialPatch, cylinder_patch_extent as core_extent,
 };
 
-use crate::convert::count;
+use crate::convert::{self, count};
 use crate::errors::to_py_err;
 
 /// `(points, normals, weights, arc length or area)` as numpy arrays.
@@ -23,14 +22,6 @@ type PatchArrays<'py> = (
     Bound<'py, PyArray1<f64>>,
     f64,
 );
-
-fn profile(name: &str) -> PyResult<PressureProfile> {
-    PressureProfile::parse(name).ok_or_else(|| {
-        PyValueError::new_err(format!(
-            "unknown profile '{name}': expected one of ('uniform', 'hertz', 'winkler')"
-        ))
-    })
-}
 
 fn rows2<'py>(py: Python<'py>, v: &[Vector2<f64>]) -> Bound<'py, PyArray2<f64>> {
     let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y]).collect();
@@ -79,7 +70,7 @@ pub fn contact_patch_2d<'py>(
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
     let n_points = count(n_points, "n_points", 1)?;
-    let prof = self::profile(profile)?;
+    let prof = convert::profile(profile)?;
     let p = py
         .detach(|| {
             patch::disk_patch_from_depth(object_radius, finger_radius, theta, depth, n_points, prof)
@@ -100,7 +91,7 @@ pub fn contact_patch_arc<'py>(
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
     let n_points = count(n_points, "n_points", 1)?;
-    let prof = self::profile(profile)?;
+    let prof = convert::profile(profile)?;
     let p = py
         .detach(|| patch::disk_patch_from_arc(object_radius, theta, arc_length, n_points, prof))
         .map_err(to_py_err)?;
@@ -123,7 +114,7 @@ pub fn contact_patch_sphere<'py>(
 ) -> PyResult<PatchArrays<'py>> {
     let rings = count(rings, "rings", 1)?;
     let sectors = count(sectors, "sectors", 1)?;
-    let prof = self::profile(profile)?;
+    let prof = convert::profile(profile)?;
     let p = py
         .detach(|| {
             patch::sphere_patch_from_depth(
@@ -159,7 +150,7 @@ pub fn contact_patch_cylinder<'py>(
 ) -> PyResult<PatchArrays<'py>> {
     let n_angle = count(n_angle, "n_angle", 1)?;
     let n_axial = count(n_axial, "n_axial", 1)?;
-    let prof = self::profile(profile)?;
+    let prof = convert::profile(profile)?;
     let p = py
         .detach(|| {
             patch::cylinder_patch_from_depth(

@@ -36,7 +36,7 @@ fn max_bytes_arg(ob: &Bound<'_, PyAny>) -> PyResult<u64> {
 }
 
 /// `progress` must be None or callable.
-fn progress_arg<'a, 'py>(
+pub(crate) fn progress_arg<'a, 'py>(
     progress: Option<&'a Bound<'py, PyAny>>,
 ) -> PyResult<Option<&'a Bound<'py, PyAny>>> {
     match progress {
