@@ -9,14 +9,14 @@
 //! it.
 
 pub mod mesh;
+pub mod ray;
 
 use nalgebra::Vector3;
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector as PVector};
 use parry3d_f64::query::Ray;
 use parry3d_f64::shape::{
-    Ball, Capsule, CompositeShapeRef, ConvexPolyhedron, Cuboid, Cylinder, Shape, SharedShape,
-    TriMesh,
+    Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, Shape, SharedShape, TriMesh,
 };
 
 use crate::convert::{vector3_from_parry, vector3_to_parry};
@@ -25,6 +25,7 @@ use crate::error::{Error, Result, check_finite, check_positive};
 use std::f64::consts::FRAC_PI_2;
 
 pub use mesh::MeshReport;
+pub use ray::RayHit;
 
 /// What an [`Object`] is made of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -279,23 +280,34 @@ impl Object {
 
     /// First hit of the ray `origin + t·dir`, `0 ≤ t ≤ max_t`, with the object's surface: the
     /// hit point and the unit surface normal there oriented along `dir` (into the object,
-    /// as seen from the ray's side). `dir` must be a unit vector.
+    /// as seen from the ray's side). `dir` must be a unit vector. See [`Object::cast_hit`].
     pub fn cast_ray(
         &self,
         origin: &Vector3<f64>,
         dir: &Vector3<f64>,
         max_t: f64,
     ) -> Option<(Vector3<f64>, Vector3<f64>)> {
-        let ray = Ray::new(vector3_to_parry(origin), vector3_to_parry(dir));
-        if let (Some(mesh), Some(corners)) = (self.trimesh(), &self.corner_normals) {
+        self.cast_hit(origin, dir, max_t)
+            .map(|h| (h.point, h.normal))
+    }
+
+    /// [`Object::cast_ray`] with the faces the hit lies on: on a mesh the ray–triangle test
+    /// is watertight and the normal at an edge or vertex is that of all the faces meeting
+    /// there ([`ray`]); on a cylinder the cast is in closed form.
+    pub fn cast_hit(
+        &self,
+        origin: &Vector3<f64>,
+        dir: &Vector3<f64>,
+        max_t: f64,
+    ) -> Option<RayHit> {
+        if let Some(rays) = self.mesh_rays() {
             // Meshes sit at the identity pose.
-            let (tri, hit) =
-                CompositeShapeRef(mesh).cast_local_ray_and_get_normal(&ray, max_t, false)?;
-            let p = origin + dir * hit.time_of_impact;
-            let face = vector3_from_parry(hit.normal).normalize();
-            let n = smooth_normal(mesh, corners, tri, &p).unwrap_or(face);
-            return Some((p, if n.dot(dir) < 0.0 { -n } else { n }));
+            return rays.cast(origin, dir, max_t);
         }
+        if let Some(c) = self.shape.as_cylinder() {
+            return ray::cylinder(c.radius, c.half_height, origin, dir, max_t);
+        }
+        let ray = Ray::new(vector3_to_parry(origin), vector3_to_parry(dir));
         let hit = self
             .shape
             .cast_ray_and_get_normal(&self.shape_pose, &ray, max_t, false)?;
@@ -309,104 +321,44 @@ impl Object {
         if n.dot(dir) < 0.0 {
             n = -n;
         }
-        Some((p, n))
+        Some(RayHit {
+            point: p,
+            normal: n,
+            faces: 1,
+        })
+    }
+
+    fn mesh_rays(&self) -> Option<ray::MeshRays<'_>> {
+        Some(ray::MeshRays {
+            mesh: self.trimesh()?,
+            corners: self.corner_normals.as_deref()?,
+            length: self.length,
+        })
     }
 
     /// The triangles of a mesh object whose boxes meet the box `[lo, hi]` (for repeated ray
-    /// casts in a small region: [`Object::cast_ray_among`]); `None` for primitives.
+    /// casts in a small region: [`Object::cast_hit_among`]); `None` for primitives.
     pub fn triangles_in(&self, lo: &Vector3<f64>, hi: &Vector3<f64>) -> Option<Vec<u32>> {
         let mesh = self.trimesh()?;
         let aabb = Aabb::new(vector3_to_parry(lo), vector3_to_parry(hi));
         Some(mesh.bvh().intersect_aabb(&aabb).collect())
     }
 
-    /// [`Object::cast_ray`] on a mesh restricted to the triangles `tris` (from
+    /// [`Object::cast_hit`] on a mesh restricted to the triangles `tris` (from
     /// [`Object::triangles_in`] of a box containing the ray's segment): the same hit, without
     /// walking the BVH for every ray.
-    pub fn cast_ray_among(
+    pub fn cast_hit_among(
         &self,
         tris: &[u32],
         origin: &Vector3<f64>,
         dir: &Vector3<f64>,
         max_t: f64,
-    ) -> Option<(Vector3<f64>, Vector3<f64>)> {
-        let (Some(mesh), Some(corners)) = (self.trimesh(), &self.corner_normals) else {
-            return self.cast_ray(origin, dir, max_t);
-        };
-        let verts = mesh.vertices();
-        let mut best: Option<(f64, u32, Vector3<f64>)> = None;
-        for &tri in tris {
-            let Some(idx) = mesh.indices().get(tri as usize) else {
-                continue;
-            };
-            let [a, b, c] = idx.map(|k| vector3_from_parry(verts[k as usize]));
-            let limit = best.map_or(max_t, |h| h.0);
-            if let Some(t) = ray_triangle(origin, dir, &a, &b, &c, limit) {
-                best = Some((t, tri, (b - a).cross(&(c - a))));
-            }
+    ) -> Option<RayHit> {
+        match self.mesh_rays() {
+            Some(rays) => rays.cast_among(tris, origin, dir, max_t),
+            None => self.cast_hit(origin, dir, max_t),
         }
-        let (t, tri, face) = best?;
-        let p = origin + dir * t;
-        let n = smooth_normal(mesh, corners, tri, &p).unwrap_or_else(|| face.normalize());
-        Some((p, if n.dot(dir) < 0.0 { -n } else { n }))
     }
-}
-
-/// Möller–Trumbore: the ray parameter `t ∈ [0, max_t]` where `origin + t·dir` crosses the
-/// triangle `abc` (either side), if it does.
-fn ray_triangle(
-    origin: &Vector3<f64>,
-    dir: &Vector3<f64>,
-    a: &Vector3<f64>,
-    b: &Vector3<f64>,
-    c: &Vector3<f64>,
-    max_t: f64,
-) -> Option<f64> {
-    let (e1, e2) = (b - a, c - a);
-    let p = dir.cross(&e2);
-    let det = e1.dot(&p);
-    let scale = e1.norm() * e2.norm();
-    if det.abs() <= 1e-14 * scale {
-        return None;
-    }
-    let inv = 1.0 / det;
-    let s = origin - a;
-    let u = s.dot(&p) * inv;
-    if !(0.0..=1.0).contains(&u) {
-        return None;
-    }
-    let q = s.cross(&e1);
-    let v = dir.dot(&q) * inv;
-    if v < 0.0 || u + v > 1.0 {
-        return None;
-    }
-    let t = e2.dot(&q) * inv;
-    (t >= 0.0 && t <= max_t).then_some(t)
-}
-
-/// The corner normals of face `tri` interpolated at `p` (barycentric), if well defined.
-fn smooth_normal(
-    mesh: &TriMesh,
-    corners: &[[Vector3<f64>; 3]],
-    tri: u32,
-    p: &Vector3<f64>,
-) -> Option<Vector3<f64>> {
-    let t = mesh.indices().get(tri as usize)?;
-    let v = |k: usize| vector3_from_parry(mesh.vertices()[t[k] as usize]);
-    let (a, b, c) = (v(0), v(1), v(2));
-    let n = (b - a).cross(&(c - a));
-    let nn = n.norm_squared();
-    if nn.is_nan() || nn <= 0.0 {
-        return None;
-    }
-    // Barycentric coordinates: the sub-triangles' areas opposite each vertex.
-    let la = (c - b).cross(&(p - b)).dot(&n) / nn;
-    let lb = (a - c).cross(&(p - c)).dot(&n) / nn;
-    let lc = 1.0 - la - lb;
-    let [na, nb, nc] = corners.get(tri as usize)?;
-    let s = na * la.clamp(0.0, 1.0) + nb * lb.clamp(0.0, 1.0) + nc * lc.clamp(0.0, 1.0);
-    let len = s.norm();
-    (len > 0.0 && len.is_finite()).then(|| s / len)
 }
 
 fn check_centre(c: Vector3<f64>) -> Result<Vector3<f64>> {

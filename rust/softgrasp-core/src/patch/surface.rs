@@ -50,6 +50,13 @@ const EDGE_ITERATIONS: usize = 60;
 const RECENTRE: f64 = 0.25;
 /// Smallest `|n·a|` used in a cell's area (surfaces almost parallel to the approach).
 const MIN_COS: f64 = 1e-3;
+/// Sectors that measure the area of a patch sampled at its centre alone.
+const AREA_SECTORS: usize = 8;
+/// A centre this shallow (relative to the depth) is on the fingertip's rim: look deeper.
+const SHALLOW: f64 = 0.1;
+/// Samples between a shallow first touch and the fingertip's axis, at `1 − 2^−k` of the way
+/// (`k = CENTRE_PROBES … 0`).
+const CENTRE_PROBES: usize = 12;
 
 /// The polar sample layout of a patch: its centre, then `rings` rings of `sectors` points.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -163,27 +170,18 @@ pub fn object_patch(
     check_depth(tip, depth)?;
     let touch = first_touch(object, tip, pose)?;
     let pressed = pose.advanced(touch.travel + depth);
-    let sampler = Sampler::new(object, tip, &pressed);
-    let mut centre_uv = pressed.to_tip(&touch.point).xy();
-    let mut centre = sampler.sample(centre_uv).ok_or_else(|| {
-        Error::Geometry(format!(
-            "degenerate patch: the surface below the first-touch point is not inside the \
-             pressed fingertip (depth {})",
-            fmt_num(depth)
-        ))
-    })?;
+    let sampler = Sampler::new(object, tip, &pressed, depth);
+    let (mut centre_uv, mut centre) = centre_sample(&sampler, &touch, &pressed, depth)?;
 
     let (rings, sectors) = (layout.rings, layout.sectors);
+    // A layout of the centre alone still measures the patch's area on its own sectors.
+    let edge_sectors = if rings > 0 { sectors } else { AREA_SECTORS };
     let reach = tip.footprint_radius() + centre_uv.norm();
-    let dphi = if sectors > 0 {
-        2.0 * PI / sectors as f64
-    } else {
-        2.0 * PI
-    };
+    let dphi = 2.0 * PI / edge_sectors as f64;
     // Per sector: the edge radius and the edge sample.
     let find_edges = |c: Vector2<f64>, s: Sample| -> Vec<(f64, Sample)> {
-        let mut out: Vec<(f64, Sample)> = Vec::with_capacity(sectors);
-        for j in 0..if rings > 0 { sectors } else { 0 } {
+        let mut out: Vec<(f64, Sample)> = Vec::with_capacity(edge_sectors);
+        for j in 0..edge_sectors {
             let phi = dphi * j as f64;
             let guess = out.last().map(|e| e.0);
             out.push(sampler.edge(c, Vector2::new(phi.cos(), phi.sin()), reach, s, guess));
@@ -195,7 +193,7 @@ pub fn object_patch(
     // point of a face or line contact, often its end: where that is far off the patch's
     // middle, re-centre the layout on the centroid of the edge points. (Ball fingertips keep
     // the first touch as the centre sample, so the patch's cones contain the point contact's.)
-    if !edges.is_empty() {
+    {
         let k = edges.len() as f64;
         let mean_rho = edges.iter().map(|e| e.0).sum::<f64>() / k;
         let shift = edges
@@ -213,6 +211,28 @@ pub fn object_patch(
             centre = s;
             edges = find_edges(centre_uv, centre);
         }
+    }
+    let max_rho = edges.iter().map(|e| e.0).fold(0.0, f64::max);
+    if max_rho.is_nan() || max_rho <= 1e-9 * tip.size() {
+        return Err(Error::Geometry(format!(
+            "degenerate patch: the surface inside the pressed fingertip has no extent at \
+                 depth {} (a contact along a line or at a point)",
+            fmt_num(depth)
+        )));
+    }
+    if rings == 0 {
+        let area =
+            edges.iter().map(|e| e.0 * e.0).sum::<f64>() * dphi / 2.0 / centre.cos.max(MIN_COS);
+        return finish(
+            SpatialPatch {
+                points: vec![centre.point],
+                normals: vec![centre.normal],
+                weights: vec![1.0],
+                area,
+            },
+            touch,
+            pressed,
+        );
     }
 
     let mut points = Vec::with_capacity(layout.len());
@@ -259,16 +279,27 @@ pub fn object_patch(
         PressureProfile::Hertz => hertz,
         PressureProfile::Winkler => areas.iter().zip(&depths).map(|(a, d)| a * d).collect(),
     };
-    let fallback = |i: usize| areas[i];
-    if profile == PressureProfile::Uniform || area > 0.0 {
-        normalise(&mut weights, profile, "max_points", false, fallback)?;
+    if area.is_nan() || area <= 0.0 {
+        return Err(Error::Geometry(format!(
+            "degenerate patch: zero area inside the pressed fingertip at depth {}",
+            fmt_num(depth)
+        )));
     }
-    let patch = SpatialPatch {
-        points,
-        normals,
-        weights,
-        area,
-    };
+    normalise(&mut weights, profile, "max_points", false, |i| areas[i])?;
+    finish(
+        SpatialPatch {
+            points,
+            normals,
+            weights,
+            area,
+        },
+        touch,
+        pressed,
+    )
+}
+
+/// The patch, checked to be finite.
+fn finish(patch: SpatialPatch, touch: FirstTouch, pressed: TipPose) -> Result<ObjectPatch> {
     let finite = |v: &Vector3<f64>| v.iter().all(|c| c.is_finite());
     if !(patch.area.is_finite()
         && patch.points.iter().all(finite)
@@ -282,6 +313,44 @@ pub fn object_patch(
         patch,
         touch,
         pressed,
+    })
+}
+
+/// The patch's centre: the first-touch point's sample, seen along the approach. Where that
+/// lies on an edge or vertex of the object its normal is the first touch's (defined by the
+/// fingertip's geometry, [`first_touch`]). Where the first touch is not well inside the
+/// pressed fingertip (it touched with its rim, or grazed the surface), the deepest of a few
+/// samples between it and the fingertip's axis.
+fn centre_sample(
+    sampler: &Sampler<'_>,
+    touch: &FirstTouch,
+    pressed: &TipPose,
+    depth: f64,
+) -> Result<(Vector2<f64>, Sample)> {
+    let uv = pressed.to_tip(&touch.point).xy();
+    let mut best = sampler.sample(uv).map(|mut s| {
+        if s.feature && (s.point - touch.point).norm() <= 1e-7 * sampler.scale {
+            s.normal = touch.normal;
+        }
+        (uv, s)
+    });
+    if best.is_none_or(|(_, s)| s.depth < SHALLOW * depth) {
+        // Geometrically spaced: a rim touch's patch may be a sliver next to it.
+        for k in 0..=CENTRE_PROBES {
+            let q = uv * (1.0 - 0.5f64.powi((CENTRE_PROBES - k) as i32));
+            if let Some(s) = sampler.sample(q)
+                && best.is_none_or(|(_, b)| s.depth > b.depth)
+            {
+                best = Some((q, s));
+            }
+        }
+    }
+    best.ok_or_else(|| {
+        Error::Geometry(format!(
+            "degenerate patch: no surface inside the pressed fingertip below its first touch \
+                 (depth {}): the fingertip slides past the object",
+            fmt_num(depth)
+        ))
     })
 }
 
@@ -344,6 +413,8 @@ struct Sample {
     cos: f64,
     /// Depth inside the fingertip's boundary (Winkler's overlap).
     depth: f64,
+    /// On an edge or vertex of the object ([`crate::object::RayHit::on_feature`]).
+    feature: bool,
 }
 
 /// Ray casts along the pressed fingertip's approach.
@@ -353,6 +424,8 @@ struct Sampler<'a> {
     pose: &'a TipPose,
     dir: Vector3<f64>,
     tol: f64,
+    /// The object's length (the scale of point comparisons).
+    scale: f64,
     /// On a mesh: the triangles in the box the sampling rays sweep (one BVH query), binned
     /// by their footprint in the fingertip's x–y plane.
     bins: Option<RayBins>,
@@ -396,7 +469,19 @@ impl RayBins {
             if hi_x < -f || lo_x > f || hi_y < -f || lo_y > f {
                 continue;
             }
-            let span = (cell(lo_x), cell(hi_x), cell(lo_y), cell(hi_y));
+            // Binned by its footprint widened by the ray–triangle tolerance, so a ray through
+            // an edge finds every triangle around it in its cell.
+            let size = (q[0] - q[1])
+                .norm()
+                .max((q[1] - q[2]).norm())
+                .max((q[2] - q[0]).norm());
+            let m = 2.0 * crate::object::ray::BARY_TOL * size;
+            let span = (
+                cell(lo_x - m),
+                cell(hi_x + m),
+                cell(lo_y - m),
+                cell(hi_y + m),
+            );
             for i in span.0..=span.1 {
                 for j in span.2..=span.3 {
                     count[i * BINS + j + 1] += 1;
@@ -439,7 +524,7 @@ impl RayBins {
 }
 
 impl<'a> Sampler<'a> {
-    fn new(object: &'a Object, tip: &'a Fingertip, pose: &'a TipPose) -> Self {
+    fn new(object: &'a Object, tip: &'a Fingertip, pose: &'a TipPose, depth: f64) -> Self {
         // Every ray runs from z = −t to z = +t in the fingertip's frame, within its footprint.
         let (t, f) = (tip.thickness(), tip.footprint_radius() * 1.001);
         let mut lo = Vector3::repeat(f64::INFINITY);
@@ -458,7 +543,9 @@ impl<'a> Sampler<'a> {
             tip,
             pose,
             dir: pose.approach(),
-            tol: 1e-9 * tip.size(),
+            // The patch's edge to 1e-9 of the fingertip, or finer for shallow presses.
+            tol: (1e-9 * tip.size()).min(1e-3 * depth),
+            scale: object.length().max(tip.size()),
             bins: object
                 .triangles_in(&(lo - pad), &(hi + pad))
                 .and_then(|c| RayBins::new(object, pose, f, &c)),
@@ -475,18 +562,19 @@ impl<'a> Sampler<'a> {
     fn probe(&self, uv: Vector2<f64>) -> Option<(f64, Option<Sample>)> {
         let t = self.tip.thickness();
         let origin = self.pose.to_object(&Vector3::new(uv.x, uv.y, -t));
-        let (p, n) = match &self.bins {
+        let hit = match &self.bins {
             Some(bins) => self
                 .object
-                .cast_ray_among(bins.at(uv)?, &origin, &self.dir, 2.0 * t)?,
-            None => self.object.cast_ray(&origin, &self.dir, 2.0 * t)?,
+                .cast_hit_among(bins.at(uv)?, &origin, &self.dir, 2.0 * t)?,
+            None => self.object.cast_hit(&origin, &self.dir, 2.0 * t)?,
         };
-        let d = self.tip.signed_distance(&self.pose.to_tip(&p));
+        let d = self.tip.signed_distance(&self.pose.to_tip(&hit.point));
         let s = (d <= self.tol).then(|| Sample {
-            point: p,
-            normal: n,
-            cos: n.dot(&self.dir).abs(),
+            point: hit.point,
+            normal: hit.normal,
+            cos: hit.normal.dot(&self.dir).abs(),
             depth: if -d > self.tol { -d } else { 0.0 },
+            feature: hit.on_feature(),
         });
         Some((d, s))
     }

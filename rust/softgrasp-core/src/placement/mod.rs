@@ -34,7 +34,9 @@ impl TipPose {
     ///
     /// # Errors
     /// Non-finite entries, a last row other than `(0, 0, 0, 1)`, or a rotation block that is
-    /// not orthonormal with determinant +1 (within [`RIGID_TOL`]).
+    /// not orthonormal with determinant +1 (within [`RIGID_TOL`]). A rotation block accepted
+    /// within the tolerance is replaced by its nearest rotation (the polar factor, to
+    /// round-off), so every length the fingertip defines is exact in the object's frame.
     pub fn from_matrix(m: &[f64; 16]) -> Result<Self> {
         if !m.iter().all(|x| x.is_finite()) {
             return Err(Error::invalid("pose", "must be finite, got NaN or inf"));
@@ -66,7 +68,7 @@ impl TipPose {
             ));
         }
         Ok(Self {
-            rotation: r,
+            rotation: orthonormalised(r),
             translation: Vector3::new(m[3], m[7], m[11]),
         })
     }
@@ -100,6 +102,21 @@ impl TipPose {
         let rot = Rotation::from_mat3(&Matrix::from_cols(c(0), c(1), c(2))).normalize();
         Pose::from_parts(vector3_to_parry(&self.translation), rot)
     }
+}
+
+/// The nearest rotation to `r` (within [`RIGID_TOL`] of one): Newton–Schulz steps
+/// `R ← R (3I − RᵀR)/2` towards the polar factor, which converge quadratically (an error of
+/// 1e-6 is at round-off after two) and commute with rotations of the frame, so a rigidly moved
+/// pose gets the rigidly moved rotation.
+fn orthonormalised(mut r: Matrix3<f64>) -> Matrix3<f64> {
+    for _ in 0..3 {
+        let e = r.transpose() * r - Matrix3::identity();
+        if e.abs().max() <= 4.0 * f64::EPSILON {
+            break;
+        }
+        r -= r * e * 0.5;
+    }
+    r
 }
 
 /// Where a fingertip moving along its approach first touches an object.
@@ -177,11 +194,13 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
             "no surface normal at the first touch".into(),
         ));
     }
+    let touching = pose.advanced(hit.time_of_impact);
     Ok(refine(
         object,
         &dir,
         0.5 * tip.thickness(),
         point,
+        geometric_normal(tip, &touching, &point),
         normal / norm,
         hit.time_of_impact,
     ))
@@ -203,7 +222,7 @@ fn ball_touch(
     }
     let centre = pose.translation + dir * t;
     let normal = (point - centre).normalize();
-    Ok(refine(object, dir, radius, point, normal, t))
+    Ok(refine(object, dir, radius, point, Some(normal), normal, t))
 }
 
 fn misses() -> Error {
@@ -221,22 +240,51 @@ fn overlaps() -> Error {
     )
 }
 
+/// The normal a round fingertip defines at a touch: from the ball's centre, or the closest
+/// point of the capsule's segment, to the touch point (`touching` is the fingertip's pose at
+/// the touch). `None` for a flat pad.
+fn geometric_normal(
+    tip: &Fingertip,
+    touching: &TipPose,
+    point: &Vector3<f64>,
+) -> Option<Vector3<f64>> {
+    let q = touching.to_tip(point);
+    let axis = match tip.tip_shape() {
+        TipShape::Ball { .. } => Vector3::zeros(),
+        TipShape::Capsule { half_length, .. } => {
+            Vector3::new(q.x.clamp(-half_length, half_length), 0.0, 0.0)
+        }
+        TipShape::Box { .. } => return None,
+    };
+    let n = touching.rotation * (q - axis);
+    let len = n.norm();
+    (len > 0.0 && len.is_finite()).then(|| n / len)
+}
+
 /// The touch with the object's own surface normal at `point` (smooth on meshes, exact on
-/// primitives): the same ray a patch's centre sample casts, back along the approach.
+/// primitives): the same ray a patch's centre sample casts, back along the approach. At an
+/// edge or vertex of the object no face's normal is the surface's: there the normal is the
+/// one the fingertip's geometry defines (`geometric`, see [`geometric_normal`]), or for a
+/// flat pad that of all the faces meeting there ([`crate::object::ray`]); `fallback` (the
+/// shape cast's) where the ray does not confirm the point.
 fn refine(
     object: &Object,
     dir: &Vector3<f64>,
     size: f64,
     point: Vector3<f64>,
-    mut normal: Vector3<f64>,
+    geometric: Option<Vector3<f64>>,
+    fallback: Vector3<f64>,
     travel: f64,
 ) -> FirstTouch {
     let back = (2.0 * size).min(travel);
-    if let Some((p, n)) = object.cast_ray(&(point - dir * back), dir, 2.0 * back)
-        && (p - point).norm() <= 1e-7 * object.length().max(size)
-    {
-        normal = n;
-    }
+    let hit = object
+        .cast_hit(&(point - dir * back), dir, 2.0 * back)
+        .filter(|h| (h.point - point).norm() <= 1e-7 * object.length().max(size));
+    let normal = match (hit, geometric) {
+        (Some(h), Some(g)) if h.on_feature() => g,
+        (Some(h), _) => h.normal,
+        (None, g) => g.unwrap_or(fallback),
+    };
     FirstTouch {
         point,
         normal,
