@@ -50,6 +50,12 @@ const EDGE_ITERATIONS: usize = 60;
 const RECENTRE: f64 = 0.25;
 /// Smallest `|n·a|` used in a cell's area (surfaces almost parallel to the approach).
 const MIN_COS: f64 = 1e-3;
+/// How far outside the fingertip (relative to its size) a sample may lie: the patch's edge
+/// is found to this tolerance.
+pub const INSIDE_TOL: f64 = 1e-12;
+/// Shallowest indentation, relative to the fingertip's thickness: below it, round-off in the
+/// coordinates is comparable with the indentation and the patch is noise.
+pub const MIN_DEPTH: f64 = 1e-9;
 /// Sectors that measure the area of a patch sampled at its centre alone.
 const AREA_SECTORS: usize = 8;
 /// A centre this shallow (relative to the depth) is on the fingertip's rim: look deeper.
@@ -221,8 +227,14 @@ pub fn object_patch(
         )));
     }
     if rings == 0 {
-        let area =
-            edges.iter().map(|e| e.0 * e.0).sum::<f64>() * dphi / 2.0 / centre.cos.max(MIN_COS);
+        // The area of the one-ring layout on these sectors (consistent loads, below).
+        let ((c0, _), (c1, _)) = (hat_moments(0, 1), hat_moments(1, 1));
+        let area = edges
+            .iter()
+            .map(|(rho, e)| {
+                rho * rho * dphi * (c0 / centre.cos.max(MIN_COS) + c1 / e.cos.max(MIN_COS))
+            })
+            .sum::<f64>();
         return finish(
             SpatialPatch {
                 points: vec![centre.point],
@@ -390,6 +402,18 @@ fn hat_moments(k: usize, rings: usize) -> (f64, f64) {
 pub fn check_depth(tip: &Fingertip, depth: f64) -> Result<()> {
     check_finite("depth", depth)?;
     let t = tip.thickness();
+    if depth > 0.0 && depth < MIN_DEPTH * t {
+        return Err(Error::invalid(
+            "depth",
+            format!(
+                "{} is below the patch's resolution: must be >= {} (1e-9 of the fingertip's \
+                 thickness {})",
+                fmt_num(depth),
+                fmt_num(MIN_DEPTH * t),
+                fmt_num(t)
+            ),
+        ));
+    }
     if !(depth > 0.0 && depth < t) {
         return Err(Error::invalid(
             "depth",
@@ -543,8 +567,8 @@ impl<'a> Sampler<'a> {
             tip,
             pose,
             dir: pose.approach(),
-            // The patch's edge to 1e-9 of the fingertip, or finer for shallow presses.
-            tol: (1e-9 * tip.size()).min(1e-3 * depth),
+            // Samples inside the fingertip to 1e-12 of its size (finer for shallow presses).
+            tol: (INSIDE_TOL * tip.size()).min(1e-3 * depth),
             scale: object.length().max(tip.size()),
             bins: object
                 .triangles_in(&(lo - pad), &(hi + pad))

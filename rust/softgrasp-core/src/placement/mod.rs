@@ -189,21 +189,18 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
         normal = vector3_from_parry(c.normal1) * -1.0;
     }
     let norm = normal.norm();
-    if !(norm > 0.0 && norm.is_finite()) {
-        return Err(Error::Geometry(
-            "no surface normal at the first touch".into(),
-        ));
-    }
+    let fallback = (norm > 0.0 && norm.is_finite()).then(|| normal / norm);
     let touching = pose.advanced(hit.time_of_impact);
-    Ok(refine(
+    let touch = refine(
         object,
         &dir,
         0.5 * tip.thickness(),
         point,
         geometric_normal(tip, &touching, &point),
-        normal / norm,
+        fallback,
         hit.time_of_impact,
-    ))
+    );
+    touch.ok_or_else(|| Error::Geometry("no surface normal at the first touch".into()))
 }
 
 /// [`first_touch`] of a ball fingertip on a mesh, in closed form ([`ball_sweep`]).
@@ -222,7 +219,8 @@ fn ball_touch(
     }
     let centre = pose.translation + dir * t;
     let normal = (point - centre).normalize();
-    Ok(refine(object, dir, radius, point, Some(normal), normal, t))
+    refine(object, dir, radius, point, Some(normal), Some(normal), t)
+        .ok_or_else(|| Error::Geometry("no surface normal at the first touch".into()))
 }
 
 fn misses() -> Error {
@@ -273,9 +271,9 @@ fn refine(
     size: f64,
     point: Vector3<f64>,
     geometric: Option<Vector3<f64>>,
-    fallback: Vector3<f64>,
+    fallback: Option<Vector3<f64>>,
     travel: f64,
-) -> FirstTouch {
+) -> Option<FirstTouch> {
     let back = (2.0 * size).min(travel);
     let hit = object
         .cast_hit(&(point - dir * back), dir, 2.0 * back)
@@ -283,13 +281,13 @@ fn refine(
     let normal = match (hit, geometric) {
         (Some(h), Some(g)) if h.on_feature() => g,
         (Some(h), _) => h.normal,
-        (None, g) => g.unwrap_or(fallback),
+        (None, g) => g.or(fallback)?,
     };
-    FirstTouch {
+    Some(FirstTouch {
         point,
         normal,
         travel,
-    }
+    })
 }
 
 #[cfg(test)]
