@@ -126,8 +126,6 @@ def test_conventions_found_in_the_thesis(shipped):
         ("Table 7", "15A average test normal force"): "fingertip mass (g) 2.83",
         ("Table 6", "30A average test normal force"): "fingertip mass (g) 2.83",
         ("Section 7.1", "weight force of the 0.0255 kg cylinder"): "cylinder mass truncated",
-        ("Table 4", "15A ± max angle"): "SD instead of SE",
-        ("Table 4", "PLA mean LF max angle"): "printed truncated",
         ("Section 7.3", "15A lowest arc-point θ_max"): "s typed 0.63390 for 0.63380",
         ("Appendix 8", "30A resultant-cone: average arc length"): "arcs of tables 16–19 by R asin",
         ("Section 7.1", "15A longest arc, centre-point test"): "arcs of tables 16–19 by R asin",
@@ -147,6 +145,29 @@ def test_conventions_found_in_the_thesis(shipped):
             assert r.convention and r.convention_value is not None
         elif r.verdict == "mismatch" and r.table.startswith("Table 1"):
             assert "convention search: none of" in r.note
+    # one-number conventions contradicted by their column are typos, not conventions
+    for key, not_this in (
+        (("Table 4", "PLA mean LF max angle"), "printed truncated"),  # 17.688 → 17.7 rounds
+        (("Table 4", "15A ± max angle"), "SD instead of SE"),  # 0.270, 0.306 are SEs
+    ):
+        r = v[key]
+        assert r.verdict == "mismatch" and r.mismatch_kind == "printed number", key
+        assert r.hypothesis.startswith("typo") and not_this in r.hypothesis
+        assert r.convention is None
+    assert v[("Table 4", "PLA mean LF max angle")].should_be == "6.8"
+    # 5.67: one last-digit unit from 5.678 under the column's convention
+    slip = v[("Section 7.1", "15A arc-length error, resultant-cone test")]
+    assert slip.hypothesis.startswith("last-digit slip") and "5.6782" in slip.hypothesis
+    assert slip.should_be == "3.12"
+    # 55.06641: "should be" from the printed inputs at the printed precision
+    assert v[("Section 7.3", "15A lowest arc-point θ_max")].should_be == "55.06545"
+    # 0.245 N rests on one number: a guess
+    weight = v[("Section 7.1", "weight force of the 0.0255 kg cylinder")]
+    assert "a guess: it rests on this number alone" in weight.note
+    # the fingertip mass 2.83 g holds across 3 numbers (Table 7's column and Table 6's 30A)
+    assert v[("Table 6", "30A average test normal force")].hypothesis.startswith(
+        "explains 3 number(s)"
+    )
     for t in ("Table 16", "Table 17", "Table 18", "Table 19"):
         column = [r for r in records if r.table == t]
         assert len(column) == 20 and {r.verdict for r in column} == {"convention"}
@@ -295,18 +316,31 @@ def test_key_claim_verdicts(shipped):
     assert at(780, "proportional").verdict == "refuted"
     assert at(14, "squeeze force better").verdict == "supported"
     assert at(943, "SE range").verdict == "refuted"
-    assert at(1051, "correspond").verdict == "not testable"
+    # inverting the calibration: 30A inside the resultant cone's interval, 15A outside
+    assert at(1051, "correspond").verdict == "refuted"
+    assert "30A supported" in at(1051, "correspond").evidence
     assert at(577, "θ_max").verdict == "supported"
     assert at(577, "circle").verdict == "refuted"  # 15 % longer along the axis
     assert at(945, "agree").verdict == "supported"  # with eq. 24 arcs: 0.8 and 1.7 SE
     assert at(959, "significantly").verdict == "supported"
     assert at(1053, "widens").verdict == "supported"
-    assert at(965, "fluctuations").verdict == "refuted"
+    assert at(965, "fluctuations").verdict == "not supported"  # no r significant either way
     assert at(963, "little").verdict == "refuted"
     assert at(834, "1 mm of the average").verdict == "supported"
     assert at(857, "1 mm of each other").verdict == "refuted"
     assert at(900, "eq. 30").verdict == "supported"
-    assert at(886, "eq. 29").verdict == "refuted"
+    assert at(886, "eq. 29").verdict == "supported"  # the limiting edge's squeeze
+    assert at(900, "eq. 30").table == "What the kernel adds"
+    assert at(941, "similar").caveat.startswith("vacuous")
+    assert "-2.5 SE" in at(945, "agree").caveat and "-3.1 SE" in at(945, "agree").caveat
+    assert at(1053, "widens").contact_model and "issue 17" in at(1053, "widens").caveat
+    for line in (971, 973):
+        assert at(line, "more squeeze").verdict == "refuted"
+    for line in (963, 1122):
+        assert at(line, "heavier").verdict == "not supported"
+    assert at(1110, "negative pull").verdict == "refuted"
+    for c in claims:
+        assert c.test and len(c.note) <= 300, (c.line, c.quantity)
 
 
 @pytest.mark.parametrize("deg", [80.0, 94.0, 97.5])
@@ -398,7 +432,10 @@ def test_report_numbers_are_the_json_records(capsys, tmp_path):
     # every decimal number from the claims on is a JSON record's (its note, printed or
     # recomputed value)
     section = text.split("## Claims of the text", 1)[1].split("## What a reader", 1)[0]
-    known = " ".join(r["note"] for r in records).split() + [
+    known = " ".join(
+        " ".join(str(r[k] or "") for k in ("note", "test", "caveat", "evidence", "should_be"))
+        for r in records
+    ).split() + [
         x for r in numbers for x in (r["thesis_printed"], fmt(r["recomputed"], r["thesis_printed"]))
     ]
     known_text = " ".join(known)
@@ -410,6 +447,8 @@ def test_readme_findings_are_the_reports(tmp_path):
     """Every decimal number of the README's findings section is in the generated report."""
     readme = Path(__file__).resolve().parents[1] / "README.md"
     text = readme.read_text(encoding="utf-8")
+    if "### Conventions, claims and the 3-D check" not in text:
+        pytest.skip("the README has no findings section")
     section = text.split("### Conventions, claims and the 3-D check", 1)[1]
     section = section.split("Comparing the rigorous set-of-cones test", 1)[0]
     records, claims = findings()
@@ -430,3 +469,142 @@ def test_report_for_a_lab_with_fewer_trials(capsys, data_dir, tmp_path):
     text = (out / "findings.md").read_text(encoding="utf-8")
     assert str(data_dir) in text and "## Claims of the text" in text
     assert "claims)" in capsys.readouterr().out
+
+
+# ------------------------------------------------------------------ planted errors
+
+
+def test_planted_slip_in_a_printed_number_is_reported(monkeypatch, tmp_path):
+    """A wrong printed number (Table 8's 43.5° typed 44.5°): a printed-number mismatch, in
+    the summary's wrong numbers and in the report's corrections with its right value."""
+    from softgrasp_rs.reproduce import summary, thesis_values
+
+    key = "t8.bottom.30A"
+    assert thesis_values.PRINTED[key][0] == "43.5"
+    monkeypatch.setitem(thesis_values.PRINTED, key, ("44.5", thesis_values.PRINTED[key][1]))
+    records, claims = findings()
+    (r,) = [r for r in records if r.table == "Table 8" and r.printed == "44.5"]
+    assert r.verdict == "mismatch" and r.mismatch_kind == "printed number"
+    assert r.should_be == "43.5"
+    assert any(
+        "Table 8 30A lowest arc-point model 44.5" in h for h in summary.headlines(records, claims)
+    )
+    text = report.write(tmp_path, records, claims, figures=False).read_text(encoding="utf-8")
+    assert "30A lowest arc-point model: printed 44.5 °, should be 43.5" in text
+    numbers, _ = summary.counts_line(records, claims)
+    assert "5 printed numbers wrong, 14 model-vs-measurement rows" in numbers
+
+
+def test_planted_false_claim_is_refuted(data_dir):
+    """Trial 1 of Table 12 with both fingers' lower heights 3 mm lower: its average arc is
+    now > 1 mm from the mean, so line 834's claim is false and must be reported refuted."""
+    v = {(c.line, c.quantity): c for c in findings()[1]}
+    key = (834, "every kept trial's arc within 1 mm of the average")
+    assert v[key].verdict == "supported"
+    path = data_dir / "table12_30a.csv"
+    for column in ("d2_left_cm", "d2_right_cm"):
+        values = _column_of(path, column)
+        values[0] -= 0.3
+        _rewrite(path, column, values)
+    planted = {(c.line, c.quantity): c for c in findings(data_dir)[1]}[key]
+    assert planted.verdict == "refuted"
+    assert "30A" in planted.note and planted.test
+
+
+def test_planted_correlation_makes_line_965_supported(data_dir):
+    """Scale readings that follow the arcs in both 15A tests: the correlation claim of line
+    965 (not supported on the thesis's data) becomes supported."""
+    for name in ("17_scale_resultant_15a", "19_scale_centre_15a"):
+        path = data_dir / f"table{name}.csv"
+        d1, d2 = _column_of(path, "d1_cm"), _column_of(path, "d2_cm")
+        arcs = 3.0 * (np.arcsin(d1 / 3.0) - np.arcsin(d2 / 3.0))
+        _rewrite(path, "scale_mass_g", 30.0 + 10.0 * (arcs - arcs.mean()))
+    (c,) = [c for c in findings(data_dir)[1] if c.line == 965]
+    assert c.verdict == "supported"
+    assert "4 of 4 significant" in c.note or "significant" in c.note
+
+
+def test_claim_verdict_rules():
+    from softgrasp_rs.reproduce.claims import agreement, effect, new_claim
+
+    assert effect(2.5, 2.1) == "supported"
+    assert effect(-2.5, 2.1) == "refuted"
+    assert effect(2.0, 2.1) == "not supported"
+    assert agreement(True) == "supported" and agreement(False) == "refuted"
+    assert new_claim("q", "w", 1, None, "n").verdict == "not testable"
+    with pytest.raises(ValueError, match="300"):
+        new_claim("q", "w", 1, True, "x" * 301)
+    with pytest.raises(ValueError, match="verdict"):
+        new_claim("q", "w", 1, "maybe", "n")
+
+
+def test_eq29_is_the_limiting_edge_point_independently():
+    """Independent of threed: a single contact point at the arc's upper edge (polar angle
+    θ + s/2R) holding W/2 with its friction at the cone limit needs exactly eq. 29's squeeze;
+    uniform pressure over the arc needs eq. 30's."""
+    w, mu, th, s, r = 0.2502, 0.831, math.radians(17.2), 0.399, 3.0
+    a = th + s / (2 * r)
+    n = -np.array([math.cos(a), math.sin(a)])
+    t = np.array([-n[1], n[0]])
+    t = t if t[1] > 0 else -t  # friction up, holding the weight
+    p = 0.5 * w / (n[1] + mu * t[1])
+    f = p * (n + mu * t)
+    axis = -np.array([math.cos(th), math.sin(th)])
+    alpha, omega = math.atan(mu), s / (2 * r)
+    eq29 = w / (2 * math.sin(alpha - omega - th)) * math.cos(alpha - omega)
+    assert f @ axis == pytest.approx(eq29, rel=1e-12)
+    eq30 = w / (2 * (mu * math.cos(th) - math.sin(th)))
+    psi = np.linspace(-omega, omega, 41)
+    assert threed.squeeze(psi, np.ones(41), w, mu, th) == pytest.approx(eq30, rel=1e-12)
+    assert threed.worst_squeeze(psi, w, mu, th) == pytest.approx(eq29, rel=1e-12)
+
+
+def test_fixed_pressure_theta_max_is_the_centre_cone():
+    """With the pressure shape fixed, per-point cones over a symmetric arc give θ_max = atan μ
+    (eq. 19), not eq. 22: the widening of line 1053 needs free pressures."""
+    from softgrasp_rs.reproduce.claims import theta_max_fixed_pressure
+
+    for mu, s in ((0.831, 0.399), (1.1509, 0.634)):
+        got = theta_max_fixed_pressure(mu, s, 3.0, points=7)
+        assert got == pytest.approx(math.atan(mu), abs=1e-7)
+        assert got < math.atan(mu) + s / 6.0 - 1e-3
+
+
+def test_summary_screen_first_and_all(capsys):
+    assert main(["reproduce"]) == 0
+    out = capsys.readouterr().out.splitlines()
+    head = "\n".join(out[:40])
+    assert "624 printed numbers" in head and "claims:" in head
+    assert "Table 5" in head and "Table 23" in head and "Headline findings" in head
+    assert "printed numbers wrong" in head and "model-vs-measurement rows" in head
+    assert len(out) <= 45
+    assert main(["reproduce", "--all"]) == 0
+    full = capsys.readouterr().out
+    assert "trial 20: RF arc length" in full and len(full.splitlines()) > 600
+    assert full.strip().splitlines()[-1] == out[-1]
+    assert main(["reproduce", "--table", "8"]) == 0
+    table = capsys.readouterr().out
+    assert "30A lowest arc-point model" in table and "Headline" not in table
+
+
+def test_findings_md_opens_with_summary(tmp_path):
+    records, claims = findings()
+    text = report.write(tmp_path, records, claims, figures=False).read_text(encoding="utf-8")
+    before = text.split("## Summary", 1)[0]
+    assert "|" not in before and before.count("##") == 0
+    summary_section = text.split("## Summary", 1)[1].split("\n## ", 1)[0]
+    assert "|---" not in summary_section
+    for verdict in CLAIM_VERDICTS:
+        assert f"**{verdict}**" in summary_section
+    assert "Appendix A" in text and text.index("## Claims of the text") < text.index("Appendix")
+
+
+def test_committed_findings_are_current(tmp_path):
+    """docs/findings/findings.md is the report the code writes (regenerate with
+    `softgrasp reproduce --report docs/findings`)."""
+    committed = Path(__file__).resolve().parents[1] / "docs" / "findings" / "findings.md"
+    records, claims = findings()
+    generated = report.write(tmp_path, records, claims, figures=False).read_text(encoding="utf-8")
+    text = committed.read_text(encoding="utf-8")
+    strip = lambda t: re.sub(r"## Figures.*?## Appendix A", "## Appendix A", t, flags=re.S)  # noqa: E731
+    assert strip(text) == strip(generated)

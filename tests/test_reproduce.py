@@ -48,7 +48,7 @@ def test_verdict_rule():
 
 
 def test_text_output_groups_by_table_with_summary(capsys):
-    assert main(["reproduce"]) == 0
+    assert main(["reproduce", "--all"]) == 0
     out = capsys.readouterr().out
     for table in TABLE_ORDER:
         assert f"\n{table}\n" in f"\n{out}"
@@ -92,7 +92,9 @@ def test_known_findings(baseline):
     assert v[("Section 7.1", "15A max angle at the 30A normal force")] == "rounding"
     assert v[("Section 7.3", "30A centre-point θ_max")] == "rounding"
     assert v[("Section 7.3", "15A lowest arc-point θ_max")] == "convention"
-    assert v[("Table 4", "15A ± max angle")] == "convention"
+    # the SD printed for one SE while the column prints SEs: a typo, not a convention
+    assert v[("Table 4", "15A ± max angle")] == "mismatch"
+    assert baseline[("Table 4", "15A ± max angle")]["mismatch_kind"] == "printed number"
     assert v[("Table 6", "15A average test normal force")] == "match"
     assert v[("Table 6", "30A average test normal force")] == "convention"
     assert all(r["verdict"] == "match" for k, r in baseline.items() if k[0] == "Table 13")

@@ -64,7 +64,7 @@ TABLE_ORDER = (
     "Table 23",
 )
 #: the groups of the claim records (after the numbers)
-CLAIM_TABLES = (claims.CLAIMS, threed.THREE_D)
+CLAIM_TABLES = (claims.CLAIMS, threed.THREE_D, claims.KERNEL_ADDS)
 CLAIM_VERDICTS = claims.CLAIM_VERDICTS
 Claim = claims.Claim
 

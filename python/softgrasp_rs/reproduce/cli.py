@@ -1,11 +1,15 @@
-"""``softgrasp reproduce``: print every recomputed thesis number next to the printed one.
+"""``softgrasp reproduce``: the summary first; every recomputed thesis number with ``--all``.
 
-Text output groups the records by table (thesis order), one aligned row each; notes are
-numbered per table and printed under it; the claims follow. ``--format json`` prints a JSON
+Text output without ``--all`` or ``--table`` is one screen (:func:`.summary.screen`): verdict
+counts per group, the mismatches split into printed numbers and model-vs-measurement rows,
+and the headline findings. ``--all`` (or ``--table``) groups the records by table (thesis
+order), one aligned row each; notes are numbered per table and printed under it; the claims
+follow. ``--format json`` prints a JSON
 list of records with keys ``kind`` (``"number"`` or ``"claim"``), ``table, quantity,
 thesis, recomputed, verdict, note`` (and ``thesis_printed, difference, unit, thesis_line,
 from_printed_intermediates, convention, convention_value``); a claim's ``thesis`` is its
-quoted words, its verdict one of ``supported, refuted, not testable``. ``--report DIR``
+quoted words, its verdict one of ``supported, refuted, not supported, not testable`` (and keys
+``test, evidence, caveat, contact_model, mismatch_kind, hypothesis, should_be``). ``--report DIR``
 also writes ``DIR/findings.md`` (and PNG figures if matplotlib is installed). Exit status 0
 when the run completes (mismatches are findings), 2 on a malformed data file.
 """
@@ -44,6 +48,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="only this group, e.g. '5', 'Table 5', '7.1', 'Appendix 8' (repeatable)",
     )
     parser.add_argument(
+        "--all",
+        action="store_true",
+        help="print every record (text output; default: the one-screen summary)",
+    )
+    parser.add_argument(
         "--report",
         metavar="DIR",
         default=None,
@@ -54,7 +63,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "(|diff| <= half a unit of its last digit); rounding = it follows from the thesis's "
         "own rounded intermediates (named in the note); convention = a variant found by the "
         "convention search reproduces it (named in the note); mismatch = none of these. "
-        "Claims: supported, refuted or not testable."
+        "Claims: supported (the numbers agree within the stated test), refuted (excluded at "
+        "the stated level, or a construction contradicts it), not supported (the test cannot "
+        "tell) or not testable (no number bears on it)."
     )
 
 
@@ -111,17 +122,26 @@ def render_text(records: list[Record], claims: list[Claim] | None = None) -> str
             continue
         lines.append(f"\n{table}")
         for c in claim_group:
-            lines.append(f"  line {c.line:>4}  {c.verdict:<12}  {c.quantity}")
+            lines.append(f"  line {c.line:>4}  {c.verdict:<13}  {c.quantity}")
             lines.append(f"              “{c.quote}”")
+            if c.test:
+                lines.append(f"              test: {c.test}")
             lines.append(f"              {c.note}")
+            if c.caveat:
+                lines.append(f"              caveat: {c.caveat}")
+    lines.append("\n" + _summary(records, claims))
+    return "\n".join(lines).lstrip("\n")
+
+
+def _summary(records: list[Record], claims: list[Claim]) -> str:
+    """The one-line verdict counts (the last line of the text output)."""
     counts = Counter(r.verdict for r in records)
     summary = ", ".join(f"{counts.get(v, 0)} {v}" for v in VERDICTS) + f" ({len(records)} numbers)"
     if claims:
         cc = Counter(c.verdict for c in claims)
         summary += "; " + ", ".join(f"{cc.get(v, 0)} {v}" for v in CLAIM_VERDICTS)
         summary += f" ({len(claims)} claims)"
-    lines.append("\n" + summary)
-    return "\n".join(lines).lstrip("\n")
+    return summary
 
 
 def as_json(records: list[Record], claims: list[Claim]) -> list[dict[str, object]]:
@@ -141,8 +161,12 @@ def run(args: argparse.Namespace) -> int:
     claims = [c for c in all_claims if c.table in wanted]
     if args.format == "json":
         text = json.dumps(as_json(records, claims), indent=1, ensure_ascii=False)
-    else:
+    elif args.all or args.table:
         text = render_text(records, claims)
+    else:
+        from softgrasp_rs.reproduce import summary
+
+        text = summary.screen(records, claims) + "\n\n" + _summary(records, claims)
     try:
         print(text)
     except BrokenPipeError:  # e.g. `softgrasp reproduce | head`

@@ -38,7 +38,12 @@ import numpy as np
 from softgrasp_rs.reference import experiment as ex
 from softgrasp_rs.reproduce.build import printed, printed_table
 from softgrasp_rs.reproduce.derive import SOFT, Derived
-from softgrasp_rs.reproduce.records import Record, last_digit_unit, within_half_unit
+from softgrasp_rs.reproduce.records import (
+    MODEL_COMPARISONS,
+    Record,
+    last_digit_unit,
+    within_half_unit,
+)
 from softgrasp_rs.thesis_data import FINGERTIPS, ThesisData
 
 #: most knobs one variant changes at once (column level)
@@ -78,9 +83,13 @@ class Finding:
     key: Key
     label: str
     value: float
-    scope: str  # "column", "partial K" (K numbers of the column), "number" or "none"
+    scope: str  # "column", "partial K" (K numbers of the column), "number", "slip" or "none"
     cost: int
     tried: int
+    #: numbers of the column the stated computation reproduces that this variant breaks
+    contradicts: int = 0
+    #: other variants (labels) that reproduce this number too
+    alternatives: tuple[str, ...] = ()
 
 
 # ----------------------------------------------------------------------------- generators
@@ -217,13 +226,17 @@ def search(
     if not unexplained:
         return []
     tried = 0
-    singles: dict[int, tuple[int, str, float]] = {}
+    singles: dict[int, tuple[int, str, float, int]] = {}
+    alts: dict[int, list[str]] = {i: [] for i in unexplained}
     stated_hits = -1
+    stated_ok: list[bool] = []
     best: tuple[int, int, str, list[float], list[bool]] | None = None
     ordered = sorted(
         variants(column),
         key=lambda v: (v[0], not any(e and e in v[1] for e in established)),
     )
+    whole: Finding | None = None
+    whole_found: list[Finding] = []
     for cost, label, choice in ordered:
         tried += 1
         values = _evaluate(column, choice)
@@ -231,20 +244,44 @@ def search(
         ok = [renders_to(t, v, how) for t, v in zip(texts, values, strict=True)]
         hits = sum(ok)
         if cost == 0:
-            stated_hits = hits
+            stated_hits, stated_ok = hits, ok
             continue
+        for i in unexplained:
+            if ok[i]:
+                alts[i].append(label)
+        if whole is not None:
+            continue  # only collecting the alternatives of a whole-column explanation
         if all(ok):
-            return [
+            whole_found = [
                 Finding(column.keys[i], label, values[i], "column", cost, tried)
                 for i in sorted(unexplained)
             ]
+            whole = whole_found[0]
+            continue
         if hits > stated_hits and any(ok[i] for i in unexplained):
             if best is None or hits > best[0]:
                 best = (hits, cost, label, values, ok)
         if cost <= MAX_CELL_SLIPS:
+            broken = sum(s and not o for s, o in zip(stated_ok, ok, strict=True))
             for i in unexplained:
                 if ok[i] and i not in singles:
-                    singles[i] = (cost, label, values[i])
+                    singles[i] = (cost, label, values[i], broken)
+
+    def others(i: int, label: str) -> tuple[str, ...]:
+        """Independent alternatives: no knob choice shared with ``label``, none a superset
+        of another alternative."""
+        mine = set(label.split("; "))
+        cands = [a for a in dict.fromkeys(alts[i]) if not mine & set(a.split("; "))]
+        parts = [set(a.split("; ")) for a in cands]
+        return tuple(
+            a for a, pa in zip(cands, parts, strict=True) if not any(q < pa for q in parts)
+        )
+
+    if whole is not None:
+        return [
+            replace(f, tried=tried, alternatives=others(i, f.label))
+            for i, f in zip(sorted(unexplained), whole_found, strict=True)
+        ]
     out = []
     left = set(unexplained)
     if best is not None:
@@ -252,14 +289,34 @@ def search(
         for i in sorted(unexplained):
             if ok[i]:
                 out.append(
-                    Finding(column.keys[i], label, values[i], f"partial {hits}", cost, tried)
+                    Finding(
+                        column.keys[i],
+                        label,
+                        values[i],
+                        f"partial {hits}",
+                        cost,
+                        tried,
+                        alternatives=others(i, label),
+                    )
                 )
+                left.discard(i)
+        for i in sorted(left):  # a last-digit slip under the column's best explanation?
+            if abs(values[i] - float(texts[i])) <= 1.5 * last_digit_unit(texts[i]):
+                out.append(Finding(column.keys[i], label, values[i], "slip", cost, tried))
                 left.discard(i)
     for i in sorted(left):
         if i in singles:
+            cost, label, value, broken = singles[i]
             out.append(
                 Finding(
-                    column.keys[i], singles[i][1], singles[i][2], "number", singles[i][0], tried
+                    column.keys[i],
+                    label,
+                    value,
+                    "number",
+                    cost,
+                    tried,
+                    broken,
+                    others(i, label),
                 )
             )
         else:
@@ -267,14 +324,17 @@ def search(
     return out
 
 
-#: groups whose "printed" value is a measurement a model is compared with, not the result of
-#: a computation of the thesis: their mismatches are model errors, not searched
-MODEL_COMPARISONS = ("Best model (fitted law)",)
-
-
 def apply(records: list[Record], columns: list[Column]) -> list[Record]:
     """``records`` with the convention of every still-mismatched number that a column's
-    search explains; the note of every searched mismatch says what was tried."""
+    search explains; the note of every searched mismatch says what was tried.
+
+    Conventions are hypotheses with their support (``Record.hypothesis``): the numbers and
+    printed digits each explains across all columns, and the other variants that would
+    explain a number as well. A convention found for one number only, while the other numbers
+    of its column follow the stated computation and it holds for no whole column anywhere, is
+    reported as a typo (verdict ``mismatch``), not as a convention; so is a number within one
+    last-digit unit of the value under its column's best explanation (a last-digit slip).
+    """
     by_key = {(r.table, r.quantity): r for r in records}
     updated: dict[Key, Record] = {}
     for r in records:
@@ -282,15 +342,26 @@ def apply(records: list[Record], columns: list[Column]) -> list[Record]:
             note = "a model's prediction against a measurement: no convention search"
             updated[(r.table, r.quantity)] = replace(r, note=_join(r.note, note))
     established: list[str] = []  # conventions found for whole columns, in search order
+    searched: list[tuple[Column, list[Finding]]] = []
     for column in columns:
         present = [k for k in column.keys if k in by_key]
         if len(present) != len(column.keys):
             continue  # a lab's data with fewer trials: the column is incomplete
         texts = [by_key[k].printed for k in column.keys]
         todo = {i for i, k in enumerate(column.keys) if by_key[k].verdict == "mismatch"}
-        for f in search(column, texts, todo, established):
+        found = search(column, texts, todo, established)
+        for f in found:
             if f.scope == "column" and f.label not in established:
                 established.append(f.label)
+        searched.append((column, found))
+    support: dict[str, list[Key]] = {}
+    for _column, found in searched:
+        for f in found:
+            if f.scope in ("column", "number") or f.scope.startswith("partial"):
+                support.setdefault(f.label, []).append(f.key)
+    for column, found in searched:
+        n = len(column.keys)
+        for f in found:
             r = by_key[f.key]
             if f.scope == "none":
                 note = (
@@ -299,7 +370,37 @@ def apply(records: list[Record], columns: list[Column]) -> list[Record]:
                 )
                 updated[f.key] = replace(r, note=_join(r.note, note))
                 continue
-            n = len(column.keys)
+            if f.scope == "slip":
+                note = (
+                    f"last-digit slip: under the column's best explanation ({f.label}) it is "
+                    f"{_fmt(f.value, r.printed)}, one unit of the last printed digit from "
+                    f"{r.printed}; the stated computation gives {_fmt(r.recomputed, r.printed)}"
+                )
+                updated[f.key] = replace(
+                    r,
+                    note=_join(r.note, note),
+                    hypothesis=f"last-digit slip ({f.label} gives {_fmt(f.value, r.printed)})",
+                )
+                continue
+            typo = (
+                f.scope == "number"
+                and f.contradicts > 0
+                and f.label not in established
+                and len(support.get(f.label, [])) == 1
+            )
+            if typo:
+                note = (
+                    f"typo: {f.label} would give {_fmt(f.value, r.printed)} but explains this "
+                    f"number only and breaks {f.contradicts} number(s) of the column "
+                    f"'{column.name}' that follow the stated computation; the stated "
+                    f"computation gives {_fmt(r.recomputed, r.printed)}"
+                )
+                updated[f.key] = replace(
+                    r,
+                    note=_join(r.note, note),
+                    hypothesis=f"typo (not {f.label}, which would give {_fmt(f.value, r.printed)})",
+                )
+                continue
             if f.scope == "column":
                 scope = f"reproduces all {n} printed numbers of the column '{column.name}'"
             elif f.scope.startswith("partial"):
@@ -309,19 +410,38 @@ def apply(records: list[Record], columns: list[Column]) -> list[Record]:
                 )
             else:
                 scope = f"this number only (no variant reproduces the whole column '{column.name}')"
+            others = ""
+            if len(support.get(f.label, [])) == 1:
+                others = "; a guess: it rests on this number alone" + (
+                    f" and {len(f.alternatives)} independent variant(s) reproduce it too (e.g. "
+                    f"{f.alternatives[0]})"
+                    if f.alternatives
+                    else ""
+                )
             note = (
                 f"convention: {f.label} gives {_fmt(f.value, r.printed)}; scope: {scope}; "
                 f"{f.tried} variants tried; the stated computation gives "
-                f"{_fmt(r.recomputed, r.printed)}"
+                f"{_fmt(r.recomputed, r.printed)}{others}"
             )
+            keys = support.get(f.label, [])
+            digits = sum(_digits(by_key[k].printed) for k in keys)
             updated[f.key] = replace(
                 r,
                 note=_join(r.note, note),
                 convention=f.label,
                 convention_value=f.value,
                 convention_holds=True,
+                hypothesis=(
+                    f"explains {len(keys)} number(s), {digits} printed digits"
+                    + (f"; {len(f.alternatives)} alternative(s)" if f.alternatives else "")
+                ),
             )
     return [updated.get((r.table, r.quantity), r) for r in records]
+
+
+def _digits(text: str) -> int:
+    """Significant digits of a printed number ("0.0255" → 3)."""
+    return len(text.strip().lstrip("+-").replace(".", "").lstrip("0")) or 1
 
 
 def _join(a: str, b: str) -> str:

@@ -26,6 +26,9 @@ import math
 from dataclasses import dataclass
 
 VERDICTS = ("match", "rounding", "convention", "mismatch")
+#: groups whose "printed" value is a measurement a model is compared with, not the result of
+#: a computation of the thesis: their mismatches are model errors (``mismatch_kind``)
+MODEL_COMPARISONS = ("Best model (fitted law)",)
 
 
 def last_digit_unit(printed: str) -> float:
@@ -88,6 +91,8 @@ class Record:
     convention: str | None = None
     convention_value: float | None = None
     convention_holds: bool = False
+    #: the convention as a hypothesis with its support, or "typo …" / "last-digit slip …"
+    hypothesis: str | None = None
 
     @property
     def thesis(self) -> float:
@@ -107,6 +112,27 @@ class Record:
             self.convention_holds,
         )
 
+    @property
+    def mismatch_kind(self) -> str | None:
+        """For a mismatch: ``"model vs measurement"`` (a model's prediction against a
+        measured value, :data:`MODEL_COMPARISONS`) or ``"printed number"``; else None."""
+        if self.verdict != "mismatch":
+            return None
+        return "model vs measurement" if self.table in MODEL_COMPARISONS else "printed number"
+
+    @property
+    def should_be(self) -> str | None:
+        """For a convention or a printed-number mismatch: the value the stated computation
+        gives at the printed precision, from the thesis's printed inputs where the record has
+        them (``from_printed``), else from the raw data; None otherwise."""
+        if self.verdict not in ("convention", "mismatch") or self.mismatch_kind == (
+            "model vs measurement"
+        ):
+            return None
+        value = self.from_printed if self.from_printed is not None else self.recomputed
+        decimals = len(self.printed.split(".", 1)[1]) if "." in self.printed else 0
+        return f"{value:.{decimals}f}"
+
     def as_dict(self) -> dict[str, object]:
         """The JSON record: ``table, quantity, thesis, recomputed, verdict, note`` and more."""
         return {
@@ -124,4 +150,11 @@ class Record:
             "from_printed_intermediates": self.from_printed,
             "convention": self.convention,
             "convention_value": self.convention_value,
+            "test": None,
+            "evidence": None,
+            "caveat": None,
+            "contact_model": None,
+            "mismatch_kind": self.mismatch_kind,
+            "hypothesis": self.hypothesis,
+            "should_be": self.should_be,
         }

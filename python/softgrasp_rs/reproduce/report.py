@@ -14,16 +14,17 @@ from pathlib import Path
 
 import numpy as np
 
+import softgrasp_rs as sg
 from softgrasp_rs import patch_law, thesis_data
 from softgrasp_rs.reproduce import (
     CLAIM_TABLES,
-    CLAIM_VERDICTS,
     TABLE_ORDER,
     VERDICTS,
     conventions,
+    summary,
     threed,
 )
-from softgrasp_rs.reproduce.claims import Claim
+from softgrasp_rs.reproduce.claims import KERNEL_ADDS, Claim
 from softgrasp_rs.reproduce.derive import SOFT, derive
 from softgrasp_rs.reproduce.records import Record
 
@@ -115,10 +116,58 @@ def _claims(claims: list[Claim], table: str) -> list[str]:
     for c in claims:
         if c.table != table:
             continue
-        out += [
-            f"- **{c.verdict}** — {_md(c.quantity)} (line {c.line}: “{_md(c.quote)}”)",
-            f"  - {_md(c.note)}",
-        ]
+        out.append(f"- **{c.verdict}** — {_md(c.quantity)} (line {c.line}: “{_md(c.quote)}”)")
+        if c.test:
+            out.append(f"  - test: {_md(c.test)}")
+        out.append(f"  - {_md(c.note)}")
+        if c.caveat:
+            out.append(f"  - caveat: {_md(c.caveat)}")
+        if c.contact_model:
+            out.append(f"  - contact model: {_md(c.contact_model)}")
+    return out
+
+
+def _evidence(claims: list[Claim]) -> list[str]:
+    """Appendix: the long evidence of every claim."""
+    out = []
+    for c in claims:
+        if c.evidence:
+            out.append(f"- line {c.line}, {_md(c.quantity)}: {_md(c.evidence)}")
+    return out
+
+
+def _hypotheses(records: list[Record]) -> list[str]:
+    """Each convention as a hypothesis: numbers and printed digits it explains, where, the
+    independent alternatives; then the typos and last-digit slips."""
+    found: dict[str, list[Record]] = {}
+    for r in records:
+        if r.verdict == "convention" and r.convention:
+            found.setdefault(r.convention, []).append(r)
+    out = [
+        "A convention is a hypothesis about how the thesis computed a printed number. Its "
+        "support is the numbers (and printed digits) it reproduces across columns; one that "
+        "rests on a single number is a guess, and one that explains a single number while the "
+        "rest of its column follows the stated computation is reported as a typo.",
+        "",
+        "| convention | numbers | printed digits | groups | support |",
+        "|---|---|---|---|---|",
+    ]
+    for label, rows in found.items():
+        digits = sum(conventions._digits(r.printed) for r in rows)
+        groups = ", ".join(dict.fromkeys(r.table for r in rows))
+        alts = max((r.hypothesis or "" for r in rows), key=len).split("; ")[1:]
+        support = "a guess: one number" if len(rows) == 1 else f"{len(rows)} numbers"
+        if alts:
+            support += "; " + "; ".join(alts)
+        out.append(f"| {_md(label)} | {len(rows)} | {digits} | {groups} | {_md(support)} |")
+    slips = [r for r in records if r.mismatch_kind == "printed number" and r.hypothesis]
+    if slips:
+        out += ["", "Typos and slips (verdict mismatch, printed numbers):", ""]
+        for r in slips:
+            out.append(
+                f"- {r.table}, {_md(r.quantity)}: printed {r.printed}, should be {r.should_be} "
+                f"— {_md(r.hypothesis or '')}"
+            )
     return out
 
 
@@ -156,13 +205,19 @@ def _corrections(records: list[Record], claims: list[Claim]) -> list[str]:
         for r in rows[:6]:
             out.append(
                 f"  - {r.table}, {_md(r.quantity)}: printed {r.printed}"
-                f"{r.unit and ' ' + r.unit}, should be {fmt(r.recomputed, r.printed)}"
+                f"{r.unit and ' ' + r.unit}, should be {r.should_be}"
             )
         if len(rows) > 6:
             out.append(f"  - … and {len(rows) - 6} more (see the table above)")
+    for r in records:
+        if r.mismatch_kind == "printed number":
+            out.append(
+                f"- {r.table}, {_md(r.quantity)}: printed {r.printed}{r.unit and ' ' + r.unit}, "
+                f"should be {r.should_be} (the stated computation at the printed precision)"
+            )
     for c in claims:
-        if c.verdict == "refuted":
-            out.append(f"- line {c.line}, “{_md(c.quote)}”: refuted — {_md(c.quantity)}")
+        if c.verdict in ("refuted", "not supported") and c.table != KERNEL_ADDS:
+            out.append(f"- line {c.line}, “{_md(c.quote)}”: {c.verdict} — {_md(c.quantity)}")
     return out
 
 
@@ -174,38 +229,39 @@ def write(
     figures: bool = True,
 ) -> Path:
     """Write ``findings.md`` (and, if ``figures`` and matplotlib is installed, its PNG
-    figures) into ``directory``; returns the report's path."""
+    figures) into ``directory``; returns the report's path. The report opens with its
+    Summary (before any table): counts, headline findings, the verdict standard."""
     folder = Path(directory)
     folder.mkdir(parents=True, exist_ok=True)
     pngs = _figures(folder, data_dir) if figures else []
-    cc = Counter(c.verdict for c in claims)
-    vc = Counter(r.verdict for r in records)
+    numbers, text = summary.counts_line(records, claims)
+    source = "the shipped thesis data" if data_dir is None else f"`{data_dir}`"
     lines = [
         "# The thesis under the microscope: findings",
         "",
-        "Generated by `softgrasp reproduce --report` from the raw data "
-        f"({'the shipped thesis data' if data_dir is None else f'`{data_dir}`'}); every number "
-        "below is a record of `softgrasp reproduce --format json`.",
+        "## Summary",
         "",
-        f"{len(records)} printed numbers: "
-        + ", ".join(f"{vc.get(v, 0)} {v}" for v in VERDICTS)
-        + f". {len(claims)} claims: "
-        + ", ".join(f"{cc.get(v, 0)} {v}" for v in CLAIM_VERDICTS)
-        + ".",
+        f"Generated by `softgrasp reproduce --report DIR` from the raw data ({source}); every "
+        "number below is a record of `softgrasp reproduce --format json`. Regenerate with "
+        "`softgrasp reproduce --report docs/findings`.",
         "",
-        "## Verdicts by table",
+        numbers,
+        text,
         "",
-        *_counts(records),
+        "Headline findings:",
+        "",
+        *[f"- {_md(h)}" for h in summary.headlines(records, claims)],
+        "",
+        "The verdict standard (claims, applied by code; every record states its test):",
+        "",
+        *[
+            f"- **{_md(line.split(': ', 1)[0])}**: {_md(line.split(': ', 1)[1])}"
+            for line in summary.standard()
+        ],
         "",
         f"(The {', '.join(MODEL_COMPARISONS)} rows compare each model's prediction with the "
-        "measured slip arc: their mismatches are model errors, not arithmetic.)",
-        "",
-        "## Conventions found",
-        "",
-        *_conventions(records),
-        "## Numbers no convention explains",
-        "",
-        *_unexplained(records),
+        "measured slip arc: their mismatches are model errors, not arithmetic; they are counted "
+        "apart from the wrong printed numbers.)",
         "",
         "## Claims of the text",
         "",
@@ -215,11 +271,25 @@ def write(
         "",
         *_claims(claims, CLAIM_TABLES[1]),
         "",
+        "## What the kernel adds",
+        "",
+        "Results of the package itself, not claims of the thesis:",
+        "",
+        *_claims(claims, KERNEL_ADDS),
+        "",
         "## The patch-size law",
         "",
         *[f"- {_md(c.note)}" for c in claims if c.line == 780],
         "",
         *_law(records),
+        "",
+        "## Conventions as hypotheses",
+        "",
+        *_hypotheses(records),
+        "",
+        "## Numbers no convention explains",
+        "",
+        *_unexplained(records),
         "",
         "## What a reader of the thesis should correct",
         "",
@@ -227,10 +297,40 @@ def write(
         "",
     ]
     if pngs:
-        lines += ["## Figures", ""] + [f"![{f.stem}]({f.name})" for f in pngs] + [""]
+        lines += ["## Figures", ""]
+        for f in pngs:
+            lines += [f"![{f.stem}]({f.name})", "", f"*{_md(CAPTIONS.get(f.stem, ''))}*", ""]
+    lines += [
+        "## Appendix A: the evidence behind each claim",
+        "",
+        *_evidence(claims),
+        "",
+        "## Appendix B: verdicts by table",
+        "",
+        *_counts(records),
+        "",
+        "## Appendix C: the conventions, number by number",
+        "",
+        *_conventions(records),
+    ]
     path = folder / REPORT
     path.write_text("\n".join(lines), encoding="utf-8")
     return path
+
+
+#: the figures' captions
+CAPTIONS = {
+    "patch_law": "The patch-size law s = k N^p fitted to the scale tests (points; arcs by eq. 24). "
+    "Dotted: the slip-experiment arcs; vertical marks: each model's predicted squeeze force "
+    "(eq. 29 resultant, eq. 30 centre = symmetric per-point cones, free per-point cones) and the "
+    "force the slip arc implies through the law.",
+    "theta_max_3d": "θ_max: the measured slip angle, eq. 19 (centre point), eq. 22 (lowest arc "
+    "point) and the kernel's 3-D patch grasp, per soft fingertip.",
+    "scale_arcs": "Tables 16–19: the printed arc column against eq. 24 (circles) and against "
+    "R·asin((d1 − d2)/R) (crosses); the diagonal is equality.",
+    "test_vs_slip": "Scale-test mean arcs (eq. 24, and the thesis's printed column) against the "
+    "slip-experiment mean arc, both models, error bars ±2 SE.",
+}
 
 
 def _figures(folder: Path, data_dir: str | Path | None) -> list[Path]:
@@ -261,6 +361,32 @@ def _figures(folder: Path, data_dir: str | Path | None) -> list[Path]:
             label=f"{tip}: s = {f.k:.3f} N^{f.p:.3f}",
         )
         ax.axhline(d.arc_exp[tip], color=colour, ls=":", lw=1)
+        marks = {
+            "eq. 29": d.normal_resultant[tip],
+            "eq. 30": d.normal_centre[tip],
+            "free": float(
+                sg.min_normal_force(
+                    d.weight,
+                    d.mu[tip],
+                    d.theta_exp[tip],
+                    d.arc_exp[tip],
+                    d.radius,
+                    "set_of_cones_free",
+                )
+            ),
+            "implied": float(patch_law.force_from_arc_length(f, d.arc_exp[tip])),
+        }
+        for (name, force_mark), ls in zip(marks.items(), ("-", "--", "-.", ":"), strict=True):
+            ax.axvline(force_mark, color=colour, ls=ls, lw=0.8)
+            ax.text(
+                force_mark,
+                ax.get_ylim()[0],
+                f" {tip} {name}",
+                rotation=90,
+                fontsize=5,
+                color=colour,
+                va="bottom",
+            )
     ax.set_xlabel("squeeze force N (N)")
     ax.set_ylabel("arc length s (cm)")
     ax.legend(fontsize=7)
@@ -305,6 +431,26 @@ def _figures(folder: Path, data_dir: str | Path | None) -> list[Path]:
     ax.set_title("tables 16–19: the printed arc column")
     ax.legend(fontsize=7)
     path = folder / "scale_arcs.png"
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    out.append(path)
+
+    fig, axes = plt.subplots(1, len(SOFT), figsize=(8, 3.6))
+    for ax, tip in zip(np.atleast_1d(axes), SOFT, strict=True):
+        exp = d.main[tip].arc_average
+        rows = [("slip experiment", exp, "k")]
+        for model in ("resultant", "centre"):
+            rows.append((f"{model} test (eq. 24)", d.scale[(model, tip)].arcs, "C0"))
+            rows.append((f"{model} test (printed)", conventions._printed_arcs(model, tip), "C1"))
+        for i, (_label, arcs, colour) in enumerate(rows):
+            se = float(np.std(arcs, ddof=1) / math.sqrt(arcs.size)) if arcs.size > 1 else 0.0
+            ax.errorbar(i, float(np.mean(arcs)), yerr=2 * se, fmt="o", color=colour, capsize=3)
+        ax.axhline(float(np.mean(exp)), color="k", ls=":", lw=0.8)
+        ax.set_xticks(range(len(rows)), [r[0] for r in rows], rotation=30, ha="right", fontsize=7)
+        ax.set_ylabel("mean arc length s (cm)")
+        ax.set_title(f"{tip}: test arcs vs the slip arc (±2 SE)", fontsize=9)
+    path = folder / "test_vs_slip.png"
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

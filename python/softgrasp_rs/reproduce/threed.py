@@ -31,7 +31,7 @@ import numpy as np
 
 import softgrasp_rs as sg
 from softgrasp_rs import patch_law
-from softgrasp_rs.reproduce.claims import Claim, new_claim
+from softgrasp_rs.reproduce.claims import KERNEL_ADDS, Claim, new_claim
 from softgrasp_rs.reproduce.derive import SOFT, Derived, theta_max_symmetric
 from softgrasp_rs.thesis_data import ThesisData
 
@@ -102,6 +102,13 @@ def finger_force(
 def free_squeeze(angles: np.ndarray, weight: float, mu: float, theta: float) -> float:
     """Least squeeze with free pressures: the best single patch point."""
     return min(squeeze(np.array([a]), np.ones(1), weight, mu, theta) for a in np.unique(angles))
+
+
+def worst_squeeze(angles: np.ndarray, weight: float, mu: float, theta: float) -> float:
+    """The largest least squeeze over pressure distributions of the patch: all the pressure
+    on its most limiting point (the squeeze is linear-fractional in the pressures, so its
+    extremes over distributions are single points)."""
+    return max(squeeze(np.array([a]), np.ones(1), weight, mu, theta) for a in np.unique(angles))
 
 
 def _pose(phi: float, radius: float) -> np.ndarray:
@@ -188,6 +195,7 @@ def geometry(d: Derived, data: ThesisData) -> list[Geometry]:
                     np.linalg.norm(finger_force(ang, np.asarray(p.weights), w, mu, th))
                 )
                 sq3["free"] = free_squeeze(ang, w, mu, th)
+                sq3["edge"] = worst_squeeze(ang, w, mu, th)
                 area = float(p.area)
                 half_width = float(np.max(pts[:, 2]))
         for name, model in (
@@ -227,7 +235,8 @@ def geometry(d: Derived, data: ThesisData) -> list[Geometry]:
 
 
 def claims(d: Derived, data: ThesisData) -> list[Claim]:
-    """The 2-D simplification as claims: θ_max (eq. 22), the squeeze force (eq. 29, eq. 30)."""
+    """The 2-D simplification as claims: the patch's shape, θ_max (eq. 22), eq. 29 as a
+    per-point-friction squeeze; and eq. 30 = symmetric pressure (the kernel's own result)."""
     geo = geometry(d, data)
     deg = math.degrees
 
@@ -245,92 +254,104 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             "the contact area would be in the shape of a circle when flattened",
             577,
             all(abs(a - 1) <= 0.05 for a in aspect),
-            "criterion: the patch's extent along the cylinder's axis within 5 % of its extent "
-            "around it (the measured arc); "
-            + "; ".join(
-                f"{tipline(g)}: aspect ratio {a:.3f}" for g, a in zip(geo, aspect, strict=True)
-            ),
+            "aspect ratio (along the axis / around): "
+            + ", ".join(f"{g.tip} {a:.3f}" for g, a in zip(geo, aspect, strict=True)),
             table=THREE_D,
             value=max(aspect),
+            test="the ball fingertip's patch on the cylinder (kernel contact_patch_cylinder at "
+            "the indentation that gives the measured arc): its extent along the axis within 5 % "
+            "of its extent around it",
+            evidence="; ".join(
+                f"{tipline(g)}: aspect ratio {a:.3f}" for g, a in zip(geo, aspect, strict=True)
+            ),
+            contact_model="rigid ball fingertip indenting the cylinder (geometric patch)",
         )
     ]
     gap = max(abs(g.theta_max_3d - g.theta_max_eq22) for g in geo)
-    out += [
+    out.append(
         new_claim(
             "the 2-D arc model gives the 3-D grasp's θ_max (eq. 22)",
             "modelled in two dimensions (2D)",
             577,
             deg(gap) < 0.01,
-            "criterion: 3-D force-closure limit within 0.01° of eq. 22; "
-            + "; ".join(
-                f"{tipline(g)}; 3-D θ_max {deg(g.theta_max_3d):.4f}° (bisection on "
-                f"force_closure(grasp_wrenches_3d)) vs eq. 22 {deg(g.theta_max_eq22):.4f}°"
-                f", eq. 19 {deg(g.theta_max_eq19):.4f}°, measured slip "
-                f"{deg(g.theta_exp):.2f}°; 3-D − eq. 22 = "
-                f"{deg(g.theta_max_3d - g.theta_max_eq22):+.1e}°"
-                for g in geo
-            ),
+            "3-D θ_max − eq. 22: "
+            + ", ".join(f"{g.tip} {deg(g.theta_max_3d - g.theta_max_eq22):+.1e}°" for g in geo),
             table=THREE_D,
             value=deg(gap),
             unit="°",
-        ),
-    ]
+            test="the 3-D patch grasp's force-closure limit (bisection on force_closure("
+            "grasp_wrenches_3d)) within 0.01° of eq. 22",
+            evidence="; ".join(
+                f"{tipline(g)}; 3-D θ_max {deg(g.theta_max_3d):.4f}° vs eq. 22 "
+                f"{deg(g.theta_max_eq22):.4f}°, eq. 19 {deg(g.theta_max_eq19):.4f}°, measured "
+                f"slip {deg(g.theta_exp):.2f}°"
+                for g in geo
+            ),
+            contact_model="per-point cones over the 3-D patch, free pressures",
+        )
+    )
+    edge_gap = max(abs(g.eq29 - g.squeeze_3d["edge"]) for g in geo)
     parts = []
-    in_range = True
     for g in geo:
-        lo = min(g.squeeze_3d.values())
-        hi = max(g.squeeze_3d.values())
-        in_range &= lo - 1e-12 <= g.eq29 <= hi + 1e-12
         parts.append(
-            f"{g.tip} at θ = {deg(g.theta_exp):.2f}°: 3-D patch squeeze uniform "
-            f"{g.squeeze_3d['uniform']:.4f}, Hertz {g.squeeze_3d['hertz']:.4f}, free pressures "
-            f"{g.squeeze_3d['free']:.4f} N (2-D arc: {g.squeeze_2d['uniform']:.4f}, "
-            f"{g.squeeze_2d['hertz']:.4f}, {g.squeeze_2d['free']:.4f} N); eq. 29 "
-            f"{g.eq29:.4f} N, eq. 30 {g.eq30:.4f} N; 3-D − 2-D squeeze "
-            f"{g.squeeze_3d['uniform'] - g.squeeze_2d['uniform']:+.1e} (uniform), "
-            f"{g.squeeze_3d['free'] - g.squeeze_2d['free']:+.1e} N (free: the patch samples "
-            f"reach the arc's end); resultant force |F| of a finger {g.resultant_3d:.4f} N "
-            f"(3-D, uniform) vs eq. 28 {g.eq28:.4f} N; the kernel's 3-D LP "
-            f"(squeeze_forces, {LP_POINTS}-sample patches) needs a normal force of "
-            f"{g.lp_normal:.5f} N per finger with free pressures, the lowest-point "
-            f"construction on the same samples {g.construction_normal:.5f} N; the slip arc "
-            f"implies {g.implied_force:.4f} N "
-            f"(fitted law), at which the 3-D patch slips at "
+            f"{g.tip} at θ = {deg(g.theta_exp):.2f}°: least squeeze of the patch's per-point "
+            f"cones: free pressures {g.squeeze_3d['free']:.4f}, uniform "
+            f"{g.squeeze_3d['uniform']:.4f}, Hertz {g.squeeze_3d['hertz']:.4f}, all the "
+            f"pressure on the limiting edge {g.squeeze_3d['edge']:.4f} N (2-D arc: "
+            f"{g.squeeze_2d['free']:.4f}, {g.squeeze_2d['uniform']:.4f}, "
+            f"{g.squeeze_2d['hertz']:.4f} N); eq. 29 {g.eq29:.4f} N, eq. 30 {g.eq30:.4f} N; the "
+            f"kernel's 3-D LP (squeeze_forces, {LP_POINTS}-sample patches, free pressures) "
+            f"{g.lp_normal:.5f} N per finger, the lowest-point construction on the same samples "
+            f"{g.construction_normal:.5f} N; resultant |F| of a finger {g.resultant_3d:.4f} N "
+            f"(uniform) vs eq. 28 {g.eq28:.4f} N; the slip arc implies {g.implied_force:.4f} N "
+            f"(fitted law), at which the patch slips at "
             f"{deg(g.slip_angle_at_implied['set_of_cones']):.2f}° (prescribed pressure), "
-            f"{deg(g.slip_angle_at_implied['set_of_cones_free']):.2f}° (free) and the resultant "
+            f"{deg(g.slip_angle_at_implied['set_of_cones_free']):.2f}° (free), the resultant "
             f"cone at {deg(g.slip_angle_at_implied['resultant']):.2f}° (measured "
             f"{deg(g.theta_exp):.2f}°)"
         )
     out.append(
-        Claim(
-            THREE_D,
-            "eq. 29 is the squeeze force of the real (3-D) patch",
+        new_claim(
+            "eq. 29 is a squeeze force per-point friction over the arc can need",
             "N = R \\cos(\\alpha - \\omega)",
             886,
-            "supported" if in_range else "refuted",
-            "criterion: eq. 29 lies within the least squeeze forces of the 3-D patch over its "
-            "pressure distributions (free, uniform, Hertz); " + "; ".join(parts),
-            max(abs(g.eq29 - g.squeeze_3d["uniform"]) for g in geo),
-            "N",
+            "supported" if edge_gap < 1e-9 else "refuted",
+            "; ".join(
+                f"{g.tip}: eq. 29 {g.eq29:.4f} N = edge {g.squeeze_3d['edge']:.4f}; uniform "
+                f"{g.squeeze_3d['uniform']:.4f}, free {g.squeeze_3d['free']:.4f} N"
+                for g in geo
+            ),
+            table=THREE_D,
+            value=edge_gap,
+            unit="N",
+            test="eq. 29 within the range of least squeeze forces of per-point cones over all "
+            "pressure distributions of the patch (extremes: single points); |eq. 29 − the "
+            "limiting edge's| < 1e-9 N",
+            evidence="; ".join(parts),
+            caveat="the worst case only: symmetric pressure needs eq. 30, free pressure less; "
+            "nothing here is 3-D (the 2-D arc gives the same forces)",
+            contact_model="per-point cones, all the pressure on the arc's limiting edge",
         )
     )
     eq30_gap = max(abs(g.eq30 - g.squeeze_3d[p]) for g in geo for p in ("uniform", "hertz"))
     out.append(
-        Claim(
-            THREE_D,
-            "eq. 30 (two fingers) is the squeeze of the 3-D patch under symmetric pressure",
+        new_claim(
+            "eq. 30 (two fingers) is the squeeze of per-point cones under symmetric pressure",
             "W + N\\sin\\theta_{max} = \\mu N\\cos\\theta_{max}",
             900,
-            "supported" if eq30_gap < 1e-9 else "refuted",
-            f"criterion: |eq. 30 − 3-D squeeze| < 1e-9 N for uniform and Hertz pressure; largest "
-            f"gap {eq30_gap:.1e} N; "
-            + "; ".join(
+            eq30_gap < 1e-9,
+            f"largest |eq. 30 − patch squeeze| over uniform and Hertz pressure: {eq30_gap:.1e} N",
+            table=KERNEL_ADDS,
+            value=eq30_gap,
+            unit="N",
+            test="the package's own result, not a claim of the thesis: |eq. 30 − least squeeze "
+            "of the patch's per-point cones| < 1e-9 N for uniform and Hertz pressure",
+            evidence="; ".join(
                 f"{g.tip}: eq. 30 {g.eq30:.6f} N, 3-D uniform "
                 f"{g.squeeze_3d['uniform']:.6f} N, Hertz {g.squeeze_3d['hertz']:.6f} N"
                 for g in geo
             ),
-            eq30_gap,
-            "N",
+            contact_model="per-point cones, symmetric pressure (uniform or Hertz)",
         )
     )
     return out
