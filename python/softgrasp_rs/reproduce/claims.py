@@ -104,6 +104,12 @@ class Claim:
         }
 
 
+def tiny(x: float, bound: float) -> str:
+    """``x`` as text, or "< bound" when it is below it (rounding noise, which would make the
+    committed report depend on the last bits of the arithmetic)."""
+    return f"< {bound:.0e}" if abs(x) < bound else f"{x:.1e}"
+
+
 def agreement(ok: bool) -> str:
     """The verdict of an agreement test: supported if the numbers agree within it, else
     refuted (the test's bar excludes the claim)."""
@@ -884,7 +890,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
         short_eq = (
             f"at θ = {deg(theta):.1f}° (μ = {mu:.4f}): both fingers push (normal "
             f"{check.normal[0]:.3f}, {check.normal[1]:.3f} N), inside their cones, residual "
-            f"{check.residual:.0e}"
+            f"{tiny(check.residual, 1e-12)}"
         )
         evidence = (
             f"15A (μ = {mu:.4f}), left finger at θ = {deg(theta):.1f}° (> 90°, < 2 atan μ = "
@@ -892,8 +898,8 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"W = {w:.4f} N: right finger force ({forces[0][0]:+.4f}, {forces[0][1]:+.4f}) N, "
             f"left ({forces[1][0]:+.4f}, {forces[1][1]:+.4f}) N; normal components "
             f"{check.normal[0]:.4f} and {check.normal[1]:.4f} N (both pushing); "
-            f"μn − |t| = {check.margin[0]:.2e}, {check.margin[1]:.2e} N (inside or on "
-            f"the cones, to rounding); force and moment residual {check.residual:.1e}"
+            f"μn − |t| = {check.margin[0]:.4f}, {check.margin[1]:.4f} N (inside or on "
+            f"the cones, to rounding); force and moment residual {tiny(check.residual, 1e-12)}"
         )
     else:
         short_eq = f"no push-only equilibrium at θ = {deg(theta):.1f}° (force closure {closed})"

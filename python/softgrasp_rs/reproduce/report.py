@@ -98,12 +98,12 @@ def _unexplained(records: list[Record]) -> list[str]:
         f"{len(rows)} printed numbers follow neither the stated computation nor any variant "
         "the search tried:",
         "",
-        "| table | numbers | largest difference | search |",
+        "| table | numbers | largest difference | search or hypothesis |",
         "|---|---|---|---|",
     ]
     for table, group in by_table.items():
         worst = max(group, key=lambda r: abs(r.difference))
-        tried = worst.note.rsplit("convention search: ", 1)[-1]
+        tried = worst.hypothesis or worst.note.rsplit("convention search: ", 1)[-1]
         out.append(
             f"| {table} | {len(group)} | {worst.quantity}: {worst.printed} vs "
             f"{fmt(worst.recomputed, worst.printed)} | {_md(tried)} |"
@@ -267,6 +267,14 @@ def write(
         "",
         *_claims(claims, CLAIM_TABLES[0]),
         "",
+        "## Conventions as hypotheses",
+        "",
+        *_hypotheses(records),
+        "",
+        "## Numbers no convention explains",
+        "",
+        *_unexplained(records),
+        "",
         "## The 3-D experiment against the 2-D model",
         "",
         *_claims(claims, CLAIM_TABLES[1]),
@@ -282,14 +290,6 @@ def write(
         *[f"- {_md(c.note)}" for c in claims if c.line == 780],
         "",
         *_law(records),
-        "",
-        "## Conventions as hypotheses",
-        "",
-        *_hypotheses(records),
-        "",
-        "## Numbers no convention explains",
-        "",
-        *_unexplained(records),
         "",
         "## What a reader of the thesis should correct",
         "",

@@ -31,7 +31,7 @@ import numpy as np
 
 import softgrasp_rs as sg
 from softgrasp_rs import patch_law
-from softgrasp_rs.reproduce.claims import KERNEL_ADDS, Claim, new_claim
+from softgrasp_rs.reproduce.claims import KERNEL_ADDS, Claim, new_claim, tiny
 from softgrasp_rs.reproduce.derive import SOFT, Derived, theta_max_symmetric
 from softgrasp_rs.thesis_data import ThesisData
 
@@ -275,7 +275,9 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             577,
             deg(gap) < 0.01,
             "3-D θ_max − eq. 22: "
-            + ", ".join(f"{g.tip} {deg(g.theta_max_3d - g.theta_max_eq22):+.1e}°" for g in geo),
+            + ", ".join(
+                f"{g.tip} {tiny(deg(g.theta_max_3d - g.theta_max_eq22), 1e-5)}°" for g in geo
+            ),
             table=THREE_D,
             value=deg(gap),
             unit="°",
@@ -340,7 +342,8 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             "W + N\\sin\\theta_{max} = \\mu N\\cos\\theta_{max}",
             900,
             eq30_gap < 1e-9,
-            f"largest |eq. 30 − patch squeeze| over uniform and Hertz pressure: {eq30_gap:.1e} N",
+            "largest |eq. 30 − patch squeeze| over uniform and Hertz pressure: "
+            f"{tiny(eq30_gap, 1e-12)} N",
             table=KERNEL_ADDS,
             value=eq30_gap,
             unit="N",
