@@ -297,7 +297,7 @@ fn volume_and_centroid(v: &[Vector3<f64>], faces: &[[u32; 3]]) -> (f64, Vector3<
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     /// The unit cube `[0, 1]³` as 12 outward triangles, each face with its own 4 vertices

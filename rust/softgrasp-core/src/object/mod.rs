@@ -10,9 +10,9 @@
 
 pub mod mesh;
 pub mod ray;
+pub mod window;
 
 use nalgebra::Vector3;
-use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector as PVector};
 use parry3d_f64::query::Ray;
 use parry3d_f64::shape::{
@@ -328,36 +328,14 @@ impl Object {
         })
     }
 
-    fn mesh_rays(&self) -> Option<ray::MeshRays<'_>> {
+    /// The mesh and its smooth normals, for ray casts ([`ray::MeshRays`]); `None` for
+    /// primitives.
+    pub fn mesh_rays(&self) -> Option<ray::MeshRays<'_>> {
         Some(ray::MeshRays {
             mesh: self.trimesh()?,
             corners: self.corner_normals.as_deref()?,
             length: self.length,
         })
-    }
-
-    /// The triangles of a mesh object whose boxes meet the box `[lo, hi]` (for repeated ray
-    /// casts in a small region: [`Object::cast_hit_among`]); `None` for primitives.
-    pub fn triangles_in(&self, lo: &Vector3<f64>, hi: &Vector3<f64>) -> Option<Vec<u32>> {
-        let mesh = self.trimesh()?;
-        let aabb = Aabb::new(vector3_to_parry(lo), vector3_to_parry(hi));
-        Some(mesh.bvh().intersect_aabb(&aabb).collect())
-    }
-
-    /// [`Object::cast_hit`] on a mesh restricted to the triangles `tris` (from
-    /// [`Object::triangles_in`] of a box containing the ray's segment): the same hit, without
-    /// walking the BVH for every ray.
-    pub fn cast_hit_among(
-        &self,
-        tris: &[u32],
-        origin: &Vector3<f64>,
-        dir: &Vector3<f64>,
-        max_t: f64,
-    ) -> Option<RayHit> {
-        match self.mesh_rays() {
-            Some(rays) => rays.cast_among(tris, origin, dir, max_t),
-            None => self.cast_hit(origin, dir, max_t),
-        }
     }
 }
 

@@ -133,39 +133,6 @@ impl MeshRays<'_> {
         self.hit(&faces[..n], p, dir)
     }
 
-    /// [`Self::cast`] restricted to the triangles `tris` (those a short ray may hit, from a
-    /// box around it): no BVH walk per ray.
-    pub fn cast_among(
-        &self,
-        tris: &[u32],
-        origin: &Vector3<f64>,
-        dir: &Vector3<f64>,
-        max_t: f64,
-    ) -> Option<RayHit> {
-        let mut best: Option<f64> = None;
-        for &tri in tris {
-            let Some(v) = self.triangle(tri) else {
-                continue;
-            };
-            if let Some(t) = crossing(origin, dir, &v, best.unwrap_or(max_t)) {
-                best = Some(t);
-            }
-        }
-        let t = best?;
-        let mut faces = [0u32; MAX_FACES];
-        let mut n = 0;
-        for &tri in tris {
-            if n == MAX_FACES {
-                break;
-            }
-            if self.ties(tri, origin, dir, t, max_t) {
-                faces[n] = tri;
-                n += 1;
-            }
-        }
-        self.hit(&faces[..n], origin + dir * t, dir)
-    }
-
     /// Face `tri` is crossed within the tie tolerance of `t`.
     fn ties(
         &self,
@@ -207,8 +174,8 @@ impl MeshRays<'_> {
         })
     }
 
-    /// The smooth normal of face `tri` at `p` (its corner normals interpolated
-    /// barycentrically), or its plane's normal where that is not defined.
+    /// The smooth normal of face `tri` at `p` ([`Self::normal_at`] of its barycentric
+    /// coordinates).
     fn face_normal(&self, tri: u32, p: &Vector3<f64>) -> Option<Vector3<f64>> {
         let [a, b, c] = self.triangle(tri)?;
         let n = (b - a).cross(&(c - a));
@@ -218,18 +185,25 @@ impl MeshRays<'_> {
         }
         let la = (c - b).cross(&(p - b)).dot(&n) / nn;
         let lb = (a - c).cross(&(p - c)).dot(&n) / nn;
-        let lc = 1.0 - la - lb;
-        let plane = n / nn.sqrt();
-        let Some([na, nb, nc]) = self.corners.get(tri as usize) else {
-            return Some(plane);
-        };
-        let s = na * la.clamp(0.0, 1.0) + nb * lb.clamp(0.0, 1.0) + nc * lc.clamp(0.0, 1.0);
-        let len = s.norm();
-        Some(if len > 0.0 && len.is_finite() {
-            s / len
-        } else {
-            plane
-        })
+        self.normal_at(tri, la, lb, 1.0 - la - lb)
+    }
+
+    /// The smooth normal of face `tri` at barycentric coordinates `(la, lb, lc)` (its corner
+    /// normals interpolated, the coordinates clamped to the face), or its plane's normal where
+    /// that is not defined.
+    pub fn normal_at(&self, tri: u32, la: f64, lb: f64, lc: f64) -> Option<Vector3<f64>> {
+        let corners = self.corners.get(tri as usize);
+        if let Some([na, nb, nc]) = corners {
+            let s = na * la.clamp(0.0, 1.0) + nb * lb.clamp(0.0, 1.0) + nc * lc.clamp(0.0, 1.0);
+            let len = s.norm();
+            if len > 0.0 && len.is_finite() {
+                return Some(s / len);
+            }
+        }
+        let [a, b, c] = self.triangle(tri)?;
+        let n = (b - a).cross(&(c - a));
+        let len = n.norm();
+        (len > 0.0 && len.is_finite()).then(|| n / len)
     }
 }
 

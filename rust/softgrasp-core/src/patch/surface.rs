@@ -34,7 +34,8 @@ use super::pressure::{normalise, simpson};
 use super::spatial::SpatialPatch;
 use crate::error::{Error, Result, check_finite, fmt_num};
 use crate::fingertip::{Fingertip, TipShape};
-use crate::object::Object;
+use crate::object::window::Window;
+use crate::object::{Object, RayHit};
 use crate::patch::{MAX_PATCH_SAMPLES, PressureProfile};
 use crate::placement::{FirstTouch, TipPose, first_touch};
 
@@ -450,118 +451,14 @@ struct Sampler<'a> {
     tol: f64,
     /// The object's length (the scale of point comparisons).
     scale: f64,
-    /// On a mesh: the triangles in the box the sampling rays sweep (one BVH query), binned
-    /// by their footprint in the fingertip's x–y plane.
-    bins: Option<RayBins>,
-}
-
-/// Triangles binned on a `G × G` grid over the fingertip's footprint `[−f, f]²`: a ray along
-/// the approach at `(u, v)` can only hit the triangles of its cell.
-struct RayBins {
-    f: f64,
-    /// Start of each cell's run in `tris` (`G² + 1` offsets).
-    start: Vec<u32>,
-    tris: Vec<u32>,
-}
-
-/// Cells per side of [`RayBins`].
-const BINS: usize = 8;
-
-impl RayBins {
-    fn new(object: &Object, pose: &TipPose, f: f64, candidates: &[u32]) -> Option<Self> {
-        let mesh = object.trimesh()?;
-        let verts = mesh.vertices();
-        let cell = |x: f64| {
-            (((x + f) / (2.0 * f)) * BINS as f64)
-                .floor()
-                .clamp(0.0, (BINS - 1) as f64) as usize
-        };
-        let mut spans = Vec::with_capacity(candidates.len());
-        let mut count = vec![0u32; BINS * BINS + 1];
-        for &tri in candidates {
-            let idx = mesh.indices().get(tri as usize)?;
-            let q =
-                idx.map(|k| pose.to_tip(&crate::convert::vector3_from_parry(verts[k as usize])));
-            let (lo_x, hi_x) = (
-                q[0].x.min(q[1].x).min(q[2].x),
-                q[0].x.max(q[1].x).max(q[2].x),
-            );
-            let (lo_y, hi_y) = (
-                q[0].y.min(q[1].y).min(q[2].y),
-                q[0].y.max(q[1].y).max(q[2].y),
-            );
-            if hi_x < -f || lo_x > f || hi_y < -f || lo_y > f {
-                continue;
-            }
-            // Binned by its footprint widened by the ray–triangle tolerance, so a ray through
-            // an edge finds every triangle around it in its cell.
-            let size = (q[0] - q[1])
-                .norm()
-                .max((q[1] - q[2]).norm())
-                .max((q[2] - q[0]).norm());
-            let m = 2.0 * crate::object::ray::BARY_TOL * size;
-            let span = (
-                cell(lo_x - m),
-                cell(hi_x + m),
-                cell(lo_y - m),
-                cell(hi_y + m),
-            );
-            for i in span.0..=span.1 {
-                for j in span.2..=span.3 {
-                    count[i * BINS + j + 1] += 1;
-                }
-            }
-            spans.push((tri, span));
-        }
-        for k in 1..count.len() {
-            count[k] += count[k - 1];
-        }
-        let mut fill = count.clone();
-        let mut tris = vec![0u32; *count.last()? as usize];
-        for (tri, span) in spans {
-            for i in span.0..=span.1 {
-                for j in span.2..=span.3 {
-                    let c = i * BINS + j;
-                    tris[fill[c] as usize] = tri;
-                    fill[c] += 1;
-                }
-            }
-        }
-        Some(Self {
-            f,
-            start: count,
-            tris,
-        })
-    }
-
-    /// The triangles a ray at `uv` may hit, `None` outside the footprint.
-    fn at(&self, uv: Vector2<f64>) -> Option<&[u32]> {
-        let (f, g) = (self.f, BINS as f64);
-        if !(uv.x.abs() <= f && uv.y.abs() <= f) {
-            return None;
-        }
-        let i = (((uv.x + f) / (2.0 * f)) * g).floor().clamp(0.0, g - 1.0) as usize;
-        let j = (((uv.y + f) / (2.0 * f)) * g).floor().clamp(0.0, g - 1.0) as usize;
-        let c = i * BINS + j;
-        Some(&self.tris[self.start[c] as usize..self.start[c + 1] as usize])
-    }
+    /// On a mesh: the rays' window ([`crate::object::window`]).
+    window: Option<Window<'a>>,
 }
 
 impl<'a> Sampler<'a> {
     fn new(object: &'a Object, tip: &'a Fingertip, pose: &'a TipPose, depth: f64) -> Self {
         // Every ray runs from z = −t to z = +t in the fingertip's frame, within its footprint.
         let (t, f) = (tip.thickness(), tip.footprint_radius() * 1.001);
-        let mut lo = Vector3::repeat(f64::INFINITY);
-        let mut hi = Vector3::repeat(f64::NEG_INFINITY);
-        for corner in 0..8 {
-            let sx = if corner & 1 == 0 { -f } else { f };
-            let sy = if corner & 2 == 0 { -f } else { f };
-            let sz = if corner & 4 == 0 { -t } else { t };
-            let q = pose.to_object(&Vector3::new(sx, sy, sz));
-            lo = lo.inf(&q);
-            hi = hi.sup(&q);
-        }
-        let pad = Vector3::repeat(1e-6 * (f + t));
         Self {
             object,
             tip,
@@ -570,9 +467,9 @@ impl<'a> Sampler<'a> {
             // Samples inside the fingertip to 1e-12 of its size (finer for shallow presses).
             tol: (INSIDE_TOL * tip.size()).min(1e-3 * depth),
             scale: object.length().max(tip.size()),
-            bins: object
-                .triangles_in(&(lo - pad), &(hi + pad))
-                .and_then(|c| RayBins::new(object, pose, f, &c)),
+            window: object
+                .mesh_rays()
+                .map(|rays| Window::new(rays, &pose.rotation, &pose.translation, f, -t, t)),
         }
     }
 
@@ -585,12 +482,19 @@ impl<'a> Sampler<'a> {
     /// (negative inside), and the sample when inside; `None` where the ray misses.
     fn probe(&self, uv: Vector2<f64>) -> Option<(f64, Option<Sample>)> {
         let t = self.tip.thickness();
-        let origin = self.pose.to_object(&Vector3::new(uv.x, uv.y, -t));
-        let hit = match &self.bins {
-            Some(bins) => self
-                .object
-                .cast_hit_among(bins.at(uv)?, &origin, &self.dir, 2.0 * t)?,
-            None => self.object.cast_hit(&origin, &self.dir, 2.0 * t)?,
+        let hit = match &self.window {
+            Some(w) => {
+                let h = w.cast(uv)?;
+                RayHit {
+                    point: self.pose.to_object(&Vector3::new(uv.x, uv.y, h.z)),
+                    normal: h.normal,
+                    faces: h.faces,
+                }
+            }
+            None => {
+                let origin = self.pose.to_object(&Vector3::new(uv.x, uv.y, -t));
+                self.object.cast_hit(&origin, &self.dir, 2.0 * t)?
+            }
         };
         let d = self.tip.signed_distance(&self.pose.to_tip(&hit.point));
         let s = (d <= self.tol).then(|| Sample {
