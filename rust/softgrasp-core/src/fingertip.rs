@@ -168,6 +168,26 @@ impl Fingertip {
         }
     }
 
+    /// The fingertip's back at `(u, v)`: the smallest `z` of its points on the line through
+    /// `(u, v)` along the approach (`None` outside its footprint). A patch's rays start there,
+    /// so every surface they meet before leaving the fingertip is inside it.
+    pub fn back(&self, u: f64, v: f64) -> Option<f64> {
+        let depth2 = match self.shape {
+            TipShape::Ball { radius } => radius * radius - u * u - v * v,
+            TipShape::Capsule {
+                radius,
+                half_length,
+            } => {
+                let a = (u.abs() - half_length).max(0.0);
+                radius * radius - a * a - v * v
+            }
+            TipShape::Box {
+                half_extents: [a, b, c],
+            } => return (u.abs() <= a && v.abs() <= b).then_some(-c),
+        };
+        (depth2 >= 0.0).then(|| -depth2.sqrt())
+    }
+
     /// Distance from the local point `p` to the fingertip's boundary, negative inside.
     pub fn signed_distance(&self, p: &Vector3<f64>) -> f64 {
         // parry's non-solid distance is already negative inside.

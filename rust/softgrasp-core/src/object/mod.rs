@@ -328,6 +328,14 @@ impl Object {
         })
     }
 
+    /// The point of the object's surface closest to `p` (parry's point projection).
+    pub fn closest_point(&self, p: &Vector3<f64>) -> Vector3<f64> {
+        let proj = self
+            .shape
+            .project_point(&self.shape_pose, vector3_to_parry(p), false);
+        vector3_from_parry(proj.point)
+    }
+
     /// The mesh and its smooth normals, for ray casts ([`ray::MeshRays`]); `None` for
     /// primitives.
     pub fn mesh_rays(&self) -> Option<ray::MeshRays<'_>> {

@@ -179,9 +179,10 @@ impl<'a> Window<'a> {
         }
     }
 
-    /// The first hit of the ray at `uv` with `z_lo ≤ z ≤ z_hi`; `None` where it misses or
-    /// `uv` is outside the window.
-    pub fn cast(&self, uv: Vector2<f64>) -> Option<WindowHit> {
+    /// The first hit of the ray at `uv` with `from ≤ z ≤ z_hi` (`from` ≥ the window's `z_lo`);
+    /// `None` where it misses or `uv` is outside the window.
+    pub fn cast(&self, uv: Vector2<f64>, from: f64) -> Option<WindowHit> {
+        let z_lo = from.max(self.z_lo);
         let (f, g) = (self.f, BINS as f64);
         if !(uv.x.abs() <= f && uv.y.abs() <= f) {
             return None;
@@ -199,7 +200,7 @@ impl<'a> Window<'a> {
             let Some((l1, l2, z)) = flat.at(&uv) else {
                 continue;
             };
-            if z < self.z_lo || z > self.z_hi || z > best + self.tie {
+            if z < z_lo || z > self.z_hi || z > best + self.tie {
                 continue;
             }
             if z < best {
@@ -267,12 +268,12 @@ mod tests {
             let start = rot * Vector3::new(uv.x, uv.y, 0.0) + origin;
             let dir = rot.column(2).into_owned();
             let one = obj.cast_hit(&start, &dir, 6.0).unwrap();
-            let hit = w.cast(uv).unwrap();
+            let hit = w.cast(uv, 0.0).unwrap();
             let p = rot * Vector3::new(uv.x, uv.y, hit.z) + origin;
             assert!((p - one.point).norm() < 1e-12, "{k}");
             assert!((hit.normal - one.normal).norm() < 1e-12, "{k}");
             assert_eq!(hit.faces, one.faces, "{k}");
         }
-        assert!(w.cast(Vector2::new(0.5, 0.0)).is_none());
+        assert!(w.cast(Vector2::new(0.5, 0.0), 0.0).is_none());
     }
 }

@@ -6,18 +6,27 @@
 //!
 //! Sampling: the patch is seen along the approach axis, in the fingertip's x–y plane, from
 //! the projection of the first-touch point (its *centre*). Every sample is a ray cast along
-//! the approach onto the object's surface (parry's BVH for meshes), kept if the hit lies
-//! inside the fingertip. The layout is polar, like the thesis-geometry sphere patch
-//! ([`super::sphere_patch_from_depth`]): the centre, then `rings` rings of `sectors` points
-//! at azimuths `2πj/sectors` from the fingertip's x axis. Along each sector the patch's edge
-//! is found by root finding (to 1e-9 of the fingertip's size), so the last ring lies on the
-//! patch's edge: the patch's extremes are always samples, whatever the sample count. The
-//! layout is centred on the first-touch point (for capsules and box pads, on the centroid of
-//! the edge points where that is far from it: a line or face contact first touches anywhere). Ring `k`
-//! of sector `j` is at radius `ρ_j·k/rings`, `ρ_j` the edge's radius. The patch must be
-//! star-shaped about its centre as seen along the approach (true on convex objects and on
-//! smooth surfaces at moderate depths); samples that miss the patch inside a sector are
-//! dropped with their cells.
+//! the approach from the fingertip's back ([`Fingertip::back`]) onto the object's surface (on
+//! a mesh: one window of parallel rays per patch, [`crate::object::window`]; watertight at
+//! edges and vertices, [`crate::object::ray`]), kept if the hit lies inside the fingertip
+//! (to [`INSIDE_TOL`] of its size). The layout is polar, like the thesis-geometry sphere
+//! patch ([`super::sphere_patch_from_depth`]): the centre, then `rings` rings of `sectors`
+//! points at azimuths `2πj/sectors` from the fingertip's x axis. Along each sector the
+//! patch's edge is found by root finding, so the last ring lies on the patch's edge: the
+//! patch's extremes are always samples, whatever the sample count. Ring `k` of sector `j` is
+//! at radius `ρ_j·k/rings`, `ρ_j` the edge's radius.
+//!
+//! The centre is the first-touch point's sample; where the first touch is not well inside
+//! the pressed fingertip (a pad touching with its rim, a ball grazing the surface), the
+//! deepest sample between it and the fingertip's axis; for capsules and box pads, the
+//! centroid of the edge points where that is far from it (a line or face contact first
+//! touches anywhere). The patch must be star-shaped about its centre as seen along the
+//! approach (true on convex objects, whose patch seen so is convex, and on smooth surfaces at
+//! moderate depths); samples that miss the patch inside a sector are dropped with their
+//! cells.
+//!
+//! Errors name what failed: a patch with no extent or no area (the fingertip touches along a
+//! line or at a point, or slides past the object) is an error, never a zero-area answer.
 //!
 //! Normals are the object's surface normals at the samples, pointing into the object (on a
 //! mesh: its smooth corner normals interpolated in the triangle hit, sharp edges kept; see
@@ -185,13 +194,19 @@ pub fn object_patch(
     let edge_sectors = if rings > 0 { sectors } else { AREA_SECTORS };
     let reach = tip.footprint_radius() + centre_uv.norm();
     let dphi = 2.0 * PI / edge_sectors as f64;
+    // The sectors' unit directions in the fingertip's x–y plane.
+    let dirs: Vec<Vector2<f64>> = (0..edge_sectors)
+        .map(|j| {
+            let (s, c) = (dphi * j as f64).sin_cos();
+            Vector2::new(c, s)
+        })
+        .collect();
     // Per sector: the edge radius and the edge sample.
     let find_edges = |c: Vector2<f64>, s: Sample| -> Vec<(f64, Sample)> {
         let mut out: Vec<(f64, Sample)> = Vec::with_capacity(edge_sectors);
-        for j in 0..edge_sectors {
-            let phi = dphi * j as f64;
+        for &e in &dirs {
             let guess = out.last().map(|e| e.0);
-            out.push(sampler.edge(c, Vector2::new(phi.cos(), phi.sin()), reach, s, guess));
+            out.push(sampler.edge(c, e, reach, s, guess));
         }
         out
     };
@@ -206,10 +221,7 @@ pub fn object_patch(
         let shift = edges
             .iter()
             .enumerate()
-            .fold(Vector2::zeros(), |acc, (j, e)| {
-                let phi = dphi * j as f64;
-                acc + Vector2::new(phi.cos(), phi.sin()) * (e.0 / k)
-            });
+            .fold(Vector2::zeros(), |acc, (j, e)| acc + dirs[j] * (e.0 / k));
         if !matches!(tip.tip_shape(), TipShape::Ball { .. })
             && shift.norm() > RECENTRE * mean_rho
             && let Some(s) = sampler.sample(centre_uv + shift)
@@ -257,7 +269,7 @@ pub fn object_patch(
     // L_k of the radial coordinate t = r/ρ (1 at t_k = k/rings, 0 at its neighbours), so its
     // area is ρ²Δφ ∫ L_k t dt and its Hertz load ρ²Δφ ∫ L_k t √(1 − t²) dt; the loads integrate
     // any pressure linear in t exactly (and a patch's torsion lever along each sector).
-    let moments: Vec<(f64, f64)> = (0..=rings).map(|k| hat_moments(k, rings)).collect();
+    let moments = layout_moments(rings);
     let mut push = |s: Sample, rho2_dphi: f64, k: usize| {
         let cos = s.cos.max(MIN_COS);
         points.push(s.point);
@@ -277,8 +289,7 @@ pub fn object_patch(
             let s = if k == rings {
                 Some(edge)
             } else {
-                let phi = dphi * j as f64;
-                sampler.sample(centre_uv + Vector2::new(phi.cos(), phi.sin()) * (rho * t))
+                sampler.sample(centre_uv + dirs[j] * (rho * t))
             };
             if let Some(s) = s {
                 push(s, rho * rho * dphi, k);
@@ -347,6 +358,26 @@ fn centre_sample(
         }
         (uv, s)
     });
+    if best.is_none_or(|(_, s)| s.depth < SHALLOW * depth)
+        && let TipShape::Ball { radius } = sampler.tip.tip_shape()
+    {
+        // A grazing ball: its deepest point in the object is the surface point closest to
+        // its centre, if that is inside it.
+        let q = sampler.object.closest_point(&pressed.translation);
+        if (q - pressed.translation).norm() >= radius {
+            return Err(Error::Geometry(format!(
+                "the fingertip slides past the object: it grazes it at the first touch and, \
+                 pressed {} further along its approach, no longer overlaps it",
+                fmt_num(depth)
+            )));
+        }
+        let q_uv = pressed.to_tip(&q).xy();
+        if let Some(s) = sampler.sample(q_uv)
+            && best.is_none_or(|(_, b)| s.depth > b.depth)
+        {
+            best = Some((q_uv, s));
+        }
+    }
     if best.is_none_or(|(_, s)| s.depth < SHALLOW * depth) {
         // Geometrically spaced: a rim touch's patch may be a sliver next to it.
         for k in 0..=CENTRE_PROBES {
@@ -365,6 +396,24 @@ fn centre_sample(
             fmt_num(depth)
         ))
     })
+}
+
+/// [`hat_moments`] of every node of a `rings`-ring layout, computed once per ring count.
+fn layout_moments(rings: usize) -> std::sync::Arc<[(f64, f64)]> {
+    use std::collections::HashMap;
+    use std::sync::{Arc, Mutex, OnceLock};
+    type Moments = Arc<[(f64, f64)]>;
+    static CACHE: OnceLock<Mutex<HashMap<usize, Moments>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let compute = || -> Moments { (0..=rings).map(|k| hat_moments(k, rings)).collect() };
+    // (Cached up to 64 rings: at most 64 · 65 / 2 + 64 pairs.)
+    if rings > 64 {
+        return compute();
+    }
+    match cache.lock() {
+        Ok(mut map) => map.entry(rings).or_insert_with(compute).clone(),
+        Err(_) => compute(),
+    }
 }
 
 /// `(∫ L_k t dt, ∫ L_k t √(1 − t²) dt)` over `[0, 1]` for the hat function `L_k` of node
@@ -482,9 +531,11 @@ impl<'a> Sampler<'a> {
     /// (negative inside), and the sample when inside; `None` where the ray misses.
     fn probe(&self, uv: Vector2<f64>) -> Option<(f64, Option<Sample>)> {
         let t = self.tip.thickness();
+        // From the fingertip's back, so that any surface met inside it is a sample.
+        let from = self.tip.back(uv.x, uv.y)? - self.tol;
         let hit = match &self.window {
             Some(w) => {
-                let h = w.cast(uv)?;
+                let h = w.cast(uv, from)?;
                 RayHit {
                     point: self.pose.to_object(&Vector3::new(uv.x, uv.y, h.z)),
                     normal: h.normal,
@@ -492,8 +543,8 @@ impl<'a> Sampler<'a> {
                 }
             }
             None => {
-                let origin = self.pose.to_object(&Vector3::new(uv.x, uv.y, -t));
-                self.object.cast_hit(&origin, &self.dir, 2.0 * t)?
+                let origin = self.pose.to_object(&Vector3::new(uv.x, uv.y, from));
+                self.object.cast_hit(&origin, &self.dir, t - from)?
             }
         };
         let d = self.tip.signed_distance(&self.pose.to_tip(&hit.point));
