@@ -37,7 +37,7 @@ def density(profile, points, rho2):
 
 
 def old_sphere(profile, rings, sectors):
-    p = sg.contact_patch_sphere(R, r, 0.0, DELTA, rings, sectors, profile)
+    p = sg.thesis.contact_patch_sphere(R, r, 0.0, DELTA, rings, sectors, profile)
     d = R + r - DELTA
     alpha = math.acos((R * R + d * d - r * r) / (2 * R * d))
     h = alpha / rings
@@ -53,8 +53,8 @@ def old_sphere(profile, rings, sectors):
 
 
 def old_cylinder(profile, n_angle, n_axial):
-    p = sg.contact_patch_cylinder(R, r, 0.0, DELTA, n_angle, n_axial, profile)
-    psi_max, h0 = sg.cylinder_patch_extent(R, r, DELTA)
+    p = sg.thesis.contact_patch_cylinder(R, r, 0.0, DELTA, n_angle, n_axial, profile)
+    psi_max, h0 = sg.thesis.cylinder_patch_extent(R, r, DELTA)
     s_max = math.sin(psi_max / 2)
 
     def zr(psi):
@@ -106,8 +106,8 @@ def lever_sum(p, w):
 
 def main() -> None:
     fine = {
-        "sphere": lambda prof: sg.contact_patch_sphere(R, r, 0.0, DELTA, 128, 128, prof),
-        "cylinder": lambda prof: sg.contact_patch_cylinder(R, r, 0.0, DELTA, 257, 129, prof),
+        "sphere": lambda prof: sg.thesis.contact_patch_sphere(R, r, 0.0, DELTA, 128, 128, prof),
+        "cylinder": lambda prof: sg.thesis.contact_patch_cylinder(R, r, 0.0, DELTA, 257, 129, prof),
     }
     print(f"R = {R}, r = {r}, δ = {DELTA}; errors in per cent")
     print(f"{'patch':<16}{'profile':<9}{'resultant old':>14}{'new':>6}{'τ_max old':>11}{'new':>8}")
@@ -132,8 +132,8 @@ def main() -> None:
         ((1, 4), (2, 4), (4, 8), (8, 16), (16, 32)),
         strict=True,
     ):
-        pc = sg.contact_patch_cylinder(R, r, 0.0, DELTA, na, nz, "hertz")
-        ps = sg.contact_patch_sphere(R, r, 0.0, DELTA, k, m, "hertz")
+        pc = sg.thesis.contact_patch_cylinder(R, r, 0.0, DELTA, na, nz, "hertz")
+        ps = sg.thesis.contact_patch_sphere(R, r, 0.0, DELTA, k, m, "hertz")
         print(
             f"  cylinder {na}×{nz}: {100 * (lever_sum(pc, pc.weights) / tau_c - 1):+.4f}"
             f"   sphere {k}×{m}: {100 * (lever_sum(ps, ps.weights) / tau_s - 1):+.5f}"
@@ -147,7 +147,7 @@ def main() -> None:
         row = []
         for rings in (1, 2, 4, 8):
             big = 1e3
-            p = sg.contact_patch_sphere(big, 1.0, 0.0, depth, rings, 16, prof)
+            p = sg.thesis.contact_patch_sphere(big, 1.0, 0.0, depth, rings, 16, prof)
             d = big + 1 - depth
             a = big * math.sqrt(1 - ((big * big + d * d - 1) / (2 * big * d)) ** 2)
             row.append(sg.max_torsion(p, 1.0) / a)

@@ -50,7 +50,7 @@ def main() -> None:
     for ax, tip in zip(axes[:2], ("30A", "15A"), strict=True):
         fit = fits[tip]["power"]
         depth = float(sc.depth_from_arc_length(fit.k * N**fit.p, 3.0, 1.0))
-        patch = sg.contact_patch_cylinder(3.0, 1.0, 0.0, depth, profile="hertz")
+        patch = sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.0, depth, profile="hertz")
         ls = sg.limit_surface(patch, mus[tip], N, n_directions=256)
         sec = section(patch, mus[tip], N)
         ax.plot(sec[:, 0], sec[:, 1], "k-", lw=1.5, label="exact (set of cones)")

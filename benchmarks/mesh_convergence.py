@@ -45,7 +45,7 @@ def main() -> None:
         print(f"{name:>22} {faces:>7} {abs(p.area / cap - 1):>14.2e} {nerr:>21.2e}")
     theta = 0.55
     u = [math.cos(theta), math.sin(theta), 0.0]
-    exact = sg.contact_patch_cylinder(3.0, 1.0, theta, 0.3, 33, 17).area
+    exact = sg.thesis.contact_patch_cylinder(3.0, 1.0, theta, 0.3, 33, 17).area
     print(f"\ncylinder R=3, ball r=1, depth 0.3, 129 samples; analytic patch area {exact:.6f}")
     print(f"{'mesh':>22} {'faces':>7} {'area rel. err':>14}")
     rows = [("Object.cylinder", sg.Object.cylinder(3.0, 5.0), 0)]

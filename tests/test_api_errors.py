@@ -23,7 +23,9 @@ from softgrasp_rs import reference as ref
 from softgrasp_rs.sweep import MODELS, GridTooLargeError
 
 NAN, INF = float("nan"), float("inf")
-W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4, radius=3.0)  # a planar grasp in force closure
+W2 = sg.thesis.grasp_wrenches_2d(
+    0.2, 0.5, 0.5, n_points=4, radius=3.0
+)  # a planar grasp in force closure
 
 
 def call(f):
@@ -44,7 +46,7 @@ P2D = {"object_radius": 3.0, "finger_radius": 1.0, "theta": 0.2, "depth": 0.3, "
 
 
 def patch_2d(**kw):
-    return sg.contact_patch_2d(**{**P2D, **kw})
+    return sg.thesis.contact_patch_2d(**{**P2D, **kw})
 
 
 # Fixtures of the object/fingertip cases: a tetrahedron and a fingertip above a sphere.
@@ -125,29 +127,39 @@ CASES = [
     ("patch theta cplx", lambda: patch_2d(theta=0.2j), TypeError, "theta"),
     ("patch profile", lambda: patch_2d(profile="gauss"), ValueError, "profile"),
     ("patch hertz n=2", lambda: patch_2d(n_points=2, profile="hertz"), ValueError, "n_points"),
-    ("arc s<0", lambda: sg.contact_patch_arc(3.0, 0.2, -1.0, 5), ValueError, "arc_length"),
-    ("arc s>2piR", lambda: sg.contact_patch_arc(3.0, 0.2, 100.0, 5), ValueError, "arc_length"),
-    ("sphere rings<0", lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, -1), ValueError, "rings"),
+    ("arc s<0", lambda: sg.thesis.contact_patch_arc(3.0, 0.2, -1.0, 5), ValueError, "arc_length"),
+    (
+        "arc s>2piR",
+        lambda: sg.thesis.contact_patch_arc(3.0, 0.2, 100.0, 5),
+        ValueError,
+        "arc_length",
+    ),
+    (
+        "sphere rings<0",
+        lambda: sg.thesis.contact_patch_sphere(3, 1, 0.2, 0.3, -1),
+        ValueError,
+        "rings",
+    ),
     (
         "sphere sectors=0",
-        lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, 2, 0),
+        lambda: sg.thesis.contact_patch_sphere(3, 1, 0.2, 0.3, 2, 0),
         ValueError,
         "sectors",
     ),
-    ("sphere depth", lambda: sg.contact_patch_sphere(3, 1, 0.2, 3.0), ValueError, "depth"),
+    ("sphere depth", lambda: sg.thesis.contact_patch_sphere(3, 1, 0.2, 3.0), ValueError, "depth"),
     (
         "cylinder half_height",
-        lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, half_height=0.01),
+        lambda: sg.thesis.contact_patch_cylinder(3, 1, 0.2, 0.3, half_height=0.01),
         ValueError,
         "half_height",
     ),
     (
         "cylinder n_axial",
-        lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, 9, 0),
+        lambda: sg.thesis.contact_patch_cylinder(3, 1, 0.2, 0.3, 9, 0),
         ValueError,
         "n_axial",
     ),
-    ("extent depth NaN", lambda: sg.cylinder_patch_extent(3, 1, NAN), ValueError, "depth"),
+    ("extent depth NaN", lambda: sg.thesis.cylinder_patch_extent(3, 1, NAN), ValueError, "depth"),
     # wrenches
     ("cone NaN", lambda: sg.cone_edges([NAN, 1.0], 0.5), ValueError, "normal"),
     ("cone non-unit", lambda: sg.cone_edges([2.0, 0.0], 0.5), ValueError, "unit"),
@@ -194,33 +206,38 @@ CASES = [
     ("soc junk", lambda: sg.set_of_cones_wrenches([1, 2], 0.5), TypeError, "patches"),
     (
         "g2d model",
-        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, model="x", radius=3.0),
+        lambda: sg.thesis.grasp_wrenches_2d(0.2, 0.5, 0.5, model="x", radius=3.0),
         ValueError,
         "model",
     ),
     (
         "g2d n=0",
-        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=0, radius=3.0),
+        lambda: sg.thesis.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=0, radius=3.0),
         ValueError,
         "n_points",
     ),
     (
         "g2d n float",
-        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=3.0, radius=3.0),
+        lambda: sg.thesis.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=3.0, radius=3.0),
         TypeError,
         "n_points",
     ),
-    ("g2d mu<0", lambda: sg.grasp_wrenches_2d(0.2, -0.5, 0.5, radius=3.0), ValueError, "mu"),
-    ("g2d theta NaN", lambda: sg.grasp_wrenches_2d(NAN, 0.5, 0.5, radius=3.0), ValueError, "theta"),
+    ("g2d mu<0", lambda: sg.thesis.grasp_wrenches_2d(0.2, -0.5, 0.5, radius=3.0), ValueError, "mu"),
+    (
+        "g2d theta NaN",
+        lambda: sg.thesis.grasp_wrenches_2d(NAN, 0.5, 0.5, radius=3.0),
+        ValueError,
+        "theta",
+    ),
     (
         "g2d s>2piR",
-        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 20.0, radius=3.0),
+        lambda: sg.thesis.grasp_wrenches_2d(0.2, 0.5, 20.0, radius=3.0),
         ValueError,
         "arc_length",
     ),
     (
         "g3d shape",
-        lambda: sg.grasp_wrenches_3d(
+        lambda: sg.thesis.grasp_wrenches_3d(
             0.2, 0.5, 0.3, object_shape="box", radius=3.0, finger_radius=1.0
         ),
         ValueError,
@@ -228,32 +245,32 @@ CASES = [
     ),
     (
         "g3d depth",
-        lambda: sg.grasp_wrenches_3d(0.2, 0.5, 5.0, radius=3.0, finger_radius=1.0),
+        lambda: sg.thesis.grasp_wrenches_3d(0.2, 0.5, 5.0, radius=3.0, finger_radius=1.0),
         ValueError,
         "depth",
     ),
     (
         "g3d theta str",
-        lambda: sg.grasp_wrenches_3d("0.2", 0.5, 0.3, radius=3.0, finger_radius=1.0),
+        lambda: sg.thesis.grasp_wrenches_3d("0.2", 0.5, 0.3, radius=3.0, finger_radius=1.0),
         TypeError,
         "theta",
     ),
     # theta_max closed forms
-    ("cf model", lambda: sg.theta_max_closed_form(0.5, 0.1, 3.0, "x"), ValueError, "model"),
-    ("cf mu NaN", lambda: sg.theta_max_closed_form(NAN, 0.1, radius=3.0), ValueError, "mu"),
-    ("cf mu<0", lambda: sg.theta_max_closed_form(-1.0, 0.1, radius=3.0), ValueError, "mu"),
-    ("cf mu str", lambda: sg.theta_max_closed_form("a", 0.1, radius=3.0), TypeError, "mu"),
+    ("cf model", lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, 3.0, "x"), ValueError, "model"),
+    ("cf mu NaN", lambda: sg.thesis.theta_max_closed_form(NAN, 0.1, radius=3.0), ValueError, "mu"),
+    ("cf mu<0", lambda: sg.thesis.theta_max_closed_form(-1.0, 0.1, radius=3.0), ValueError, "mu"),
+    ("cf mu str", lambda: sg.thesis.theta_max_closed_form("a", 0.1, radius=3.0), TypeError, "mu"),
     (
         "cf s>2piR",
-        lambda: sg.theta_max_closed_form(0.5, 100.0, 3.0, "top"),
+        lambda: sg.thesis.theta_max_closed_form(0.5, 100.0, 3.0, "top"),
         ValueError,
         "arc_length",
     ),
-    ("cf R=0", lambda: sg.theta_max_closed_form(0.5, 0.1, 0.0), ValueError, "radius"),
+    ("cf R=0", lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, 0.0), ValueError, "radius"),
     # pyo3 names the argument in a note ("while processing 'asymmetric'"), which pytest matches
     (
         "cf asymmetric str",
-        lambda: sg.theta_max_closed_form(0.5, 0.1, asymmetric="yes", radius=3.0),
+        lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, asymmetric="yes", radius=3.0),
         TypeError,
         "asymmetric",
     ),
@@ -653,31 +670,31 @@ CASES = [
     # soft contact (tests/test_soft_contact.py has the full set)
     (
         "torsion planar",
-        lambda: sg.max_torsion(sg.contact_patch_2d(3, 1, 0, 0.2, 5), 0.5),
+        lambda: sg.max_torsion(sg.thesis.contact_patch_2d(3, 1, 0, 0.2, 5), 0.5),
         TypeError,
         "planar",
     ),
     (
         "torsion mu<0",
-        lambda: sg.max_torsion(sg.contact_patch_sphere(3, 1, 0, 0.2), -1),
+        lambda: sg.max_torsion(sg.thesis.contact_patch_sphere(3, 1, 0, 0.2), -1),
         ValueError,
         "mu",
     ),
     (
         "torsion N=0",
-        lambda: sg.max_torsion(sg.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 0.0),
+        lambda: sg.max_torsion(sg.thesis.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 0.0),
         ValueError,
         "normal_force",
     ),
     (
         "limit surface K",
-        lambda: sg.limit_surface(sg.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 1.0, 2),
+        lambda: sg.limit_surface(sg.thesis.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 1.0, 2),
         ValueError,
         "n_directions",
     ),
     (
         "mujoco NaN",
-        lambda: sg.mujoco_friction(sg.contact_patch_sphere(3, 1, 0, 0.2), NAN),
+        lambda: sg.mujoco_friction(sg.thesis.contact_patch_sphere(3, 1, 0, 0.2), NAN),
         ValueError,
         "mu",
     ),
@@ -810,9 +827,9 @@ def test_memory_layouts_give_the_same_answers(layout):
 def test_spatial_patch_at_full_depth_is_finite_or_refused(shape):
     try:
         if shape == "sphere":
-            p = call(lambda: sg.contact_patch_sphere(3.0, 1.0, 0.2, 2.0, 2, 4))
+            p = call(lambda: sg.thesis.contact_patch_sphere(3.0, 1.0, 0.2, 2.0, 2, 4))
         else:
-            p = call(lambda: sg.contact_patch_cylinder(3.0, 1.0, 0.2, 2.0, 3, 3))
+            p = call(lambda: sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.2, 2.0, 3, 3))
     except ValueError as exc:
         assert "depth" in str(exc)
         return
@@ -844,7 +861,7 @@ def test_huge_mu_is_refused_or_right(what):
     mu = 1e308
     try:
         if what == "wrenches":
-            w = call(lambda: sg.grasp_wrenches_2d(0.1, mu, 0.1, radius=3.0))
+            w = call(lambda: sg.thesis.grasp_wrenches_2d(0.1, mu, 0.1, radius=3.0))
             assert np.all(np.isfinite(w))
         elif what == "sweep":
             assert bool(
@@ -867,7 +884,7 @@ def test_shallow_patch_arc_length(depth):
     one_minus_cos = depth * (2.0 * small_r - depth) / (2.0 * big_r * d)
     exact = 2.0 * big_r * 2.0 * math.asin(math.sqrt(one_minus_cos / 2.0))
     try:
-        p = call(lambda: sg.contact_patch_2d(big_r, small_r, 0.2, depth, 3))
+        p = call(lambda: sg.thesis.contact_patch_2d(big_r, small_r, 0.2, depth, 3))
     except ValueError as exc:
         assert "depth" in str(exc)
         return
@@ -876,7 +893,7 @@ def test_shallow_patch_arc_length(depth):
 
 def test_arc_patch_at_huge_scale_is_finite_or_refused():
     try:
-        p = call(lambda: sg.contact_patch_arc(1e308, 0.0, 1e308, 5))
+        p = call(lambda: sg.thesis.contact_patch_arc(1e308, 0.0, 1e308, 5))
     except ValueError:
         return
     assert math.isfinite(p.arc_length)
@@ -884,7 +901,7 @@ def test_arc_patch_at_huge_scale_is_finite_or_refused():
 
 def test_cylinder_patch_at_tiny_scale_is_finite_or_refused():
     try:
-        p = call(lambda: sg.contact_patch_cylinder(1e-300, 1e-300, 0.0, 1e-300, 4, 5))
+        p = call(lambda: sg.thesis.contact_patch_cylinder(1e-300, 1e-300, 0.0, 1e-300, 4, 5))
     except ValueError:
         return
     assert np.all(np.isfinite(p.points)) and math.isfinite(p.area)
@@ -960,9 +977,9 @@ def test_unhelpful_messages_name_the_argument(label, f, name):
 
 def test_closed_form_radius_must_be_a_single_number():
     with pytest.raises(ValueError, match="radius must be a single number"):
-        call(lambda: sg.theta_max_closed_form(0.5, 0.1, [3.0, 4.0]))
+        call(lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, [3.0, 4.0]))
     with pytest.raises(TypeError, match="radius"):
-        call(lambda: sg.theta_max_closed_form(0.5, 0.1, "3"))
+        call(lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, "3"))
 
 
 @pytest.mark.parametrize("f", [sg.sweep, sg.theta_max], ids=["sweep", "theta_max"])
@@ -977,8 +994,8 @@ def test_string_radius_is_refused(f):
     [
         lambda: sg.min_normal_force(1.0, 0.5, 0.2, 0.1, 3.0, "set_of_cones", n_points=10**9),
         lambda: sg.contact_forces(1.0, 0.5, 0.2, 0.1, 3.0, "set_of_cones", n_points=10**9),
-        lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, 2**19, 2**19),
-        lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, 2**11, 2**11),
+        lambda: sg.thesis.contact_patch_sphere(3, 1, 0.2, 0.3, 2**19, 2**19),
+        lambda: sg.thesis.contact_patch_cylinder(3, 1, 0.2, 0.3, 2**11, 2**11),
     ],
     ids=["mnf", "forces", "sphere", "cylinder"],
 )
@@ -998,7 +1015,7 @@ def test_default_torque_scale_of_far_points():
 
 def test_kernel_messages_stay_short_for_extreme_values():
     with pytest.raises(ValueError) as info:
-        call(lambda: sg.contact_patch_2d(1e308, 1e308, 0.2, 1e308, 5))
+        call(lambda: sg.thesis.contact_patch_2d(1e308, 1e308, 0.2, 1e308, 5))
     assert len(str(info.value)) < 200, str(info.value)
 
 
@@ -1020,9 +1037,9 @@ def test_compiled_functions_validate_normals(f):
 @pytest.mark.parametrize("n", [-1, -(2**70), 2**70])
 def test_compiled_negative_or_huge_count_is_a_value_error(n):
     # PyO3 would raise OverflowError converting these to usize; the bindings name the argument.
-    with pytest.raises(ValueError, match=r"invalid n_points: (must be >= 1|too large)"):
+    with pytest.raises(ValueError, match=r"n_points (must be >= 1|is too large)"):
         call(lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, n))
-    with pytest.raises(ValueError, match="invalid edges"):
+    with pytest.raises(ValueError, match=r"edges (must be >= \d|is too large)"):
         call(
             lambda: _core.contact_wrenches_3d(
                 np.zeros((1, 3)),
@@ -1039,7 +1056,7 @@ def test_compiled_negative_or_huge_count_is_a_value_error(n):
 
 @pytest.mark.parametrize("n", [2.0, "3", True, None])
 def test_compiled_count_of_another_type_is_a_type_error(n):
-    with pytest.raises(TypeError, match="n_points must be an int"):
+    with pytest.raises(TypeError, match="n_points must be an integer"):
         call(lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, n))
 
 
@@ -1103,10 +1120,10 @@ def test_closure_on_garbage(m, d, data):
     st.sampled_from(sg.patch.PATCH_PROFILES),
 )
 def test_contact_patch_2d_on_garbage(big_r, small_r, theta, depth, n, profile):
-    p = attempt(lambda: sg.contact_patch_2d(big_r, small_r, theta, depth, n, profile))
+    p = attempt(lambda: sg.thesis.contact_patch_2d(big_r, small_r, theta, depth, n, profile))
     if p is None:
         return
-    assert isinstance(p, sg.PlanarPatch)
+    assert isinstance(p, sg.thesis.PlanarPatch)
     assert p.points.shape == p.normals.shape == (n, 2) and p.weights.shape == (n,)
     if moderate(big_r, small_r, theta, depth):
         for a in (p.points, p.normals, p.weights):

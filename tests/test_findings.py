@@ -344,7 +344,7 @@ def test_squeeze_formula_is_the_kernel_lp_in_2d():
 def test_indentation_gives_the_measured_arc():
     for s in (0.399, 0.634):
         depth = threed.indentation(s, 3.0)
-        psi, _ = sg.cylinder_patch_extent(3.0, 1.0, depth)
+        psi, _ = sg.thesis.cylinder_patch_extent(3.0, 1.0, depth)
         assert 2 * 3.0 * psi == pytest.approx(s, rel=1e-12)
 
 

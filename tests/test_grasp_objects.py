@@ -151,7 +151,7 @@ def test_mesh_cylinder_patch_converges_to_the_kernels_cylinder_patch():
     tip = sg.Fingertip.ball(1.0)
     theta = 0.55
     u = np.array([math.cos(theta), math.sin(theta), 0.0])
-    exact = sg.contact_patch_cylinder(3.0, 1.0, theta, 0.3, 33, 17).area
+    exact = sg.thesis.contact_patch_cylinder(3.0, 1.0, theta, 0.3, 33, 17).area
     prim = sg.contact_patch(
         sg.Object.cylinder(3.0, 5.0), tip, aimed([0, 0, 0], u, 10), 0.3, max_points=513
     )

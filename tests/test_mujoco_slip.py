@@ -69,7 +69,7 @@ def thesis_contact():
     n = 0.3
     s_cm = fit.k * n**fit.p
     depth = float(sc.depth_from_arc_length(s_cm / 100.0, R, r))
-    patch = sg.contact_patch_cylinder(R, r, 0.0, depth, profile="hertz")
+    patch = sg.thesis.contact_patch_cylinder(R, r, 0.0, depth, profile="hertz")
     return patch, mu, n
 
 

@@ -43,7 +43,7 @@ def test_compiled_batch_checks_shapes_like_the_api():
 
 
 def test_compiled_closure_reads_any_layout_in_row_order():
-    w = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, 3.0, n_points=4)
+    w = sg.thesis.grasp_wrenches_2d(0.2, 0.5, 0.5, 3.0, n_points=4)
     for layout in (np.asfortranarray(w), np.repeat(w, 2, axis=0)[::2]):
         assert _core.epsilon_quality(layout) == _core.epsilon_quality(w)
     with pytest.raises(TypeError, match="float64"):
@@ -179,7 +179,7 @@ def test_end_point_grasps_are_the_kernels_geometry(model):
         t = np.array([-n[1], n[0]])
         forces = [n] if model == "frictionless" else [n + mu * t, n - mu * t]
         rows += [[f[0], f[1], (p[0] * f[1] - p[1] * f[0]) / r] for f in forces]
-    got = sg.grasp_wrenches_2d(th, mu, s, r, model=model)
+    got = sg.thesis.grasp_wrenches_2d(th, mu, s, r, model=model)
     np.testing.assert_allclose(got, np.array(rows), rtol=0, atol=1e-15)
     np.testing.assert_array_equal(_core.grasp_wrenches_2d(model, r, th, s, 1, mu), got)
 
@@ -280,6 +280,6 @@ def test_patch_checks_are_the_kernels(kwargs, message):
     args.update(kwargs)
     profile = args.pop("profile", "uniform")
     with pytest.raises(ValueError, match=message):
-        sg.contact_patch_2d(**args, n_points=5, profile=profile)
+        sg.thesis.contact_patch_2d(**args, n_points=5, profile=profile)
     with pytest.raises(ValueError, match=message):
         _core.contact_patch_2d(*args.values(), 5, profile)

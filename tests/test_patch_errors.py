@@ -36,13 +36,13 @@ def test_contact_patch_2d_errors(kwargs, exc, match):
     args = {"object_radius": 3.0, "finger_radius": 1.0, "theta": 0.2, "depth": 0.3, "n_points": 5}
     args.update(kwargs)
     with pytest.raises(exc, match=match):
-        sg.contact_patch_2d(**args)
+        sg.thesis.contact_patch_2d(**args)
 
 
 def test_depth_past_the_object_centre_is_rejected_by_the_kernel():
     # δ ≤ 2r but the fingertip centre would pass the object's centre (R + r − δ ≤ 0).
     with pytest.raises(ValueError, match="R \\+ r"):
-        sg.contact_patch_2d(0.5, 1.0, 0.0, 1.6, 3)
+        sg.thesis.contact_patch_2d(0.5, 1.0, 0.0, 1.6, 3)
 
 
 def test_compiled_functions_validate_too():
@@ -70,28 +70,28 @@ def test_compiled_functions_validate_too():
 
 def test_arc_errors():
     with pytest.raises(ValueError, match="circumference"):
-        sg.contact_patch_arc(3.0, 0.0, 2 * math.pi * 3.0 + 1e-6, 3)
+        sg.thesis.contact_patch_arc(3.0, 0.0, 2 * math.pi * 3.0 + 1e-6, 3)
     with pytest.raises(ValueError, match="arc_length"):
-        sg.contact_patch_arc(3.0, 0.0, -0.5, 3)
+        sg.thesis.contact_patch_arc(3.0, 0.0, -0.5, 3)
     with pytest.raises(ValueError, match="circumference"):
-        sg.grasp_wrenches_2d(0.1, 0.5, 19.0, radius=3.0)
+        sg.thesis.grasp_wrenches_2d(0.1, 0.5, 19.0, radius=3.0)
 
 
 def test_spatial_errors():
     with pytest.raises(ValueError, match="sectors must be >= 1"):
-        sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, rings=2, sectors=0)
+        sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, rings=2, sectors=0)
     with pytest.raises(ValueError, match="rings must be >= 0"):
-        sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, rings=-1)
+        sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, rings=-1)
     with pytest.raises(ValueError, match="depth"):
-        sg.contact_patch_sphere(3.0, 1.0, 0.0, 2.1)
+        sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 2.1)
     with pytest.raises(ValueError, match="n_axial must be >= 1"):
-        sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, n_axial=0)
+        sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, n_axial=0)
     with pytest.raises(ValueError, match="encloses"):
-        sg.contact_patch_cylinder(0.2, 1.0, 0.0, 1.1)
+        sg.thesis.contact_patch_cylinder(0.2, 1.0, 0.0, 1.1)
 
 
 def test_wrench_errors():
-    p = sg.contact_patch_arc(3.0, 0.2, 1.0, 3)
+    p = sg.thesis.contact_patch_arc(3.0, 0.2, 1.0, 3)
     with pytest.raises(ValueError, match="mu"):
         sg.set_of_cones_wrenches(p, -0.1)
     with pytest.raises(ValueError, match="mu"):
@@ -100,7 +100,7 @@ def test_wrench_errors():
         sg.set_of_cones_wrenches([], 0.5)
     with pytest.raises(TypeError, match="PlanarPatch"):
         sg.set_of_cones_wrenches([np.zeros((3, 2))], 0.5)
-    s = sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, rings=1, sectors=3)
+    s = sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, rings=1, sectors=3)
     with pytest.raises(ValueError, match="all planar or all spatial"):
         sg.set_of_cones_wrenches([p, s], 0.5)
     with pytest.raises(ValueError, match="edges must be >= 3"):
@@ -122,27 +122,29 @@ def test_wrench_errors():
     with pytest.raises(ValueError, match="characteristic length"):
         sg.contact_wrenches([[0.0, 0.0]], [[-1.0, 0.0]], 0.5)
     with pytest.raises(ValueError, match="unknown grasp model"):
-        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, model="middle", radius=3.0)
+        sg.thesis.grasp_wrenches_2d(0.1, 0.5, 1.0, model="middle", radius=3.0)
     with pytest.raises(ValueError, match="n_points must be >= 1"):
-        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, n_points=0, radius=3.0)
+        sg.thesis.grasp_wrenches_2d(0.1, 0.5, 1.0, n_points=0, radius=3.0)
     with pytest.raises(ValueError, match="radius must be > 0"):
-        sg.grasp_wrenches_2d(0.1, 0.5, 1.0, radius=-3.0)
+        sg.thesis.grasp_wrenches_2d(0.1, 0.5, 1.0, radius=-3.0)
     with pytest.raises(ValueError, match="unit vectors"):
         sg.cone_edges([0.0, 0.0, 0.0], 0.5)
 
 
 def test_too_many_samples_is_a_value_error():
-    with pytest.raises(ValueError, match="n_points must be <="):
-        sg.contact_patch_arc(3.0, 0.0, 1.0, 10**12)
+    with pytest.raises(sg.TooLargeError, match=r"n_points: a patch of \d+ samples \(at most"):
+        sg.thesis.contact_patch_arc(3.0, 0.0, 1.0, 10**12)
     with pytest.raises(ValueError, match="object_shape"):
-        sg.grasp_wrenches_3d(0.1, 0.5, 0.2, object_shape="cube", radius=3.0, finger_radius=1.0)
+        sg.thesis.grasp_wrenches_3d(
+            0.1, 0.5, 0.2, object_shape="cube", radius=3.0, finger_radius=1.0
+        )
 
 
 def test_over_cap_patch_sizes_are_value_and_memory_errors():
     # Error::TooLarge maps to TooLargeError(ValueError, MemoryError), naming the counts.
     for f, name in [
-        (lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, 2**19, 2**19), "rings"),
-        (lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, 2**11, 2**11), "n_angle"),
+        (lambda: sg.thesis.contact_patch_sphere(3, 1, 0.2, 0.3, 2**19, 2**19), "rings"),
+        (lambda: sg.thesis.contact_patch_cylinder(3, 1, 0.2, 0.3, 2**11, 2**11), "n_angle"),
         (lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, 2**21, "uniform"), "n_points"),
     ]:
         with pytest.raises(ValueError, match=name) as info:
@@ -158,15 +160,15 @@ def test_kernel_messages_print_extreme_floats_short():
 
 def test_patch_at_out_of_range_scales_is_finite_or_refused():
     # 2πR overflows at R = 1e308, but s/R does not: the arc patch is finite.
-    p = sg.contact_patch_arc(1e308, 0.0, 1e308, 5, "winkler")
+    p = sg.thesis.contact_patch_arc(1e308, 0.0, 1e308, 5, "winkler")
     assert p.arc_length == 1e308 and np.all(np.isfinite(p.points))
     assert math.isclose(p.weights.sum(), 1.0)
     # A sphere patch whose area R²(1 − cos α) overflows is refused naming the scale.
     with pytest.raises(ValueError, match="floating-point range"):
-        sg.contact_patch_sphere(1e200, 1e200, 0.0, 1e200, 2, 4)
+        sg.thesis.contact_patch_sphere(1e200, 1e200, 0.0, 1e200, 2, 4)
     # Lengths of 1e-300: squares underflow; the answer is finite or a clear ValueError.
     try:
-        q = sg.contact_patch_cylinder(1e-300, 1e-300, 0.0, 1e-300, 4, 5)
+        q = sg.thesis.contact_patch_cylinder(1e-300, 1e-300, 0.0, 1e-300, 4, 5)
     except ValueError:
         return
     assert np.all(np.isfinite(q.points)) and np.all(np.isfinite(q.weights))

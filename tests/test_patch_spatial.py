@@ -25,7 +25,7 @@ def cap_cos(big_r: float, small_r: float, depth: float) -> float:
 )
 @pytest.mark.parametrize("theta", [0.0, 0.8, -2.0])
 def test_sphere_cap_area_and_points(big_r, small_r, depth, theta):
-    p = sg.contact_patch_sphere(big_r, small_r, theta, depth, rings=5, sectors=10)
+    p = sg.thesis.contact_patch_sphere(big_r, small_r, theta, depth, rings=5, sectors=10)
     cos_a = cap_cos(big_r, small_r, depth)
     assert p.area == pytest.approx(2 * math.pi * big_r**2 * (1 - cos_a), rel=1e-12)
     assert len(p) == 1 + 5 * 10
@@ -47,7 +47,7 @@ def test_sphere_cap_area_and_points(big_r, small_r, depth, theta):
 
 
 def test_sphere_edge_matches_reference_boundary():
-    p = sg.contact_patch_sphere(3.0, 1.0, 0.4, 0.3, rings=3, sectors=6)
+    p = sg.thesis.contact_patch_sphere(3.0, 1.0, 0.4, 0.3, rings=3, sectors=6)
     ref = ref_patch.contact_patch_sphere(3.0, 1.0, 0.3, 6, theta=0.4, object_shape="sphere")
     edge = p.points[-6:]
     # Same circle (the reference's azimuth origin may differ): each edge point is on the
@@ -65,13 +65,13 @@ def test_sphere_edge_matches_reference_boundary():
 @pytest.mark.parametrize("profile", ["uniform", "hertz", "winkler"])
 def test_cylinder_patch_extents_and_area(depth, profile):
     big_r, small_r, theta = 3.0, 1.0, 0.35
-    p = sg.contact_patch_cylinder(
+    p = sg.thesis.contact_patch_cylinder(
         big_r, small_r, theta, depth, n_angle=11, n_axial=7, profile=profile
     )
     d = big_r + small_r - depth
     psi_max = math.acos((big_r**2 + d**2 - small_r**2) / (2 * big_r * d))
     z_max = math.sqrt(depth * (2 * small_r - depth))
-    assert sg.cylinder_patch_extent(big_r, small_r, depth) == pytest.approx((psi_max, z_max))
+    assert sg.thesis.cylinder_patch_extent(big_r, small_r, depth) == pytest.approx((psi_max, z_max))
 
     def zh(psi: float) -> float:
         return math.sqrt(max(0.0, small_r**2 - big_r**2 - d**2 + 2 * big_r * d * math.cos(psi)))
@@ -94,7 +94,7 @@ def test_cylinder_patch_extents_and_area(depth, profile):
 
 def test_cylinder_matches_reference_boundary_extent():
     ref = ref_patch.contact_patch_sphere(3.0, 1.0, 0.4, 9, theta=0.2, object_shape="cylinder")
-    p = sg.contact_patch_cylinder(3.0, 1.0, 0.2, 0.4, n_angle=9, n_axial=3)
+    p = sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.2, 0.4, n_angle=9, n_axial=3)
     assert np.abs(p.points[:, 2]).max() == pytest.approx(ref.axial_half_length, rel=1e-12)
     psi = np.arctan2(p.points[:, 1], p.points[:, 0]) - 0.2
     assert psi.max() == pytest.approx(ref.half_angle, rel=1e-12)
@@ -105,19 +105,19 @@ def test_cylinder_matches_reference_boundary_extent():
 
 
 def test_small_cylinder_patch_is_nearly_an_ellipse():
-    psi_max, z_max = sg.cylinder_patch_extent(3.0, 1.0, 0.01)
-    p = sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.01)
+    psi_max, z_max = sg.thesis.cylinder_patch_extent(3.0, 1.0, 0.01)
+    p = sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.0, 0.01)
     assert p.area == pytest.approx(math.pi * 3.0 * psi_max * z_max, rel=0.01)
 
 
 def test_cylinder_rejects_a_patch_past_the_cap():
     with pytest.raises(ValueError, match="half_height"):
-        sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.5, half_height=0.2)
+        sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.0, 0.5, half_height=0.2)
 
 
 def test_hertz_and_winkler_need_interior_samples():
     # Spatial weights are consistent loads ∫ p L_i dA: edge-only grids still carry the force.
-    p = sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.5, n_angle=2, profile="hertz")
+    p = sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.0, 0.5, n_angle=2, profile="hertz")
     assert p.weights.sum() == pytest.approx(1.0) and np.all(p.weights > 0)
     with pytest.raises(ValueError, match=r"patch.s edge"):
-        sg.contact_patch_2d(3.0, 1.0, 0.0, 0.5, 2, profile="winkler")
+        sg.thesis.contact_patch_2d(3.0, 1.0, 0.0, 0.5, 2, profile="winkler")

@@ -42,7 +42,7 @@ def test_sphere_weights_integrate_the_pressure(profile):
     lever = cap_mean(profile, lambda a: R * math.sin(a))
     errors = []
     for rings in (2, 4, 8, 16):
-        p = sg.contact_patch_sphere(R, r, 0.0, DELTA, rings, 8, profile)
+        p = sg.thesis.contact_patch_sphere(R, r, 0.0, DELTA, rings, 8, profile)
         u = np.array([1.0, 0.0, 0.0])
         cos_a = p.points @ u / R
         # cos a is quadratic in a: its linear interpolant errs by O(h²), 7e-4 at 2 rings
@@ -55,15 +55,17 @@ def test_sphere_weights_integrate_the_pressure(profile):
 
 @pytest.mark.parametrize("profile", ["uniform", "hertz", "winkler"])
 def test_cylinder_torsion_at_the_defaults_is_within_half_a_per_cent(profile):
-    fine = sg.max_torsion(sg.contact_patch_cylinder(R, r, 0.0, DELTA, 257, 129, profile), 1.0)
+    fine = sg.max_torsion(
+        sg.thesis.contact_patch_cylinder(R, r, 0.0, DELTA, 257, 129, profile), 1.0
+    )
     for na, nz in ((5, 3), (9, 5), (17, 9)):
-        p = sg.contact_patch_cylinder(R, r, 0.0, DELTA, na, nz, profile)
+        p = sg.thesis.contact_patch_cylinder(R, r, 0.0, DELTA, na, nz, profile)
         assert sg.max_torsion(p, 1.0) == pytest.approx(fine, rel=5e-4), (na, nz)
 
     # The resultant's share along the mean normal, Σ w cos ψ, is converged too.
     def share(p):
         return p.weights @ (p.points[:, 0] / R)
 
-    coarse = sg.contact_patch_cylinder(R, r, 0.0, DELTA, profile=profile)
-    ref = sg.contact_patch_cylinder(R, r, 0.0, DELTA, 257, 129, profile)
+    coarse = sg.thesis.contact_patch_cylinder(R, r, 0.0, DELTA, profile=profile)
+    ref = sg.thesis.contact_patch_cylinder(R, r, 0.0, DELTA, 257, 129, profile)
     assert share(coarse) == pytest.approx(share(ref), rel=5e-4)

@@ -24,7 +24,7 @@ BIG = 1e3  # object radius of a "flat" cap: curvature a/R ≈ 6e-4
 
 
 def flat_disc(profile: str, rings: int, sectors: int, depth: float = 0.19):
-    p = sg.contact_patch_sphere(BIG, 1.0, 0.3, depth, rings, sectors, profile)
+    p = sg.thesis.contact_patch_sphere(BIG, 1.0, 0.3, depth, rings, sectors, profile)
     d = BIG + 1.0 - depth
     cos_a = (BIG**2 + d**2 - 1.0) / (2 * BIG * d)
     return p, BIG * math.sqrt(1 - cos_a**2)
@@ -106,8 +106,8 @@ def polygon_lp_bounds(patch, mu: float, n: float, m: int = 64) -> tuple[float, f
 @pytest.mark.parametrize(
     "patch",
     [
-        sg.contact_patch_cylinder(3.0, 1.0, 0.4, 0.3, 5, 3, "winkler"),
-        sg.contact_patch_sphere(3.0, 1.0, 0.1, 0.4, 2, 3, "hertz"),
+        sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.4, 0.3, 5, 3, "winkler"),
+        sg.thesis.contact_patch_sphere(3.0, 1.0, 0.1, 0.4, 2, 3, "hertz"),
         flat_disc("uniform", 3, 1)[0],  # lopsided: λ* ≠ 0
     ],
 )
@@ -121,8 +121,8 @@ def test_torsion_is_between_polygonal_lp_bounds(patch):
 @pytest.mark.parametrize("profile", ["uniform", "hertz", "winkler"])
 def test_symmetric_patches_match_the_reference(profile):
     for p in (
-        sg.contact_patch_cylinder(3.0, 1.0, 0.7, 0.3, profile=profile),
-        sg.contact_patch_sphere(3.0, 1.0, -0.4, 0.5, profile=profile),
+        sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.7, 0.3, profile=profile),
+        sg.thesis.contact_patch_sphere(3.0, 1.0, -0.4, 0.5, profile=profile),
     ):
         exact = ref.torsion_symmetric_patch(p.points, p.normals, p.weights, 0.8, 3.0)
         assert sg.max_torsion(p, 0.8, 3.0) == pytest.approx(exact, rel=1e-10)
@@ -143,7 +143,7 @@ def moved(p: SpatialPatch, rot: Rotation, shift) -> SpatialPatch:
     n=st.floats(0.01, 100.0),
 )
 def test_invariant_under_rigid_motions_and_monotone(depth, theta, profile, rot, mu, n):
-    p = sg.contact_patch_cylinder(3.0, 1.0, theta, depth, profile=profile)
+    p = sg.thesis.contact_patch_cylinder(3.0, 1.0, theta, depth, profile=profile)
     q = moved(p, Rotation.random(random_state=rot), np.array([1.0, -2.0, 5.0]))
     tau = sg.max_torsion(p, mu, n)
     assert sg.max_torsion(q, mu, n) == pytest.approx(tau, rel=1e-9)
@@ -155,7 +155,7 @@ def test_invariant_under_rigid_motions_and_monotone(depth, theta, profile, rot, 
 
 
 def test_limit_surface_samples_are_support_points():
-    p = sg.contact_patch_cylinder(3.0, 1.0, 0.2, 0.4, profile="hertz")
+    p = sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.2, 0.4, profile="hertz")
     ls = sg.limit_surface(p, 0.5, 2.0, n_directions=64)
     assert ls.samples.shape == (64, 3)
     f = ls.frame
@@ -185,7 +185,7 @@ def test_a_flat_disc_limit_surface_is_not_quite_an_ellipsoid():
 
 
 def test_mujoco_friction_and_attributes():
-    p = sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, profile="hertz")
+    p = sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, profile="hertz")
     s, t, r = sg.mujoco_friction(p, 0.8)
     assert s == 0.8 and r == 0.0
     assert t == pytest.approx(sg.max_torsion(p, 0.8, 5.0) / 5.0, rel=1e-12)
@@ -207,12 +207,12 @@ def test_torsion_grows_as_n_to_one_plus_p(tip):
     np.testing.assert_allclose(law.gamma, law.gamma_1 * law.normal_force**law.q, rtol=0.01)
     # δ(s) inverts the section arc of the patch.
     for d, s in zip(law.depth, law.arc_length, strict=True):
-        psi, _ = sg.cylinder_patch_extent(3.0, 1.0, float(d))
+        psi, _ = sg.thesis.cylinder_patch_extent(3.0, 1.0, float(d))
         assert 2 * 3.0 * psi == pytest.approx(s, rel=1e-10)
 
 
-PLANAR = sg.contact_patch_2d(3.0, 1.0, 0.0, 0.2, 5)
-SPATIAL = sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2)
+PLANAR = sg.thesis.contact_patch_2d(3.0, 1.0, 0.0, 0.2, 5)
+SPATIAL = sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2)
 EMPTY = SpatialPatch(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0), 0.0)
 NAN_PATCH = SpatialPatch(SPATIAL.points * np.nan, SPATIAL.normals, SPATIAL.weights, 1.0)
 
@@ -259,7 +259,7 @@ def test_patches_of_any_object_are_accepted():
 
 
 def test_planar_patches_get_a_limit_curve():
-    p = sg.contact_patch_2d(3.0, 1.0, 0.3, 0.2, 33, "hertz")
+    p = sg.thesis.contact_patch_2d(3.0, 1.0, 0.3, 0.2, 33, "hertz")
     c = sc.limit_curve(p, 0.5, 2.0, 64)
     assert c.samples.shape == (64, 2)
     # Each sample attains the zonotope's support function in its direction.
@@ -275,7 +275,7 @@ def test_planar_patches_get_a_limit_curve():
     beta = p.arc_length / 6.0
     assert 0 < c.tau_max < 0.5 * 2.0 * 3.0 * beta**2
     with pytest.raises(TypeError, match="planar"):
-        sc.limit_curve(sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2), 0.5)
+        sc.limit_curve(sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2), 0.5)
     with pytest.raises(ValueError, match="mu"):
         sc.limit_curve(p, -0.5)
 
@@ -305,7 +305,7 @@ def test_readme_soft_contact_example():
     from pathlib import Path
 
     text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
-    p = sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, profile="hertz")
+    p = sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, profile="hertz")
     tau = f"{round(sg.max_torsion(p, 0.8, normal_force=2.0), 4)}"
     err = f"{round(sg.limit_surface(p, 0.8, 2.0).fit_error, 3)}"
     assert f"# N·cm\n{tau}\n" in text

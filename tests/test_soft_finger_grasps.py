@@ -17,7 +17,7 @@ THESIS = (thesis.RADIUS, thesis.FINGER_RADIUS)
 
 
 def test_gamma_comes_from_the_patch():
-    p = sg.contact_patch_cylinder(3.0, 1.0, 0.2, 0.05, profile="hertz")
+    p = sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.2, 0.05, profile="hertz")
     w, gammas = soft_finger_wrenches(p, MU, edges=8, torque_scale=3.0)
     assert w.shape == (16, 6)
     assert gammas[0] == pytest.approx(sg.max_torsion(p, MU, 1.0))
@@ -30,7 +30,7 @@ def test_gamma_comes_from_the_patch():
 
 
 def test_point_contacts_alone_never_close_a_two_finger_grasp():
-    p = [sg.contact_patch_cylinder(3.0, 1.0, t, 0.05) for t in (0.2, math.pi - 0.2)]
+    p = [sg.thesis.contact_patch_cylinder(3.0, 1.0, t, 0.05) for t in (0.2, math.pi - 0.2)]
     pts = [sc.torsion(q, MU).frame for q in p]
     hard = np.concatenate(
         [sg.contact_wrenches(f.centre, f.normal, MU, torque_scale=3.0) for f in pts]

@@ -155,7 +155,7 @@ def f64(*xs: float) -> NDArray[np.float64]:
     return np.array(xs, dtype=np.float64)
 
 
-W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4, radius=3.0)
+W2 = sg.thesis.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4, radius=3.0)
 DOWN = -0.5 * math.pi
 PTS2 = np.array([[3.0, 0.0], [-3.0, 0.0]])
 PTS3 = np.array([[3.0, 0.0, 0.0], [-3.0, 0.0, 0.0]])
@@ -268,6 +268,10 @@ SAMPLES = {
         )  # None: one finger from above cannot hold a weight
     ],
     "patch_layout": [lambda: _core.patch_layout(16)],
+    "pose_array": [
+        lambda: _core.pose_array(DOWN4[0]),
+        lambda: _core.pose_array(DOWN4[None], "grasps", batched=True),
+    ],
     "cast_rays": [
         lambda: _core.cast_rays(
             _core.Object.sphere(1.0), np.array([[0, 0, 5.0]]), np.array([[0, 0, -1.0]])

@@ -42,7 +42,7 @@ def test_sweep_equals_per_cell_kernel(model: str, order: str) -> None:
     assert res.force_closure.shape == (91, 59, s.size)
     assert res.force_closure.dtype == np.bool_ and res.force_closure.flags.c_contiguous
     mu_g, s_g = np.meshgrid(MU, s, indexing="ij")
-    limit = softgrasp_rs.theta_max_closed_form(mu_g, s_g, R, model)
+    limit = softgrasp_rs.thesis.theta_max_closed_form(mu_g, s_g, R, model)
     expected = THETA[:, None, None] < limit[None]
     np.testing.assert_array_equal(res.force_closure, expected)
     assert expected.any() and not expected.all()
@@ -65,7 +65,9 @@ def test_theta_max_closed_form_map_is_the_reference(model: str) -> None:
     assert got.shape == (59, 21) and got.dtype == np.float64
     mu_g, s_g = np.meshgrid(MU, S, indexing="ij")
     np.testing.assert_allclose(got, REFERENCE[model](mu_g, s_g), rtol=0, atol=1e-14)
-    np.testing.assert_array_equal(got, softgrasp_rs.theta_max_closed_form(mu_g, s_g, R, model))
+    np.testing.assert_array_equal(
+        got, softgrasp_rs.thesis.theta_max_closed_form(mu_g, s_g, R, model)
+    )
 
 
 def test_theta_max_thesis_table_8() -> None:

@@ -26,7 +26,7 @@ ASYMMETRIC = {
 def test_symmetric_grid_matches_reference(model: str) -> None:
     mu = np.linspace(0.0, 2.0, 201)[:, None]
     s = np.linspace(0.0, 2.0, 51)[None, :]
-    got = sg.theta_max_closed_form(mu, s, R, model)
+    got = sg.thesis.theta_max_closed_form(mu, s, R, model)
     assert got.shape == (201, 51)
     np.testing.assert_allclose(got, SYMMETRIC[model](mu, s), rtol=0, atol=1e-15)
 
@@ -35,7 +35,7 @@ def test_symmetric_grid_matches_reference(model: str) -> None:
 def test_asymmetric_matches_reference(model: str) -> None:
     mu = np.linspace(0.0, 2.0, 101)
     s = np.linspace(0.0, 1.0, 101)
-    got = sg.theta_max_closed_form(mu, s, R, model, asymmetric=True)
+    got = sg.thesis.theta_max_closed_form(mu, s, R, model, asymmetric=True)
     np.testing.assert_allclose(got, ASYMMETRIC[model](mu, s), rtol=0, atol=1e-15)
 
 
@@ -49,7 +49,7 @@ def test_thesis_table_8() -> None:
         "top": [35.9, 43.0],
     }
     for model, degrees in printed.items():
-        got = np.degrees(sg.theta_max_closed_form(mu, s, R, model))
+        got = np.degrees(sg.thesis.theta_max_closed_form(mu, s, R, model))
         np.testing.assert_allclose(got, degrees, atol=0.05)
 
 
@@ -61,7 +61,8 @@ def test_thesis_table_8() -> None:
 def test_ordering_top_centre_bottom(mu: float, s: float, radius: float) -> None:
     assume(s <= 2.0 * np.pi * radius)
     top, centre, bottom = (
-        float(sg.theta_max_closed_form(mu, s, radius, m)) for m in ("top", "centre", "bottom")
+        float(sg.thesis.theta_max_closed_form(mu, s, radius, m))
+        for m in ("top", "centre", "bottom")
     )
     assert top <= centre <= bottom
 
@@ -80,4 +81,4 @@ def test_ordering_top_centre_bottom(mu: float, s: float, radius: float) -> None:
 def test_bad_input_is_a_clear_error(kwargs: dict[str, object], message: str) -> None:
     with pytest.raises((ValueError, TypeError), match=message):
         # arc_length and radius have no defaults (no thesis defaults in the general API).
-        sg.theta_max_closed_form(**{"arc_length": 0.0, "radius": 3.0, **kwargs})  # type: ignore[arg-type]
+        sg.thesis.theta_max_closed_form(**{"arc_length": 0.0, "radius": 3.0, **kwargs})  # type: ignore[arg-type]

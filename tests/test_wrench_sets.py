@@ -51,7 +51,7 @@ def spatial_rows(points, normals, mu, m, gamma, centre, scale):
 
 
 def test_planar_set_of_cones_matches_numpy():
-    right = sg.contact_patch_2d(3.0, 1.0, 0.4, 0.3, 6, profile="hertz")
+    right = sg.thesis.contact_patch_2d(3.0, 1.0, 0.4, 0.3, 6, profile="hertz")
     left = right.mirrored()
     centre = np.array([0.1, -0.2])
     w = sg.set_of_cones_wrenches([right, left], 0.6, centre=centre, torque_scale=2.5)
@@ -66,8 +66,8 @@ def test_planar_set_of_cones_matches_numpy():
 @pytest.mark.parametrize("gamma", [0.0, 0.15])
 @pytest.mark.parametrize("m", [3, 8])
 def test_spatial_set_of_cones_matches_numpy(gamma, m):
-    a = sg.contact_patch_sphere(3.0, 1.0, 0.3, 0.2, rings=2, sectors=5)
-    b = sg.contact_patch_cylinder(3.0, 1.0, math.pi - 0.3, 0.2, n_angle=5, n_axial=3)
+    a = sg.thesis.contact_patch_sphere(3.0, 1.0, 0.3, 0.2, rings=2, sectors=5)
+    b = sg.thesis.contact_patch_cylinder(3.0, 1.0, math.pi - 0.3, 0.2, n_angle=5, n_axial=3)
     # Mixing a sphere and a cylinder patch is fine for the wrench construction.
     w = sg.set_of_cones_wrenches([a, b], 0.4, edges=m, torsion=gamma, torque_scale=3.0)
     pts = np.concatenate([a.points, b.points])
@@ -113,11 +113,11 @@ def test_table_1_contact_models():
 
 def test_symmetric_grasp_is_both_patches():
     theta, s, n, mu = 0.45, 1.2, 9, 0.5
-    w = sg.grasp_wrenches_2d(theta, mu, s, radius=3.0, n_points=n)
-    right = sg.contact_patch_arc(3.0, theta, s, n)
-    left = sg.contact_patch_arc(3.0, math.pi - theta, s, n)
+    w = sg.thesis.grasp_wrenches_2d(theta, mu, s, radius=3.0, n_points=n)
+    right = sg.thesis.contact_patch_arc(3.0, theta, s, n)
+    left = sg.thesis.contact_patch_arc(3.0, math.pi - theta, s, n)
     np.testing.assert_allclose(w, sg.set_of_cones_wrenches([right, left], mu), atol=1e-13)
-    assert sg.grasp_wrenches_2d(theta, mu, s, model="centre", radius=3.0).shape == (4, 3)
+    assert sg.thesis.grasp_wrenches_2d(theta, mu, s, model="centre", radius=3.0).shape == (4, 3)
 
 
 def qhull_strictly_inside(w: np.ndarray) -> bool:
@@ -142,7 +142,7 @@ def test_grasp_models_follow_the_closed_forms(mu, s):
         for theta, expect in ((limit - 0.01, True), (limit + 0.01, False)):
             if theta < 0 or theta > math.pi / 2:
                 continue
-            w = sg.grasp_wrenches_2d(theta, mu, s, n_points=17, model=model, radius=3.0)
+            w = sg.thesis.grasp_wrenches_2d(theta, mu, s, n_points=17, model=model, radius=3.0)
             assert sg.force_closure(w) is expect, (model, theta)
             assert qhull_strictly_inside(w) is expect, (model, theta)
             assert (sg.epsilon_quality(w) > 0) is expect
@@ -150,14 +150,14 @@ def test_grasp_models_follow_the_closed_forms(mu, s):
 
 def test_frictionless_grasp_is_never_force_closure():
     for theta in (0.0, 0.3):
-        w = sg.grasp_wrenches_2d(theta, 0.5, 1.0, model="frictionless", radius=3.0)
+        w = sg.thesis.grasp_wrenches_2d(theta, 0.5, 1.0, model="frictionless", radius=3.0)
         assert w.shape == (2, 3)
         assert not sg.force_closure(w)
 
 
 def test_worked_example():
     """The README example: patch → wrenches → force closure → ε."""
-    right = sg.contact_patch_2d(3.0, 1.0, theta=0.55, depth=0.2, n_points=17)
+    right = sg.thesis.contact_patch_2d(3.0, 1.0, theta=0.55, depth=0.2, n_points=17)
     left = right.mirrored()
     w = sg.set_of_cones_wrenches([right, left], mu=0.5)
     assert w.shape == (68, 3)
@@ -165,7 +165,7 @@ def test_worked_example():
     # (bottom point at θ − s/2R = 0.55 − 0.162 = 0.388 < 0.464).
     assert sg.force_closure(w)
     assert not sg.force_closure(
-        sg.grasp_wrenches_2d(0.55, 0.5, right.arc_length, model="centre", radius=3.0)
+        sg.thesis.grasp_wrenches_2d(0.55, 0.5, right.arc_length, model="centre", radius=3.0)
     )
     assert 0 < sg.epsilon_quality(w) < 1
 
@@ -175,9 +175,11 @@ def test_readme_worked_example_shows_what_the_kernel_returns():
     from pathlib import Path
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
-    right = sg.contact_patch_2d(3.0, 1.0, theta=0.55, depth=0.2, n_points=17, profile="hertz")
+    right = sg.thesis.contact_patch_2d(
+        3.0, 1.0, theta=0.55, depth=0.2, n_points=17, profile="hertz"
+    )
     w = sg.set_of_cones_wrenches([right, right.mirrored()], mu=0.5)
-    w3 = sg.grasp_wrenches_3d(0.55, 0.5, depth=0.2, radius=3.0, finger_radius=1.0)
+    w3 = sg.thesis.grasp_wrenches_3d(0.55, 0.5, depth=0.2, radius=3.0, finger_radius=1.0)
     shown = [  # (text in the README, the number it shows, the kernel's value)
         ("1.0676 (cm)", 1.0676, right.arc_length),
         ("(68, 3) rows", 68, w.shape[0]),
@@ -198,20 +200,20 @@ def test_spatial_cylinder_grasp_is_bounded_by_the_planar_limit(mu):
     planar arc θ ± ψ_max: past the planar set-of-cones limit atan μ + ψ_max the spatial grasp
     cannot be in force closure; well inside it, it is."""
     depth = 0.3
-    psi_max, _ = sg.cylinder_patch_extent(3.0, 1.0, depth)
+    psi_max, _ = sg.thesis.cylinder_patch_extent(3.0, 1.0, depth)
     limit = math.atan(mu) + psi_max
-    inside = sg.grasp_wrenches_3d(
+    inside = sg.thesis.grasp_wrenches_3d(
         limit - 0.05, mu, depth, n_angle=7, n_axial=5, radius=3.0, finger_radius=1.0
     )
-    outside = sg.grasp_wrenches_3d(
+    outside = sg.thesis.grasp_wrenches_3d(
         limit + 0.01, mu, depth, n_angle=7, n_axial=5, radius=3.0, finger_radius=1.0
     )
     assert inside.shape == (2 * (2 + 5 * 5) * 8, 6)
     # The same holds on a sphere, whose cap has the same angular half-width in the section.
-    in_sphere = sg.grasp_wrenches_3d(
+    in_sphere = sg.thesis.grasp_wrenches_3d(
         limit - 0.05, mu, depth, object_shape="sphere", radius=3.0, finger_radius=1.0
     )
-    out_sphere = sg.grasp_wrenches_3d(
+    out_sphere = sg.thesis.grasp_wrenches_3d(
         limit + 0.01, mu, depth, object_shape="sphere", radius=3.0, finger_radius=1.0
     )
     for w, expect in ((inside, True), (outside, False), (in_sphere, True), (out_sphere, False)):
@@ -220,8 +222,8 @@ def test_spatial_cylinder_grasp_is_bounded_by_the_planar_limit(mu):
 
 
 def test_torsion_never_hurts_and_enlarges_epsilon():
-    w0 = sg.grasp_wrenches_3d(0.3, 0.5, 0.3, torsion=0.0, radius=3.0, finger_radius=1.0)
-    w1 = sg.grasp_wrenches_3d(0.3, 0.5, 0.3, torsion=0.2, radius=3.0, finger_radius=1.0)
+    w0 = sg.thesis.grasp_wrenches_3d(0.3, 0.5, 0.3, torsion=0.0, radius=3.0, finger_radius=1.0)
+    w1 = sg.thesis.grasp_wrenches_3d(0.3, 0.5, 0.3, torsion=0.2, radius=3.0, finger_radius=1.0)
     assert w1.shape[0] == 2 * w0.shape[0]
     assert sg.epsilon_quality(w1) >= sg.epsilon_quality(w0) > 0
 
@@ -229,10 +231,10 @@ def test_torsion_never_hurts_and_enlarges_epsilon():
 def test_overflowing_wrenches_are_refused_naming_mu():
     # R·mu overflows for mu = 1e308: the rows would be ±inf.
     with pytest.raises(ValueError, match="mu"):
-        sg.grasp_wrenches_2d(0.1, 1e308, 0.1, radius=3.0)
+        sg.thesis.grasp_wrenches_2d(0.1, 1e308, 0.1, radius=3.0)
     with pytest.raises(ValueError, match="mu"):
         sg.contact_wrenches([[3.0, 0.0]], [[-1.0, 0.0]], 1e308, torque_scale=1.0)
-    w = sg.grasp_wrenches_2d(0.1, 1e300, 0.1, n_points=3, radius=3.0)
+    w = sg.thesis.grasp_wrenches_2d(0.1, 1e300, 0.1, n_points=3, radius=3.0)
     assert np.all(np.isfinite(w))
 
 

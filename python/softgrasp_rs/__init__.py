@@ -1,4 +1,6 @@
-"""softgrasp_rs: the set-of-cones soft-finger grasp model, with a Rust kernel.
+"""softgrasp_rs: the general library's names (the thesis's parametric wing is softgrasp_rs.thesis).
+
+The set-of-cones soft-finger grasp model, with a Rust kernel.
 
 Implements "Incorporating contact area in soft finger grasp models" (the thesis): a soft
 fingertip touches a curved object over a contact patch, modelled as a set of Coulomb friction
@@ -8,17 +10,22 @@ Units: radians in the API (degrees only at the CLI and in printed tables), lengt
 consistent unit (the thesis uses cm), forces in newtons.
 
 - :mod:`softgrasp_rs.reference` -- readable NumPy reference of every thesis formula.
-- :mod:`softgrasp_rs.thesis` -- the thesis's presets (R, r, W, the three fingertips).
-- :mod:`softgrasp_rs.errors` -- :class:`TooLargeError` and the package's exception base.
-- :func:`theta_max_closed_form` -- the thesis's θ_max closed forms, computed by the kernel.
+- :mod:`softgrasp_rs.thesis` -- the thesis's parametric wing: patches and wrenches of a
+  fingertip at angle θ on a disk, sphere or cylinder of radius R (``contact_patch_2d``,
+  ``grasp_wrenches_2d``, ...), the θ_max closed forms and the presets (R, r, W, the three
+  fingertips). Those names were top-level names before and still work there for one release,
+  with a :class:`DeprecationWarning`.
+- :mod:`softgrasp_rs.errors` -- :class:`SoftgraspError`, the base of every exception the
+  package raises, and its subclasses.
 - :func:`max_torsion`, :func:`limit_surface`, :func:`mujoco_friction` -- soft-contact models
   of a patch (:mod:`softgrasp_rs.soft_contact`).
 """
 
 from __future__ import annotations
 
+from typing import Any
+
 from softgrasp_rs import errors, reference, thesis
-from softgrasp_rs._api import theta_max_closed_form
 from softgrasp_rs._core import __version__
 from softgrasp_rs.batch import (
     GraspLabels,
@@ -51,22 +58,12 @@ from softgrasp_rs.grasp import (
     squeeze_forces,
 )
 from softgrasp_rs.objects import Fingertip, Object
-from softgrasp_rs.patch import (
-    PlanarPatch,
-    SpatialPatch,
-    contact_patch_2d,
-    contact_patch_arc,
-    contact_patch_cylinder,
-    contact_patch_sphere,
-    cylinder_patch_extent,
-)
+from softgrasp_rs.patch import SpatialPatch
 from softgrasp_rs.soft_contact import limit_surface, max_torsion, mujoco_friction
 from softgrasp_rs.sweep import SweepResult, sweep, theta_max
 from softgrasp_rs.wrench import (
     cone_edges,
     contact_wrenches,
-    grasp_wrenches_2d,
-    grasp_wrenches_3d,
     set_of_cones_wrenches,
     tangent_basis,
 )
@@ -78,7 +75,6 @@ __all__ = [
     "GraspLabels",
     "Object",
     "ObjectPatch",
-    "PlanarPatch",
     "SoftgraspError",
     "SpatialPatch",
     "SqueezeForces",
@@ -91,12 +87,7 @@ __all__ = [
     "cone_edges",
     "contact_forces",
     "contact_patch",
-    "contact_patch_2d",
-    "contact_patch_arc",
-    "contact_patch_cylinder",
-    "contact_patch_sphere",
     "contact_wrenches",
-    "cylinder_patch_extent",
     "epsilon_quality",
     "epsilon_quality_batch",
     "errors",
@@ -104,8 +95,6 @@ __all__ = [
     "force_closure",
     "force_closure_batch",
     "grasp_wrenches",
-    "grasp_wrenches_2d",
-    "grasp_wrenches_3d",
     "graspnet_fingertip",
     "graspnet_labels",
     "limit_surface",
@@ -124,5 +113,23 @@ __all__ = [
     "tangent_basis",
     "thesis",
     "theta_max",
-    "theta_max_closed_form",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    # The thesis's parametric names moved to softgrasp_rs.thesis; one release of grace.
+    if name in thesis.MOVED_FROM_TOP_LEVEL:
+        import warnings
+
+        warnings.warn(
+            f"softgrasp_rs.{name} moved to softgrasp_rs.thesis.{name}; the top-level name "
+            "will be removed in the next release",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return getattr(thesis, name)
+    raise AttributeError(f"module 'softgrasp_rs' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *thesis.MOVED_FROM_TOP_LEVEL})

@@ -1,5 +1,6 @@
-"""Python front of the Rust kernel: coercion and broadcasting, then one call into ``_core``
-(which checks every value)."""
+"""The θ_max closed forms' Python front: coercion and broadcasting, then one kernel call.
+
+The kernel (``_core``) checks every value."""
 
 from __future__ import annotations
 

@@ -1,10 +1,11 @@
 """Type stubs of the compiled kernel ``softgrasp_rs._core``."""
 
+import os
 from collections.abc import Callable
 from typing import Any, final
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 __version__: str
 FC_TOL: float
@@ -216,20 +217,32 @@ OBJECT_KINDS: list[str]
 
 @final
 class Object:
+    def __new__(cls, *_args: object, **_kwargs: object) -> Object: ...
     @staticmethod
     def sphere(radius: float) -> Object: ...
     @staticmethod
     def cylinder(radius: float, half_height: float) -> Object: ...
     @staticmethod
-    def box(half_extents: list[float] | None) -> Object: ...
+    def box(half_extents: ArrayLike) -> Object: ...
     @staticmethod
     def capsule(radius: float, half_height: float) -> Object: ...
     @staticmethod
-    def convex_hull(points: NDArray[np.float64], centre: list[float] | None = None) -> Object: ...
+    def convex_hull(points: ArrayLike, centre: ArrayLike | None = None) -> Object: ...
     @staticmethod
-    def mesh(
-        vertices: NDArray[np.float64], faces: NDArray[np.int64], centre: list[float] | None = None
+    def from_mesh(
+        vertices: ArrayLike, faces: ArrayLike, centre: ArrayLike | None = None
     ) -> Object: ...
+    @staticmethod
+    def from_trimesh(mesh: Any, *, centre: ArrayLike | None = None) -> Object: ...
+    @staticmethod
+    def from_file(
+        path: str | os.PathLike[str], *, scale: float | None = None, centre: ArrayLike | None = None
+    ) -> Object: ...
+    def __reduce__(self) -> tuple[Callable[..., Object], tuple[Any, ...]]: ...
+    @property
+    def mesh(self) -> tuple[NDArray[np.float64], NDArray[np.int64]] | None: ...
+    @property
+    def _core(self) -> Object: ...
     @property
     def kind(self) -> str: ...
     @property
@@ -247,12 +260,16 @@ class Object:
 
 @final
 class Fingertip:
+    def __new__(cls, *_args: object, **_kwargs: object) -> Fingertip: ...
     @staticmethod
-    def ball(radius: float, profile: str = "uniform") -> Fingertip: ...
+    def ball(radius: float, profile: str | None = None) -> Fingertip: ...
     @staticmethod
-    def capsule(radius: float, half_length: float, profile: str = "uniform") -> Fingertip: ...
+    def capsule(radius: float, half_length: float, profile: str | None = None) -> Fingertip: ...
     @staticmethod
-    def box(half_extents: list[float] | None, profile: str = "uniform") -> Fingertip: ...
+    def box(half_extents: ArrayLike, profile: str | None = None) -> Fingertip: ...
+    def __reduce__(self) -> tuple[Callable[..., Fingertip], tuple[Any, ...]]: ...
+    @property
+    def _core(self) -> Fingertip: ...
     @property
     def kind(self) -> str: ...
     @property
@@ -263,7 +280,7 @@ class Fingertip:
 def contact_patch(
     obj: Object,
     tip: Fingertip,
-    pose: NDArray[np.float64],
+    pose: ArrayLike,
     depth: float,
     rings: int,
     sectors: int,
@@ -279,7 +296,7 @@ def contact_patch(
 def grasp_wrenches(
     obj: Object,
     tip: Fingertip,
-    poses: NDArray[np.float64],
+    poses: ArrayLike,
     depth: float,
     mu: float,
     model: str,
@@ -291,7 +308,7 @@ def grasp_wrenches(
 def grasp_squeeze(
     obj: Object,
     tip: Fingertip,
-    poses: NDArray[np.float64],
+    poses: ArrayLike,
     depth: float,
     mu: float,
     model: str,
@@ -301,8 +318,11 @@ def grasp_squeeze(
     load: list[float],
 ) -> tuple[float, NDArray[np.float64]] | None: ...
 def patch_layout(max_points: int) -> tuple[int, int]: ...
+def pose_array(
+    poses: ArrayLike, name: str = "poses", batched: bool = False
+) -> NDArray[np.float64]: ...
 def cast_rays(
-    obj: Object, origins: NDArray[np.float64], directions: NDArray[np.float64]
+    obj: Object, origins: ArrayLike, directions: ArrayLike
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_]]: ...
 
 # grasp batches (batch.rs)

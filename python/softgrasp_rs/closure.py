@@ -22,6 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, scalar
+from softgrasp_rs.errors import ArgumentError
 
 FC_TOL: float = _core.FC_TOL
 """Tolerance of the rigorous test on the closure margin (unit-free), see the module docs."""
@@ -96,7 +97,7 @@ def closure_margin_batch(wrenches: ArrayLike) -> NDArray[np.float64]:
 def _point(name: str, value: ArrayLike | Sequence[float]) -> tuple[float, float]:
     arr = as_float_array(name, value)
     if arr.shape != (2,):
-        raise ValueError(f"{name} must be a 2-D point or vector (x, y), got shape {arr.shape}")
+        raise ArgumentError(f"{name} must be a 2-D point or vector (x, y), got shape {arr.shape}")
     return float(arr[0]), float(arr[1])
 
 

@@ -1,5 +1,7 @@
-"""Grasp forces of the thesis's two-finger cylinder grasp: least squeeze force, slip angle and
-contact forces under each contact model (section 7.1, eq. 28–30, appendix 3).
+"""Grasp forces of the thesis's two-finger cylinder grasp: squeeze force, slip angle, contacts.
+
+The least squeeze force, the slip angle and the contact forces under each contact model
+(section 7.1, eq. 28–30, appendix 3).
 
 Conventions (see also the Rust module ``softgrasp_core::equilibrium``):
 
@@ -40,6 +42,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, positive
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 
 __all__ = [
     "FORCE_MODELS",
@@ -52,7 +55,8 @@ __all__ = [
     "squeeze_force_map",
 ]
 
-#: every model name accepted by the functions of this module ("center" is an alias of "centre")
+#: every model name accepted by the functions of this module (the kernel also takes its
+#: aliases, e.g. "center" for "centre")
 FORCE_MODELS: tuple[str, ...] = _core.FORCE_MODELS
 #: patch points per finger of the set-of-cones models by default (the kernel's): enough to
 #: resolve the pressure along the arc; force closure needs only the ends (sweeps default to 8)
@@ -61,28 +65,24 @@ DOWN = -0.5 * math.pi
 
 
 def _model(model: object) -> str:
+    # The kernel parses the name (aliases included) and words the error.
     if not isinstance(model, str):
-        raise TypeError(f"model must be a string, got {type(model).__name__}")
-    name = "centre" if model == "center" else model
-    if name not in FORCE_MODELS:
-        raise ValueError(f"unknown model {model!r}: expected one of {FORCE_MODELS}")
-    return name
+        raise ArgumentTypeError(f"model must be a string, got {type(model).__name__}")
+    return model
 
 
 def _scalar(name: str, value: ArrayLike, check) -> float:
     arr = check(name, value)
     if arr.ndim != 0:
-        raise ValueError(f"{name} must be a scalar, got shape {arr.shape}")
+        raise ArgumentError(f"{name} must be a scalar, got shape {arr.shape}")
     return float(arr)
 
 
 def _settings(model: object, radius: float, load_angle: float, n_points: object):
     """``(model, n_points, radius, load_angle)`` coerced for the array functions; the kernel
     checks the model name, the count and every value (same messages)."""
-    if not isinstance(model, str):
-        raise TypeError(f"model must be a string, got {type(model).__name__}")
     return (
-        model,
+        _model(model),
         n_points,
         _scalar("radius", radius, as_float_array),
         _scalar("load_angle", load_angle, as_float_array),
@@ -93,7 +93,7 @@ def _broadcast(*arrays: NDArray[np.float64]) -> tuple[tuple[int, ...], list[NDAr
     try:
         b = np.broadcast_arrays(*arrays)
     except ValueError as exc:
-        raise ValueError(f"arguments do not broadcast together: {exc}") from None
+        raise ArgumentError(f"arguments do not broadcast together: {exc}") from None
     return b[0].shape, [np.ascontiguousarray(x.ravel(), dtype=np.float64) for x in b]
 
 
@@ -176,7 +176,7 @@ def slip_angle(
         29.9
     """
     if on_fail not in ("raise", "nan"):
-        raise ValueError(f"on_fail must be 'raise' or 'nan', got {on_fail!r}")
+        raise ArgumentError(f"on_fail must be 'raise' or 'nan', got {on_fail!r}")
     name, n, r, psi = _settings(model, radius, load_angle, n_points)
     shape, (w, m, nf, s) = _broadcast(
         as_float_array("weight", weight),
@@ -187,7 +187,7 @@ def slip_angle(
     out = _core.slip_angle_array(w, m, nf, s, r, name, psi, n)
     if on_fail == "raise" and np.any(np.isnan(out)):
         i = int(np.flatnonzero(np.isnan(out))[0])
-        raise ValueError(
+        raise ArgumentError(
             f"a squeeze of {nf[i]:g} N per finger cannot hold a weight of {w[i]:g} N at any "
             f"contact angle (model {name!r}, mu={m[i]:g}, arc_length={s[i]:g}); pass "
             "on_fail='nan' to get NaN there instead"
@@ -263,7 +263,7 @@ def contact_forces(
 def _axis(name: str, values: ArrayLike, check) -> NDArray[np.float64]:
     arr = np.atleast_1d(check(name, values))
     if arr.ndim != 1 or arr.size == 0:
-        raise ValueError(f"{name} must be a non-empty 1-D axis, got shape {arr.shape}")
+        raise ArgumentError(f"{name} must be a non-empty 1-D axis, got shape {arr.shape}")
     return arr
 
 

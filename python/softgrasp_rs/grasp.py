@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 from softgrasp_rs.objects import Fingertip, Object
 from softgrasp_rs.patch import SpatialPatch, _frozen
 
@@ -70,27 +71,15 @@ class SqueezeForces:
 
 def _check(obj: object, tip: object) -> None:
     if not isinstance(obj, Object):
-        raise TypeError(f"obj must be a softgrasp_rs.Object, got {type(obj).__name__}")
+        raise ArgumentTypeError(f"obj must be a softgrasp_rs.Object, got {type(obj).__name__}")
     if not isinstance(tip, Fingertip):
-        raise TypeError(f"tip must be a softgrasp_rs.Fingertip, got {type(tip).__name__}")
+        raise ArgumentTypeError(f"tip must be a softgrasp_rs.Fingertip, got {type(tip).__name__}")
 
 
 def _poses(value: ArrayLike, name: str = "poses", *, batched: bool = False) -> NDArray[np.float64]:
     """Fingertip poses as a contiguous float64 array: (F, 4, 4) — a single (4, 4) pose is
-    lifted — or, ``batched``, (B, F, 4, 4)."""
-    try:
-        a = np.ascontiguousarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as e:
-        raise TypeError(f"{name} must be an array of real numbers: {e}") from None
-    if not batched and a.ndim == 2:
-        a = a[None]
-    ndim, shape = (4, "(B, F, 4, 4) (B grasps of F") if batched else (3, "(F, 4, 4) (one per")
-    if a.ndim != ndim or a.shape[-2:] != (4, 4):
-        raise ValueError(
-            f"{name} must have shape {shape} fingertip 4 × 4 rigid transforms), got "
-            f"{np.shape(value)}"
-        )
-    return a
+    lifted — or, ``batched``, (B, F, 4, 4). The shape check is the kernel's (one place)."""
+    return _core.pose_array(value, name, batched)
 
 
 def _layout(max_points: int) -> tuple[int, int]:
@@ -124,9 +113,7 @@ def contact_patch(
     """
     _check(obj, tip)
     rings, sectors = _layout(max_points)
-    p, n, w, area, cp, cn, pressed = _core.contact_patch(
-        obj._core, tip._core, _poses(pose, "pose"), depth, rings, sectors
-    )
+    p, n, w, area, cp, cn, pressed = _core.contact_patch(obj, tip, pose, depth, rings, sectors)
     return ObjectPatch(
         _frozen(p), _frozen(n), _frozen(w), float(area), _frozen(cp), _frozen(cn), _frozen(pressed)
     )
@@ -160,7 +147,7 @@ def grasp_wrenches(
     _check(obj, tip)
     rings, sectors = _layout(max_points)
     return _core.grasp_wrenches(
-        obj._core, tip._core, _poses(poses), depth, mu, model, edges, rings, sectors, torque_scale
+        obj, tip, poses, depth, mu, model, edges, rings, sectors, torque_scale
     )
 
 
@@ -196,14 +183,12 @@ def squeeze_forces(
     if load is None:
         g = np.asarray(gravity, dtype=np.float64)
         if g.shape != (3,) or not np.all(np.isfinite(g)) or not np.linalg.norm(g) > 0:
-            raise ValueError(f"gravity must be a finite non-zero (3,) vector, got {gravity!r}")
+            raise ArgumentError(f"gravity must be a finite non-zero (3,) vector, got {gravity!r}")
         ext = [*(float(weight) * g / np.linalg.norm(g)), 0.0, 0.0, 0.0]
     else:
         ext = [float(x) for x in np.asarray(load, dtype=np.float64).ravel()]
     rings, sectors = _layout(max_points)
-    out = _core.grasp_squeeze(
-        obj._core, tip._core, _poses(poses), depth, mu, model, edges, rings, sectors, ext
-    )
+    out = _core.grasp_squeeze(obj, tip, poses, depth, mu, model, edges, rings, sectors, ext)
     if out is None:
         return None
     total, per = out

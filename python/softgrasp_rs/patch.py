@@ -41,6 +41,7 @@ from numpy.typing import NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import real
+from softgrasp_rs.errors import ArgumentTypeError
 
 __all__ = [
     "PATCH_PROFILES",
@@ -118,26 +119,13 @@ def _number(name: str, value: object) -> float:
     return real(name, value)
 
 
-#: Most samples a patch may have (the kernel's ``MAX_PATCH_SAMPLES``).
+#: Most samples a patch may have (the kernel's ``MAX_PATCH_SAMPLES``, which checks counts).
 MAX_PATCH_SAMPLES: int = _core.MAX_PATCH_SAMPLES
-
-
-def _count(name: str, value: object, minimum: int) -> int:
-    # The one check left on this side: the public and the compiled layer word a bad count
-    # differently ("n_points must be >= 1" here, "invalid n_points: ..." from the bindings'
-    # conversion), and both wordings are pinned by the tests.
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
-    if value < minimum:
-        raise ValueError(f"{name} must be >= {minimum}, got {value}")
-    if value > MAX_PATCH_SAMPLES:
-        raise ValueError(f"{name} must be <= {MAX_PATCH_SAMPLES}, got {value}")
-    return int(value)
 
 
 def _profile(profile: object) -> str:
     if not isinstance(profile, str):
-        raise TypeError(f"profile must be a string, got {type(profile).__name__}")
+        raise ArgumentTypeError(f"profile must be a string, got {type(profile).__name__}")
     return profile  # the kernel checks the name
 
 
@@ -185,8 +173,7 @@ def contact_patch_2d(
     # Values (radii > 0, 0 < δ ≤ 2r, δ < R + r, the profile) are checked by the kernel.
     r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
     th, d = _number("theta", theta), _number("depth", depth)
-    n = _count("n_points", n_points, 1)
-    return _planar(_core.contact_patch_2d(r_obj, r_tip, th, d, n, _profile(profile)))
+    return _planar(_core.contact_patch_2d(r_obj, r_tip, th, d, n_points, _profile(profile)))
 
 
 def contact_patch_arc(
@@ -210,8 +197,7 @@ def contact_patch_arc(
     """
     r_obj, th = _number("object_radius", object_radius), _number("theta", theta)
     s = _number("arc_length", arc_length)  # 0 <= s <= 2πR: checked by the kernel
-    n = _count("n_points", n_points, 1)
-    return _planar(_core.contact_patch_arc(r_obj, th, s, n, _profile(profile)))
+    return _planar(_core.contact_patch_arc(r_obj, th, s, n_points, _profile(profile)))
 
 
 def contact_patch_sphere(
@@ -241,9 +227,9 @@ def contact_patch_sphere(
     """
     r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
     th, d = _number("theta", theta), _number("depth", depth)
-    k = _count("rings", rings, 0)
-    m = _count("sectors", sectors, 1)
-    return _spatial(_core.contact_patch_sphere(r_obj, r_tip, th, d, k, m, _profile(profile)))
+    return _spatial(
+        _core.contact_patch_sphere(r_obj, r_tip, th, d, rings, sectors, _profile(profile))
+    )
 
 
 def contact_patch_cylinder(
@@ -277,10 +263,10 @@ def contact_patch_cylinder(
     """
     r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
     th, d = _number("theta", theta), _number("depth", depth)
-    na = _count("n_angle", n_angle, 1)
-    nz = _count("n_axial", n_axial, 1)
     h = r_obj + 2.0 * r_tip if half_height is None else _number("half_height", half_height)
-    return _spatial(_core.contact_patch_cylinder(r_obj, h, r_tip, th, d, na, nz, _profile(profile)))
+    return _spatial(
+        _core.contact_patch_cylinder(r_obj, h, r_tip, th, d, n_angle, n_axial, _profile(profile))
+    )
 
 
 def cylinder_patch_extent(

@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import positive
+from softgrasp_rs.errors import ArgumentError
 
 __all__ = [
     "PatchLawFit",
@@ -127,9 +128,9 @@ def _t_cdf(t: float, dof: float) -> float:
 def student_t_quantile(prob: float, dof: float) -> float:
     """The ``prob`` quantile of Student's t distribution with ``dof`` degrees of freedom."""
     if not (0.0 < prob < 1.0):
-        raise ValueError(f"prob must be in (0, 1), got {prob}")
+        raise ArgumentError(f"prob must be in (0, 1), got {prob}")
     if not (dof > 0 and math.isfinite(dof)):
-        raise ValueError(f"dof must be finite and > 0, got {dof}")
+        raise ArgumentError(f"dof must be finite and > 0, got {dof}")
     if prob < 0.5:
         return -student_t_quantile(1.0 - prob, dof)
     lo, hi = 0.0, 1.0
@@ -150,18 +151,18 @@ def _pairs(normal_force: ArrayLike, arc_length: ArrayLike, minimum: int):
     n = positive("normal_force", normal_force).ravel()
     s = positive("arc_length", arc_length).ravel()
     if n.shape != s.shape:
-        raise ValueError(
+        raise ArgumentError(
             f"normal_force and arc_length must pair up, got {n.size} and {s.size} values"
         )
     if n.size < minimum:
-        raise ValueError(f"need at least {minimum} (force, arc length) pairs, got {n.size}")
+        raise ArgumentError(f"need at least {minimum} (force, arc length) pairs, got {n.size}")
     return np.log(n), np.log(s)
 
 
 def _confidence(confidence: float) -> float:
     c = float(confidence)
     if not (0.0 < c < 1.0):
-        raise ValueError(f"confidence must be in (0, 1), got {confidence}")
+        raise ArgumentError(f"confidence must be in (0, 1), got {confidence}")
     return c
 
 
@@ -183,7 +184,7 @@ def fit_power_law(
     xm, ym = x.mean(), y.mean()
     sxx = float(np.sum((x - xm) ** 2))
     if sxx <= 1e-300:
-        raise ValueError("the forces must not all be equal: the exponent is not identifiable")
+        raise ArgumentError("the forces must not all be equal: the exponent is not identifiable")
     p = float(np.sum((x - xm) * (y - ym)) / sxx)
     lnk = float(ym - p * xm)
     resid = y - (lnk + p * x)
@@ -248,7 +249,7 @@ def arc_length_from_force(fit: PatchLawFit, normal_force: ArrayLike) -> NDArray[
 def force_from_arc_length(fit: PatchLawFit, arc_length: ArrayLike) -> NDArray[np.float64]:
     """The squeeze force N = (s/k)^(1/p) at which the law predicts arc length ``arc_length``."""
     if fit.p == 0:
-        raise ValueError("a law with p = 0 cannot be inverted")
+        raise ArgumentError("a law with p = 0 cannot be inverted")
     return (positive("arc_length", arc_length) / fit.k) ** (1.0 / fit.p)
 
 
@@ -272,7 +273,7 @@ def thesis_scale_pairs(data=None, arc_source: str = "eq24") -> dict[str, tuple[N
     from softgrasp_rs.reference import experiment as ex
 
     if arc_source not in ("eq24", "printed"):
-        raise ValueError(f"arc_source must be 'eq24' or 'printed', got {arc_source!r}")
+        raise ArgumentError(f"arc_source must be 'eq24' or 'printed', got {arc_source!r}")
     d = thesis_data.load() if data is None else data
     su = d.setup
     out = {}

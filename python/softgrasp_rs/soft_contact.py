@@ -32,6 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 from softgrasp_rs.patch_law import PatchLawFit
 
 __all__ = [
@@ -113,7 +114,7 @@ def _arrays(patch: object) -> tuple[NDArray[np.float64], NDArray[np.float64], ND
     """(points, normals, weights) of a spatial patch: any object with those attributes
     (``SpatialPatch``, or the patches of other samplers)."""
     if not all(hasattr(patch, a) for a in ("points", "normals", "weights")):
-        raise TypeError(
+        raise ArgumentTypeError(
             "patch must be a spatial patch with points, normals and weights (e.g. from "
             f"contact_patch_sphere or contact_patch_cylinder), got {type(patch).__name__}"
         )
@@ -122,26 +123,26 @@ def _arrays(patch: object) -> tuple[NDArray[np.float64], NDArray[np.float64], ND
         try:
             a = np.ascontiguousarray(getattr(patch, name), dtype=np.float64)
         except (TypeError, ValueError) as e:
-            raise TypeError(f"patch.{name} must be an array of numbers: {e}") from None
+            raise ArgumentTypeError(f"patch.{name} must be an array of numbers: {e}") from None
         arrays.append(a)
     points, normals, weights = arrays
     if points.ndim == 2 and points.shape[1] == 2:
-        raise TypeError(
+        raise ArgumentTypeError(
             "a planar patch (points of shape (n, 2)) has no torsion about its normal: pass a "
             "spatial patch (contact_patch_sphere, contact_patch_cylinder); "
             "soft_contact.limit_curve takes planar ones"
         )
     for name, a in (("points", points), ("normals", normals)):
         if a.ndim != 2 or a.shape[1] != 3:
-            raise ValueError(f"patch.{name} must have shape (n, 3), got {a.shape}")
+            raise ArgumentError(f"patch.{name} must have shape (n, 3), got {a.shape}")
     if weights.ndim != 1:
-        raise ValueError(f"patch.weights must have shape (n,), got {weights.shape}")
+        raise ArgumentError(f"patch.weights must have shape (n,), got {weights.shape}")
     return points, normals, weights
 
 
 def _real(name: str, value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+        raise ArgumentTypeError(f"{name} must be a real number, got {type(value).__name__}")
     return float(value)
 
 
@@ -229,11 +230,11 @@ def limit_curve(
     arrays = []
     for name in ("points", "normals", "weights"):
         if not hasattr(patch, name):
-            raise TypeError(f"patch must be a planar patch, got {type(patch).__name__}")
+            raise ArgumentTypeError(f"patch must be a planar patch, got {type(patch).__name__}")
         arrays.append(np.ascontiguousarray(getattr(patch, name), dtype=np.float64))
     p, n, w = arrays
     if p.ndim != 2 or p.shape[1] != 2:
-        raise TypeError(
+        raise ArgumentTypeError(
             f"limit_curve needs a planar patch (points of shape (n, 2)), got {p.shape}: use "
             "limit_surface for a spatial one"
         )
@@ -270,18 +271,18 @@ def mujoco_attributes(
     ``<geom>``, or a full ``<pair geom1=… geom2=… condim=… friction="μ μ γ ρ ρ"/>`` element
     (``element="pair"``, with ``geoms`` its two geom names). ``condim`` 3, 4 or 6."""
     if condim not in (3, 4, 6):
-        raise ValueError(f"condim must be 3, 4 or 6, got {condim!r}")
+        raise ArgumentError(f"condim must be 3, 4 or 6, got {condim!r}")
     s, t, r = mujoco_friction(patch, mu)
     if element == "geom":
         return f'condim="{condim}" friction="{s:.6g} {t:.6g} {r:.6g}"'
     if element == "pair":
         if geoms is None or len(geoms) != 2:
-            raise ValueError("element='pair' needs geoms=(geom1, geom2)")
+            raise ArgumentError("element='pair' needs geoms=(geom1, geom2)")
         return (
             f'<pair geom1="{geoms[0]}" geom2="{geoms[1]}" condim="{condim}" '
             f'friction="{s:.6g} {s:.6g} {t:.6g} {r:.6g} {r:.6g}"/>'
         )
-    raise ValueError(f"element must be 'geom' or 'pair', got {element!r}")
+    raise ArgumentError(f"element must be 'geom' or 'pair', got {element!r}")
 
 
 def depth_from_arc_length(
@@ -295,7 +296,7 @@ def depth_from_arc_length(
     beta = s / (2.0 * big_r)
     disc = r * r - (big_r * np.sin(beta)) ** 2
     if np.any(disc < 0) or np.any(s < 0):
-        raise ValueError(f"arc length longer than a fingertip of radius {r} can make")
+        raise ArgumentError(f"arc length longer than a fingertip of radius {r} can make")
     return big_r + r - (big_r * np.cos(beta) + np.sqrt(disc))
 
 
@@ -319,12 +320,12 @@ def hertz_patch_law(
     e = float(young_modulus)
     nu = float(poisson)
     if not (math.isfinite(e) and e > 0):
-        raise ValueError(f"young_modulus must be finite and > 0, got {young_modulus}")
+        raise ArgumentError(f"young_modulus must be finite and > 0, got {young_modulus}")
     if not -1.0 < nu <= 0.5:
-        raise ValueError(f"poisson must be in (-1, 0.5], got {poisson}")
+        raise ArgumentError(f"poisson must be in (-1, 0.5], got {poisson}")
     big_r, r = float(object_radius), float(finger_radius)
     if not (big_r > 0 and r > 0 and math.isfinite(big_r) and math.isfinite(r)):
-        raise ValueError("object_radius and finger_radius must be finite and > 0")
+        raise ArgumentError("object_radius and finger_radius must be finite and > 0")
     e_star = e / (1.0 - nu * nu)
     rx = big_r * r / (big_r + r)
     if object_shape == "sphere":
@@ -333,7 +334,7 @@ def hertz_patch_law(
         re = math.sqrt(rx * r)
         a1 = (3.0 * re / (4.0 * e_star)) ** (1.0 / 3.0) * (rx / r) ** (1.0 / 3.0)
     else:
-        raise ValueError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
+        raise ArgumentError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
     k = 2.0 * a1
     third = 1.0 / 3.0
     return PatchLawFit(k, third, (third, third), (k, k), 1.0, 0, 0, 0.0, 0.0, True)
@@ -381,7 +382,7 @@ def torsion_law(
 
     forces = np.atleast_1d(np.asarray(normal_force, dtype=np.float64))
     if forces.ndim != 1 or forces.size < 2 or not np.all(np.isfinite(forces) & (forces > 0)):
-        raise ValueError("normal_force must be at least two finite forces > 0")
+        raise ArgumentError("normal_force must be at least two finite forces > 0")
     k, p = float(fit.k), float(fit.p)
     arcs = k * forces**p
     depths = depth_from_arc_length(arcs, radius, finger_radius)
@@ -396,7 +397,9 @@ def torsion_law(
                 radius, finger_radius, 0.0, float(d), profile=profile, **patch_kwargs
             )
         else:
-            raise ValueError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
+            raise ArgumentError(
+                f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}"
+            )
         gammas.append(torsion(patch, mu, 1.0).gamma)
     g = np.array(gammas)
     q, log_g1 = np.polyfit(np.log(forces), np.log(g), 1)

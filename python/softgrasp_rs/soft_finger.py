@@ -1,5 +1,7 @@
-"""Table 1's soft-finger contact with its torsional coefficient γ from the patch, beside the
-set of cones of the same patches: the two models compared grasp by grasp.
+"""Table 1's soft-finger contact with γ from the patch, beside the set of cones of the patch.
+
+The soft-finger contact's torsional coefficient γ comes from the patch; the set of cones of
+the same patches is beside it, so the two models compare grasp by grasp.
 
 The classic soft finger (eq. 6, Table 1) puts one Coulomb cone at the contact with a torsion
 ``|τ_n| ≤ γ f_n`` about its normal; every tool takes γ as a guess. Here each patch gives its own
@@ -21,6 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from softgrasp_rs.closure import epsilon_quality, force_closure
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.patch import SpatialPatch, contact_patch_cylinder, contact_patch_sphere
 from softgrasp_rs.soft_contact import torsion
 from softgrasp_rs.wrench import contact_wrenches, set_of_cones_wrenches
@@ -43,7 +46,7 @@ def soft_finger_wrenches(
     """
     items = [patches] if isinstance(patches, SpatialPatch) else list(patches)
     if not items:
-        raise ValueError("patches is empty: need at least one contact patch")
+        raise ArgumentError("patches is empty: need at least one contact patch")
     rows, gammas = [], []
     for p in items:
         t = torsion(p, mu, 1.0)
@@ -104,7 +107,7 @@ def compare_grasp_models(
             for t in (theta, math.pi - theta)
         ]
     else:
-        raise ValueError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
+        raise ArgumentError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
     soc = set_of_cones_wrenches(patches, mu, torque_scale=radius, edges=edges)
     sf, gammas = soft_finger_wrenches(patches, mu, edges=edges, torque_scale=radius)
     return GraspComparison(

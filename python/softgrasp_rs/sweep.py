@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, scalar
-from softgrasp_rs.errors import GridTooLargeError, TooLargeError
+from softgrasp_rs.errors import ArgumentError, GridTooLargeError, TooLargeError
 
 __all__ = [
     "DEFAULT_MAX_BYTES",
@@ -82,7 +82,7 @@ def _axis(name: str, value: ArrayLike) -> NDArray[np.float64]:
     if arr.ndim == 0:
         arr = arr.reshape(1)
     if arr.ndim != 1:
-        raise ValueError(f"{name} must be a 1-D axis, got an array of shape {arr.shape}")
+        raise ArgumentError(f"{name} must be a 1-D axis, got an array of shape {arr.shape}")
     # A fresh aligned C-contiguous copy (axes are small; arrays from pickles or memoryviews
     # may be unaligned or read-only).
     return np.array(arr, dtype=np.float64, order="C", copy=True)

@@ -1,5 +1,6 @@
-"""Primitive wrenches of contacts: friction-cone edges, Table 1's contact models and the
-set-of-cones wrench sets that feed :func:`softgrasp_rs.force_closure`.
+"""Primitive wrenches of contacts: cone edges, Table 1's contact models, set-of-cones sets.
+
+The wrench sets feed :func:`softgrasp_rs.force_closure`.
 
 A primitive wrench is a friction-cone edge ``f`` applied at a contact point ``p``, about a
 reference point ``c`` (the object's centre of mass, by default the origin):
@@ -33,6 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, real
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 from softgrasp_rs.patch import (
     PlanarPatch,
     SpatialPatch,
@@ -71,7 +73,7 @@ def _rows(name: str, value: ArrayLike, dims: tuple[int, ...]) -> NDArray[np.floa
         arr = arr[np.newaxis, :]
     if arr.ndim != 2 or arr.shape[1] not in dims:
         want = " or ".join(f"(n, {d})" for d in dims)
-        raise ValueError(f"{name} must have shape {want}, got {arr.shape}")
+        raise ArgumentError(f"{name} must have shape {want}, got {arr.shape}")
     return np.ascontiguousarray(arr)
 
 
@@ -107,7 +109,7 @@ def _centre(centre: ArrayLike | None, dim: int) -> list[float]:
         return [0.0] * dim
     c = as_float_array("centre", centre)
     if c.shape != (dim,):
-        raise ValueError(f"centre must have shape ({dim},), got {c.shape}")
+        raise ArgumentError(f"centre must have shape ({dim},), got {c.shape}")
     return [float(x) for x in c]
 
 
@@ -147,7 +149,7 @@ def contact_wrenches(
     p = _rows("points", points, (2, 3))
     n = _rows("normals", normals, (2, 3))
     if p.shape != n.shape:
-        raise ValueError(
+        raise ArgumentError(
             f"points and normals must have the same shape, got {p.shape} and {n.shape}"
         )
     m, g, scale = real("mu", mu), real("torsion", torsion), _scale(torque_scale)
@@ -184,11 +186,11 @@ def set_of_cones_wrenches(
     """
     items = [patches] if isinstance(patches, (PlanarPatch, SpatialPatch)) else list(patches)
     if not items:
-        raise ValueError("patches is empty: need at least one contact patch")
+        raise ArgumentError("patches is empty: need at least one contact patch")
     if not all(isinstance(p, (PlanarPatch, SpatialPatch)) for p in items):
-        raise TypeError("patches must be PlanarPatch or SpatialPatch objects")
+        raise ArgumentTypeError("patches must be PlanarPatch or SpatialPatch objects")
     if len({type(p) for p in items}) != 1:
-        raise ValueError("patches must be all planar or all spatial")
+        raise ArgumentError("patches must be all planar or all spatial")
     points = np.concatenate([p.points for p in items])
     normals = np.concatenate([p.normals for p in items])
     model = "soft_finger" if isinstance(items[0], SpatialPatch) else "point_with_friction"
@@ -296,6 +298,6 @@ def grasp_wrenches_3d(
             for t in (theta, math.pi - real("theta", theta))
         ]
     else:
-        raise ValueError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
+        raise ArgumentError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
     scale = real("radius", radius) if torque_scale is None else torque_scale
     return set_of_cones_wrenches(patches, mu, torque_scale=scale, edges=edges, torsion=torsion)

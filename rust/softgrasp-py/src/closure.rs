@@ -3,13 +3,12 @@
 //! core (one place, the messages users see); large sets release the GIL during the work.
 
 use numpy::{IntoPyArray, PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
-use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use softgrasp_core::closure::{
     ClosureQuery, check_wrench_shape, closure_query, closure_query_batch,
 };
 
-use crate::errors::to_py_err;
+use crate::errors::{to_py_err, type_error};
 
 /// Sets with at most this many values are evaluated without releasing the GIL: releasing and
 /// re-acquiring it costs about as much as the whole test of a small set.
@@ -27,7 +26,7 @@ where
     R: Send,
 {
     let arr = ob.cast::<PyArrayDyn<f64>>().map_err(|_| {
-        PyTypeError::new_err("wrenches must be a float64 NumPy array (use the softgrasp_rs API)")
+        type_error("wrenches must be a float64 NumPy array (use the softgrasp_rs API)")
     })?;
     let (rows, dim) = check_wrench_shape(arr.shape(), batched).map_err(to_py_err)?;
     let ro = arr.try_readonly()?;

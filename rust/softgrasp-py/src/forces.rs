@@ -1,7 +1,6 @@
 //! Bindings of `softgrasp_core::equilibrium`: least squeeze force, slip angle, contact forces.
 
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use softgrasp_core::equilibrium::{
@@ -9,14 +8,14 @@ use softgrasp_core::equilibrium::{
     slip_angle_batch,
 };
 
-use crate::convert::{as_slice, count, same_len};
-use crate::errors::to_py_err;
+use crate::convert::{as_slice, count, py_tuple, same_len};
+use crate::errors::{to_py_err, value_error};
 
 fn force_model(name: &str) -> PyResult<ForceModel> {
     ForceModel::parse(name).ok_or_else(|| {
-        PyValueError::new_err(format!(
-            "unknown model '{name}': expected one of ('{}')",
-            ForceModel::NAMES.join("', '")
+        value_error(format!(
+            "unknown model '{name}': expected one of {}",
+            py_tuple(&ForceModel::NAMES)
         ))
     })
 }
@@ -160,12 +159,12 @@ pub fn contact_forces<'py>(
     let d = PyDict::new(py);
     let m = out.fingers[0].points.len();
     let pack = |rows: Vec<Vec<f64>>| -> PyResult<Bound<'py, PyArray2<f64>>> {
-        PyArray2::from_vec2(py, &rows).map_err(|e| PyValueError::new_err(e.to_string()))
+        PyArray2::from_vec2(py, &rows).map_err(|e| value_error(e.to_string()))
     };
     let to3 = |flat: Vec<f64>| -> PyResult<Bound<'py, PyArray3<f64>>> {
         PyArray1::from_vec(py, flat)
             .reshape([2, m, 2])
-            .map_err(|e| PyValueError::new_err(e.to_string()))
+            .map_err(|e| value_error(e.to_string()))
     };
     d.set_item("min_squeeze", out.forces.min_squeeze)?;
     d.set_item("squeeze", out.forces.squeeze.clone().into_pyarray(py))?;
@@ -217,9 +216,7 @@ pub fn effective_half_angle_array<'py>(
     for (&m, &a) in mu.iter().zip(s) {
         let beta = softgrasp_core::equilibrium::effective_half_angle(parsed, m, a, radius)
             .map_err(to_py_err)?
-            .ok_or_else(|| {
-                PyValueError::new_err(format!("model '{model}' has no single effective cone"))
-            })?;
+            .ok_or_else(|| value_error(format!("model '{model}' has no single effective cone")))?;
         out.push(beta);
     }
     Ok(out.into_pyarray(py))

@@ -2,47 +2,24 @@
 //! objects and fingertips as Python classes, patches and grasp wrenches on any object.
 //!
 //! Conversions only: numpy arrays to vectors and poses, names to enums, core errors to
-//! Python exceptions. The GIL is released around the geometry.
+//! Python exceptions. The classes check their own arguments and pickle by their
+//! constructors' arguments, so the Python layer only re-exports them. The GIL is released
+//! around the geometry.
 
 use nalgebra::{Vector3, Vector6};
 use numpy::ndarray::{Array1, Array2};
-use numpy::{
-    IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2, PyReadonlyArray3, PyUntypedArrayMethods,
-};
-use pyo3::exceptions::PyValueError;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayDyn};
+use pyo3::exceptions::PyImportError;
 use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
 use softgrasp_core::fingertip::{Fingertip as CoreTip, TipShape};
-use softgrasp_core::grasp::{self, Grasp, GraspModel};
+use softgrasp_core::grasp::{self, Grasp};
 use softgrasp_core::object::{Object as CoreObject, ObjectKind};
 use softgrasp_core::patch::{PatchLayout, object_patch};
 use softgrasp_core::placement::TipPose;
 
-use crate::convert::{self, count};
-use crate::errors::to_py_err;
-
-fn vec3(name: &str, v: Vec<f64>) -> PyResult<Vector3<f64>> {
-    match v.as_slice() {
-        [x, y, z] => Ok(Vector3::new(*x, *y, *z)),
-        _ => Err(PyValueError::new_err(format!(
-            "{name} must have 3 components, got {}",
-            v.len()
-        ))),
-    }
-}
-
-fn rows3(name: &str, a: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<Vector3<f64>>> {
-    if a.shape()[1] != 3 {
-        return Err(PyValueError::new_err(format!(
-            "{name} must have shape (n, 3), got {:?}",
-            a.shape()
-        )));
-    }
-    let a = a.as_array();
-    Ok(a.rows()
-        .into_iter()
-        .map(|r| Vector3::new(r[0], r[1], r[2]))
-        .collect())
-}
+use crate::convert::{self, ContactOptions, count, real};
+use crate::errors::{to_py_err, type_error, value_error};
 
 fn array3<'py>(py: Python<'py>, v: &[Vector3<f64>]) -> Bound<'py, PyArray2<f64>> {
     let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
@@ -58,38 +35,46 @@ fn wrench_array<'py>(py: Python<'py>, w: &[Vector6<f64>]) -> Bound<'py, PyArray2
         .into_pyarray(py)
 }
 
-/// Fingertip poses from a `(F, 4, 4)` float64 array.
-fn poses(a: &PyReadonlyArray3<'_, f64>) -> PyResult<Vec<TipPose>> {
-    let s = a.shape();
-    if s[1] != 4 || s[2] != 4 {
-        return Err(PyValueError::new_err(format!(
-            "poses must have shape (F, 4, 4) (one 4 × 4 homogeneous transform per fingertip), \
-             got {s:?}"
-        )));
-    }
-    let a = a.as_array();
-    (0..s[0])
-        .map(|f| {
-            let mut m = [0.0; 16];
-            for (k, x) in m.iter_mut().enumerate() {
-                *x = a[[f, k / 4, k % 4]];
-            }
-            TipPose::from_matrix(&m).map_err(to_py_err)
-        })
-        .collect()
+fn vector<'py>(py: Python<'py>, v: &Vector3<f64>) -> Bound<'py, PyArray1<f64>> {
+    Array1::from_iter(v.iter().copied()).into_pyarray(py)
 }
 
-fn layout(rings: &Bound<'_, PyAny>, sectors: &Bound<'_, PyAny>) -> PyResult<PatchLayout> {
-    PatchLayout::new(count(rings, "rings", 0)?, count(sectors, "sectors", 0)?).map_err(to_py_err)
+fn index_array<'py>(py: Python<'py>, f: &[[i64; 3]]) -> Bound<'py, PyArray2<i64>> {
+    let flat: Vec<i64> = f.iter().flatten().copied().collect();
+    Array2::from_shape_vec((f.len(), 3), flat)
+        .expect("F × 3")
+        .into_pyarray(py)
 }
 
-/// An object to grasp (a parry primitive or a triangle mesh) in its own frame.
+fn optional_vec3(ob: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Option<Vector3<f64>>> {
+    ob.filter(|c| !c.is_none())
+        .map(|c| convert::vec3(c, name))
+        .transpose()
+}
+
+/// `(vertices (V, 3), faces (F, 3))` of a mesh object.
+type MeshArrays<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>);
+
+/// How an object was built: its constructor's checked arguments, from which pickling
+/// rebuilds it (for Dask workers and multiprocessing).
+enum Recipe {
+    Sphere(f64),
+    Cylinder(f64, f64),
+    Box(Vector3<f64>),
+    Capsule(f64, f64),
+    ConvexHull(Vec<Vector3<f64>>, Option<Vector3<f64>>),
+    Mesh(Vec<Vector3<f64>>, Vec<[i64; 3]>, Option<Vector3<f64>>),
+}
+
+/// An object to grasp (a parry primitive or a triangle mesh) in its own frame; its
+/// constructors check their arguments, and it pickles by its constructor's arguments.
 #[pyclass(frozen, module = "softgrasp_rs._core", name = "Object")]
 pub struct PyObject3 {
     inner: CoreObject,
     closed: Option<bool>,
     n_faces: Option<usize>,
     dropped_faces: usize,
+    recipe: Recipe,
 }
 
 impl PyObject3 {
@@ -98,86 +83,22 @@ impl PyObject3 {
         &self.inner
     }
 
-    fn primitive(inner: CoreObject) -> Self {
+    fn primitive(inner: CoreObject, recipe: Recipe) -> Self {
         Self {
             inner,
             closed: None,
             n_faces: None,
             dropped_faces: 0,
+            recipe,
         }
     }
-}
 
-#[pymethods]
-impl PyObject3 {
-    /// A ball of radius `radius` at the origin.
-    #[staticmethod]
-    fn sphere(radius: f64) -> PyResult<Self> {
-        CoreObject::sphere(radius)
-            .map(Self::primitive)
-            .map_err(to_py_err)
-    }
-
-    /// A solid cylinder, axis z.
-    #[staticmethod]
-    fn cylinder(radius: f64, half_height: f64) -> PyResult<Self> {
-        CoreObject::cylinder(radius, half_height)
-            .map(Self::primitive)
-            .map_err(to_py_err)
-    }
-
-    /// A box with half-extents `(a, b, c)`.
-    #[staticmethod]
-    #[pyo3(name = "box")]
-    fn cuboid(half_extents: Vec<f64>) -> PyResult<Self> {
-        let h = vec3("half_extents", half_extents)?;
-        CoreObject::cuboid([h.x, h.y, h.z])
-            .map(Self::primitive)
-            .map_err(to_py_err)
-    }
-
-    /// A capsule around the segment `z ∈ [−half_height, half_height]`.
-    #[staticmethod]
-    fn capsule(radius: f64, half_height: f64) -> PyResult<Self> {
-        CoreObject::capsule(radius, half_height)
-            .map(Self::primitive)
-            .map_err(to_py_err)
-    }
-
-    /// The convex hull of `(n, 3)` points.
-    #[staticmethod]
-    #[pyo3(signature = (points, centre = None))]
-    fn convex_hull(points: PyReadonlyArray2<'_, f64>, centre: Option<Vec<f64>>) -> PyResult<Self> {
-        let pts = rows3("points", &points)?;
-        let c = centre.map(|c| vec3("centre", c)).transpose()?;
-        CoreObject::convex_hull(&pts, c)
-            .map(Self::primitive)
-            .map_err(to_py_err)
-    }
-
-    /// A triangle mesh: `(V, 3)` float64 vertices, `(F, 3)` int64 faces.
-    #[staticmethod]
-    #[pyo3(signature = (vertices, faces, centre = None))]
-    fn mesh(
+    fn build_mesh(
         py: Python<'_>,
-        vertices: PyReadonlyArray2<'_, f64>,
-        faces: PyReadonlyArray2<'_, i64>,
-        centre: Option<Vec<f64>>,
+        v: Vec<Vector3<f64>>,
+        f: Vec<[i64; 3]>,
+        c: Option<Vector3<f64>>,
     ) -> PyResult<Self> {
-        let v = rows3("vertices", &vertices)?;
-        if faces.shape()[1] != 3 {
-            return Err(PyValueError::new_err(format!(
-                "faces must have shape (F, 3) (vertex indices of triangles), got {:?}",
-                faces.shape()
-            )));
-        }
-        let f: Vec<[i64; 3]> = faces
-            .as_array()
-            .rows()
-            .into_iter()
-            .map(|r| [r[0], r[1], r[2]])
-            .collect();
-        let c = centre.map(|c| vec3("centre", c)).transpose()?;
         let (inner, report) = py
             .detach(|| CoreObject::mesh(&v, &f, c))
             .map_err(to_py_err)?;
@@ -186,7 +107,164 @@ impl PyObject3 {
             closed: Some(report.closed),
             n_faces: Some(report.n_faces),
             dropped_faces: report.dropped_faces,
+            recipe: Recipe::Mesh(v, f, c),
         })
+    }
+}
+
+#[pymethods]
+impl PyObject3 {
+    #[new]
+    #[pyo3(signature = (*_args, **_kwargs))]
+    fn new(_args: &Bound<'_, PyTuple>, _kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        Err(type_error(
+            "use Object.sphere(...), Object.from_mesh(...), ... to build one",
+        ))
+    }
+
+    /// A ball of radius `radius` at the origin.
+    #[staticmethod]
+    fn sphere(radius: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let r = real(radius, "radius")?;
+        let inner = CoreObject::sphere(r).map_err(to_py_err)?;
+        Ok(Self::primitive(inner, Recipe::Sphere(r)))
+    }
+
+    /// A solid cylinder, axis z.
+    #[staticmethod]
+    fn cylinder(radius: &Bound<'_, PyAny>, half_height: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let (r, h) = (real(radius, "radius")?, real(half_height, "half_height")?);
+        let inner = CoreObject::cylinder(r, h).map_err(to_py_err)?;
+        Ok(Self::primitive(inner, Recipe::Cylinder(r, h)))
+    }
+
+    /// A box with half-extents `(a, b, c)`.
+    #[staticmethod]
+    #[pyo3(name = "box")]
+    fn cuboid(half_extents: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let h = convert::vec3(half_extents, "half_extents")?;
+        let inner = CoreObject::cuboid([h.x, h.y, h.z]).map_err(to_py_err)?;
+        Ok(Self::primitive(inner, Recipe::Box(h)))
+    }
+
+    /// A capsule around the segment `z ∈ [−half_height, half_height]`.
+    #[staticmethod]
+    fn capsule(radius: &Bound<'_, PyAny>, half_height: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let (r, h) = (real(radius, "radius")?, real(half_height, "half_height")?);
+        let inner = CoreObject::capsule(r, h).map_err(to_py_err)?;
+        Ok(Self::primitive(inner, Recipe::Capsule(r, h)))
+    }
+
+    /// The convex hull of `(n, 3)` points.
+    #[staticmethod]
+    #[pyo3(signature = (points, centre = None))]
+    fn convex_hull(points: &Bound<'_, PyAny>, centre: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let pts = convert::rows3(points, "points")?;
+        let c = optional_vec3(centre, "centre")?;
+        let inner = CoreObject::convex_hull(&pts, c).map_err(to_py_err)?;
+        Ok(Self::primitive(inner, Recipe::ConvexHull(pts, c)))
+    }
+
+    /// A triangle mesh: `(V, 3)` vertices, `(F, 3)` integer faces.
+    #[staticmethod]
+    #[pyo3(signature = (vertices, faces, centre = None))]
+    fn from_mesh(
+        py: Python<'_>,
+        vertices: &Bound<'_, PyAny>,
+        faces: &Bound<'_, PyAny>,
+        centre: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let v = convert::rows3(vertices, "vertices")?;
+        let f = convert::index_rows(faces, "faces")?;
+        let c = optional_vec3(centre, "centre")?;
+        Self::build_mesh(py, v, f, c)
+    }
+
+    /// A mesh object from anything with `vertices` and `faces` (a `trimesh.Trimesh`).
+    #[staticmethod]
+    #[pyo3(signature = (mesh, *, centre = None))]
+    fn from_trimesh(
+        py: Python<'_>,
+        mesh: &Bound<'_, PyAny>,
+        centre: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        if !(mesh.hasattr("vertices")? && mesh.hasattr("faces")?) {
+            return Err(type_error(format!(
+                "expected a trimesh.Trimesh, got {}",
+                mesh.get_type().name()?
+            )));
+        }
+        Self::from_mesh(
+            py,
+            &mesh.getattr("vertices")?,
+            &mesh.getattr("faces")?,
+            centre,
+        )
+    }
+
+    /// A mesh file loaded with trimesh, its vertices scaled by `scale`.
+    #[staticmethod]
+    #[pyo3(signature = (path, *, scale = None, centre = None))]
+    fn from_file(
+        py: Python<'_>,
+        path: &Bound<'_, PyAny>,
+        scale: Option<&Bound<'_, PyAny>>,
+        centre: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let scale = scale.map(|s| real(s, "scale")).transpose()?.unwrap_or(1.0);
+        let trimesh = py.import("trimesh").map_err(|e| {
+            PyImportError::new_err(format!(
+                "Object.from_file needs trimesh: pip install 'softgrasp_rs[mesh]' ({e})"
+            ))
+        })?;
+        let kwargs = PyDict::new(py);
+        kwargs.set_item("force", "mesh")?;
+        let mesh = trimesh.call_method("load", (path,), Some(&kwargs))?;
+        let v = convert::float_array(&mesh.getattr("vertices")?, "vertices")?;
+        let scaled = v.call_method1("__mul__", (scale,))?;
+        Self::from_mesh(py, &scaled, &mesh.getattr("faces")?, centre)
+    }
+
+    /// `(constructor, arguments)`: pickles rebuild the object from what built it.
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let cls = py.get_type::<Self>();
+        let c = |c: &Option<Vector3<f64>>| c.map(|c| vector(py, &c));
+        let (name, args) = match &self.recipe {
+            Recipe::Sphere(r) => ("sphere", (r,).into_pyobject(py)?),
+            Recipe::Cylinder(r, h) => ("cylinder", (r, h).into_pyobject(py)?),
+            Recipe::Box(h) => ("box", (vector(py, h),).into_pyobject(py)?),
+            Recipe::Capsule(r, h) => ("capsule", (r, h).into_pyobject(py)?),
+            Recipe::ConvexHull(p, centre) => {
+                ("convex_hull", (array3(py, p), c(centre)).into_pyobject(py)?)
+            }
+            Recipe::Mesh(v, f, centre) => (
+                "from_mesh",
+                (array3(py, v), index_array(py, f), c(centre)).into_pyobject(py)?,
+            ),
+        };
+        Ok((cls.getattr(name)?, args))
+    }
+
+    /// The `(vertices, faces)` a mesh object was built from; None for other kinds.
+    #[getter(mesh)]
+    fn mesh_arrays<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> Option<MeshArrays<'py>> {
+        match &self.recipe {
+            Recipe::Mesh(v, f, _) => Some((array3(py, v), index_array(py, f))),
+            _ => None,
+        }
+    }
+
+    /// The object itself: the handle the former Python wrapper kept (`obj._core`), for
+    /// callers that still unwrap it.
+    #[getter(_core)]
+    fn core_handle(slf: Py<Self>) -> Py<Self> {
+        slf
     }
 
     /// `"sphere"`, `"cylinder"`, `"box"`, `"capsule"`, `"convex_hull"` or `"mesh"`.
@@ -198,7 +276,7 @@ impl PyObject3 {
     /// The reference point of wrenches (the centre of mass when known).
     #[getter]
     fn centre<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        Array1::from_iter(self.inner.centre().iter().copied()).into_pyarray(py)
+        vector(py, &self.inner.centre())
     }
 
     /// The enclosed volume, or None (open mesh).
@@ -244,7 +322,8 @@ impl PyObject3 {
     }
 }
 
-/// A fingertip: ball, capsule or box pad, approaching along its +z axis.
+/// A fingertip: ball, capsule or box pad, approaching along its +z axis; it pickles by its
+/// shape and profile.
 #[pyclass(frozen, module = "softgrasp_rs._core", name = "Fingertip")]
 pub struct PyFingertip {
     inner: CoreTip,
@@ -259,31 +338,73 @@ impl PyFingertip {
 
 #[pymethods]
 impl PyFingertip {
+    #[new]
+    #[pyo3(signature = (*_args, **_kwargs))]
+    fn new(_args: &Bound<'_, PyTuple>, _kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        Err(type_error(
+            "use Fingertip.ball(...), .capsule(...) or .box(...) to build one",
+        ))
+    }
+
     /// A ball fingertip.
     #[staticmethod]
-    #[pyo3(signature = (radius, profile = "uniform"))]
-    fn ball(radius: f64, profile: &str) -> PyResult<Self> {
-        let inner = CoreTip::ball(radius, convert::profile(profile)?).map_err(to_py_err)?;
+    #[pyo3(signature = (radius, profile = None))]
+    fn ball(radius: &Bound<'_, PyAny>, profile: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let p = convert::profile_arg(profile)?;
+        let inner = CoreTip::ball(real(radius, "radius")?, p).map_err(to_py_err)?;
         Ok(Self { inner })
     }
 
     /// A capsule fingertip around its x axis.
     #[staticmethod]
-    #[pyo3(signature = (radius, half_length, profile = "uniform"))]
-    fn capsule(radius: f64, half_length: f64, profile: &str) -> PyResult<Self> {
-        let inner =
-            CoreTip::capsule(radius, half_length, convert::profile(profile)?).map_err(to_py_err)?;
+    #[pyo3(signature = (radius, half_length, profile = None))]
+    fn capsule(
+        radius: &Bound<'_, PyAny>,
+        half_length: &Bound<'_, PyAny>,
+        profile: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let (r, h) = (real(radius, "radius")?, real(half_length, "half_length")?);
+        let inner = CoreTip::capsule(r, h, convert::profile_arg(profile)?).map_err(to_py_err)?;
         Ok(Self { inner })
     }
 
     /// A box pad; its contact face is `z = +c`.
     #[staticmethod]
-    #[pyo3(name = "box", signature = (half_extents, profile = "uniform"))]
-    fn cuboid(half_extents: Vec<f64>, profile: &str) -> PyResult<Self> {
-        let h = vec3("half_extents", half_extents)?;
+    #[pyo3(name = "box", signature = (half_extents, profile = None))]
+    fn cuboid(
+        half_extents: &Bound<'_, PyAny>,
+        profile: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let h = convert::vec3(half_extents, "half_extents")?;
         let inner =
-            CoreTip::cuboid([h.x, h.y, h.z], convert::profile(profile)?).map_err(to_py_err)?;
+            CoreTip::cuboid([h.x, h.y, h.z], convert::profile_arg(profile)?).map_err(to_py_err)?;
         Ok(Self { inner })
+    }
+
+    /// `(constructor, arguments)`: pickles rebuild the fingertip from its shape and profile.
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let cls = py.get_type::<Self>();
+        let profile = self.inner.profile().name();
+        let (name, args) = match self.inner.tip_shape() {
+            TipShape::Ball { radius } => ("ball", (radius, profile).into_pyobject(py)?),
+            TipShape::Capsule {
+                radius,
+                half_length,
+            } => ("capsule", (radius, half_length, profile).into_pyobject(py)?),
+            TipShape::Box { half_extents } => {
+                ("box", (half_extents.to_vec(), profile).into_pyobject(py)?)
+            }
+        };
+        Ok((cls.getattr(name)?, args))
+    }
+
+    /// The fingertip itself: the handle the former Python wrapper kept (`tip._core`).
+    #[getter(_core)]
+    fn core_handle(slf: Py<Self>) -> Py<Self> {
+        slf
     }
 
     /// `"ball"`, `"capsule"` or `"box"`.
@@ -335,21 +456,23 @@ pub fn contact_patch<'py>(
     py: Python<'py>,
     obj: &PyObject3,
     tip: &PyFingertip,
-    pose: PyReadonlyArray3<'_, f64>,
-    depth: f64,
+    pose: &Bound<'py, PyAny>,
+    depth: &Bound<'_, PyAny>,
     rings: &Bound<'_, PyAny>,
     sectors: &Bound<'_, PyAny>,
 ) -> PyResult<ObjectPatchArrays<'py>> {
-    let l = layout(rings, sectors)?;
-    let ps = poses(&pose)?;
+    let l = convert::patch_layout(rings, sectors)?;
+    let ps = convert::tip_poses(&convert::pose_array(pose, "pose", false)?)?;
     let [p] = ps.as_slice() else {
-        return Err(PyValueError::new_err("pose must be one 4 × 4 transform"));
+        return Err(value_error(format!(
+            "pose must be one 4 × 4 transform, got {}",
+            ps.len()
+        )));
     };
-    let p = *p;
+    let (p, depth) = (*p, real(depth, "depth")?);
     let patch = py
         .detach(|| object_patch(&obj.inner, &tip.inner, &p, depth, l))
         .map_err(to_py_err)?;
-    let v = |x: Vector3<f64>| Array1::from_iter(x.iter().copied()).into_pyarray(py);
     let mut m = Array2::<f64>::eye(4);
     for i in 0..3 {
         for j in 0..3 {
@@ -362,31 +485,55 @@ pub fn contact_patch<'py>(
         array3(py, &patch.patch.normals),
         patch.patch.weights.clone().into_pyarray(py),
         patch.patch.area,
-        v(patch.touch.point),
-        v(patch.touch.normal),
+        vector(py, &patch.touch.point),
+        vector(py, &patch.touch.normal),
         m.into_pyarray(py),
     ))
 }
 
-#[allow(clippy::too_many_arguments)]
-fn grasp_of<'a>(
+/// The grasp of `tip` at `poses` (any array-like, `(F, 4, 4)` or one `(4, 4)`), pressed
+/// `depth` into `obj`, with its contact options; the checked pieces the grasp functions share.
+struct GraspArgs<'a> {
     obj: &'a PyObject3,
     tip: &'a PyFingertip,
-    poses: &'a [TipPose],
+    poses: Vec<TipPose>,
     depth: f64,
-    layout: PatchLayout,
-) -> Grasp<'a> {
-    Grasp {
-        object: &obj.inner,
-        tip: &tip.inner,
-        poses,
-        depth,
-        layout,
-    }
+    mu: f64,
+    options: ContactOptions,
 }
 
-fn model(name: &str) -> PyResult<GraspModel> {
-    GraspModel::parse(name).map_err(to_py_err)
+impl<'a> GraspArgs<'a> {
+    #[allow(clippy::too_many_arguments)]
+    fn parse(
+        obj: &'a PyObject3,
+        tip: &'a PyFingertip,
+        poses: &Bound<'_, PyAny>,
+        depth: &Bound<'_, PyAny>,
+        mu: &Bound<'_, PyAny>,
+        model: &str,
+        edges: &Bound<'_, PyAny>,
+        rings: &Bound<'_, PyAny>,
+        sectors: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        Ok(Self {
+            obj,
+            tip,
+            options: ContactOptions::parse(model, edges, rings, sectors)?,
+            poses: convert::tip_poses(&convert::pose_array(poses, "poses", false)?)?,
+            depth: real(depth, "depth")?,
+            mu: real(mu, "mu")?,
+        })
+    }
+
+    fn grasp(&self) -> Grasp<'_> {
+        Grasp {
+            object: &self.obj.inner,
+            tip: &self.tip.inner,
+            poses: &self.poses,
+            depth: self.depth,
+            layout: self.options.layout,
+        }
+    }
 }
 
 /// Primitive wrenches `(M, 6)` of a grasp of `F` fingertips (`poses` `(F, 4, 4)`).
@@ -397,22 +544,23 @@ pub fn grasp_wrenches<'py>(
     py: Python<'py>,
     obj: &PyObject3,
     tip: &PyFingertip,
-    poses: PyReadonlyArray3<'_, f64>,
-    depth: f64,
-    mu: f64,
+    poses: &Bound<'py, PyAny>,
+    depth: &Bound<'_, PyAny>,
+    mu: &Bound<'_, PyAny>,
     model: &str,
     edges: &Bound<'_, PyAny>,
     rings: &Bound<'_, PyAny>,
     sectors: &Bound<'_, PyAny>,
-    torque_scale: Option<f64>,
+    torque_scale: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let m = self::model(model)?;
-    let edges = count(edges, "edges", 0)?;
-    let l = layout(rings, sectors)?;
-    let ps = self::poses(&poses)?;
-    let g = grasp_of(obj, tip, &ps, depth, l);
+    let a = GraspArgs::parse(obj, tip, poses, depth, mu, model, edges, rings, sectors)?;
+    let scale = torque_scale
+        .filter(|s| !s.is_none())
+        .map(|s| real(s, "torque_scale"))
+        .transpose()?;
+    let (mu, o) = (a.mu, a.options);
     let w = py
-        .detach(|| grasp::grasp_wrenches(&g, mu, m, edges, torque_scale))
+        .detach(|| grasp::grasp_wrenches(&a.grasp(), mu, o.model, o.edges, scale))
         .map_err(to_py_err)?;
     Ok(wrench_array(py, &w))
 }
@@ -426,30 +574,39 @@ pub fn grasp_squeeze<'py>(
     py: Python<'py>,
     obj: &PyObject3,
     tip: &PyFingertip,
-    poses: PyReadonlyArray3<'_, f64>,
-    depth: f64,
-    mu: f64,
+    poses: &Bound<'py, PyAny>,
+    depth: &Bound<'_, PyAny>,
+    mu: &Bound<'_, PyAny>,
     model: &str,
     edges: &Bound<'_, PyAny>,
     rings: &Bound<'_, PyAny>,
     sectors: &Bound<'_, PyAny>,
     load: Vec<f64>,
 ) -> PyResult<Option<(f64, Bound<'py, PyArray1<f64>>)>> {
-    let m = self::model(model)?;
-    let edges = count(edges, "edges", 0)?;
-    let l = layout(rings, sectors)?;
-    let ps = self::poses(&poses)?;
+    let a = GraspArgs::parse(obj, tip, poses, depth, mu, model, edges, rings, sectors)?;
     let load: [f64; 6] = load.try_into().map_err(|v: Vec<f64>| {
-        PyValueError::new_err(format!(
+        value_error(format!(
             "load must have 6 components (force, torque), got {}",
             v.len()
         ))
     })?;
-    let g = grasp_of(obj, tip, &ps, depth, l);
+    let (mu, o) = (a.mu, a.options);
     let f = py
-        .detach(|| grasp::squeeze_forces(&g, mu, m, edges, &Vector6::from(load)))
+        .detach(|| grasp::squeeze_forces(&a.grasp(), mu, o.model, o.edges, &Vector6::from(load)))
         .map_err(to_py_err)?;
     Ok(f.map(|f| (f.total, f.per_finger.into_pyarray(py))))
+}
+
+/// Fingertip poses as a C-contiguous float64 array, `(F, 4, 4)` (one `(4, 4)` pose lifted)
+/// or, `batched`, `(B, F, 4, 4)`: the package's one pose-shape check, for the Python layer.
+#[pyfunction]
+#[pyo3(signature = (poses, name = "poses", batched = false))]
+pub fn pose_array<'py>(
+    poses: &Bound<'py, PyAny>,
+    name: &str,
+    batched: bool,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    convert::pose_array(poses, name, batched)
 }
 
 /// `(points, normals, hit)` of [`cast_rays`].
@@ -466,13 +623,13 @@ type RayHits<'py> = (
 pub fn cast_rays<'py>(
     py: Python<'py>,
     obj: &PyObject3,
-    origins: PyReadonlyArray2<'_, f64>,
-    directions: PyReadonlyArray2<'_, f64>,
+    origins: &Bound<'py, PyAny>,
+    directions: &Bound<'py, PyAny>,
 ) -> PyResult<RayHits<'py>> {
-    let o = rows3("origins", &origins)?;
-    let d = rows3("directions", &directions)?;
+    let o = convert::rows3(origins, "origins")?;
+    let d = convert::rows3(directions, "directions")?;
     if o.len() != d.len() {
-        return Err(PyValueError::new_err(format!(
+        return Err(value_error(format!(
             "origins and directions must have the same length, got {} and {}",
             o.len(),
             d.len()
@@ -483,7 +640,7 @@ pub fn cast_rays<'py>(
         .chain(&d)
         .position(|v| !v.iter().all(|x| x.is_finite()))
     {
-        return Err(PyValueError::new_err(format!(
+        return Err(value_error(format!(
             "origins and directions must be finite (row {})",
             i % o.len().max(1)
         )));

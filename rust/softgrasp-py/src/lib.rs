@@ -36,7 +36,7 @@ mod _core {
     #[pymodule_export]
     use super::grasp::{
         PyFingertip, PyObject3, cast_rays, contact_patch, grasp_squeeze, grasp_wrenches,
-        patch_layout,
+        patch_layout, pose_array,
     };
     #[pymodule_export]
     use super::patch::{

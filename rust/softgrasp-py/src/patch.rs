@@ -112,7 +112,7 @@ pub fn contact_patch_sphere<'py>(
     sectors: &Bound<'_, PyAny>,
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
-    let rings = count(rings, "rings", 1)?;
+    let rings = count(rings, "rings", 0)?;
     let sectors = count(sectors, "sectors", 1)?;
     let prof = convert::profile(profile)?;
     let p = py

@@ -6,7 +6,6 @@ use numpy::ndarray::{Dimension, Ix2, Ix3};
 use numpy::{
     Element, PyArray, PyArrayMethods, PyReadonlyArray1, PyReadwriteArray, PyUntypedArrayMethods,
 };
-use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyInt};
 use softgrasp_core::sweep::{
@@ -15,12 +14,12 @@ use softgrasp_core::sweep::{
 };
 
 use crate::convert::{as_slice, count};
-use crate::errors::to_py_err;
+use crate::errors::{to_py_err, type_error, value_error};
 
 /// `max_bytes` as `u64`: TypeError unless an int, ValueError outside `[0, 2**64)`.
 fn max_bytes_arg(ob: &Bound<'_, PyAny>) -> PyResult<u64> {
     if ob.is_instance_of::<PyBool>() || !ob.is_instance_of::<PyInt>() {
-        return Err(PyTypeError::new_err(format!(
+        return Err(type_error(format!(
             "max_bytes must be an int (bytes), got {}",
             ob.get_type().name()?
         )));
@@ -29,7 +28,7 @@ fn max_bytes_arg(ob: &Bound<'_, PyAny>) -> PyResult<u64> {
         let shown = ob
             .repr()
             .map_or_else(|_| "?".to_string(), |r| r.to_string());
-        PyValueError::new_err(format!(
+        value_error(format!(
             "max_bytes must be in [0, 2**64) bytes, got {shown}"
         ))
     })
@@ -41,7 +40,7 @@ pub(crate) fn progress_arg<'a, 'py>(
 ) -> PyResult<Option<&'a Bound<'py, PyAny>>> {
     match progress {
         Some(p) if p.is_none() => Ok(None),
-        Some(p) if !p.is_callable() => Err(PyTypeError::new_err(format!(
+        Some(p) if !p.is_callable() => Err(type_error(format!(
             "progress must be None or a callable progress(cells_done, cells_total), got {}",
             p.get_type().name()?
         ))),
@@ -71,16 +70,16 @@ fn writeable_out<'py, T: Element, D: Dimension>(
     };
     let out = out
         .cast::<PyArray<T, D>>()
-        .map_err(|_| PyValueError::new_err(want()))?;
+        .map_err(|_| value_error(want()))?;
     if out.shape() != shape {
-        return Err(PyValueError::new_err(format!(
+        return Err(value_error(format!(
             "{}, got shape {}",
             want(),
             softgrasp_core::error::py_shape(out.shape())
         )));
     }
     out.try_readwrite().map_err(|e| {
-        PyValueError::new_err(format!(
+        value_error(format!(
             "out must be a writeable array not shared with the inputs: {e}"
         ))
     })
@@ -92,7 +91,7 @@ fn contiguous<'a, T: Element, D: Dimension>(
     dtype: &str,
 ) -> PyResult<&'a mut [T]> {
     guard.as_slice_mut().map_err(|_| {
-        PyValueError::new_err(format!(
+        value_error(format!(
             "out must be a C-contiguous writeable {dtype} array"
         ))
     })

@@ -3,6 +3,7 @@
 //! cylinder grasp ([`super::cylinder`]), so neither depends on the other for it.
 
 use crate::patch::PressureProfile;
+use crate::theta_max::ContactModel;
 
 /// The contact models of grasp-force analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -23,8 +24,11 @@ impl ForceModel {
     /// pressure), `"set_of_cones_uniform"`, `"set_of_cones_hertz"`, `"set_of_cones_winkler"`
     /// and `"set_of_cones_free"`.
     pub fn parse(name: &str) -> Option<Self> {
+        // The centre's spellings are the closed forms' (one alias list).
+        if ContactModel::parse(name) == Some(ContactModel::Centre) {
+            return Some(Self::Centre);
+        }
         Some(match name {
-            "centre" | "center" => Self::Centre,
             "resultant" => Self::Resultant,
             "set_of_cones" | "set_of_cones_uniform" => Self::SetOfCones(PressureProfile::Uniform),
             "set_of_cones_hertz" => Self::SetOfCones(PressureProfile::Hertz),

@@ -1,5 +1,6 @@
-"""The thesis's scenario in one place: the presets shared by the CLI, the plots, the
-reproduction and the examples.
+"""The thesis's presets: R, r, W and the three fingertips of tables 3 and 4.
+
+They are shared by the CLI, the plots, the reproduction and the examples.
 
 The general API has no thesis-specific defaults; the thesis's case is one argument away::
 
@@ -14,6 +15,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+
+from softgrasp_rs.errors import ArgumentError
 
 __all__ = [
     "CYLINDER_MASS_KG",
@@ -77,4 +80,4 @@ def fingertip(name: str) -> Fingertip:
     for tip in FINGERTIPS:
         if tip.name == name:
             return tip
-    raise ValueError(f"unknown fingertip {name!r}: expected one of {FINGERTIP_NAMES}")
+    raise ArgumentError(f"unknown fingertip {name!r}: expected one of {FINGERTIP_NAMES}")
