@@ -148,6 +148,29 @@ pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
     Ok(())
 }
 
+/// Largest magnitude of an angle the radian API takes: 2π. A larger one is almost surely in
+/// degrees (the CLI's unit), so [`check_angle`] refuses it.
+pub const MAX_ANGLE: f64 = std::f64::consts::TAU;
+
+/// Checks that `value` is a finite angle in radians, `|value| <= 2π` ([`MAX_ANGLE`]); the
+/// message says "radians" (and what the value would be if it was meant in degrees). The one
+/// check of every angle argument (θ, ψ, ...) where it enters the API.
+pub fn check_angle(name: &'static str, value: f64) -> Result<()> {
+    check_finite(name, value)?;
+    if value.abs() > MAX_ANGLE {
+        return Err(Error::argument(
+            name,
+            format!(
+                "{name} must be an angle in radians, |{name}| <= 2*pi, got {} (if meant in \
+                 degrees, that is {} radians)",
+                fmt_num(value),
+                fmt_num(value.to_radians())
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Checks that `value` is finite.
 pub fn check_finite(name: &'static str, value: f64) -> Result<()> {
     if !value.is_finite() {
@@ -162,6 +185,19 @@ pub fn check_finite(name: &'static str, value: f64) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn angles_beyond_two_pi_are_refused_as_not_radians() {
+        assert!(check_angle("theta", -MAX_ANGLE).is_ok());
+        assert!(check_angle("theta", 0.3).is_ok());
+        let e = check_angle("theta", 30.0).unwrap_err().to_string();
+        assert!(
+            e.contains("radians") && e.contains("theta") && e.contains("30"),
+            "{e}"
+        );
+        assert!(check_angle("theta", f64::NAN).is_err());
+        assert!(check_angle("psi", -7.0).is_err());
+    }
 
     #[test]
     fn messages_of_extreme_values_stay_short() {

@@ -25,7 +25,7 @@
 use nalgebra::{Vector2, Vector3, Vector6};
 
 use crate::cone::{check_cone_edge_count, planar_cone_edges, tangent_basis};
-use crate::error::{Error, Result, check_finite, check_non_negative, check_positive};
+use crate::error::{Error, Result, check_angle, check_finite, check_non_negative, check_positive};
 use crate::patch::{PlanarPatch, SpatialPatch, arc_half_angle, arc_sample_angle};
 
 /// The contact models of Table 1.
@@ -441,7 +441,7 @@ pub fn symmetric_grasp_planar(
     torque_scale: f64,
     out: &mut Vec<Vector3<f64>>,
 ) -> Result<()> {
-    check_finite("theta", theta)?;
+    check_angle("theta", theta)?;
     crate::patch::planar::check_n_points("n_points", n_points)?;
     check_frame(mu, torque_scale, &[])?;
     let beta = arc_half_angle(object_radius, arc_length)?;
@@ -536,7 +536,7 @@ pub fn grasp_wrenches_planar(
     torque_scale: Option<f64>,
     out: &mut Vec<Vector3<f64>>,
 ) -> Result<()> {
-    check_finite("theta", theta)?;
+    check_angle("theta", theta)?;
     check_non_negative("mu", mu)?;
     check_positive("radius", object_radius)?;
     let scale = torque_scale.unwrap_or(object_radius);

@@ -250,10 +250,7 @@ impl PyObject3 {
 
     /// The `(vertices, faces)` a mesh object was built from; None for other kinds.
     #[getter(mesh)]
-    fn mesh_arrays<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> Option<MeshArrays<'py>> {
+    fn mesh_arrays<'py>(&self, py: Python<'py>) -> Option<MeshArrays<'py>> {
         match &self.recipe {
             Recipe::Mesh(v, f, _) => Some((array3(py, v), index_array(py, f))),
             _ => None,

@@ -13,6 +13,8 @@ use softgrasp_core::patch::{
 };
 
 use crate::convert::{self, count};
+use softgrasp_core::error::check_angle;
+
 use crate::errors::to_py_err;
 
 /// `(points, normals, weights, arc length or area)` as numpy arrays.
@@ -57,6 +59,12 @@ fn spatial(py: Python<'_>, p: SpatialPatch) -> PatchArrays<'_> {
     )
 }
 
+/// The core's check of an angle in radians (the patch kernels take any finite θ; the API
+/// refuses |θ| > 2π, most likely degrees).
+fn angle(name: &'static str, value: f64) -> PyResult<()> {
+    check_angle(name, value).map_err(to_py_err)
+}
+
 /// Planar patch of a disk fingertip pressed `depth` into a disk object (parry).
 #[pyfunction]
 #[pyo3(signature = (object_radius, finger_radius, theta, depth, n_points, profile = "uniform"))]
@@ -69,6 +77,7 @@ pub fn contact_patch_2d<'py>(
     n_points: &Bound<'_, PyAny>,
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
+    angle("theta", theta)?;
     let n_points = count(n_points, "n_points", 1)?;
     let prof = convert::profile(profile)?;
     let p = py
@@ -90,6 +99,7 @@ pub fn contact_patch_arc<'py>(
     n_points: &Bound<'_, PyAny>,
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
+    angle("theta", theta)?;
     let n_points = count(n_points, "n_points", 1)?;
     let prof = convert::profile(profile)?;
     let p = py
@@ -112,6 +122,7 @@ pub fn contact_patch_sphere<'py>(
     sectors: &Bound<'_, PyAny>,
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
+    angle("theta", theta)?;
     let rings = count(rings, "rings", 0)?;
     let sectors = count(sectors, "sectors", 1)?;
     let prof = convert::profile(profile)?;
@@ -148,6 +159,7 @@ pub fn contact_patch_cylinder<'py>(
     n_axial: &Bound<'_, PyAny>,
     profile: &str,
 ) -> PyResult<PatchArrays<'py>> {
+    angle("theta", theta)?;
     let n_angle = count(n_angle, "n_angle", 1)?;
     let n_axial = count(n_axial, "n_axial", 1)?;
     let prof = convert::profile(profile)?;

@@ -12,7 +12,7 @@ use super::closed_form::{
 };
 pub use super::model::ForceModel;
 use super::planar::{ContactForces, FingerContact, Load, least_squeeze};
-use crate::error::{Error, Result, check_finite, check_non_negative, check_positive};
+use crate::error::{Error, Result, check_angle, check_non_negative, check_positive};
 use crate::patch::{PressureProfile, arc_half_angle, disk_patch_from_arc};
 
 /// Patch points per finger of the set-of-cones force models by default: enough to resolve
@@ -53,7 +53,7 @@ impl CylinderGrasp {
     /// Validates the grasp; returns the arc half-angle ω = s/(2R).
     pub fn check(&self) -> Result<f64> {
         check_non_negative("weight", self.weight)?;
-        check_finite("load_angle", self.load_angle)?;
+        check_angle("load_angle", self.load_angle)?;
         check_non_negative("mu", self.mu)?;
         check_positive("radius", self.radius)?;
         let omega = arc_half_angle(self.radius, self.arc_length)?;
@@ -81,12 +81,13 @@ impl CylinderGrasp {
 
     fn check_theta(&self, theta: f64) -> Result<f64> {
         let omega = self.check()?;
-        check_finite("theta", theta)?;
+        check_angle("theta", theta)?;
         if theta.abs() + omega >= FRAC_PI_2 {
             return Err(Error::invalid(
                 "theta",
                 format!(
-                    "|theta| + s/(2R) must be < pi/2 (the two arcs would meet), got |{theta}| + {omega}"
+                    "|theta| + s/(2R) must be < pi/2 radians (the two arcs would meet), got \
+                     |{theta}| + {omega}"
                 ),
             ));
         }
