@@ -1374,3 +1374,15 @@ def test_object_arguments_are_checked_by_the_class():
         sg.Object.from_mesh(np.zeros((4, 2)), [[0, 1, 2]])
     with pytest.raises(errors.ArgumentTypeError, match="points must be an array of real"):
         sg.Object.convex_hull([["a", "b", "c"]])
+
+
+def test_pickles_of_the_former_python_wrappers_still_load():
+    # The recipes the former objects.py wrote: (rebuilder, (constructor name, args[, kwargs])).
+    from softgrasp_rs import objects
+
+    v = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]]
+    f = [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]
+    m = objects._rebuild_object("from_mesh", (v, f), {"centre": None})
+    assert m.kind == "mesh" and m.closed
+    assert objects._rebuild_object("sphere", (2.0,), {}).length == 2.0
+    assert objects._rebuild_tip("ball", (1.0, "hertz")).profile == "hertz"

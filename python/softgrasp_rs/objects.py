@@ -44,6 +44,18 @@ Attributes: ``kind`` (``"ball"``, ``"capsule"`` or ``"box"``), ``profile`` and
 
 from __future__ import annotations
 
+from typing import Any
+
 from softgrasp_rs._core import Fingertip, Object
 
 __all__ = ["Fingertip", "Object"]
+
+
+# Pickles written before the classes moved into the kernel name these rebuilders; they still
+# load (the kernel's constructors check the arguments again).
+def _rebuild_object(name: str, args: tuple[Any, ...], kwargs: dict[str, Any]) -> Object:
+    return getattr(Object, "from_mesh" if name == "mesh" else name)(*args, **kwargs)  # type: ignore[no-any-return]
+
+
+def _rebuild_tip(name: str, args: tuple[Any, ...]) -> Fingertip:
+    return getattr(Fingertip, name)(*args)  # type: ignore[no-any-return]

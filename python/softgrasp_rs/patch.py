@@ -129,12 +129,12 @@ def _profile(profile: object) -> str:
     return profile  # the kernel checks the name
 
 
-def _planar(arrays: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]):
+def _patch_2d(arrays: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]):
     points, normals, weights, arc = arrays
     return PlanarPatch(_frozen(points), _frozen(normals), _frozen(weights), float(arc))
 
 
-def _spatial(arrays: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]):
+def _patch_3d(arrays: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]):
     points, normals, weights, area = arrays
     return SpatialPatch(_frozen(points), _frozen(normals), _frozen(weights), float(area))
 
@@ -173,7 +173,7 @@ def contact_patch_2d(
     # Values (radii > 0, 0 < δ ≤ 2r, δ < R + r, the profile) are checked by the kernel.
     r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
     th, d = _number("theta", theta), _number("depth", depth)
-    return _planar(_core.contact_patch_2d(r_obj, r_tip, th, d, n_points, _profile(profile)))
+    return _patch_2d(_core.contact_patch_2d(r_obj, r_tip, th, d, n_points, _profile(profile)))
 
 
 def contact_patch_arc(
@@ -197,7 +197,7 @@ def contact_patch_arc(
     """
     r_obj, th = _number("object_radius", object_radius), _number("theta", theta)
     s = _number("arc_length", arc_length)  # 0 <= s <= 2πR: checked by the kernel
-    return _planar(_core.contact_patch_arc(r_obj, th, s, n_points, _profile(profile)))
+    return _patch_2d(_core.contact_patch_arc(r_obj, th, s, n_points, _profile(profile)))
 
 
 def contact_patch_sphere(
@@ -227,7 +227,7 @@ def contact_patch_sphere(
     """
     r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
     th, d = _number("theta", theta), _number("depth", depth)
-    return _spatial(
+    return _patch_3d(
         _core.contact_patch_sphere(r_obj, r_tip, th, d, rings, sectors, _profile(profile))
     )
 
@@ -264,7 +264,7 @@ def contact_patch_cylinder(
     r_obj, r_tip = _number("object_radius", object_radius), _number("finger_radius", finger_radius)
     th, d = _number("theta", theta), _number("depth", depth)
     h = r_obj + 2.0 * r_tip if half_height is None else _number("half_height", half_height)
-    return _spatial(
+    return _patch_3d(
         _core.contact_patch_cylinder(r_obj, h, r_tip, th, d, n_angle, n_axial, _profile(profile))
     )
 
