@@ -20,6 +20,44 @@ fn force_model(name: &str) -> PyResult<ForceModel> {
     })
 }
 
+/// The options every force binding takes after its per-cell arrays: the model, the object's
+/// radius, the load's direction ψ (radians) and the patch samples per finger, parsed once
+/// (the grasp bindings' counterpart is [`crate::convert::ContactOptions`]).
+struct ForceOptions {
+    model: ForceModel,
+    radius: f64,
+    load_angle: f64,
+    n_points: usize,
+}
+
+impl ForceOptions {
+    fn parse(
+        model: &str,
+        radius: f64,
+        load_angle: f64,
+        n_points: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        Ok(Self {
+            n_points: count(n_points, "n_points", 1)?,
+            model: force_model(model)?,
+            radius,
+            load_angle,
+        })
+    }
+
+    /// The grasp of one cell (the core checks every value).
+    fn grasp(&self, weight: f64, mu: f64, arc_length: f64) -> CylinderGrasp {
+        CylinderGrasp {
+            weight,
+            load_angle: self.load_angle,
+            mu,
+            arc_length,
+            radius: self.radius,
+            n_points: self.n_points,
+        }
+    }
+}
+
 /// The force model and one grasp per cell of the batch functions' equal-length arrays.
 fn batch(
     model: &str,
@@ -30,8 +68,7 @@ fn batch(
     load_angle: f64,
     n_points: &Bound<'_, PyAny>,
 ) -> PyResult<(ForceModel, Vec<CylinderGrasp>)> {
-    let n_points = count(n_points, "n_points", 1)?;
-    let model = force_model(model)?;
+    let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
     let weight = as_slice("weight", weight)?;
     let mu = as_slice("mu", mu)?;
     let arc_length = as_slice("arc_length", arc_length)?;
@@ -44,16 +81,9 @@ fn batch(
         ],
     )?;
     let grasps = (0..weight.len())
-        .map(|i| CylinderGrasp {
-            weight: weight[i],
-            load_angle,
-            mu: mu[i],
-            arc_length: arc_length[i],
-            radius,
-            n_points,
-        })
+        .map(|i| o.grasp(weight[i], mu[i], arc_length[i]))
         .collect();
-    Ok((model, grasps))
+    Ok((o.model, grasps))
 }
 
 /// Least squeeze force per finger (N) for each cell of equal-length 1-D arrays; +inf where
@@ -140,16 +170,8 @@ pub fn contact_forces<'py>(
     load_angle: f64,
     n_points: &Bound<'_, PyAny>,
 ) -> PyResult<Option<Bound<'py, PyDict>>> {
-    let n_points = count(n_points, "n_points", 1)?;
-    let model = force_model(model)?;
-    let g = CylinderGrasp {
-        weight,
-        load_angle,
-        mu,
-        arc_length,
-        radius,
-        n_points,
-    };
+    let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
+    let (model, g) = (o.model, o.grasp(weight, mu, arc_length));
     let Some(out) = py
         .detach(|| core_contact_forces(model, &g, theta))
         .map_err(to_py_err)?
