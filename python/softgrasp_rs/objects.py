@@ -37,7 +37,8 @@ distance from the centre to the surface: the default torque scale), ``closed``,
 built from, None for primitives).
 
 ``Fingertip``: ``Fingertip.ball(radius, profile="uniform")``, ``Fingertip.capsule(radius,
-half_length, profile="uniform")``, ``Fingertip.box((a, b, c), profile="uniform")``.
+half_length, profile="uniform")``, ``Fingertip.box((a, b, c), profile="uniform")`` (a
+``profile`` of None is ``"uniform"``; ``Object.from_file``'s ``scale`` of None is 1).
 Attributes: ``kind`` (``"ball"``, ``"capsule"`` or ``"box"``), ``profile`` and
 ``thickness`` (its extent along the approach; an indentation must be smaller).
 """
