@@ -193,7 +193,7 @@ def test_a_centre_only_patch_has_unit_weight_and_its_area(profile, max_points):
 def test_a_depth_below_the_patch_resolution_is_refused(depth):
     obj = sg.Object.sphere(3.0)
     pose = pose_at(np.array([0, 0, 6.0]), np.diag([1.0, -1.0, -1.0]))
-    with pytest.raises(ValueError, match="resolution"):
+    with pytest.raises(sg.SoftgraspError, match="resolution"):
         sg.contact_patch(obj, sg.Fingertip.ball(1.0), pose, depth)
 
 
