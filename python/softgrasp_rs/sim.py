@@ -657,10 +657,10 @@ def simulate_grasp(
             raise ArgumentError("give modulus= or a calibration target, not both")
         used = _positive("modulus", modulus)
     elif arc_length is not None or patch_area is not None:
+        first = np.asarray(poses, dtype=np.float64).reshape(-1, 4, 4)[0]
         calibration = calibrate_modulus(
-            obj, tip, np.asarray(poses, dtype=np.float64).reshape(-1, 4, 4)[0], f, arc_length=arc_length, area=patch_area, mu=m,
-            resolution=resolution,
-        )  # fmt: skip
+            obj, tip, first, f, arc_length=arc_length, area=patch_area, mu=m, resolution=resolution
+        )
         used = calibration.modulus
     else:
         used = DEFAULT_MODULUS
