@@ -82,6 +82,7 @@ __all__ = [
     "classify",
     "cylinder_poses",
     "drake_version",
+    "holding_force",
     "simulate_grasp",
     "slip_angle",
     "squeeze_test",
@@ -888,3 +889,78 @@ def squeeze_test(
         time_step=time_step, contact=contact, modulus=modulus,
         arc_length=arc_length if modulus is None and contact == "hydroelastic" else None,
     )  # fmt: skip
+
+
+def holding_force(
+    mu: float,
+    theta: float,
+    radius: float,
+    finger_radius: float,
+    *,
+    modulus: float | None = None,
+    arc_length: float | None = None,
+    calibration_force: float | None = None,
+    mass: float = 0.0255,
+    contact: str = "hydroelastic",
+    tol: float = 2e-3,
+    bracket: tuple[float, float] = (0.05, 2.0),
+    duration: float = 0.6,
+    time_step: float = 1e-3,
+    half_height: float | None = None,
+    g: float = 9.81,
+    verbose: bool = False,
+) -> float:
+    """The least squeeze force (N per finger) at which the thesis's symmetric grasp at ±θ
+    (radians) holds the cylinder under gravity ``g``, by bisection on the force to ``tol`` N
+    within ``bracket`` (held at its top, slipped at its bottom: both checked). SI units.
+
+    The fingertips' modulus is ``modulus`` (Pa) or calibrated once so that the patch's arc
+    is ``arc_length`` (m) at ``calibration_force`` (N); it stays fixed while the force varies,
+    so the patch grows with the force as the material's would.
+    """
+    _drake()
+    mu_ = _positive("mu", mu)
+    R = _positive("radius", radius)
+    r = _positive("finger_radius", finger_radius)
+    _positive("mass", mass)
+    tol = _positive("tol", tol)
+    obj = _cylinder(R, half_height)
+    tip = Fingertip.ball(r)
+    if contact == "hydroelastic" and modulus is None:
+        if arc_length is None or calibration_force is None:
+            raise ArgumentError("give modulus=, or arc_length= with calibration_force=")
+        modulus = calibrate_modulus(
+            obj, tip, cylinder_poses(0.0, R, r)[0], calibration_force, arc_length=arc_length,
+            mu=mu_,
+        ).modulus  # fmt: skip
+    lo, hi = (_positive("bracket[0]", bracket[0]), _positive("bracket[1]", bracket[1]))
+
+    def held(force: float) -> bool:
+        res = None
+        for k in (1, 2):
+            res = simulate_grasp(
+                obj, tip, cylinder_poses(theta, R, r), force, mu_, gravity=(0.0, -g, 0.0),
+                mass=mass, duration=k * duration, time_step=time_step, contact=contact,
+                modulus=modulus if contact == "hydroelastic" else None,
+            )  # fmt: skip
+            if verbose:
+                print(f"  N={force:.4f} N: {res.verdict} (drift {res.drift:.2e} m, "
+                      f"{res.wall_time:.1f} s)", flush=True)  # fmt: skip
+            if res.verdict != "unsettled":
+                return res.verdict == "held"
+        assert res is not None
+        return res.held
+
+    if held(lo):
+        raise ArgumentError(f"the grasp holds already at the bracket's low force {lo:g} N")
+    if not held(hi):
+        raise ArgumentError(f"the grasp slips still at the bracket's high force {hi:g} N")
+    for _ in range(64):
+        if hi - lo <= tol:
+            break
+        mid = 0.5 * (lo + hi)
+        if held(mid):
+            hi = mid
+        else:
+            lo = mid
+    return 0.5 * (lo + hi)
