@@ -25,6 +25,7 @@ The scene (:func:`simulate_grasp`):
   ``p = E·e``, E the *hydroelastic modulus*) and the object rigid-hydroelastic; with
   ``contact="point"`` both use Drake's point contact (the control: one penalty point per
   contact, no patch);
+- the fingertips collide with the object only, not with each other;
 - friction: Coulomb with ``mu`` (static = dynamic) on both; Drake's SAP solver, fixed
   ``time_step``;
 - the fingertips start pressed to the depth where the hydroelastic (or point) force equals
@@ -308,7 +309,7 @@ def _build(
         contact_model="hydroelastic" if contact == "hydroelastic" else "point",
         discrete_contact_approximation="sap" if time_step > 0 else "",
     )
-    plant, _sg = pl.AddMultibodyPlant(config, builder)
+    plant, scene_graph = pl.AddMultibodyPlant(config, builder)
     plant.mutable_gravity_field().set_gravity_vector(gravity)
     shape = _object_shape(d, obj, tmpdir)
     unit = tr.CalcSpatialInertia(shape, 1.0)  # density 1: mass = volume
@@ -359,6 +360,10 @@ def _build(
         joints.append(joint)
         axes.append(pose[:3, 2])
     plant.Finalize()
+    # the fingertips touch the object only, never each other
+    scene_graph.collision_filter_manager().Apply(
+        g.CollisionFilterDeclaration().ExcludeWithin(g.GeometrySet(geoms))
+    )
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
     pc = plant.GetMyMutableContextFromRoot(context)
