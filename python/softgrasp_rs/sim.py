@@ -170,6 +170,25 @@ def _opt_positive(name: str, value: object) -> float | None:
     return None if value is None else _positive(name, value)
 
 
+def _forces(value: object, n: int) -> NDArray[np.float64]:
+    """``normal_force`` as (n,) finite positive newtons (a scalar is every fingertip's)."""
+    if isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, bool):
+        return np.full(n, _positive("normal_force", value))
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ArgumentTypeError(
+            f"normal_force must be a number or one per fingertip, got {type(value).__name__}"
+        ) from None
+    if arr.shape != (n,):
+        raise ArgumentError(
+            f"normal_force must be a number or ({n},), one per fingertip; got shape {arr.shape}"
+        )
+    if not np.all(np.isfinite(arr) & (arr > 0)):
+        raise ArgumentError(f"normal_force must be finite and > 0, got {arr.tolist()}")
+    return arr
+
+
 def _check_common(obj: object, tip: object, normal_force: object, mu: object, contact: object):
     if not isinstance(obj, Object):
         raise ArgumentTypeError(f"obj must be a softgrasp_rs.Object, got {type(obj).__name__}")
@@ -301,6 +320,7 @@ def _build(
     finger_damping: float,
     resolution: float | None,
     tmpdir: str,
+    jaw: tuple[float, float] | None = None,
 ) -> _Scene:
     g, pl, tr, rm = d.geometry, d.plant, d.tree, d.math
     builder = d.framework.DiagramBuilder()
@@ -357,6 +377,8 @@ def _build(
             )
         )
         plant.AddJointActuator(f"push{i}", joint)
+        if i == 0 and jaw is not None:  # a gripper's fixed jaw: a stiff spring at its depth
+            plant.AddForceElement(tr.PrismaticSpring(joint, jaw[0], jaw[1]))
         joints.append(joint)
         axes.append(pose[:3, 2])
     plant.Finalize()
@@ -611,6 +633,7 @@ def simulate_grasp(
     finger_mass: float = 0.01,
     finger_damping: float = 2.0,
     resolution: float | None = None,
+    jaw_stiffness: float | None = None,
 ) -> SimResult:
     """Simulate ``obj`` held by fingertips ``tip`` at ``poses``, each pressed with
     ``normal_force``, in Drake (SI units: m, kg, N, s).
@@ -619,7 +642,8 @@ def simulate_grasp(
         obj: the object, in metres; tip: the fingertip (every finger), in metres.
         poses: (F, 4, 4) fingertip poses in the object's frame (approach along +z), as for
             :func:`softgrasp_rs.grasp_wrenches`; a pose that misses raises ArgumentError.
-        normal_force: each fingertip's push along its axis, N > 0.
+        normal_force: each fingertip's push along its axis, N > 0: a number (every
+            fingertip's) or (F,), one per fingertip.
         mu: Coulomb friction coefficient > 0 (static = dynamic).
         gravity: m/s² in the object's (= world) frame; ``(0, 0, 0)`` for none.
         mass: the object's mass, kg > 0; default its volume × ``density`` (kg/m³).
@@ -632,13 +656,20 @@ def simulate_grasp(
         finger_mass: each fingertip body's mass, kg; finger_damping: its joint's viscous
             damping, N·s/m; resolution: the rigid object's hydroelastic mesh size, m
             (default ``obj.length / 40``).
+        jaw_stiffness: N/m; if given, fingertip 0 is a gripper's fixed jaw: a spring of this
+            stiffness holds it at its pressed depth (where it still pushes its force), so the
+            grasp cannot drift along a line of collinear fingertips (an antipodal grasp on
+            free force-controlled rails has no stiffness along its axis); default None:
+            every fingertip only force-controlled.
 
     Returns:
         :class:`SimResult` (``.held``, ``.drift``, ``.patch_area``, ``.modulus``, ...).
     """
     d = _drake()
-    f, m = _check_common(obj, tip, normal_force, mu, contact)
+    f0 = normal_force if np.ndim(normal_force) == 0 else 1.0  # type: ignore[arg-type]
+    _, m = _check_common(obj, tip, f0, mu, contact)
     mass = _opt_positive("mass", mass)
+    jaw = _opt_positive("jaw_stiffness", jaw_stiffness)
     duration = _positive("duration", duration)
     time_step = _positive("time_step", time_step)
     density = _positive("density", density)
@@ -651,11 +682,14 @@ def simulate_grasp(
         raise ArgumentError(f"{n_steps:.3g} steps requested: at most 1e7 (duration / time_step)")
     touch_poses, touch_points = _touch_poses(obj, tip, poses)
     n = len(touch_poses)
+    fs = _forces(normal_force, n)
+    f = float(fs[0])
     calibration = None
     if contact == "point":
-        if modulus is not None:
+        if modulus is not None or arc_length is not None or patch_area is not None:
             raise ArgumentError(
-                "modulus is a hydroelastic parameter; pass it with contact='hydroelastic'"
+                "modulus, arc_length and patch_area are hydroelastic parameters; pass them "
+                "with contact='hydroelastic'"
             )
         used = None
     elif modulus is not None:
@@ -685,19 +719,22 @@ def simulate_grasp(
                     _set_depths(st, dd)
                     return float(_contacts(st, n)[0][i])
 
-                depths[i] = _depth_for(force_at, f, 0.5 * tip.thickness, "force")
+                depths[i] = _depth_for(force_at, fs[i], 0.5 * tip.thickness, "force")
         else:
-            depths = np.full(n, f / POINT_STIFFNESS)
+            depths = fs / POINT_STIFFNESS
         # 2. the dynamics
         scene = _build(
             d, obj, tip, touch_poses, touch_points, mu=m, contact=contact,
             modulus=used if used is not None else DEFAULT_MODULUS, time_step=time_step,
             gravity=g, mass=mass, density=density, finger_mass=finger_mass,
             finger_damping=finger_damping, resolution=resolution, tmpdir=tmp,
+            jaw=None if jaw is None else (float(depths[0]), jaw),
         )  # fmt: skip
         plant, pc = scene.plant, scene.plant_context
         _set_depths(scene, depths)
-        push = np.array([f - finger_mass * float(g @ a) for a in scene.axes])
+        push = np.array(
+            [fi - finger_mass * float(g @ a) for fi, a in zip(fs, scene.axes, strict=True)]
+        )
         plant.get_actuation_input_port().FixValue(pc, push)
         sim = d.analysis.Simulator(scene.diagram, scene.context)
         sim.Initialize()
