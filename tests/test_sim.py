@@ -54,6 +54,12 @@ def test_cylinder_poses_touch_where_the_thesis_says():
         ({"normal_force": -1.0}, "normal_force"),
         ({"mu": 0.0}, "mu"),
         ({"mass": -0.1}, "mass"),
+        ({"mass": 0.0}, "mass"),
+        ({"normal_force": [0.3, 0.3, 0.3]}, "one per fingertip"),
+        ({"normal_force": [0.3, -0.3]}, "normal_force"),
+        ({"mu": -0.5}, "mu"),
+        ({"contact": "point", "modulus": 1e6}, "hydroelastic"),
+        ({"modulus": 1e6, "arc_length": 4e-3}, "not both"),
         ({"contact": "soft"}, "contact"),
         ({"gravity": (0, 1)}, "gravity"),
     ],
@@ -71,6 +77,17 @@ def test_a_pose_that_misses_is_an_error():
     poses[0, :3, 3] += [0.0, 0.0, 0.1]  # 10 cm along the axis: past the cylinder's end
     with pytest.raises(ValueError, match="pose 0"):
         sim.simulate_grasp(OBJ, TIP, poses, 0.3, 0.8)
+
+
+@needs_drake
+def test_calibration_needs_one_target():
+    pose = sim.cylinder_poses(0.0, R, r)[0]
+    with pytest.raises(ValueError, match="exactly one"):
+        sim.calibrate_modulus(OBJ, TIP, pose, 0.3)
+    with pytest.raises(ValueError, match="exactly one"):
+        sim.calibrate_modulus(OBJ, TIP, pose, 0.3, arc_length=4e-3, area=1e-5)
+    with pytest.raises(ValueError, match="cylinder"):
+        sim.calibrate_modulus(sg.Object.sphere(R), TIP, pose, 0.3, arc_length=4e-3)
 
 
 @needs_drake
