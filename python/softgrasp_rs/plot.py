@@ -1,11 +1,13 @@
 """PNG figures from a sweep file (``softgrasp sweep`` or
-:meth:`softgrasp_rs.sweep.SweepResult.save`).
+:meth:`softgrasp_rs.sweep.SweepResult.save`) and from a ``softgrasp grasp`` label file.
 
 - ``theta_max.png``: θ_max against μ, one panel per arc length s (the fingertips' and the
   largest of the file), one curve per model; the thesis's fingertips at their μ with their
   measured slip angles (table 4) marked.
 - ``force_closure_region.png``: the force-closure region in the (μ, θ) plane for each of
   those s, the closed-form limits drawn over it.
+- ``labels_histogram.png`` and ``best_grasps.png`` (:func:`plot_labels`): a label file's
+  least-μ (or ε) histogram and its best grasps, one 3-D panel each.
 
 matplotlib is the optional extra ``plot``; figures are drawn with the Agg backend. The
 command line is ``softgrasp plot FILE`` (:mod:`softgrasp_rs.cli.plot`).
@@ -56,12 +58,51 @@ def _pyplot() -> Any:
     return plt
 
 
+def _npz(path: Path, what: str) -> dict[str, Any]:
+    """The arrays of the ``.npz`` file ``path``, or a one-line ``ValueError`` saying why it
+    cannot be read as the ``what`` expected."""
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(f"no such {what}: {path}")
+    import zipfile
+
+    if not zipfile.is_zipfile(path):
+        raise ValueError(
+            f"{path}: not a {what} (expected a .npz written by 'softgrasp sweep' or "
+            f"'softgrasp grasp'; this file is {_kind(path)})"
+        )
+    try:
+        with np.load(path, allow_pickle=False) as f:
+            return {k: f[k] for k in f.files}
+    except (ValueError, OSError, zipfile.BadZipFile) as exc:
+        raise ValueError(f"{path}: not a readable {what}: {str(exc).splitlines()[0]}") from None
+
+
+def _kind(path: Path) -> str:
+    """A few words on what a file is, from its first bytes (for error messages)."""
+    with open(path, "rb") as f:
+        head = f.read(512)
+    if head.startswith(b"\x89PNG"):
+        return "a PNG image"
+    if head.startswith(b"\x93NUMPY"):
+        return "a single .npy array"
+    if head.startswith(b"solid") or path.suffix.lower() in (".stl", ".obj", ".ply", ".off"):
+        return "a mesh"
+    if b"\0" not in head:
+        return "a text file"
+    return "not a NumPy archive"
+
+
 def load(path: Path) -> dict[str, Any]:
     """Read a sweep file into a dict of arrays (single-model files are lifted to one model)."""
-    if not path.is_file():
-        raise ValueError(f"no such sweep file: {path}")
-    with np.load(path, allow_pickle=False) as f:
-        data = {k: f[k] for k in f.files}
+    data = _npz(path, "sweep file")
+    missing = [k for k in ("force_closure", "theta", "mu", "arc_length", "radius") if k not in data]
+    if missing:
+        raise ValueError(
+            f"{path}: not a sweep file (no {', '.join(missing)}); found arrays "
+            f"{', '.join(sorted(data)) or 'none'}"
+            + ("; it looks like a 'softgrasp grasp' label file" if "valid" in data else "")
+        )
     if "models" not in data:  # SweepResult.save: one model
         from softgrasp_rs.sweep import theta_max
 
@@ -77,6 +118,12 @@ def load(path: Path) -> dict[str, Any]:
     if "fingertip_names" not in data:
         data.update(fingertip_arrays())
     return data
+
+
+def _unit(data: dict[str, Any]) -> str:
+    """The length unit of a sweep file (``length_unit``, written by ``softgrasp sweep``), or
+    words saying lengths are in R's unit."""
+    return str(data["length_unit"]) if "length_unit" in data else "(units of R)"
 
 
 def _panels(arc: NDArray[np.float64], tips: NDArray[np.float64]) -> list[int]:
@@ -124,7 +171,8 @@ def plot_theta_max(data: dict[str, Any], path: Path, dpi: int = 150) -> Path:
                 fontsize=8,
                 color="tab:red" if near else "0.5",
             )
-        ax.set_title(f"s = {arc[k]:.3g} (R = {float(data['radius']):g})")
+        u = _unit(data)
+        ax.set_title(f"arc length s = {arc[k]:.3g} {u} (R = {float(data['radius']):g} {u})")
         ax.set_xlabel("friction coefficient μ")
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("θ_max (degrees)")
@@ -178,7 +226,9 @@ def plot_region(data: dict[str, Any], path: Path, dpi: int = 150) -> Path:
             label="measured slip (table 4)",
         )
         ax.set_ylim(extent[2], extent[3])
-        ax.set_title(f"s = {arc[k]:.3g}: green = force closure ({models[show]})")
+        ax.set_title(
+            f"s = {arc[k]:.3g} {_unit(data)}: green = force closure ({models[show]})", fontsize=9
+        )
         ax.set_xlabel("friction coefficient μ")
     axes[0][0].set_ylabel("contact angle θ (degrees)")
     axes[0][-1].legend(fontsize=8, loc="upper left")
@@ -200,54 +250,121 @@ def write_figures(path: Path, out_dir: Path, dpi: int = 150) -> list[Path]:
 
 
 def plot_grasp(*args: Any, **kwargs: Any) -> Path:
-    """A grasp in 3-D to PNG (object, patches, cone edges): see
+    """One grasp in 3-D to PNG (object, patches, cone edges): see
     :func:`softgrasp_rs._plot3d.plot_grasp`."""
     from softgrasp_rs._plot3d import plot_grasp as draw
 
     return draw(*args, **kwargs)
 
 
+def plot_grasps(*args: Any, **kwargs: Any) -> Path:
+    """Several grasps to PNG, one 3-D panel each: see :func:`softgrasp_rs._plot3d.plot_grasps`."""
+    from softgrasp_rs._plot3d import plot_grasps as draw
+
+    return draw(*args, **kwargs)
+
+
+def grasp_figure(*args: Any, **kwargs: Any) -> Any:
+    """A matplotlib figure, one 3-D panel per grasp: see
+    :func:`softgrasp_rs._plot3d.grasp_figure`."""
+    from softgrasp_rs._plot3d import grasp_figure as draw
+
+    return draw(*args, **kwargs)
+
+
+def reason_counts(reason: NDArray[Any]) -> dict[str, int]:
+    """How many grasps have each non-empty reason code (``GraspLabels.reason``), most
+    frequent first."""
+    codes, counts = np.unique(np.asarray(reason).astype(str), return_counts=True)
+    pairs = sorted(
+        ((str(c), int(n)) for c, n in zip(codes, counts, strict=True) if c),
+        key=lambda cn: (-cn[1], cn[0]),
+    )
+    return dict(pairs)
+
+
+def load_labels(path: Path) -> dict[str, Any]:
+    """Read a ``softgrasp grasp`` label file into a dict of arrays (a one-line ``ValueError``
+    when it is not one)."""
+    data = _npz(path, "label file")
+    missing = [k for k in ("valid", "poses", "epsilon", "mu", "mesh_path") if k not in data]
+    if missing:
+        raise ValueError(
+            f"{path}: not a 'softgrasp grasp' label file (no {', '.join(missing)}); "
+            f"found arrays {', '.join(sorted(data)) or 'none'}"
+        )
+    return data
+
+
 def plot_labels(path: Path, out_dir: Path, dpi: int = 150, n_best: int = 3) -> list[Path]:
     """Figures of a ``softgrasp grasp`` label file: ``labels_histogram.png`` (the least μ for
-    force closure, or ε, over the valid grasps) and ``best_grasps.png`` (the ``n_best``
-    grasps of largest ε drawn on the mesh)."""
+    force closure, or ε, over the valid grasps; the counts of the reasons grasps are not
+    valid, when the file has them) and ``best_grasps.png`` (the ``n_best`` grasps of largest
+    ε, one panel each, with ε and the least μ in its title)."""
     import softgrasp_rs as sg
-    from softgrasp_rs.cli.grasp import _fingertip
+    from softgrasp_rs._plot3d import DEFAULT_EDGES, plot_grasps
+    from softgrasp_rs._tipspec import parse_fingertip
+    from softgrasp_rs.grasp import DEFAULT_MAX_POINTS
 
     plt = _pyplot()
-    with np.load(path, allow_pickle=False) as f:
-        data = {k: f[k] for k in f.files}
+    data = load_labels(path)
     out_dir.mkdir(parents=True, exist_ok=True)
-    valid = data["valid"]
-    fig, ax = plt.subplots(figsize=(5.0, 3.4))
+    valid = np.asarray(data["valid"], dtype=bool)
+    mu0 = float(np.atleast_1d(data["mu"])[0])
+    fig, ax = plt.subplots(figsize=(5.4, 3.6))
     if "min_friction" in data:
         m = data["min_friction"][valid]
         finite = m[np.isfinite(m)]
         ax.hist(finite, bins=40, color="0.4")
-        ax.set_xlabel(f"least μ for force closure ({np.isinf(m).sum()} never close)")
+        mu_max = f" ≤ {float(data['mu_max']):g}" if "mu_max" in data else ""
+        ax.set_xlabel(
+            f"least μ for force closure (dimensionless; {int(np.isinf(m).sum())} never close"
+            f"{' at μ' + mu_max if mu_max else ''})"
+        )
     else:
         ax.hist(data["epsilon"][valid], bins=40, color="0.4")
-        ax.set_xlabel("ε (Ferrari–Canny)")
-    ax.set_ylabel("grasps")
-    ax.set_title(
-        f"{Path(str(data['mesh_path'])).name}: {int(valid.sum())} valid grasps", fontsize=9
-    )
+        ax.set_xlabel(f"ε (Ferrari–Canny) at μ = {mu0:g}")
+    ax.set_ylabel("grasps (count)")
+    title = f"{Path(str(data['mesh_path'])).name}: {int(valid.sum())} of {valid.size} grasps valid"
+    if "reason" in data:
+        counts = reason_counts(data["reason"])
+        if counts:
+            text = "not valid:\n" + "\n".join(f"{c}: {n}" for c, n in counts.items())
+            ax.text(
+                0.98,
+                0.97,
+                text,
+                transform=ax.transAxes,
+                ha="right",
+                va="top",
+                fontsize=7,
+                bbox=dict(boxstyle="round", facecolor="white", alpha=0.8),
+            )
+    ax.set_title(title, fontsize=9)
     hist = out_dir / "labels_histogram.png"
     fig.savefig(hist, dpi=dpi, bbox_inches="tight")
     plt.close(fig)
     obj = sg.Object.from_file(str(data["mesh_path"]), scale=float(data["scale"]))
-    tip = _fingertip(str(data["fingertip"]), str(data["profile"]))
+    tip = parse_fingertip(str(data["fingertip"]), str(data["profile"]))
     eps = np.where(valid, data["epsilon"], -1.0)
-    best = np.argsort(-eps)[:n_best]
-    poses = data["poses"][best].reshape(-1, 4, 4)
-    out = plot_grasp(
+    best = np.argsort(-eps, kind="stable")[:n_best]
+    titles = []
+    for i in best:
+        t = f"grasp {int(i)}: ε = {float(data['epsilon'][i]):.4g} at μ = {mu0:g}"
+        if "min_friction" in data:
+            t += f"\nleast μ = {float(data['min_friction'][i]):.4g}"
+        titles.append(t)
+    out = plot_grasps(
         obj,
         tip,
-        poses,
+        data["poses"][best],
         float(data["depth"]),
-        float(data["mu"][0]),
+        mu0,
         out_dir / "best_grasps.png",
-        title=f"best {len(best)} grasps by ε",
+        titles=titles,
+        max_points=int(data["max_points"]) if "max_points" in data else DEFAULT_MAX_POINTS,
+        edges=int(data["edges"]) if "edges" in data else DEFAULT_EDGES,
+        suptitle=f"best {len(best)} grasps by ε",
         dpi=dpi,
     )
     return [hist, out]

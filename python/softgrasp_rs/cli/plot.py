@@ -1,7 +1,8 @@
 """``softgrasp plot FILE``: PNG figures from a sweep file (``softgrasp sweep`` or
-:meth:`softgrasp_rs.sweep.SweepResult.save`) or a label file (``softgrasp grasp``: the
-least-μ histogram and the best grasps on the mesh); the figures are
-:mod:`softgrasp_rs.plot`'s."""
+:meth:`softgrasp_rs.sweep.SweepResult.save`: θ_max against μ and the force-closure region) or
+a label file (``softgrasp grasp``: the least-μ histogram with the counts of the reasons
+grasps are not valid, and the best grasps on the mesh, one panel each); the figures are
+:mod:`softgrasp_rs.plot`'s. Any other file is refused in one line saying what it is."""
 
 from __future__ import annotations
 
@@ -11,24 +12,30 @@ from pathlib import Path
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``softgrasp plot``."""
+    parser.formatter_class = argparse.ArgumentDefaultsHelpFormatter
     parser.add_argument(
-        "file", type=Path, help="a .npz file written by 'softgrasp sweep' or 'softgrasp grasp'"
+        "file",
+        type=Path,
+        help="a .npz file written by 'softgrasp sweep' (a sweep) or 'softgrasp grasp' (labels)",
     )
+    parser.add_argument("--out-dir", type=Path, default=Path("."), help="folder for the PNGs")
+    parser.add_argument("--dpi", type=int, default=150, help="resolution, dots per inch")
     parser.add_argument(
-        "--out-dir", type=Path, default=Path("."), help="folder for the PNGs (default: .)"
+        "--best", type=int, default=3, help="label files: how many best grasps to draw"
     )
-    parser.add_argument("--dpi", type=int, default=150, help="resolution (default 150)")
 
 
 def run(args: argparse.Namespace) -> int:
     """Write the figures; exit status 0."""
-    import numpy as np
+    from softgrasp_rs.plot import _npz, plot_labels, write_figures
 
-    from softgrasp_rs.plot import plot_labels, write_figures
-
-    with np.load(args.file, allow_pickle=False) as f:
-        labels = "valid" in f.files and "poses" in f.files
-    draw = plot_labels if labels else write_figures
-    for p in draw(args.file, args.out_dir, args.dpi):
+    if args.best < 1:
+        raise ValueError(f"--best must be >= 1, got {args.best}")
+    data = _npz(args.file, "sweep or label file")
+    if "valid" in data and "poses" in data:
+        paths = plot_labels(args.file, args.out_dir, args.dpi, n_best=args.best)
+    else:
+        paths = write_figures(args.file, args.out_dir, args.dpi)
+    for p in paths:
         print(f"wrote {p}")
     return 0
