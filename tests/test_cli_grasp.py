@@ -31,11 +31,15 @@ def test_grasp_labels_a_sampled_dataset(tmp_path, capsys):
         m = f["min_friction"]
         ok = f["valid"] & np.isfinite(m)
         assert np.all(f["force_closure"][1][ok] == (m[ok] <= 0.8))
-        # The same labels as the Python API on the same poses.
+        # The same labels as the Python API on the same poses, with the API's defaults, at
+        # every μ (force closure and ε).
         obj = sg.Object.from_file(BUNNY)
         tip = sg.Fingertip.ball(0.05, "hertz")
-        lab = sg.evaluate_grasps(obj, tip, f["poses"], 0.02, 0.4, max_points=16)
-        np.testing.assert_array_equal(lab.force_closure, f["force_closure"][0])
+        for k, mu in enumerate((0.4, 0.8)):
+            lab = sg.evaluate_grasps(obj, tip, f["poses"], 0.02, mu)
+            np.testing.assert_array_equal(lab.force_closure, f["force_closure"][k])
+            np.testing.assert_array_equal(lab.epsilon, f["epsilon_by_mu"][k])
+        np.testing.assert_array_equal(f["epsilon"], f["epsilon_by_mu"][0])
     assert main(["plot", str(out), "--out-dir", str(tmp_path)]) == 0
     assert (tmp_path / "labels_histogram.png").stat().st_size > 0
     assert (tmp_path / "best_grasps.png").stat().st_size > 0

@@ -23,10 +23,24 @@ COMMANDS: dict[str, tuple[str, str]] = {
         "recompute every derived number of the thesis from its raw data",
     ),
     "sweep": ("softgrasp_rs.cli.sweep", "force-closure sweep over a (theta, mu, s) grid"),
-    "plot": ("softgrasp_rs.cli.plot", "PNG figures from a sweep file"),
+    "plot": (
+        "softgrasp_rs.cli.plot",
+        "PNG figures from a sweep file or a 'softgrasp grasp' label file",
+    ),
     "forces": ("softgrasp_rs.cli.forces", "squeeze force and slip angle under each model"),
     "grasp": ("softgrasp_rs.cli.grasp", "label a grasp dataset on a mesh (set of cones)"),
 }
+
+
+class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Every option's default in ``--help``: appended as ``(default: X)`` unless the help
+    text already says it."""
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        text = action.help or ""
+        if "default" in text.lower() or action.default in (None, False, argparse.SUPPRESS):
+            return text
+        return super()._get_help_string(action)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -47,7 +61,9 @@ def build_parser() -> argparse.ArgumentParser:
             if exc.name is not None and exc.name.startswith("softgrasp_rs"):
                 continue  # sub-command not available in this build
             raise
-        p = sub.add_parser(name, help=help_text, description=help_text)
+        p = sub.add_parser(
+            name, help=help_text, description=help_text, formatter_class=HelpFormatter
+        )
         module.add_arguments(p)
         p.set_defaults(_run=module.run)
     return parser

@@ -59,7 +59,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         choices=forces.FORCE_MODELS,
         help=f"model(s) to print (repeatable; default all: {_HELP_MODELS})",
     )
-    parser.add_argument("--format", choices=("text", "json"), default="text")
+    parser.add_argument(
+        "--format", choices=("text", "json"), default="text", help="a table or JSON records"
+    )
 
 
 def _fmt(x: float, unit: str, digits: int = 4) -> str:

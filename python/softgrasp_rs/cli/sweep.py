@@ -99,6 +99,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--threads", type=int, default=None, help="kernel threads (default: all)")
     parser.add_argument("--out", type=Path, default=Path("sweep.npz"), help="output .npz file")
+    parser.add_argument("--force", action="store_true", help="overwrite --out if it exists")
+    parser.add_argument(
+        "--length-unit",
+        default="cm",
+        help="unit of --radius and --arc-length, written to the file for the figures' labels",
+    )
     parser.add_argument(
         "--zarr",
         type=Path,
@@ -168,6 +174,9 @@ def _fingertip_table(models: list[str], radius: float, n_points: int, tol: float
 
 def run(args: argparse.Namespace) -> int:
     """Run the sweep, write the file, print a summary. Exit status 0 (130 after Ctrl-C)."""
+    from softgrasp_rs.cli._common import refuse_overwrite
+
+    refuse_overwrite(args.out, args.force)
     models = [m.strip() for m in args.models.split(",") if m.strip()]
     for m in models:
         if m not in MODELS:
@@ -242,6 +251,7 @@ def run(args: argparse.Namespace) -> int:
         tol=np.float64(tol),
         complete=np.bool_(complete),
         cells_done=cells_done,
+        length_unit=np.array(args.length_unit),
         **fingertip_arrays(),
     )
     np.savez_compressed(args.out, **arrays)
