@@ -38,3 +38,7 @@ bench: ## release build, then the ratio-printing benchmarks (slow; not run in CI
 .PHONY: ci
 ci: ## what CI runs
 	bash .ci/run
+
+.PHONY: docs
+docs: ## the documentation site into docs/_build/html (needs the docs extra; warnings are errors)
+	python -m sphinx -W --keep-going -b html -j 1 docs docs/_build/html
