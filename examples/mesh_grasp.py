@@ -1,8 +1,9 @@
 """A worked example on a real mesh: three soft ball fingertips grasp pybullet's duck.
 
 Run ``python examples/mesh_grasp.py`` (needs the ``test`` or ``mesh`` + ``plot`` extras and
-pybullet, whose wheel ships the duck). Prints the README's numbers and writes
-``docs/figures/grasp_duck.png``.
+pybullet, whose wheel ships the duck). Prints the numbers of the docs' objects page
+(docs/objects.md) and writes ``docs/figures/grasp_duck.png``. The gallery's
+``plot_mesh_grasp.py`` is the same on a mesh built from trimesh's primitives.
 """
 
 from __future__ import annotations

@@ -20,7 +20,7 @@ from softgrasp_rs import thesis
 theta = np.radians(np.linspace(0, 90, 91))
 mu = np.linspace(0.05, 1.5, 59)
 s = np.linspace(0.0, 1.0, 6)  # cm
-cluster = LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=None)
+cluster = LocalCluster(n_workers=1, threads_per_worker=2, processes=False, dashboard_address=":0")
 with cluster, Client(cluster) as client:
     on_dask = sg.sweep(theta, mu, s, thesis.RADIUS, "set_of_cones", scheduler=client)
 local = sg.sweep(theta, mu, s, thesis.RADIUS, "set_of_cones")
