@@ -54,7 +54,7 @@ sphinx_gallery_conf = {
     "gallery_dirs": ["gallery"],
     "filename_pattern": r"/plot_",
     # mesh_grasp.py draws the README's duck figure from pybullet's mesh (test extra): not run
-    "ignore_pattern": r"__init__\.py|mesh_grasp\.py",
+    "ignore_pattern": r"__init__\.py|(^|[\\/])mesh_grasp\.py$",
     "within_subsection_order": "FileNameSortKey",
     "download_all_examples": False,
     "remove_config_comments": True,
