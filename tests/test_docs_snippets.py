@@ -73,7 +73,7 @@ def test_code_blocks_run(page, tmp_path, monkeypatch, capsys):
         elif lang == "pycon":
             test = doctest.DocTestParser().get_doctest(code, namespace, where, where, line)
             runner = doctest.DocTestRunner(optionflags=doctest.NORMALIZE_WHITESPACE)
-            runner.run(test, out=lambda s: capsys.readouterr() and print(s))
+            runner.run(test, out=print)
             assert runner.failures == 0, f"{where}: doctest failed (see the output above)"
             namespace.update(test.globs)
             ran += 1
