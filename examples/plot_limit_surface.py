@@ -7,7 +7,7 @@ the normal it can transmit: its limit surface (:func:`softgrasp_rs.limit_surface
 support points) and the minimax ellipsoid ``(f_x² + f_y²)/F² + τ²/T² = 1`` fitted to it, the
 cone MuJoCo's ``condim=4`` elliptic friction uses (:func:`softgrasp_rs.mujoco_friction`).
 Here a ball fingertip (r = 1 cm, Hertz pressure) pressed 0.2 cm into a 3 cm cylinder's side,
-μ = 0.8, N = 2 N; the section f_y = 0.
+μ = 0.8, N = 2 N; every support point drawn against its tangential force's size.
 
 Extras: ``plot``.
 """
@@ -29,12 +29,12 @@ print(
 )
 
 fx, fy, tau = ls.samples.T
-section = np.abs(fy) < 1e-9 * ls.force_max
+ft = np.sign(fx) * np.hypot(fx, fy)  # the tangential force's size, signed by f_x
 fig, ax = plt.subplots(figsize=(5, 4))
-ax.plot(fx[section], tau[section], ".", label="exact support points (f_y = 0)")
+ax.plot(ft, tau, ".", ms=4, label="exact support points (all directions)")
 a = np.linspace(0, 2 * np.pi, 200)
-ax.plot(ls.force_max * np.cos(a), ls.torque_max * np.sin(a), "--", label="fitted ellipse")
-ax.set_xlabel("tangential force f_x (N)")
+ax.plot(ls.force_max * np.cos(a), ls.torque_max * np.sin(a), "--", label="fitted ellipsoid")
+ax.set_xlabel("tangential force ±|f_t| (N)")
 ax.set_ylabel("torque about the normal τ (N·cm)")
 ax.set_title("limit surface of a Hertz patch, μ = 0.8, N = 2 N")
 ax.legend(fontsize=8)

@@ -54,7 +54,9 @@ def _view(patches: Sequence[ObjectPatch]) -> tuple[float, float]:
         v = -v
     v = v + 0.35 * np.array([0.0, 0.0, 1.0])  # tilted up a little: the object reads as solid
     v = v / np.linalg.norm(v)
-    elev = math.degrees(math.asin(float(np.clip(v[2], -1.0, 1.0))))
+    # at most 50° up: from straight above the axes' labels collapse; fingers on the rim of
+    # a plane still show
+    elev = min(50.0, math.degrees(math.asin(float(np.clip(v[2], -1.0, 1.0)))))
     azim = math.degrees(math.atan2(float(v[1]), float(v[0])))
     return elev, azim
 
