@@ -444,12 +444,13 @@ def test_report_numbers_are_the_json_records(capsys, tmp_path):
 
 
 def test_readme_findings_are_the_reports(tmp_path):
-    """Every decimal number of the README's findings section is in the generated report."""
-    readme = Path(__file__).resolve().parents[1] / "README.md"
-    text = readme.read_text(encoding="utf-8")
-    if "### Conventions, claims and the 3-D check" not in text:
-        pytest.skip("the README has no findings section")
-    section = text.split("### Conventions, claims and the 3-D check", 1)[1]
+    """Every decimal number of the docs' findings section (docs/thesis.md, moved there from
+    the README by issue 19) is in the generated report."""
+    page = Path(__file__).resolve().parents[1] / "docs" / "thesis.md"
+    text = page.read_text(encoding="utf-8")
+    heading = "## Conventions, claims and the 3-D check"
+    assert heading in text
+    section = text.split(heading, 1)[1]
     section = section.split("Comparing the rigorous set-of-cones test", 1)[0]
     records, claims = findings()
 

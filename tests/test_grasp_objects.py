@@ -329,7 +329,7 @@ def test_squeeze_forces_of_an_antipodal_pinch():
     assert sg.squeeze_forces(obj, tip, poses, 0.2, 0.0, weight=2.0, model="point") is None
 
 
-def test_the_readme_mesh_example_prints_the_kernels_numbers():
+def test_the_docs_mesh_example_prints_the_kernels_numbers():
     import importlib.util
 
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -338,7 +338,8 @@ def test_the_readme_mesh_example_prints_the_kernels_numbers():
     )
     example = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(example)
-    with open(os.path.join(root, "README.md"), encoding="utf-8") as f:
+    # the example's text moved from the README to the docs' objects page (issue 19)
+    with open(os.path.join(root, "docs", "objects.md"), encoding="utf-8") as f:
         readme = f.read()
     duck = sg.Object.from_trimesh(load("duck.obj"))
     tip = sg.Fingertip.ball(0.1, profile="hertz")

@@ -301,10 +301,12 @@ def test_hertz_law_from_youngs_modulus():
 
 
 def test_readme_soft_contact_example():
-    """The values printed in the README's soft-contact section are the kernel's."""
+    """The values printed in the docs' soft-contact page (moved from the README by issue 19)
+    are the kernel's."""
     from pathlib import Path
 
-    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    root = Path(__file__).resolve().parents[1]
+    text = (root / "docs" / "soft-contact.md").read_text(encoding="utf-8")
     p = sg.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, profile="hertz")
     tau = f"{round(sg.max_torsion(p, 0.8, normal_force=2.0), 4)}"
     err = f"{round(sg.limit_surface(p, 0.8, 2.0).fit_error, 3)}"

@@ -171,19 +171,21 @@ def test_worked_example():
 
 
 def test_readme_worked_example_shows_what_the_kernel_returns():
-    """The values printed in README.md's worked example are the kernel's (to their digits)."""
+    """The values printed in the worked example (docs/thesis.md, moved there from the README
+    by issue 19) are the kernel's (to their digits)."""
     from pathlib import Path
 
-    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    root = Path(__file__).resolve().parents[1]
+    readme = (root / "docs" / "thesis.md").read_text(encoding="utf-8")
     right = sg.contact_patch_2d(3.0, 1.0, theta=0.55, depth=0.2, n_points=17, profile="hertz")
     w = sg.set_of_cones_wrenches([right, right.mirrored()], mu=0.5)
     w3 = sg.grasp_wrenches_3d(0.55, 0.5, depth=0.2, radius=3.0, finger_radius=1.0)
     shown = [  # (text in the README, the number it shows, the kernel's value)
-        ("1.0676 (cm)", 1.0676, right.arc_length),
-        ("(68, 3) rows", 68, w.shape[0]),
-        ("# 0.0648", 0.0648, sg.epsilon_quality(w)),
-        ("(592, 6) rows", 592, w3.shape[0]),
-        ("(True, 0.0243)", 0.0243, sg.epsilon_quality(w3)),
+        ("arc ends included\n1.0676\n", 1.0676, right.arc_length),
+        ("w.shape\n(68, 3)\n", 68, w.shape[0]),
+        ("epsilon_quality(w), 4)\n0.0648\n", 0.0648, sg.epsilon_quality(w)),
+        ("((592, 6), True, 0.0243)", 592, w3.shape[0]),
+        ("((592, 6), True, 0.0243)", 0.0243, sg.epsilon_quality(w3)),
     ]
     for text, number, value in shown:
         assert text in readme, text
