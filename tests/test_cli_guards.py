@@ -38,7 +38,9 @@ def test_every_help_shows_every_default(command):
     sub = _sub_parsers()[command]
     text = "".join(sub.format_help().split())  # wrapping may break at hyphens
     for a in sub._actions:
-        if a.help is argparse.SUPPRESS or any(a.default is x for x in (None, False)):
+        if a.help is argparse.SUPPRESS or any(
+            a.default is x for x in (None, False, argparse.SUPPRESS)
+        ):
             continue
         if not a.option_strings:
             continue
