@@ -17,7 +17,7 @@ use parry3d_f64::shape::{Ball, Capsule, Cuboid, Shape, SharedShape};
 
 use crate::convert::vector3_to_parry;
 use crate::error::{Error, Result, check_finite, check_positive};
-use crate::patch::PressureProfile;
+use crate::profile::PressureProfile;
 
 /// The undeformed shape of a fingertip (see the module docs for its frame).
 #[derive(Debug, Clone, Copy, PartialEq)]

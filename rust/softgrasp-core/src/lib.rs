@@ -14,7 +14,7 @@
 pub mod closure;
 pub mod cone;
 pub mod contact_model;
-pub mod convert;
+pub(crate) mod convert;
 pub mod equilibrium;
 pub mod error;
 pub mod fingertip;
@@ -23,6 +23,7 @@ pub mod lp;
 pub mod object;
 pub mod patch;
 pub mod placement;
+pub mod profile;
 pub mod sweep;
 pub mod theta_max;
 pub mod wrench;

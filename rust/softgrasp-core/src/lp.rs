@@ -93,16 +93,6 @@ impl LinearProgram {
         }
     }
 
-    /// Number of variables.
-    pub fn n_variables(&self) -> usize {
-        self.c.len()
-    }
-
-    /// Number of constraints added so far.
-    pub fn n_constraints(&self) -> usize {
-        self.rows.len()
-    }
-
     /// Adds the equality `row · x = rhs`.
     pub fn add_eq(&mut self, row: Vec<f64>, rhs: f64) -> Result<()> {
         self.push(row, Relation::Eq, rhs)
