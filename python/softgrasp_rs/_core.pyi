@@ -213,6 +213,7 @@ def tangent_basis(
 # objects, fingertips, patches and grasps on any shape (grasp.rs)
 GRASP_CONTACT_MODELS: tuple[str, ...]
 OBJECT_KINDS: list[str]
+REASON_CODES: tuple[str, ...]
 
 @final
 class Object:
@@ -322,6 +323,7 @@ def evaluate_grasps_into(
     with_epsilon: bool,
     n_threads: int | None = None,
     progress: Callable[[int, int], object] | None = None,
+    reason: NDArray[np.uint8] | None = None,
 ) -> None: ...
 def min_friction_into(
     out: NDArray[np.float64],

@@ -1,8 +1,12 @@
-"""evaluate_grasps on a Dask cluster: the batch in blocks, gathered in order (identical labels)."""
+"""evaluate_grasps on a Dask cluster: the batch in blocks, gathered in order (identical labels).
+
+Each block runs the private runner it is given (``softgrasp_rs.batch._run_block``) on poses
+already checked by the caller, so this module never imports :mod:`softgrasp_rs.batch`.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -12,65 +16,45 @@ from numpy.typing import NDArray
 BLOCK = 4096
 
 
-def _block(obj: Any, tip: Any, poses: NDArray[np.float64], kwargs: dict[str, Any]) -> Any:
-    from softgrasp_rs.batch import evaluate_grasps
-
-    return evaluate_grasps(obj, tip, poses, **kwargs)
-
-
 def evaluate_on_cluster(
     scheduler: Any,
-    obj: Any,
-    tip: Any,
+    runner: Callable[..., Sequence[NDArray[Any]]],
+    objects: tuple[Any, Any],
     poses: NDArray[np.float64],
-    depth: float,
-    mu: float,
-    model: str,
-    edges: int,
-    max_points: int,
-    epsilon: bool,
-    n_threads: int | None,
+    args: tuple[Any, ...],
     progress: Callable[[int, int], object] | None,
-) -> Any:
+) -> list[NDArray[Any]]:
+    """The label arrays of ``poses`` from ``runner(obj, tip, block, args)`` on the blocks of
+    :data:`BLOCK` grasps, each array assembled in grasp order."""
     try:
         from dask.distributed import Client, as_completed
     except ImportError as e:  # pragma: no cover - depends on the environment
         raise ImportError("scheduler= needs dask: pip install 'softgrasp_rs[dask]'") from e
-    from softgrasp_rs.batch import GraspLabels
 
+    if poses.shape[0] == 0:
+        return list(runner(*objects, poses, args))  # (the kernel's error for an empty batch)
     client = scheduler if isinstance(scheduler, Client) else Client(scheduler)
-    kwargs = dict(
-        depth=depth,
-        mu=mu,
-        model=model,
-        edges=edges,
-        max_points=max_points,
-        epsilon=epsilon,
-        n_threads=n_threads,
-    )
+    obj, tip = objects
     b = poses.shape[0]
-    valid = np.zeros(b, dtype=np.bool_)
-    fc = np.zeros(b, dtype=np.bool_)
-    eps = np.full(b, np.nan)
-    starts = list(range(0, b, BLOCK))
+    out: list[NDArray[Any]] | None = None
     futures = {
-        client.submit(_block, obj, tip, poses[s : s + BLOCK], kwargs, pure=False): s for s in starts
+        client.submit(runner, obj, tip, poses[s : s + BLOCK], args, pure=False): s
+        for s in range(0, b, BLOCK)
     }
     done = 0
     try:
         for fut in as_completed(futures):
             s = futures[fut]
-            lab = fut.result()
-            n = len(lab)
-            valid[s : s + n], fc[s : s + n], eps[s : s + n] = (
-                lab.valid,
-                lab.force_closure,
-                lab.epsilon,
-            )
+            block = fut.result()
+            if out is None:
+                out = [np.empty(b, dtype=a.dtype) for a in block]
+            n = block[0].shape[0]
+            for whole, part in zip(out, block, strict=True):
+                whole[s : s + n] = part
             done += n
             if progress is not None:
                 progress(done, b)
     finally:
         if client is not scheduler:
             client.close()
-    return GraspLabels(valid, fc, eps, cells_done=b)
+    return out or []

@@ -3,7 +3,8 @@
 - :func:`evaluate_grasps` — force closure and ε of ``B`` grasps of ``F`` fingertips, in the
   Rust kernel on all cores (deterministic: the same bits for any thread count), in chunks with
   ``progress(done, total)`` and Ctrl-C between them; a grasp that cannot be evaluated (a
-  fingertip that misses, a degenerate patch) is marked in ``valid`` and never fails the batch.
+  fingertip that misses, a degenerate patch) is marked in ``valid``, with a code from
+  :data:`REASON_CODES` in ``reason``, and never fails the batch.
 - :func:`min_friction` — the least friction coefficient for force closure of each grasp, by
   model, to ``tol``; :func:`graspnet_labels` bins it like graspnetAPI.
 - :func:`poses_from_graspnet` — graspnetAPI ``GraspGroup`` rows as two pad poses.
@@ -27,6 +28,7 @@ from softgrasp_rs.objects import Fingertip, Object
 
 __all__ = [
     "GRASPNET_MU",
+    "REASON_CODES",
     "GraspLabels",
     "cast_rays",
     "evaluate_grasps",
@@ -40,6 +42,16 @@ __all__ = [
 #: graspnetAPI's friction coefficients (``fc_list`` of its ``eval_utils.py``), descending.
 GRASPNET_MU = (1.2, 1.0, 0.8, 0.6, 0.4, 0.2)
 
+#: Why a grasp is not valid, the kernel's codes (``rust/softgrasp-core/src/grasp/reason.rs``):
+#: ``""`` (valid), then ``"miss"`` (a fingertip never touches the object along its approach),
+#: ``"starts_inside"`` (it overlaps the object at its starting pose), ``"degenerate_patch"``
+#: (the surface below the first touch is not inside the pressed fingertip),
+#: ``"empty_patch"`` (a patch with no area), ``"no_normal"`` (no surface normal at the first
+#: touch), ``"cast_failed"`` (the shape cast failed), ``"overflow"`` (the patch or its
+#: wrenches left the floating-point range) and ``"other"``. ``REASON_CODES[k]`` is code ``k``.
+REASON_CODES: tuple[str, ...] = tuple(_core.REASON_CODES)
+_REASONS = np.array(REASON_CODES)
+
 
 @dataclass(frozen=True)
 class GraspLabels:
@@ -51,6 +63,8 @@ class GraspLabels:
         epsilon: (B,) Ferrari–Canny ε: 0 where not in closure, NaN where not valid.
         complete: False if interrupted; then only the first ``cells_done`` grasps are set.
         cells_done: number of finished grasps.
+        reason: (B,) ``str``: ``""`` exactly where ``valid``, else why not, one of
+            :data:`REASON_CODES` (``"other"`` where not given).
     """
 
     valid: NDArray[np.bool_]
@@ -58,9 +72,21 @@ class GraspLabels:
     epsilon: NDArray[np.float64]
     complete: bool = True
     cells_done: int = field(default=-1)
+    reason: NDArray[np.str_] = field(default=None)  # type: ignore[arg-type]
+
+    def __post_init__(self) -> None:
+        if self.reason is None:
+            codes = np.where(self.valid, 0, REASON_CODES.index("other"))
+            object.__setattr__(self, "reason", _REASONS[codes])
 
     def __len__(self) -> int:
         return int(self.valid.shape[0])
+
+    def reason_counts(self) -> dict[str, int]:
+        """How many grasps are not valid for each reason (codes that occur, by count)."""
+        codes, counts = np.unique(self.reason[~self.valid], return_counts=True)
+        order = np.argsort(-counts, kind="stable")
+        return {str(codes[k]): int(counts[k]) for k in order}
 
 
 def _batch_poses(poses: ArrayLike) -> NDArray[np.float64]:
@@ -115,52 +141,95 @@ def evaluate_grasps(
     """
     _check(obj, tip)
     p = _batch_poses(poses)
+    rings, sectors = _layout(max_points)
     if scheduler is not None:
         _progress(progress)  # (the local path's kernel checks it)
         from softgrasp_rs._dask_batch import evaluate_on_cluster
 
-        return evaluate_on_cluster(
+        remote = evaluate_on_cluster(
             scheduler,
+            _run_block,
+            (obj, tip),
+            p,
+            (depth, mu, model, edges, rings, sectors, epsilon, n_threads),
+            progress,
+        )
+        valid, fc, eps, codes = remote
+        return GraspLabels(valid, fc, eps, cells_done=p.shape[0], reason=_REASONS[codes])
+    b = p.shape[0]
+    arrays = _empty(b)
+    try:
+        _run(
             obj,
             tip,
             p,
-            depth,
-            mu,
-            model,
-            edges,
-            max_points,
-            epsilon,
-            n_threads,
+            (depth, mu, model, edges, rings, sectors, epsilon, n_threads),
             progress,
-        )
-    rings, sectors = _layout(max_points)
-    b = p.shape[0]
-    valid = np.zeros(b, dtype=np.bool_)
-    fc = np.zeros(b, dtype=np.bool_)
-    eps = np.full(b, np.nan)
-    try:
-        _core.evaluate_grasps_into(
-            valid,
-            fc,
-            eps,
-            obj._core,
-            tip._core,
-            p,
-            depth,
-            mu,
-            model,
-            edges,
-            rings,
-            sectors,
-            epsilon,
-            n_threads,
-            progress,
+            arrays,
         )
     except KeyboardInterrupt as e:
         done = int(getattr(e, "cells_done", 0))
-        e.partial = GraspLabels(valid, fc, eps, complete=False, cells_done=done)  # type: ignore[attr-defined]
+        e.partial = _labels(arrays, complete=False, cells_done=done)  # type: ignore[attr-defined]
         raise
-    return GraspLabels(valid, fc, eps, cells_done=b)
+    return _labels(arrays, cells_done=b)
+
+
+_Arrays = tuple[NDArray[np.bool_], NDArray[np.bool_], NDArray[np.float64], NDArray[np.uint8]]
+
+
+def _empty(b: int) -> _Arrays:
+    return (
+        np.zeros(b, dtype=np.bool_),
+        np.zeros(b, dtype=np.bool_),
+        np.full(b, np.nan),
+        np.full(b, REASON_CODES.index("other"), dtype=np.uint8),
+    )
+
+
+def _labels(arrays: _Arrays, **kw: Any) -> GraspLabels:
+    valid, fc, eps, codes = arrays
+    return GraspLabels(valid, fc, eps, reason=_REASONS[codes], **kw)
+
+
+def _run(
+    obj: Object,
+    tip: Fingertip,
+    p: NDArray[np.float64],
+    args: tuple[Any, ...],
+    progress: Callable[[int, int], object] | None,
+    arrays: _Arrays,
+) -> None:
+    """The kernel on checked poses ``p``; ``args`` = (depth, mu, model, edges, rings,
+    sectors, epsilon, n_threads)."""
+    depth, mu, model, edges, rings, sectors, epsilon, n_threads = args
+    valid, fc, eps, codes = arrays
+    _core.evaluate_grasps_into(
+        valid,
+        fc,
+        eps,
+        obj._core,
+        tip._core,
+        p,
+        depth,
+        mu,
+        model,
+        edges,
+        rings,
+        sectors,
+        epsilon,
+        n_threads,
+        progress,
+        codes,
+    )
+
+
+def _run_block(
+    obj: Object, tip: Fingertip, p: NDArray[np.float64], args: tuple[Any, ...]
+) -> _Arrays:
+    """One Dask block: the kernel's label arrays of poses ``p`` (already checked)."""
+    arrays = _empty(p.shape[0])
+    _run(obj, tip, p, args, None, arrays)
+    return arrays
 
 
 def min_friction(

@@ -105,6 +105,7 @@ def run(args: argparse.Namespace) -> int:
     )
     out: dict[str, Any] = {"poses": poses, "mu": np.asarray(args.mu, dtype=np.float64)}
     fc = []
+    reasons: dict[str, int] = {}
     for k, mu in enumerate(args.mu):
         lab = sg.evaluate_grasps(
             obj,
@@ -118,7 +119,8 @@ def run(args: argparse.Namespace) -> int:
         )
         fc.append(lab.force_closure)
         if k == 0:
-            out["valid"], out["epsilon"] = lab.valid, lab.epsilon
+            out["valid"], out["epsilon"], out["reason"] = lab.valid, lab.epsilon, lab.reason
+            reasons = lab.reason_counts()
     out["force_closure"] = np.stack(fc)
     summary: dict[str, Any] = {
         "mesh": str(args.mesh),
@@ -127,6 +129,7 @@ def run(args: argparse.Namespace) -> int:
         "fingers": int(poses.shape[1]),
         "model": args.model,
         "valid": int(out["valid"].sum()),
+        "reasons": reasons,
         "force_closure": {f"{mu:g}": int(c.sum()) for mu, c in zip(args.mu, fc, strict=True)},
     }
     if args.min_mu:

@@ -32,6 +32,15 @@ pub enum Error {
     /// A long computation was cancelled between chunks.
     #[error("cancelled")]
     Cancelled,
+    /// Another error tagged with the reason a grasp fails for it (see
+    /// [`crate::grasp::reason`]); it reads, and maps to Python, as the error it wraps.
+    #[error("{error}")]
+    Tagged {
+        /// Why a grasp that meets this error is not valid.
+        reason: crate::grasp::reason::Reason,
+        /// The error itself (never itself tagged).
+        error: Box<Error>,
+    },
 }
 
 /// Result alias of the core crate.
@@ -56,9 +65,27 @@ impl Error {
 
     /// The name of the offending argument, if the error is about one.
     pub fn argument_name(&self) -> Option<&'static str> {
-        match self {
+        match self.untagged() {
             Self::InvalidInput { name, .. } | Self::Argument { name, .. } => Some(name),
             _ => None,
+        }
+    }
+
+    /// The error tagged with the reason a grasp fails for it (one line at the error's
+    /// construction site, see [`crate::grasp::reason`]); a tagged error is re-tagged.
+    pub fn because(self, reason: crate::grasp::reason::Reason) -> Self {
+        let error = match self {
+            Self::Tagged { error, .. } => error,
+            e => Box::new(e),
+        };
+        Self::Tagged { reason, error }
+    }
+
+    /// The error without its reason tag.
+    pub fn untagged(&self) -> &Self {
+        match self {
+            Self::Tagged { error, .. } => error,
+            e => e,
         }
     }
 }

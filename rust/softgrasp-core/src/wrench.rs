@@ -639,7 +639,8 @@ pub fn check_finite_wrenches(flat: &[f64], mu: f64) -> Result<()> {
              centre for the torque scale): use a smaller mu or rescale the lengths",
             crate::error::fmt_num(mu)
         ),
-    ))
+    )
+    .because(crate::grasp::Reason::Overflow))
 }
 
 #[cfg(test)]

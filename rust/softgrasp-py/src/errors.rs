@@ -33,5 +33,6 @@ pub fn to_py_err(e: Error) -> PyErr {
             Err(err) => err,
         }),
         Error::Cancelled => PyKeyboardInterrupt::new_err("sweep cancelled"),
+        Error::Tagged { error, .. } => to_py_err(*error),
     }
 }

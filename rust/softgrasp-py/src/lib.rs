@@ -109,6 +109,10 @@ mod _core {
             names(&softgrasp_core::grasp::GraspModel::NAMES)?,
         )?;
         m.add("OBJECT_KINDS", super::grasp::object_kind_names())?;
+        m.add(
+            "REASON_CODES",
+            names(&softgrasp_core::grasp::Reason::CODES)?,
+        )?;
         Ok(())
     }
 }

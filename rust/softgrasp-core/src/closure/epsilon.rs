@@ -6,19 +6,35 @@ use nalgebra::SVector;
 
 use super::depth::{Stop, Workspace, depth};
 use super::load::{load_raw, load_scaled};
-use super::rigorous::{DEPTH_TOL, FC_TOL, depth_loaded, fc_generic};
+use super::rigorous::{DEPTH_TOL, FC_TOL, WELL_SCALED, depth_loaded, fc_generic};
 
 /// Ferrari–Canny ε of `w` (0 when not in force closure), see [`super::epsilon_planar`].
 pub(super) fn epsilon_generic<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>]) -> f64 {
+    closure_epsilon_generic(ws, w, false).1
+}
+
+/// ε of `w` and, when `want_fc`, its force closure with the semantics of [`fc_generic`]
+/// (otherwise `false`), from one depth computation on the raw wrenches: its bracket is the
+/// same certificate the force-closure test's fast pass looks for, so force closure costs
+/// nothing more unless the bracket is too close to [`FC_TOL`] to settle it.
+pub(super) fn closure_epsilon_generic<const D: usize>(
+    ws: &mut Workspace<D>,
+    w: &[SVector<f64, D>],
+    want_fc: bool,
+) -> (bool, f64) {
     if w.len() <= D {
-        return 0.0;
+        return (false, 0.0);
     }
+    let wide = |ws: &mut Workspace<D>| {
+        let eps = epsilon_wide_range(ws, w);
+        (want_fc && fc_generic(ws, w), eps)
+    };
     let Some(l) = load_raw(ws, w) else {
-        return epsilon_wide_range(ws, w);
+        return wide(ws);
     };
     if l.r_min < WIDE_RANGE * l.unit {
         // Products of the small rows would underflow in the hull steps.
-        return epsilon_wide_range(ws, w);
+        return wide(ws);
     }
     // The same certificates as in `fc_generic` settle force closure along the way.
     let below = FC_TOL * l.r_min;
@@ -34,19 +50,24 @@ pub(super) fn epsilon_generic<const D: usize>(ws: &mut Workspace<D>, w: &[SVecto
             unit: l.unit,
         },
     );
+    // `fc_generic` trusts the raw bracket only on well-scaled sets.
+    let trusted = l.r_min > WELL_SCALED * l.unit;
     if b.hi <= below {
-        return 0.0;
+        return (want_fc && !trusted && fc_generic(ws, w), 0.0);
     }
-    let eps = if b.lo > FC_TOL * l.r_max || fc_generic(ws, w) {
-        b.lo.max(0.0) * l.to_caller
+    let certain = b.lo > FC_TOL * l.r_max;
+    let (fc, eps) = if certain || fc_generic(ws, w) {
+        let fc = !want_fc || trusted || !certain || fc_generic(ws, w);
+        (fc, b.lo.max(0.0) * l.to_caller)
     } else {
-        return 0.0;
+        return (false, 0.0);
     };
-    if b.lo <= UNRESOLVED * l.unit && l.r_max > CLIP_STEP * l.r_min {
+    let eps = if b.lo <= UNRESOLVED * l.unit && l.r_max > CLIP_STEP * l.r_min {
         resolved_or(epsilon_clipped(ws, w), eps)
     } else {
         eps
-    }
+    };
+    (want_fc && fc, eps)
 }
 
 /// ε for sets whose wrench sizes span hundreds of decades (or hold NaN / only zeros).

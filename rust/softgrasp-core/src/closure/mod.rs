@@ -26,6 +26,7 @@ pub use query::{
     ClosureQuery, check_wrench_array, check_wrench_shape, closure_query, closure_query_batch,
 };
 pub use rigorous::{
-    FC_TOL, MIN_MARGIN, closure_margin_planar, closure_margin_spatial, epsilon_planar,
-    epsilon_spatial, force_closure_planar, force_closure_planar_with_margin, force_closure_spatial,
+    FC_TOL, MIN_MARGIN, closure_and_epsilon_planar, closure_and_epsilon_spatial,
+    closure_margin_planar, closure_margin_spatial, epsilon_planar, epsilon_spatial,
+    force_closure_planar, force_closure_planar_with_margin, force_closure_spatial,
 };

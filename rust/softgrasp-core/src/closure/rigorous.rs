@@ -10,7 +10,7 @@ use std::cell::RefCell;
 use nalgebra::{SVector, Vector3, Vector6};
 
 use super::depth::{Stop, Workspace, depth, depth_on};
-use super::epsilon::epsilon_generic;
+use super::epsilon::{closure_epsilon_generic, epsilon_generic};
 use super::load::{Loaded, load_directions, load_raw};
 
 /// Tolerance of the rigorous force-closure test.
@@ -39,7 +39,7 @@ pub const MIN_MARGIN: f64 = 1e-15;
 /// The fast pass on raw (scaled) wrenches is used only when every non-zero wrench is at least
 /// this fraction of the largest; wider ranges make hull facets needle-thin near the origin, so
 /// those sets are decided on the unit directions only.
-const WELL_SCALED: f64 = 1e-6;
+pub(super) const WELL_SCALED: f64 = 1e-6;
 
 thread_local! {
     static WS3: RefCell<Workspace<3>> = RefCell::default();
@@ -247,6 +247,40 @@ pub fn epsilon_planar(wrenches: &[Vector3<f64>]) -> f64 {
 /// Ferrari–Canny ε of spatial wrenches (6-D hull, exact); `0` when not in force closure.
 pub fn epsilon_spatial(wrenches: &[Vector6<f64>]) -> f64 {
     with6(|ws| epsilon_generic(ws, wrenches))
+}
+
+/// Force closure ([`force_closure_spatial`]) and ε ([`epsilon_spatial`]) of spatial
+/// wrenches in one pass over their hull: the depth ε needs also certifies force closure,
+/// except within rounding of [`FC_TOL`], where the force-closure test runs as well. The pair
+/// is `(force_closure_spatial(w), epsilon_spatial(w))` (ε is 0 when not in closure).
+///
+/// # Example
+/// ```
+/// use nalgebra::Vector6;
+/// use softgrasp_core::closure::closure_and_epsilon_spatial;
+/// let w: Vec<Vector6<f64>> = (0..12)
+///     .map(|k| {
+///         let mut v = Vector6::zeros();
+///         v[k / 2] = if k % 2 == 0 { 1.0 } else { -1.0 };
+///         v
+///     })
+///     .collect();
+/// let (fc, eps) = closure_and_epsilon_spatial(&w);
+/// assert!(fc && (eps - 1.0 / 6f64.sqrt()).abs() < 1e-12);
+/// ```
+pub fn closure_and_epsilon_spatial(wrenches: &[Vector6<f64>]) -> (bool, f64) {
+    with6(|ws| {
+        let (fc, eps) = closure_epsilon_generic(ws, wrenches, true);
+        (fc, if fc { eps } else { 0.0 })
+    })
+}
+
+/// Force closure and ε of planar wrenches in one pass (see [`closure_and_epsilon_spatial`]).
+pub fn closure_and_epsilon_planar(wrenches: &[Vector3<f64>]) -> (bool, f64) {
+    with3(|ws| {
+        let (fc, eps) = closure_epsilon_generic(ws, wrenches, true);
+        (fc, if fc { eps } else { 0.0 })
+    })
 }
 
 /// Closure margin `m̂` of planar wrenches (see [`FC_TOL`]): the depth of the origin in the hull of

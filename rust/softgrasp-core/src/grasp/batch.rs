@@ -7,20 +7,31 @@
 //! object or starts inside it, a pose that is not rigid, a degenerate patch) is marked not
 //! valid and never fails the batch.
 
-use rayon::prelude::*;
+use std::ops::Range;
 
+use super::reason::Reason;
 use super::{
-    Grasp, GraspContacts, GraspModel, contact_set_wrenches, grasp_contacts, torsion_coefficient,
+    Grasp, GraspContacts, GraspModel, contact_set_wrenches, contacts_checked, grasp_contacts,
+    torsion_coefficient,
 };
 use crate::error::{Error, Result, check_finite, check_positive, fmt_num};
 use crate::fingertip::Fingertip;
+use crate::force_closure_spatial;
 use crate::object::Object;
 use crate::patch::{PatchLayout, object_patch};
 use crate::placement::{TipPose, first_touch};
-use crate::{epsilon_spatial, force_closure_spatial};
+use crate::sweep::chunk::{fill_par, flat_chunks, run_flat, thread_pool};
 
 /// Most grasps a batch may hold (the caller cuts bigger jobs into batches).
 pub const MAX_BATCH: usize = 1 << 26;
+
+/// Grasps per thread in one chunk of [`evaluate_batch`] (progress and cancellation are
+/// served between chunks: a few milliseconds of work per thread).
+pub const GRASPS_PER_THREAD: usize = 128;
+
+/// Grasps per thread in one chunk of [`min_friction_into`] (a least-μ search costs ~15
+/// force-closure tests: smaller chunks keep Ctrl-C prompt).
+pub const SEARCHES_PER_THREAD: usize = 64;
 
 /// What to compute for every grasp of a batch.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -48,14 +59,20 @@ pub struct GraspLabel {
     pub force_closure: bool,
     /// ε when in force closure, 0 when not, NaN when not valid or not asked for.
     pub epsilon: f64,
+    /// Why the grasp is not valid (`None` exactly when `valid`).
+    pub reason: Option<Reason>,
 }
 
 impl GraspLabel {
-    const INVALID: Self = Self {
-        valid: false,
-        force_closure: false,
-        epsilon: f64::NAN,
-    };
+    /// The label of a grasp that could not be evaluated, for `reason`.
+    pub const fn invalid(reason: Reason) -> Self {
+        Self {
+            valid: false,
+            force_closure: false,
+            epsilon: f64::NAN,
+            reason: Some(reason),
+        }
+    }
 }
 
 /// Checks a batch's shape and the arguments shared by its grasps.
@@ -101,7 +118,41 @@ pub fn check_batch_mu(mu: f64) -> Result<()> {
     check_positive("mu", mu)
 }
 
-/// The label of one grasp (`poses` its `F` fingertip poses) under `spec`.
+/// The poses of a batch from row-major 4 × 4 matrices (`16·B·F` numbers, grasp by grasp,
+/// fingertip by fingertip), each checked and converted once ([`TipPose::from_matrix`]).
+///
+/// # Errors
+/// A length that is not a whole number of matrices, memory for the poses that cannot be
+/// had, or a bad pose (the message names its grasp and fingertip).
+pub fn poses_from_matrices(flat: &[f64], fingers: usize) -> Result<Vec<TipPose>> {
+    if !flat.len().is_multiple_of(16) {
+        return Err(Error::invalid(
+            "poses",
+            format!(
+                "{} numbers are not a whole number of 4 x 4 matrices",
+                flat.len()
+            ),
+        ));
+    }
+    let n = flat.len() / 16;
+    let mut out = Vec::new();
+    out.try_reserve_exact(n)
+        .map_err(|_| Error::TooLarge(format!("{n} fingertip poses do not fit in memory")))?;
+    for (k, m) in flat.chunks_exact(16).enumerate() {
+        let m: &[f64; 16] = m.try_into().expect("chunks of 16");
+        let f = fingers.max(1);
+        out.push(TipPose::from_matrix(m).map_err(|e| {
+            Error::invalid(
+                "poses",
+                format!("grasp {}, fingertip {}: {e}", k / f, k % f),
+            )
+        })?);
+    }
+    Ok(out)
+}
+
+/// The label of one grasp (`poses` its `F` fingertip poses) under `spec`; the batch's
+/// arguments are assumed checked ([`check_batch`]).
 pub fn label(object: &Object, tip: &Fingertip, poses: &[TipPose], spec: &BatchSpec) -> GraspLabel {
     let g = Grasp {
         object,
@@ -110,45 +161,78 @@ pub fn label(object: &Object, tip: &Fingertip, poses: &[TipPose], spec: &BatchSp
         depth: spec.depth,
         layout: spec.layout,
     };
-    let Ok(contacts) = grasp_contacts(&g, spec.model, spec.mu) else {
-        return GraspLabel::INVALID;
+    let wrenches = contacts_checked(&g, spec.model, spec.mu).and_then(|contacts| {
+        contact_set_wrenches(object, &contacts, spec.mu, spec.edges, None).map(|(w, _)| w)
+    });
+    let w = match wrenches {
+        Ok(w) => w,
+        Err(e) => return GraspLabel::invalid(Reason::of(&e)),
     };
-    let Ok((w, _)) = contact_set_wrenches(object, &contacts, spec.mu, spec.edges, None) else {
-        return GraspLabel::INVALID;
-    };
-    let fc = force_closure_spatial(&w);
-    let epsilon = match (spec.epsilon, fc) {
-        (false, _) => f64::NAN,
-        (true, false) => 0.0,
-        (true, true) => epsilon_spatial(&w),
+    let (fc, epsilon) = if spec.epsilon {
+        let (fc, eps) = crate::closure::closure_and_epsilon_spatial(&w);
+        (fc, if fc { eps } else { 0.0 })
+    } else {
+        (force_closure_spatial(&w), f64::NAN)
     };
     GraspLabel {
         valid: true,
         force_closure: fc,
         epsilon,
+        reason: None,
     }
 }
 
 /// Labels grasps `range` of a batch (`poses` holds all `B·F` poses, grasp by grasp) into
-/// `out` (one entry per grasp of `range`), on `pool`.
+/// `out` (one entry per grasp of `range`), on `pool`, in one parallel pass (no progress,
+/// no cancellation: see [`evaluate_batch`]).
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate(
     object: &Object,
     tip: &Fingertip,
     poses: &[TipPose],
     fingers: usize,
-    range: std::ops::Range<usize>,
+    range: Range<usize>,
     spec: &BatchSpec,
     pool: &rayon::ThreadPool,
     out: &mut [GraspLabel],
 ) {
     debug_assert_eq!(out.len(), range.len());
-    pool.install(|| {
-        out.par_iter_mut().enumerate().for_each(|(k, slot)| {
-            let i = range.start + k;
-            *slot = label(object, tip, &poses[i * fingers..(i + 1) * fingers], spec);
-        });
+    let start = range.start;
+    fill_par(out, pool, |k| {
+        let i = start + k;
+        label(object, tip, &poses[i * fingers..(i + 1) * fingers], spec)
     });
+}
+
+/// Labels a whole batch: `poses` holds `B·F` poses ([`poses_from_matrices`]), grasp by
+/// grasp. Runs on `n_threads` threads in chunks of [`GRASPS_PER_THREAD`] grasps per thread;
+/// after each chunk `sink(grasps, labels)` receives the finished grasps' range and labels
+/// and may return an error (e.g. [`Error::Cancelled`]) to stop. Every label is a pure
+/// function of its grasp, so the labels do not depend on the thread count.
+///
+/// # Errors
+/// Bad batch arguments ([`check_batch`], [`check_batch_mu`]), a thread pool that cannot
+/// start, or the error of `sink`.
+pub fn evaluate_batch(
+    object: &Object,
+    tip: &Fingertip,
+    poses: &[TipPose],
+    fingers: usize,
+    spec: &BatchSpec,
+    n_threads: usize,
+    mut sink: impl FnMut(Range<usize>, &[GraspLabel]) -> Result<()>,
+) -> Result<()> {
+    check_batch_mu(spec.mu)?;
+    let b = check_batch(poses.len(), fingers, spec, tip)?;
+    let pool = thread_pool(n_threads)?;
+    let chunk = GRASPS_PER_THREAD * n_threads;
+    let mut labels = vec![GraspLabel::invalid(Reason::Other); chunk.min(b)];
+    for r in flat_chunks(b, chunk) {
+        let out = &mut labels[..r.len()];
+        evaluate(object, tip, poses, fingers, r.clone(), spec, &pool, out);
+        sink(r, out)?;
+    }
+    Ok(())
 }
 
 /// Checks `0 < tol ≤ mu_max` (both finite).
@@ -260,20 +344,69 @@ pub fn min_friction_batch(
     tip: &Fingertip,
     poses: &[TipPose],
     fingers: usize,
-    range: std::ops::Range<usize>,
+    range: Range<usize>,
     spec: &BatchSpec,
     mu_max: f64,
     tol: f64,
     pool: &rayon::ThreadPool,
     out: &mut [f64],
 ) {
-    pool.install(|| {
-        out.par_iter_mut().enumerate().for_each(|(k, slot)| {
-            let i = range.start + k;
-            let p = &poses[i * fingers..(i + 1) * fingers];
-            *slot = min_friction(object, tip, p, spec, mu_max, tol);
-        });
+    let start = range.start;
+    fill_par(out, pool, |k| {
+        let i = start + k;
+        min_friction(
+            object,
+            tip,
+            &poses[i * fingers..(i + 1) * fingers],
+            spec,
+            mu_max,
+            tol,
+        )
     });
+}
+
+/// [`min_friction`] of a whole batch into `out` (`B` entries), on `n_threads` threads in
+/// chunks of [`SEARCHES_PER_THREAD`] grasps per thread; after each chunk
+/// `between(done, total)` may return an error to stop (the finished chunks stay in `out`).
+///
+/// # Errors
+/// Bad batch or search arguments, `out` not of length `B`, a pool that cannot start, or
+/// the error of `between`.
+#[allow(clippy::too_many_arguments)]
+pub fn min_friction_into(
+    object: &Object,
+    tip: &Fingertip,
+    poses: &[TipPose],
+    fingers: usize,
+    spec: &BatchSpec,
+    mu_max: f64,
+    tol: f64,
+    n_threads: usize,
+    out: &mut [f64],
+    between: impl FnMut(usize, usize) -> Result<()>,
+) -> Result<()> {
+    check_friction_search(mu_max, tol)?;
+    let b = check_batch(poses.len(), fingers, spec, tip)?;
+    if out.len() != b {
+        return Err(Error::invalid("out", format!("must have shape ({b},)")));
+    }
+    let pool = thread_pool(n_threads)?;
+    run_flat(
+        out,
+        SEARCHES_PER_THREAD * n_threads,
+        &pool,
+        |i| {
+            min_friction(
+                object,
+                tip,
+                &poses[i * fingers..(i + 1) * fingers],
+                spec,
+                mu_max,
+                tol,
+            )
+        },
+        between,
+    )
 }
 
 #[cfg(test)]
@@ -316,7 +449,7 @@ mod tests {
                 .num_threads(threads)
                 .build()
                 .unwrap();
-            let mut out = vec![GraspLabel::INVALID; 40];
+            let mut out = vec![GraspLabel::invalid(Reason::Other); 40];
             evaluate(&obj, &tip, &poses, 2, 0..40, &spec, &pool, &mut out);
             outs.push(out);
         }
@@ -328,8 +461,13 @@ mod tests {
                 assert_eq!(a.valid, b.valid);
                 assert_eq!(a.force_closure, b.force_closure);
                 assert_eq!(a.epsilon.to_bits(), b.epsilon.to_bits());
+                assert_eq!(a.reason, b.reason);
             }
         }
+        // The fingers aimed beside the sphere miss it (those that graze it may meet another
+        // failure): each invalid grasp has a reason.
+        assert!(single.iter().all(|l| l.reason.is_none() == l.valid));
+        assert!(single.iter().any(|l| l.reason == Some(Reason::Miss)));
         assert!(single.iter().any(|l| !l.valid) && single.iter().any(|l| l.force_closure));
     }
 

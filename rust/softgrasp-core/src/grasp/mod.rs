@@ -16,6 +16,9 @@
 //! normal force.
 
 pub mod batch;
+pub mod reason;
+
+pub use reason::Reason;
 
 use nalgebra::{Vector3, Vector6};
 
@@ -128,6 +131,11 @@ pub fn grasp_contacts(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<Grasp
     check_poses(g.poses)?;
     check_non_negative("mu", mu)?;
     check_depth(g.tip, g.depth)?;
+    contacts_checked(g, model, mu)
+}
+
+/// [`grasp_contacts`] of a grasp whose poses, μ and depth are already checked (a batch's).
+pub(crate) fn contacts_checked(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<GraspContacts> {
     let mut out = GraspContacts {
         points: Vec::with_capacity(g.poses.len()),
         normals: Vec::with_capacity(g.poses.len()),

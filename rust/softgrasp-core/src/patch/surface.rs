@@ -171,6 +171,7 @@ pub fn object_patch(
              pressed fingertip (depth {})",
             fmt_num(depth)
         ))
+        .because(crate::grasp::Reason::DegeneratePatch)
     })?;
 
     let (rings, sectors) = (layout.rings, layout.sectors);
@@ -276,7 +277,8 @@ pub fn object_patch(
     {
         return Err(Error::Geometry(
             "the patch left the floating-point range; rescale the lengths".into(),
-        ));
+        )
+        .because(crate::grasp::Reason::Overflow));
     }
     Ok(ObjectPatch {
         patch,

@@ -150,15 +150,19 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
         tip.parry_shape(),
         opts,
     )
-    .map_err(|_| Error::Geometry("parry cannot cast this fingertip against this object".into()))?
+    .map_err(|_| {
+        Error::Geometry("parry cannot cast this fingertip against this object".into())
+            .because(crate::grasp::Reason::CastFailed)
+    })?
     .ok_or_else(misses)?;
     if hit.status == ShapeCastStatus::PenetratingOrWithinTargetDist || hit.time_of_impact <= 0.0 {
         return Err(overlaps());
     }
     if hit.status == ShapeCastStatus::Failed {
-        return Err(Error::Geometry(
-            "parry's shape cast failed to converge".into(),
-        ));
+        return Err(
+            Error::Geometry("parry's shape cast failed to converge".into())
+                .because(crate::grasp::Reason::CastFailed),
+        );
     }
     let mut point = vector3_from_parry(shape_pose.transform_point(hit.witness1));
     let mut normal = -vector3_from_parry(shape_pose.transform_vector(hit.normal1));
@@ -173,9 +177,10 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
     }
     let norm = normal.norm();
     if !(norm > 0.0 && norm.is_finite()) {
-        return Err(Error::Geometry(
-            "no surface normal at the first touch".into(),
-        ));
+        return Err(
+            Error::Geometry("no surface normal at the first touch".into())
+                .because(crate::grasp::Reason::NoNormal),
+        );
     }
     Ok(refine(
         object,
@@ -211,6 +216,7 @@ fn misses() -> Error {
         "pose",
         "the fingertip misses the object: moving along its approach (+z) it never touches it",
     )
+    .because(crate::grasp::Reason::Miss)
 }
 
 fn overlaps() -> Error {
@@ -219,6 +225,7 @@ fn overlaps() -> Error {
         "the fingertip already overlaps the object at its pose: start it outside, approaching \
          along +z",
     )
+    .because(crate::grasp::Reason::StartsInside)
 }
 
 /// The touch with the object's own surface normal at `point` (smooth on meshes, exact on

@@ -189,6 +189,43 @@ pub fn flat_chunks(total: usize, chunk: usize) -> impl Iterator<Item = Range<usi
         .map(move |a| a..(a + chunk).min(total))
 }
 
+/// Fills `out[k] = item(k)` in parallel on `pool` (each item a pure function of its index,
+/// so the result does not depend on the thread count).
+pub fn fill_par<T: Send>(
+    out: &mut [T],
+    pool: &rayon::ThreadPool,
+    item: impl Fn(usize) -> T + Sync,
+) {
+    pool.install(|| {
+        out.par_iter_mut()
+            .enumerate()
+            .for_each(|(k, slot)| *slot = item(k));
+    });
+}
+
+/// The flat chunked driver of batches: fills `out[i] = item(i)` on `pool`, `per_chunk` items
+/// at a time ([`flat_chunks`], [`fill_par`]), calling `between(done, total)` after each chunk;
+/// an error from `between` (e.g. [`Error::Cancelled`]) stops the run, leaving the finished
+/// chunks in `out`.
+///
+/// # Errors
+/// The error of `between`.
+pub fn run_flat<T: Send>(
+    out: &mut [T],
+    per_chunk: usize,
+    pool: &rayon::ThreadPool,
+    item: impl Fn(usize) -> T + Sync,
+    mut between: impl FnMut(usize, usize) -> Result<()>,
+) -> Result<()> {
+    let total = out.len();
+    for r in flat_chunks(total, per_chunk) {
+        let start = r.start;
+        fill_par(&mut out[r.clone()], pool, |k| item(start + k));
+        between(r.end, total)?;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -251,5 +288,42 @@ mod tests {
             flat_chunks(10, 4).collect::<Vec<_>>(),
             vec![0..4, 4..8, 8..10]
         );
+    }
+
+    #[test]
+    fn the_flat_driver_fills_in_order_and_stops_when_asked() {
+        let pool = thread_pool(2).unwrap();
+        let mut out = vec![0usize; 10];
+        let mut seen = Vec::new();
+        run_flat(
+            &mut out,
+            4,
+            &pool,
+            |i| i * i,
+            |d, t| {
+                seen.push((d, t));
+                Ok(())
+            },
+        )
+        .unwrap();
+        assert_eq!(out, (0..10).map(|i| i * i).collect::<Vec<_>>());
+        assert_eq!(seen, vec![(4, 10), (8, 10), (10, 10)]);
+        let mut out = vec![0usize; 10];
+        let r = run_flat(
+            &mut out,
+            4,
+            &pool,
+            |i| i + 1,
+            |d, _| {
+                if d >= 4 {
+                    Err(Error::Cancelled)
+                } else {
+                    Ok(())
+                }
+            },
+        );
+        assert_eq!(r, Err(Error::Cancelled));
+        assert_eq!(&out[..4], &[1, 2, 3, 4]);
+        assert!(out[4..].iter().all(|&x| x == 0));
     }
 }
