@@ -260,14 +260,17 @@ def per_call_rows(cases: np.ndarray, reps: int) -> None:
     assert batch.shape[1:] == (128, 3)
     reps = max(reps, 41)
     print(f"\nper-call overhead on a (128, 3) set (P2 N=32), fastest of {reps} repetitions")
-    head = f"{'call':<26}{'per call':>10}{'batch/set':>11}{'overhead':>10}{'ratio':>8}"
+    head = (
+        f"{'call':<26}{'per call':>10}{'batch/set':>11}{'overhead':>10}{'ratio':>8}"
+        f"{'qhull':>10}{'× qhull':>9}"
+    )
     print(head)
     print("-" * len(head))
-    for name, one, many in (
-        ("force_closure", sg.force_closure, sg.force_closure_batch),
-        ("epsilon_quality", sg.epsilon_quality, sg.epsilon_quality_batch),
+    for name, one, many, hull in (
+        ("force_closure", sg.force_closure, sg.force_closure_batch, qhull_fc),
+        ("epsilon_quality", sg.epsilon_quality, sg.epsilon_quality_batch, qhull_eps),
     ):
-        timers = {"one": per_set(one, sets, 20)}
+        timers = {"one": per_set(one, sets, 20), "qhull": per_set(hull, sets, 1)}
 
         def run(f: Callable[[np.ndarray], object] = many, k: int = 20) -> None:
             for _ in range(k):
@@ -278,13 +281,18 @@ def per_call_rows(cases: np.ndarray, reps: int) -> None:
         for _ in range(reps):
             for key, (fn, n_calls) in timers.items():
                 samples[key].append(median_time(fn, n_calls, 1))
-        t_one, t_many = (min(samples[k]) for k in ("one", "many"))
+        t_one, t_many, t_hull = (min(samples[k]) for k in ("one", "many", "qhull"))
         us = 1e6
         print(
             f"{name + ' (128x3)':<26}{t_one * us:>10.3f}{t_many * us:>11.3f}"
             f"{(t_one - t_many) * us:>10.3f}{t_one / t_many:>8.2f}"
+            f"{t_hull * us:>10.1f}{t_hull / t_one:>8.0f}×"
         )
-    print("overhead = per call − batch per set (µs); ratio = per call / batch per set")
+    print(
+        "overhead = per call − batch per set (µs); ratio = per call / batch per set; "
+        "× qhull = SciPy Qhull's time per set (force closure: facet offsets < −1e-9; ε: "
+        "the smallest facet offset) / one Python call's"
+    )
 
 
 if __name__ == "__main__":

@@ -1,16 +1,24 @@
-"""Grasps per second on a real mesh: set-of-cones labels against a Dex-Net-style baseline.
+"""Grasps per second: set-of-cones labels on three objects against a Dex-Net-style baseline.
 
-Object: pybullet's ``duck.obj`` (4 212 triangles). Grasps: two Hertz ball fingertips
-(16 samples each, 8 cone edges) aimed at random points near the centre from opposite sides,
-and parallel-jaw pads from random graspnetAPI rows. Measured in one run, ratios against:
+Objects: pybullet's ``duck.obj`` (4 212 triangles), a 20 480-face icosphere (trimesh, the
+radius of the duck's characteristic length) and ``Object.cylinder`` of the duck's size.
+Grasps: two Hertz ball fingertips (16 samples each, 8 cone edges) aimed at random points near
+the centre from opposite sides (the same random draws on every object), 1 and 2 threads.
+Measured in one run, ratios against:
 
-- a Dex-Net-style Python baseline on the same grasps: contacts by vectorised ray casting
-  (trimesh's numpy ray–triangle test), point contacts, the antipodal (Nguyen) test — what
+- a Dex-Net-style Python baseline on the duck's grasps: contacts by vectorised ray casting
+  (numpy ray–triangle tests), point contacts, the antipodal (Nguyen) test — what
   graspnetAPI's force-closure label does per μ;
 - Dex-Net's own Ferrari–Canny code, ≈ 164 ms per grasp on this machine
   (``../shared/research/peers.md``, measured there; not re-run here).
 
-Run: ``python benchmarks/bench_grasps.py [--grasps 2000]`` (release build: ``make bench``).
+Jobs: set-of-cones force closure; force closure and ε (one pass); the exact least μ for
+force closure (bisection to 1e-4); on the duck also point contacts and graspnetAPI pads.
+Each figure is the best of ``--reps`` runs; ``--check`` prints which of issue 16's speed
+targets the run meets.
+
+Run: ``python benchmarks/bench_grasps.py [--grasps 2000] [--reps 3]`` (release build:
+``maturin develop --release``).
 """
 
 from __future__ import annotations
@@ -103,6 +111,7 @@ def baseline_antipodal(mesh: trimesh.Trimesh, poses: np.ndarray, mu: float) -> n
 
 
 def rate(fn, n: int, reps: int = 3) -> float:
+    """Grasps per second: the best of ``reps`` runs of ``fn`` (``n`` grasps)."""
     best = np.inf
     for _ in range(reps):
         t = time.perf_counter()
@@ -111,69 +120,105 @@ def rate(fn, n: int, reps: int = 3) -> float:
     return n / best
 
 
+#: Issue 16's targets on this 2-core machine (grasps/s at 2 threads, duck).
+TARGETS = {"fc": 50_000.0, "eps": 20_000.0, "mu": 5_000.0}
+TARGET_VS_BASELINE = 30.0
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--grasps", type=int, default=2000)
+    ap.add_argument("--reps", type=int, default=3)
     args = ap.parse_args()
     rng = np.random.default_rng(0)
     mesh = trimesh.load(os.path.join(pybullet_data.getDataPath(), "duck.obj"), force="mesh")
     duck = sg.Object.from_trimesh(mesh)
+    size = duck.length
+    ico = trimesh.creation.icosphere(subdivisions=5, radius=size)
+    objects = {
+        "duck": duck,
+        f"icosphere {len(ico.faces)}": sg.Object.from_trimesh(ico),
+        "Object.cylinder": sg.Object.cylinder(0.6 * size, 0.6 * size),
+    }
     tip = sg.Fingertip.ball(0.1, "hertz")
     n = args.grasps
-    balls = ball_grasps(duck, n, rng)
+    draws = ball_grasps(duck, n, rng)
     rows = graspnet_rows(duck, n, rng)
     pads = sg.poses_from_graspnet(rows)
     pad = sg.graspnet_fingertip(height=0.1, depth=0.1, finger_width=0.05)
     mu, depth = 0.5, 0.03
-    base = rate(lambda: baseline_antipodal(mesh, balls, mu), n)
-    print(f"duck.obj: {duck.n_faces} faces; {n} grasps; 16 samples per patch, 8 cone edges")
-    print("baseline (Dex-Net style: numpy ray casts, point contacts, antipodal test):")
+    base = rate(lambda: baseline_antipodal(mesh, draws, mu), n, args.reps)
+    print(f"{n} grasps per job, best of {args.reps}; 16 samples per patch, 8 cone edges")
+    print("baseline (duck; Dex-Net style: numpy ray casts, point contacts, antipodal test):")
     print(f"  {base:,.0f} grasps/s\n")
-    print(f"{'job':<44} {'threads':>7} {'grasps/s':>10} {'× baseline':>11}")
-    jobs = [
-        (
-            "balls, set of cones, force closure",
-            lambda t: sg.evaluate_grasps(
-                duck, tip, balls, depth, mu, max_points=16, epsilon=False, n_threads=t
+    print(f"{'object':<18} {'job':<36} {'threads':>7} {'grasps/s':>10} {'× baseline':>11}")
+    found: dict[tuple[str, str, int], float] = {}
+    for oname, obj in objects.items():
+        # The duck's draws moved onto each object's centre: the same directions and offsets.
+        balls = draws.copy()
+        balls[:, :, :3, 3] += obj.centre - duck.centre
+        jobs = {
+            "fc": (
+                "set of cones, force closure",
+                lambda t, o=obj, b=balls: sg.evaluate_grasps(
+                    o, tip, b, depth, mu, max_points=16, epsilon=False, n_threads=t
+                ),
             ),
-        ),
-        (
-            "balls, set of cones, force closure + ε",
-            lambda t: sg.evaluate_grasps(duck, tip, balls, depth, mu, max_points=16, n_threads=t),
-        ),
-        (
-            "balls, set of cones, min μ (tol 1e-4)",
-            lambda t: sg.min_friction(duck, tip, balls, depth, max_points=16, n_threads=t),
-        ),
-        (
-            "balls, point contacts, force closure",
-            lambda t: sg.evaluate_grasps(
-                duck, tip, balls, depth, mu, model="point", epsilon=False, n_threads=t
+            "eps": (
+                "set of cones, force closure + ε",
+                lambda t, o=obj, b=balls: sg.evaluate_grasps(
+                    o, tip, b, depth, mu, max_points=16, n_threads=t
+                ),
             ),
-        ),
-        (
-            "pads, set of cones, force closure",
-            lambda t: sg.evaluate_grasps(
-                duck, pad, pads, 0.01, mu, max_points=16, epsilon=False, n_threads=t
+            "mu": (
+                "set of cones, exact least μ (1e-4)",
+                lambda t, o=obj, b=balls: sg.min_friction(
+                    o, tip, b, depth, max_points=16, n_threads=t
+                ),
             ),
-        ),
-        (
-            "pads, set of cones, force closure + ε",
-            lambda t: sg.evaluate_grasps(duck, pad, pads, 0.01, mu, max_points=16, n_threads=t),
-        ),
-    ]
-    eps_rate = 0.0
-    for name, job in jobs:
-        for t in (1, 2):
-            r = rate(lambda job=job, t=t: job(t), n)
-            if "ε" in name and name.startswith("balls") and t == 2:
-                eps_rate = r
-            print(f"{name:<44} {t:>7} {r:>10,.0f} {r / base:>10.1f}×")
-    valid = sg.evaluate_grasps(duck, tip, balls, depth, mu, max_points=16).valid.mean()
+        }
+        if obj is duck:
+            jobs["point"] = (
+                "point contacts, force closure",
+                lambda t, b=balls: sg.evaluate_grasps(
+                    duck, tip, b, depth, mu, model="point", epsilon=False, n_threads=t
+                ),
+            )
+            jobs["pads"] = (
+                "pads, set of cones, force closure",
+                lambda t: sg.evaluate_grasps(
+                    duck, pad, pads, 0.01, mu, max_points=16, epsilon=False, n_threads=t
+                ),
+            )
+        for key, (name, job) in jobs.items():
+            for t in (1, 2):
+                r = rate(lambda job=job, t=t: job(t), n, args.reps)
+                found[(oname, key, t)] = r
+                print(f"{oname:<18} {name:<36} {t:>7} {r:>10,.0f} {r / base:>10.1f}×")
+        lab = sg.evaluate_grasps(obj, tip, balls, depth, mu, max_points=16)
+        print(
+            f"{oname:<18} valid {lab.valid.mean():.1%}, in closure {lab.force_closure.mean():.1%},"
+            f" not valid: {lab.reason_counts()}"
+        )
+    eps_rate = found[("duck", "eps", 2)]
     print(
-        f"\nvalid ball grasps: {valid:.0%}; ε per grasp vs Dex-Net's ferrari_canny_L1 "
-        f"(164 ms, peers.md): {DEXNET_EPSILON_S * eps_rate:,.0f}×"
+        f"\nε per grasp vs Dex-Net's ferrari_canny_L1 (164 ms, peers.md): "
+        f"{DEXNET_EPSILON_S * eps_rate:,.0f}×"
     )
+    print("\ntargets (2 threads):")
+    for key, target in TARGETS.items():
+        r = found[("duck", key, 2)]
+        print(f"  duck {key}: {r:,.0f}/s vs {target:,.0f}/s: {'met' if r >= target else 'NOT met'}")
+    r = found[("duck", "fc", 2)] / base
+    print(
+        f"  duck fc vs baseline: {r:.1f}× vs {TARGET_VS_BASELINE:.0f}×: "
+        f"{'met' if r >= TARGET_VS_BASELINE else 'NOT met'}"
+    )
+    for oname in list(objects)[1:]:
+        for key in TARGETS:
+            ratio = found[("duck", key, 2)] / found[(oname, key, 2)]
+            verdict = "met" if ratio <= 2.0 else "NOT met"
+            print(f"  {oname} {key}: duck / it = {ratio:.2f} (within 2×: {verdict})")
 
 
 if __name__ == "__main__":
