@@ -112,12 +112,19 @@ def baseline_antipodal(mesh: trimesh.Trimesh, poses: np.ndarray, mu: float) -> n
 
 def rate(fn, n: int, reps: int = 3) -> float:
     """Grasps per second: the best of ``reps`` runs of ``fn`` (``n`` grasps)."""
-    best = np.inf
+    return timed(fn, n, reps)[0]
+
+
+def timed(fn, n: int, reps: int = 3) -> tuple[float, float]:
+    """Grasps per second (wall clock, best of ``reps``) and the CPU time per grasp (µs, all
+    threads, the least of ``reps``: what the work costs whatever the neighbours' load)."""
+    best, cpu = np.inf, np.inf
     for _ in range(reps):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         fn()
         best = min(best, time.perf_counter() - t)
-    return n / best
+        cpu = min(cpu, time.process_time() - c)
+    return n / best, 1e6 * cpu / n
 
 
 #: Issue 16's targets on this 2-core machine (grasps/s at 2 threads, duck).
@@ -151,7 +158,10 @@ def main() -> None:
     print(f"{n} grasps per job, best of {args.reps}; 16 samples per patch, 8 cone edges")
     print("baseline (duck; Dex-Net style: numpy ray casts, point contacts, antipodal test):")
     print(f"  {base:,.0f} grasps/s\n")
-    print(f"{'object':<18} {'job':<36} {'threads':>7} {'grasps/s':>10} {'× baseline':>11}")
+    print(
+        f"{'object':<18} {'job':<36} {'threads':>7} {'grasps/s':>10} {'× baseline':>11}"
+        f" {'CPU µs/grasp':>13}"
+    )
     found: dict[tuple[str, str, int], float] = {}
     for oname, obj in objects.items():
         # The duck's draws moved onto each object's centre: the same directions and offsets.
@@ -192,9 +202,9 @@ def main() -> None:
             )
         for key, (name, job) in jobs.items():
             for t in (1, 2):
-                r = rate(lambda job=job, t=t: job(t), n, args.reps)
+                r, cpu = timed(lambda job=job, t=t: job(t), n, args.reps)
                 found[(oname, key, t)] = r
-                print(f"{oname:<18} {name:<36} {t:>7} {r:>10,.0f} {r / base:>10.1f}×")
+                print(f"{oname:<18} {name:<36} {t:>7} {r:>10,.0f} {r / base:>10.1f}× {cpu:>13.1f}")
         lab = sg.evaluate_grasps(obj, tip, balls, depth, mu, max_points=16)
         print(
             f"{oname:<18} valid {lab.valid.mean():.1%}, in closure {lab.force_closure.mean():.1%},"

@@ -21,6 +21,7 @@ use crate::object::Object;
 use crate::patch::{PatchLayout, object_patch};
 use crate::placement::{TipPose, first_touch};
 use crate::sweep::chunk::{fill_par, flat_chunks, run_flat, thread_pool};
+use nalgebra::Vector6;
 
 /// Most grasps a batch may hold (the caller cuts bigger jobs into batches).
 pub const MAX_BATCH: usize = 1 << 26;
@@ -257,13 +258,25 @@ pub fn check_friction_search(mu_max: f64, tol: f64) -> Result<()> {
 struct Levered {
     contacts: GraspContacts,
     lever: Vec<f64>,
+    /// The wrenches as `base + μ·slope` (built on first use; `None` inside if they cannot be).
+    linear: Option<Option<LinearWrenches>>,
+}
+
+/// A grasp's wrenches as an affine function of μ, `w_k(μ) = base_k + μ slope_k`: every cone
+/// edge is `n + μ d_k` and a soft finger's torsion `±μ·lever·n`, and a wrench is linear in
+/// its force, so each bisection step costs one pass of multiply-adds instead of rebuilding
+/// the cones.
+struct LinearWrenches {
+    base: Vec<Vector6<f64>>,
+    slope: Vec<Vector6<f64>>,
+    at: Vec<Vector6<f64>>,
 }
 
 fn levered(g: &Grasp<'_>, model: GraspModel) -> Result<Levered> {
     if model != GraspModel::SoftFinger {
         let contacts = grasp_contacts(g, model, 0.0)?;
         let lever = vec![0.0; contacts.points.len()];
-        return Ok(Levered { contacts, lever });
+        return Ok(Levered::new(contacts, lever));
     }
     let mut contacts = GraspContacts {
         points: Vec::new(),
@@ -280,16 +293,47 @@ fn levered(g: &Grasp<'_>, model: GraspModel) -> Result<Levered> {
         contacts.torsion.push(0.0);
         contacts.tangent.push(pose.rotation.column(0).into_owned());
     }
-    Ok(Levered { contacts, lever })
+    Ok(Levered::new(contacts, lever))
 }
 
 impl Levered {
-    fn closes(&mut self, object: &Object, mu: f64, edges: usize) -> bool {
+    fn new(contacts: GraspContacts, lever: Vec<f64>) -> Self {
+        Self {
+            contacts,
+            lever,
+            linear: None,
+        }
+    }
+
+    /// The wrenches at friction `mu` (soft-finger torsion `mu·lever`).
+    fn wrenches(&mut self, object: &Object, mu: f64, edges: usize) -> Result<Vec<Vector6<f64>>> {
         for (t, l) in self.contacts.torsion.iter_mut().zip(&self.lever) {
             *t = mu * l;
         }
-        contact_set_wrenches(object, &self.contacts, mu, edges, None)
-            .is_ok_and(|(w, _)| force_closure_spatial(&w))
+        Ok(contact_set_wrenches(object, &self.contacts, mu, edges, None)?.0)
+    }
+
+    /// `base` and `slope` from the wrenches at μ = 1 and μ = 2 (the same rows, torsion rows
+    /// included wherever a lever is > 0).
+    fn linear(&mut self, object: &Object, edges: usize) -> Option<LinearWrenches> {
+        let one = self.wrenches(object, 1.0, edges).ok()?;
+        let two = self.wrenches(object, 2.0, edges).ok()?;
+        let slope: Vec<_> = two.iter().zip(&one).map(|(b, a)| b - a).collect();
+        let base = one.iter().zip(&slope).map(|(a, d)| a - d).collect();
+        let at = Vec::with_capacity(one.len());
+        Some(LinearWrenches { base, slope, at })
+    }
+
+    fn closes(&mut self, object: &Object, mu: f64, edges: usize) -> bool {
+        if self.linear.is_none() {
+            self.linear = Some(self.linear(object, edges));
+        }
+        let Some(Some(l)) = self.linear.as_mut() else {
+            return false;
+        };
+        l.at.clear();
+        l.at.extend(l.base.iter().zip(&l.slope).map(|(a, d)| a + d * mu));
+        force_closure_spatial(&l.at)
     }
 }
 
