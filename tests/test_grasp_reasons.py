@@ -17,6 +17,8 @@ MESSAGE = {
     "miss": "misses the object",
     "starts_inside": "already overlaps the object",
     "degenerate_patch": "degenerate patch",
+    "empty_patch": "degenerate patch",
+    "no_normal": "no surface normal",
 }
 
 

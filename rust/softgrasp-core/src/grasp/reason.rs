@@ -9,8 +9,8 @@
 //! |---|---|
 //! | `"miss"` | a fingertip moving along its approach (+z) never touches the object |
 //! | `"starts_inside"` | a fingertip already overlaps the object at its starting pose |
-//! | `"degenerate_patch"` | the surface below the first touch is not inside the pressed fingertip (e.g. a non-convex mesh whose centre ray reaches a farther surface) |
-//! | `"empty_patch"` | the patch has no area or no positive weight (nothing to press on) |
+//! | `"degenerate_patch"` | no surface inside the pressed fingertip below its first touch: the fingertip slides past the object (a grazing touch) |
+//! | `"empty_patch"` | the surface inside the pressed fingertip has no extent or no area (a contact along a line or at a point, e.g. a box pad on a box edge) |
 //! | `"no_normal"` | the object has no surface normal at the first touch |
 //! | `"cast_failed"` | the fingertip–object shape cast failed (parry cannot cast the pair or did not converge) |
 //! | `"overflow"` | the patch or its wrenches left the floating-point range (rescale the lengths) |
