@@ -18,12 +18,14 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import softgrasp_rs as sg
-from softgrasp_rs import _core
+from softgrasp_rs import _core, errors
 from softgrasp_rs import reference as ref
 from softgrasp_rs.sweep import MODELS, GridTooLargeError
 
 NAN, INF = float("nan"), float("inf")
-W2 = sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=4, radius=3.0)  # a planar grasp in force closure
+W2 = sg.thesis.grasp_wrenches_2d(
+    0.2, 0.5, 0.5, n_points=4, radius=3.0
+)  # a planar grasp in force closure
 
 
 def call(f):
@@ -44,7 +46,7 @@ P2D = {"object_radius": 3.0, "finger_radius": 1.0, "theta": 0.2, "depth": 0.3, "
 
 
 def patch_2d(**kw):
-    return sg.contact_patch_2d(**{**P2D, **kw})
+    return sg.thesis.contact_patch_2d(**{**P2D, **kw})
 
 
 # Fixtures of the object/fingertip cases: a tetrahedron and a fingertip above a sphere.
@@ -125,29 +127,39 @@ CASES = [
     ("patch theta cplx", lambda: patch_2d(theta=0.2j), TypeError, "theta"),
     ("patch profile", lambda: patch_2d(profile="gauss"), ValueError, "profile"),
     ("patch hertz n=2", lambda: patch_2d(n_points=2, profile="hertz"), ValueError, "n_points"),
-    ("arc s<0", lambda: sg.contact_patch_arc(3.0, 0.2, -1.0, 5), ValueError, "arc_length"),
-    ("arc s>2piR", lambda: sg.contact_patch_arc(3.0, 0.2, 100.0, 5), ValueError, "arc_length"),
-    ("sphere rings<0", lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, -1), ValueError, "rings"),
+    ("arc s<0", lambda: sg.thesis.contact_patch_arc(3.0, 0.2, -1.0, 5), ValueError, "arc_length"),
+    (
+        "arc s>2piR",
+        lambda: sg.thesis.contact_patch_arc(3.0, 0.2, 100.0, 5),
+        ValueError,
+        "arc_length",
+    ),
+    (
+        "sphere rings<0",
+        lambda: sg.thesis.contact_patch_sphere(3, 1, 0.2, 0.3, -1),
+        ValueError,
+        "rings",
+    ),
     (
         "sphere sectors=0",
-        lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, 2, 0),
+        lambda: sg.thesis.contact_patch_sphere(3, 1, 0.2, 0.3, 2, 0),
         ValueError,
         "sectors",
     ),
-    ("sphere depth", lambda: sg.contact_patch_sphere(3, 1, 0.2, 3.0), ValueError, "depth"),
+    ("sphere depth", lambda: sg.thesis.contact_patch_sphere(3, 1, 0.2, 3.0), ValueError, "depth"),
     (
         "cylinder half_height",
-        lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, half_height=0.01),
+        lambda: sg.thesis.contact_patch_cylinder(3, 1, 0.2, 0.3, half_height=0.01),
         ValueError,
         "half_height",
     ),
     (
         "cylinder n_axial",
-        lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, 9, 0),
+        lambda: sg.thesis.contact_patch_cylinder(3, 1, 0.2, 0.3, 9, 0),
         ValueError,
         "n_axial",
     ),
-    ("extent depth NaN", lambda: sg.cylinder_patch_extent(3, 1, NAN), ValueError, "depth"),
+    ("extent depth NaN", lambda: sg.thesis.cylinder_patch_extent(3, 1, NAN), ValueError, "depth"),
     # wrenches
     ("cone NaN", lambda: sg.cone_edges([NAN, 1.0], 0.5), ValueError, "normal"),
     ("cone non-unit", lambda: sg.cone_edges([2.0, 0.0], 0.5), ValueError, "unit"),
@@ -194,33 +206,38 @@ CASES = [
     ("soc junk", lambda: sg.set_of_cones_wrenches([1, 2], 0.5), TypeError, "patches"),
     (
         "g2d model",
-        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, model="x", radius=3.0),
+        lambda: sg.thesis.grasp_wrenches_2d(0.2, 0.5, 0.5, model="x", radius=3.0),
         ValueError,
         "model",
     ),
     (
         "g2d n=0",
-        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=0, radius=3.0),
+        lambda: sg.thesis.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=0, radius=3.0),
         ValueError,
         "n_points",
     ),
     (
         "g2d n float",
-        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=3.0, radius=3.0),
+        lambda: sg.thesis.grasp_wrenches_2d(0.2, 0.5, 0.5, n_points=3.0, radius=3.0),
         TypeError,
         "n_points",
     ),
-    ("g2d mu<0", lambda: sg.grasp_wrenches_2d(0.2, -0.5, 0.5, radius=3.0), ValueError, "mu"),
-    ("g2d theta NaN", lambda: sg.grasp_wrenches_2d(NAN, 0.5, 0.5, radius=3.0), ValueError, "theta"),
+    ("g2d mu<0", lambda: sg.thesis.grasp_wrenches_2d(0.2, -0.5, 0.5, radius=3.0), ValueError, "mu"),
+    (
+        "g2d theta NaN",
+        lambda: sg.thesis.grasp_wrenches_2d(NAN, 0.5, 0.5, radius=3.0),
+        ValueError,
+        "theta",
+    ),
     (
         "g2d s>2piR",
-        lambda: sg.grasp_wrenches_2d(0.2, 0.5, 20.0, radius=3.0),
+        lambda: sg.thesis.grasp_wrenches_2d(0.2, 0.5, 20.0, radius=3.0),
         ValueError,
         "arc_length",
     ),
     (
         "g3d shape",
-        lambda: sg.grasp_wrenches_3d(
+        lambda: sg.thesis.grasp_wrenches_3d(
             0.2, 0.5, 0.3, object_shape="box", radius=3.0, finger_radius=1.0
         ),
         ValueError,
@@ -228,32 +245,32 @@ CASES = [
     ),
     (
         "g3d depth",
-        lambda: sg.grasp_wrenches_3d(0.2, 0.5, 5.0, radius=3.0, finger_radius=1.0),
+        lambda: sg.thesis.grasp_wrenches_3d(0.2, 0.5, 5.0, radius=3.0, finger_radius=1.0),
         ValueError,
         "depth",
     ),
     (
         "g3d theta str",
-        lambda: sg.grasp_wrenches_3d("0.2", 0.5, 0.3, radius=3.0, finger_radius=1.0),
+        lambda: sg.thesis.grasp_wrenches_3d("0.2", 0.5, 0.3, radius=3.0, finger_radius=1.0),
         TypeError,
         "theta",
     ),
     # theta_max closed forms
-    ("cf model", lambda: sg.theta_max_closed_form(0.5, 0.1, 3.0, "x"), ValueError, "model"),
-    ("cf mu NaN", lambda: sg.theta_max_closed_form(NAN, 0.1, radius=3.0), ValueError, "mu"),
-    ("cf mu<0", lambda: sg.theta_max_closed_form(-1.0, 0.1, radius=3.0), ValueError, "mu"),
-    ("cf mu str", lambda: sg.theta_max_closed_form("a", 0.1, radius=3.0), TypeError, "mu"),
+    ("cf model", lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, 3.0, "x"), ValueError, "model"),
+    ("cf mu NaN", lambda: sg.thesis.theta_max_closed_form(NAN, 0.1, radius=3.0), ValueError, "mu"),
+    ("cf mu<0", lambda: sg.thesis.theta_max_closed_form(-1.0, 0.1, radius=3.0), ValueError, "mu"),
+    ("cf mu str", lambda: sg.thesis.theta_max_closed_form("a", 0.1, radius=3.0), TypeError, "mu"),
     (
         "cf s>2piR",
-        lambda: sg.theta_max_closed_form(0.5, 100.0, 3.0, "top"),
+        lambda: sg.thesis.theta_max_closed_form(0.5, 100.0, 3.0, "top"),
         ValueError,
         "arc_length",
     ),
-    ("cf R=0", lambda: sg.theta_max_closed_form(0.5, 0.1, 0.0), ValueError, "radius"),
+    ("cf R=0", lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, 0.0), ValueError, "radius"),
     # pyo3 names the argument in a note ("while processing 'asymmetric'"), which pytest matches
     (
         "cf asymmetric str",
-        lambda: sg.theta_max_closed_form(0.5, 0.1, asymmetric="yes", radius=3.0),
+        lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, asymmetric="yes", radius=3.0),
         TypeError,
         "asymmetric",
     ),
@@ -653,31 +670,31 @@ CASES = [
     # soft contact (tests/test_soft_contact.py has the full set)
     (
         "torsion planar",
-        lambda: sg.max_torsion(sg.contact_patch_2d(3, 1, 0, 0.2, 5), 0.5),
+        lambda: sg.max_torsion(sg.thesis.contact_patch_2d(3, 1, 0, 0.2, 5), 0.5),
         TypeError,
         "planar",
     ),
     (
         "torsion mu<0",
-        lambda: sg.max_torsion(sg.contact_patch_sphere(3, 1, 0, 0.2), -1),
+        lambda: sg.max_torsion(sg.thesis.contact_patch_sphere(3, 1, 0, 0.2), -1),
         ValueError,
         "mu",
     ),
     (
         "torsion N=0",
-        lambda: sg.max_torsion(sg.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 0.0),
+        lambda: sg.max_torsion(sg.thesis.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 0.0),
         ValueError,
         "normal_force",
     ),
     (
         "limit surface K",
-        lambda: sg.limit_surface(sg.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 1.0, 2),
+        lambda: sg.limit_surface(sg.thesis.contact_patch_sphere(3, 1, 0, 0.2), 0.5, 1.0, 2),
         ValueError,
         "n_directions",
     ),
     (
         "mujoco NaN",
-        lambda: sg.mujoco_friction(sg.contact_patch_sphere(3, 1, 0, 0.2), NAN),
+        lambda: sg.mujoco_friction(sg.thesis.contact_patch_sphere(3, 1, 0, 0.2), NAN),
         ValueError,
         "mu",
     ),
@@ -810,9 +827,9 @@ def test_memory_layouts_give_the_same_answers(layout):
 def test_spatial_patch_at_full_depth_is_finite_or_refused(shape):
     try:
         if shape == "sphere":
-            p = call(lambda: sg.contact_patch_sphere(3.0, 1.0, 0.2, 2.0, 2, 4))
+            p = call(lambda: sg.thesis.contact_patch_sphere(3.0, 1.0, 0.2, 2.0, 2, 4))
         else:
-            p = call(lambda: sg.contact_patch_cylinder(3.0, 1.0, 0.2, 2.0, 3, 3))
+            p = call(lambda: sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.2, 2.0, 3, 3))
     except ValueError as exc:
         assert "depth" in str(exc)
         return
@@ -844,7 +861,7 @@ def test_huge_mu_is_refused_or_right(what):
     mu = 1e308
     try:
         if what == "wrenches":
-            w = call(lambda: sg.grasp_wrenches_2d(0.1, mu, 0.1, radius=3.0))
+            w = call(lambda: sg.thesis.grasp_wrenches_2d(0.1, mu, 0.1, radius=3.0))
             assert np.all(np.isfinite(w))
         elif what == "sweep":
             assert bool(
@@ -867,7 +884,7 @@ def test_shallow_patch_arc_length(depth):
     one_minus_cos = depth * (2.0 * small_r - depth) / (2.0 * big_r * d)
     exact = 2.0 * big_r * 2.0 * math.asin(math.sqrt(one_minus_cos / 2.0))
     try:
-        p = call(lambda: sg.contact_patch_2d(big_r, small_r, 0.2, depth, 3))
+        p = call(lambda: sg.thesis.contact_patch_2d(big_r, small_r, 0.2, depth, 3))
     except ValueError as exc:
         assert "depth" in str(exc)
         return
@@ -876,7 +893,7 @@ def test_shallow_patch_arc_length(depth):
 
 def test_arc_patch_at_huge_scale_is_finite_or_refused():
     try:
-        p = call(lambda: sg.contact_patch_arc(1e308, 0.0, 1e308, 5))
+        p = call(lambda: sg.thesis.contact_patch_arc(1e308, 0.0, 1e308, 5))
     except ValueError:
         return
     assert math.isfinite(p.arc_length)
@@ -884,7 +901,7 @@ def test_arc_patch_at_huge_scale_is_finite_or_refused():
 
 def test_cylinder_patch_at_tiny_scale_is_finite_or_refused():
     try:
-        p = call(lambda: sg.contact_patch_cylinder(1e-300, 1e-300, 0.0, 1e-300, 4, 5))
+        p = call(lambda: sg.thesis.contact_patch_cylinder(1e-300, 1e-300, 0.0, 1e-300, 4, 5))
     except ValueError:
         return
     assert np.all(np.isfinite(p.points)) and math.isfinite(p.area)
@@ -960,9 +977,9 @@ def test_unhelpful_messages_name_the_argument(label, f, name):
 
 def test_closed_form_radius_must_be_a_single_number():
     with pytest.raises(ValueError, match="radius must be a single number"):
-        call(lambda: sg.theta_max_closed_form(0.5, 0.1, [3.0, 4.0]))
+        call(lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, [3.0, 4.0]))
     with pytest.raises(TypeError, match="radius"):
-        call(lambda: sg.theta_max_closed_form(0.5, 0.1, "3"))
+        call(lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, "3"))
 
 
 @pytest.mark.parametrize("f", [sg.sweep, sg.theta_max], ids=["sweep", "theta_max"])
@@ -977,8 +994,8 @@ def test_string_radius_is_refused(f):
     [
         lambda: sg.min_normal_force(1.0, 0.5, 0.2, 0.1, 3.0, "set_of_cones", n_points=10**9),
         lambda: sg.contact_forces(1.0, 0.5, 0.2, 0.1, 3.0, "set_of_cones", n_points=10**9),
-        lambda: sg.contact_patch_sphere(3, 1, 0.2, 0.3, 2**19, 2**19),
-        lambda: sg.contact_patch_cylinder(3, 1, 0.2, 0.3, 2**11, 2**11),
+        lambda: sg.thesis.contact_patch_sphere(3, 1, 0.2, 0.3, 2**19, 2**19),
+        lambda: sg.thesis.contact_patch_cylinder(3, 1, 0.2, 0.3, 2**11, 2**11),
     ],
     ids=["mnf", "forces", "sphere", "cylinder"],
 )
@@ -998,7 +1015,7 @@ def test_default_torque_scale_of_far_points():
 
 def test_kernel_messages_stay_short_for_extreme_values():
     with pytest.raises(ValueError) as info:
-        call(lambda: sg.contact_patch_2d(1e308, 1e308, 0.2, 1e308, 5))
+        call(lambda: sg.thesis.contact_patch_2d(1e308, 1e308, 0.2, 1e308, 5))
     assert len(str(info.value)) < 200, str(info.value)
 
 
@@ -1020,9 +1037,9 @@ def test_compiled_functions_validate_normals(f):
 @pytest.mark.parametrize("n", [-1, -(2**70), 2**70])
 def test_compiled_negative_or_huge_count_is_a_value_error(n):
     # PyO3 would raise OverflowError converting these to usize; the bindings name the argument.
-    with pytest.raises(ValueError, match=r"invalid n_points: (must be >= 1|too large)"):
+    with pytest.raises(ValueError, match=r"n_points (must be >= 1|is too large)"):
         call(lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, n))
-    with pytest.raises(ValueError, match="invalid edges"):
+    with pytest.raises(ValueError, match=r"edges (must be >= \d|is too large)"):
         call(
             lambda: _core.contact_wrenches_3d(
                 np.zeros((1, 3)),
@@ -1039,7 +1056,7 @@ def test_compiled_negative_or_huge_count_is_a_value_error(n):
 
 @pytest.mark.parametrize("n", [2.0, "3", True, None])
 def test_compiled_count_of_another_type_is_a_type_error(n):
-    with pytest.raises(TypeError, match="n_points must be an int"):
+    with pytest.raises(TypeError, match="n_points must be an integer"):
         call(lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, n))
 
 
@@ -1103,10 +1120,10 @@ def test_closure_on_garbage(m, d, data):
     st.sampled_from(sg.patch.PATCH_PROFILES),
 )
 def test_contact_patch_2d_on_garbage(big_r, small_r, theta, depth, n, profile):
-    p = attempt(lambda: sg.contact_patch_2d(big_r, small_r, theta, depth, n, profile))
+    p = attempt(lambda: sg.thesis.contact_patch_2d(big_r, small_r, theta, depth, n, profile))
     if p is None:
         return
-    assert isinstance(p, sg.PlanarPatch)
+    assert isinstance(p, sg.thesis.PlanarPatch)
     assert p.points.shape == p.normals.shape == (n, 2) and p.weights.shape == (n,)
     if moderate(big_r, small_r, theta, depth):
         for a in (p.points, p.normals, p.weights):
@@ -1149,3 +1166,223 @@ def test_min_normal_force_on_garbage(weight, mu, theta, s, radius, model, n):
     assert type(r) is float and not r < 0.0
     if moderate(weight, mu, theta, s, radius) and (weight == 0 or abs(weight / radius) < 1e100):
         assert not math.isnan(r), "NaN squeeze force (documented: a number, or inf)"
+
+
+# --- issue 18: every error the library raises is a SoftgraspError (and its built-in class)
+
+_SPHERE = sg.Object.sphere(3.0)
+_BALL = sg.Fingertip.ball(1.0)
+_DOWN = np.array([[1.0, 0, 0, 0], [0, -1.0, 0, 0], [0, 0, -1.0, 10.0], [0, 0, 0, 1.0]])
+
+BAD_CALLS = {
+    # the issue's example: the oversized patch request (was a plain ValueError from patch.py)
+    "patch 10**9 samples": (
+        lambda: sg.thesis.contact_patch_2d(3.0, 1.0, 0.5, 0.2, 10**9),
+        sg.TooLargeError,
+    ),
+    "patch n_points 0": (lambda: sg.thesis.contact_patch_2d(3.0, 1.0, 0.5, 0.2, 0), ValueError),
+    "patch n_points float": (
+        lambda: sg.thesis.contact_patch_2d(3.0, 1.0, 0.5, 0.2, 2.0),
+        TypeError,
+    ),
+    "patch theta str": (lambda: sg.thesis.contact_patch_arc(3.0, "0", 1.0, 3), TypeError),
+    "patch profile": (lambda: sg.thesis.contact_patch_2d(3.0, 1.0, 0.5, 0.2, 3, "x"), ValueError),
+    "sphere rings": (lambda: sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, -1), ValueError),
+    "wrench 2d model": (lambda: sg.thesis.grasp_wrenches_2d(0.1, 0.5, 1.0, 3.0, "x"), ValueError),
+    "wrench 3d shape": (
+        lambda: sg.thesis.grasp_wrenches_3d(0.1, 0.5, 0.2, 3.0, 1.0, object_shape="cube"),
+        ValueError,
+    ),
+    "closed form model": (lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, 3.0, "x"), ValueError),
+    "cone edges": (lambda: sg.cone_edges([0.0, 0.0, 0.0], 0.5), ValueError),
+    "set of cones empty": (lambda: sg.set_of_cones_wrenches([], 0.5), ValueError),
+    "set of cones type": (lambda: sg.set_of_cones_wrenches([1], 0.5), TypeError),
+    "force closure shape": (lambda: sg.force_closure(np.zeros((3, 5))), ValueError),
+    "nguyen shape": (
+        lambda: sg.nguyen_two_contacts((0, 0, 0), (1, 0), (0, 1), (1, 0), 0.5),
+        ValueError,
+    ),
+    "sweep axis": (lambda: sg.sweep([0.5], [[0.1]], [0.1], 3.0), ValueError),
+    "theta_max radius": (lambda: sg.theta_max([0.5], [0.1], -3.0), ValueError),
+    "forces model": (lambda: sg.min_normal_force(0.25, 0.8, 0.2, 0.4, 3.0, "x"), ValueError),
+    "forces model type": (lambda: sg.min_normal_force(0.25, 0.8, 0.2, 0.4, 3.0, 3), TypeError),
+    "slip on_fail": (lambda: sg.slip_angle(0.25, 0.8, 1.0, 0.4, 3.0, on_fail="x"), ValueError),
+    "torsion patch": (lambda: sg.max_torsion(object(), 0.5), TypeError),
+    "mujoco condim": (
+        lambda: sg.soft_contact.mujoco_attributes(
+            sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2), 0.5, condim=5
+        ),
+        ValueError,
+    ),
+    "patch law confidence": (
+        lambda: sg.patch_law.fit_power_law([1.0, 2.0, 3.0], [0.1, 0.2, 0.3], confidence=2.0),
+        ValueError,
+    ),
+    "thesis fingertip": (lambda: sg.thesis.fingertip("40A"), ValueError),
+    "object radius": (lambda: sg.Object.sphere(-1.0), ValueError),
+    "object radius type": (lambda: sg.Object.sphere("1"), TypeError),
+    "object constructor": (lambda: sg.Object(), TypeError),
+    "tip constructor": (lambda: sg.Fingertip(), TypeError),
+    "tip profile type": (lambda: sg.Fingertip.ball(1.0, 3), TypeError),
+    "box extents": (lambda: sg.Object.box([1.0, 2.0]), ValueError),
+    "hull points": (lambda: sg.Object.convex_hull([[0.0, 0.0]]), ValueError),
+    "mesh faces dtype": (lambda: sg.Object.from_mesh(np.eye(3), [[0.0, 1.0, 2.0]]), TypeError),
+    "trimesh type": (lambda: sg.Object.from_trimesh(3), TypeError),
+    "grasp obj type": (lambda: sg.grasp_wrenches("sphere", _BALL, _DOWN, 0.2, 0.5), TypeError),
+    "grasp pose shape": (
+        lambda: sg.grasp_wrenches(_SPHERE, _BALL, np.eye(3), 0.2, 0.5),
+        ValueError,
+    ),
+    "grasp depth type": (lambda: sg.grasp_wrenches(_SPHERE, _BALL, _DOWN, "x", 0.5), TypeError),
+    "grasp model": (
+        lambda: sg.grasp_wrenches(_SPHERE, _BALL, _DOWN, 0.2, 0.5, model="x"),
+        ValueError,
+    ),
+    "patch pose": (lambda: sg.contact_patch(_SPHERE, _BALL, np.zeros((2, 4, 4)), 0.2), ValueError),
+    "squeeze gravity": (
+        lambda: sg.squeeze_forces(_SPHERE, _BALL, _DOWN, 0.2, 0.5, gravity=(0, 0, 0)),
+        ValueError,
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD_CALLS))
+def test_every_error_is_a_softgrasp_error_and_its_builtin(name):
+    f, builtin = BAD_CALLS[name]
+    with pytest.raises(sg.SoftgraspError) as info:
+        f()
+    assert isinstance(info.value, builtin), type(info.value).__mro__
+    assert str(info.value), "the message says what was wrong"
+
+
+@pytest.mark.xfail(
+    strict=True, reason="batch.py (another helper's) reshapes the rays itself: a plain ValueError"
+)
+def test_cast_rays_shape_error_is_a_softgrasp_error():
+    with pytest.raises(sg.SoftgraspError):
+        sg.cast_rays(_SPHERE, np.zeros((2, 2)), np.zeros((2, 2)))
+
+
+def test_the_error_classes():
+    assert issubclass(errors.ArgumentError, ValueError)
+    assert issubclass(errors.ArgumentTypeError, TypeError)
+    assert issubclass(errors.TooLargeError, errors.ArgumentError)
+    assert issubclass(errors.TooLargeError, MemoryError)
+    for cls in (errors.ArgumentError, errors.ArgumentTypeError, errors.TooLargeError):
+        assert issubclass(cls, errors.SoftgraspError)
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: sg.thesis.grasp_wrenches_2d(30, 0.5, 0.5, 3.0),
+        lambda: sg.thesis.grasp_wrenches_2d(-30, 0.5, 0.5, 3.0, "centre"),
+        lambda: sg.thesis.grasp_wrenches_3d(30, 0.5, 0.2, 3.0, 1.0),
+        lambda: sg.thesis.contact_patch_2d(3.0, 1.0, 30, 0.2, 5),
+        lambda: sg.thesis.contact_patch_arc(3.0, 90, 0.5, 5),
+        lambda: sg.thesis.contact_patch_sphere(3.0, 1.0, 45, 0.2),
+        lambda: sg.thesis.contact_patch_cylinder(3.0, 1.0, 45, 0.2),
+        lambda: sg.min_normal_force(0.25, 0.8, 30, 0.4, 3.0),
+        lambda: sg.min_normal_force(0.25, 0.8, 0.2, 0.4, 3.0, load_angle=-90),
+        lambda: sg.contact_forces(0.25, 0.8, 17.2, 0.4, 3.0),
+    ],
+)
+def test_angles_in_degrees_are_refused_saying_radians(call):
+    with pytest.raises(errors.ArgumentError, match="radians"):
+        call()
+
+
+def test_angles_up_to_two_pi_are_accepted():
+    # |θ| ≤ 2π is a valid radian value (a patch anywhere on the disk).
+    p = sg.thesis.contact_patch_2d(3.0, 1.0, 2 * math.pi - 0.1, 0.2, 5)
+    q = sg.thesis.contact_patch_2d(3.0, 1.0, -0.1, 0.2, 5)
+    np.testing.assert_allclose(p.points, q.points, atol=1e-12)
+
+
+# --- issue 18: the classes are the kernel's, checked and pickled there
+
+
+def _objects():
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]])
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    return [
+        sg.Object.sphere(2.0),
+        sg.Object.cylinder(1.0, 2.0),
+        sg.Object.box((1.0, 2.0, 0.5)),
+        sg.Object.capsule(0.5, 1.0),
+        sg.Object.convex_hull(v * 3.0),
+        sg.Object.convex_hull(v * 3.0, centre=(0.5, 0.5, 0.5)),
+        sg.Object.from_mesh(v, f),
+        sg.Object.from_mesh(v, f[:3], centre=(0.2, 0.2, 0.2)),  # open: centre required
+    ]
+
+
+def test_objects_and_fingertips_are_the_kernels_classes():
+    from softgrasp_rs import objects
+
+    assert sg.Object is objects.Object is _core.Object
+    assert sg.Fingertip is objects.Fingertip is _core.Fingertip
+    assert set(objects.__all__) == {"Object", "Fingertip"}
+
+
+@pytest.mark.parametrize("i", range(8))
+def test_objects_pickle_round_trip(i):
+    import pickle
+
+    obj = _objects()[i]
+    back = pickle.loads(pickle.dumps(obj))
+    assert type(back) is sg.Object and back.kind == obj.kind
+    assert back.length == obj.length and back.volume == obj.volume
+    np.testing.assert_array_equal(back.centre, obj.centre)
+    assert back.closed == obj.closed and back.n_faces == obj.n_faces
+    if obj.mesh is not None:
+        for a, b in zip(obj.mesh, back.mesh, strict=True):
+            np.testing.assert_array_equal(a, b)
+    # The same answers: a ray from outside hits both at the same point.
+    o, d = np.array([[0.1, 0.2, 10.0]]), np.array([[0.0, 0.0, -1.0]])
+    np.testing.assert_array_equal(sg.cast_rays(obj, o, d)[0], sg.cast_rays(back, o, d)[0])
+
+
+@pytest.mark.parametrize(
+    "tip",
+    [
+        lambda: sg.Fingertip.ball(1.0),
+        lambda: sg.Fingertip.ball(0.5, "hertz"),
+        lambda: sg.Fingertip.capsule(0.5, 1.0, "winkler"),
+        lambda: sg.Fingertip.box((1.0, 0.5, 0.25)),
+    ],
+)
+def test_fingertips_pickle_round_trip(tip):
+    import pickle
+
+    t = tip()
+    back = pickle.loads(pickle.dumps(t))
+    assert (back.kind, back.profile, back.thickness) == (t.kind, t.profile, t.thickness)
+    assert repr(back) == repr(t)
+    w = sg.grasp_wrenches(_SPHERE, t, _DOWN, 0.1, 0.5)
+    np.testing.assert_array_equal(w, sg.grasp_wrenches(_SPHERE, back, _DOWN, 0.1, 0.5))
+
+
+def test_object_arguments_are_checked_by_the_class():
+    # Array-likes are converted by the class itself (lists, tuples, int arrays).
+    a = sg.Object.box([1, 2, 3])
+    b = sg.Object.box(np.array([1.0, 2.0, 3.0]))
+    assert a.volume == b.volume == 48.0
+    with pytest.raises(errors.ArgumentError, match=r"half_extents must have shape \(3,\)"):
+        sg.Object.box([[1.0, 2.0, 3.0]])
+    with pytest.raises(errors.ArgumentError, match=r"vertices must have shape \(n, 3\)"):
+        sg.Object.from_mesh(np.zeros((4, 2)), [[0, 1, 2]])
+    with pytest.raises(errors.ArgumentTypeError, match="points must be an array of real"):
+        sg.Object.convex_hull([["a", "b", "c"]])
+
+
+def test_pickles_of_the_former_python_wrappers_still_load():
+    # The recipes the former objects.py wrote: (rebuilder, (constructor name, args[, kwargs])).
+    from softgrasp_rs import objects
+
+    v = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1.0]]
+    f = [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]
+    m = objects._rebuild_object("from_mesh", (v, f), {"centre": None})
+    assert m.kind == "mesh" and m.closed
+    assert objects._rebuild_object("sphere", (2.0,), {}).length == 2.0
+    assert objects._rebuild_tip("ball", (1.0, "hertz")).profile == "hertz"
