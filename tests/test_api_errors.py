@@ -1255,9 +1255,6 @@ def test_every_error_is_a_softgrasp_error_and_its_builtin(name):
     assert str(info.value), "the message says what was wrong"
 
 
-@pytest.mark.xfail(
-    strict=True, reason="batch.py (another helper's) reshapes the rays itself: a plain ValueError"
-)
 def test_cast_rays_shape_error_is_a_softgrasp_error():
     with pytest.raises(sg.SoftgraspError):
         sg.cast_rays(_SPHERE, np.zeros((2, 2)), np.zeros((2, 2)))

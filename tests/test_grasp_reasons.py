@@ -14,11 +14,11 @@ from softgrasp_rs.batch import REASON_CODES
 
 #: Words of the single-grasp API's error message for each reason a grasp of a batch gets.
 MESSAGE = {
-    "miss": "misses the object",
-    "starts_inside": "already overlaps the object",
-    "degenerate_patch": "degenerate patch",
-    "empty_patch": "degenerate patch",
-    "no_normal": "no surface normal",
+    "miss": ("misses the object",),
+    "starts_inside": ("already overlaps the object",),
+    "degenerate_patch": ("degenerate patch", "slides past the object"),
+    "empty_patch": ("degenerate patch",),
+    "no_normal": ("no surface normal",),
 }
 
 
@@ -58,7 +58,7 @@ def check_against_single_grasps(obj, tip, poses, depth, lab) -> set[str]:
         assert code in REASON_CODES[1:] and code != "other", code
         with pytest.raises(ValueError) as info:
             sg.grasp_wrenches(obj, tip, poses[b], depth, 0.5, max_points=16)
-        assert MESSAGE[code] in str(info.value), (code, str(info.value))
+        assert any(m in str(info.value) for m in MESSAGE[code]), (code, str(info.value))
     return seen
 
 

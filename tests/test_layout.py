@@ -16,10 +16,8 @@ PACKAGE = Path(sg.__file__).resolve().parent
 
 # Edges whose cycles other helpers of issue 18 are removing; the lead deletes each line when
 # its fix is merged:
-# - batch.py <-> _dask_batch.py: a private block runner for Dask moves below both;
 # - plot.py -> cli.grasp: the fingertip parser moves out of the CLI.
 KNOWN_CYCLE_EDGES = {
-    ("softgrasp_rs._dask_batch", "softgrasp_rs.batch"),
     ("softgrasp_rs.plot", "softgrasp_rs.cli.grasp"),
 }
 

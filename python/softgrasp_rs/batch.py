@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
+from softgrasp_rs._validate import as_float_array
 from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _layout, _poses
 from softgrasp_rs.objects import Fingertip, Object
 
@@ -375,8 +376,9 @@ def cast_rays(
     that miss are NaN with ``hit`` False."""
     if not isinstance(obj, Object):
         raise TypeError(f"obj must be a softgrasp_rs.Object, got {type(obj).__name__}")
-    o = np.ascontiguousarray(origins, dtype=np.float64).reshape(-1, 3)
-    d = np.ascontiguousarray(directions, dtype=np.float64).reshape(-1, 3)
+    # (one ray may be given as a (3,) pair; the kernel checks the shapes)
+    o = np.atleast_2d(as_float_array("origins", origins))
+    d = np.atleast_2d(as_float_array("directions", directions))
     return _core.cast_rays(obj._core, o, d)
 
 

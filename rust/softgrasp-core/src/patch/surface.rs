@@ -372,7 +372,8 @@ fn centre_sample(
                 "the fingertip slides past the object: it grazes it at the first touch and, \
                  pressed {} further along its approach, no longer overlaps it",
                 fmt_num(depth)
-            )));
+            ))
+            .because(crate::grasp::Reason::DegeneratePatch));
         }
         let q_uv = pressed.to_tip(&q).xy();
         if let Some(s) = sampler.sample(q_uv)
