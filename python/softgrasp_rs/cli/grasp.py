@@ -209,7 +209,8 @@ def run(args: argparse.Namespace) -> int:
         model=args.model, edges=args.edges, max_points=args.max_points, n_threads=args.threads
     )
     out: dict[str, Any] = {"poses": poses, "mu": np.asarray(args.mu, dtype=np.float64)}
-    fc, eps, reasons = [], [], None
+    fc, eps = [], []
+    reasons: dict[str, int] = {}
     for k, mu in enumerate(args.mu):
         bar = Progress(f"labelling at mu={mu:g}", poses.shape[0], enabled=not args.quiet)
         try:
@@ -229,11 +230,10 @@ def run(args: argparse.Namespace) -> int:
         eps.append(lab.epsilon)
         if k == 0:
             out["valid"], out["epsilon"] = lab.valid, lab.epsilon
-            reasons = getattr(lab, "reason", None)
+            out["reason"] = np.asarray(lab.reason).astype(str)
+            reasons = lab.reason_counts()
     out["force_closure"] = np.stack(fc)
     out["epsilon_by_mu"] = np.stack(eps)
-    if reasons is not None:
-        out["reason"] = np.asarray(reasons).astype(str)
     summary: dict[str, Any] = {
         "mesh": str(args.mesh),
         "faces": obj.n_faces,
@@ -243,6 +243,7 @@ def run(args: argparse.Namespace) -> int:
         "max_points": args.max_points,
         "edges": args.edges,
         "valid": int(out["valid"].sum()),
+        "reasons": reasons,
         "force_closure": {f"{mu:g}": int(c.sum()) for mu, c in zip(args.mu, fc, strict=True)},
         "epsilon_median": {
             f"{mu:g}": (float(np.median(e[c])) if c.any() else None)

@@ -66,5 +66,6 @@ pub fn to_py_err(e: Error) -> PyErr {
         }
         Error::TooLarge(_) => too_large_error(e.to_string()),
         Error::Cancelled => PyKeyboardInterrupt::new_err("sweep cancelled"),
+        Error::Tagged { error, .. } => to_py_err(*error),
     }
 }

@@ -237,7 +237,8 @@ pub fn object_patch(
             "degenerate patch: the surface inside the pressed fingertip has no extent at \
                  depth {} (a contact along a line or at a point)",
             fmt_num(depth)
-        )));
+        ))
+        .because(crate::grasp::Reason::EmptyPatch));
     }
     if rings == 0 {
         // The area of the one-ring layout on these sectors (consistent loads, below).
@@ -307,7 +308,8 @@ pub fn object_patch(
         return Err(Error::Geometry(format!(
             "degenerate patch: zero area inside the pressed fingertip at depth {}",
             fmt_num(depth)
-        )));
+        ))
+        .because(crate::grasp::Reason::EmptyPatch));
     }
     normalise(&mut weights, profile, "max_points", false, |i| areas[i])?;
     finish(
@@ -331,7 +333,8 @@ fn finish(patch: SpatialPatch, touch: FirstTouch, pressed: TipPose) -> Result<Ob
     {
         return Err(Error::Geometry(
             "the patch left the floating-point range; rescale the lengths".into(),
-        ));
+        )
+        .because(crate::grasp::Reason::Overflow));
     }
     Ok(ObjectPatch {
         patch,
@@ -369,7 +372,8 @@ fn centre_sample(
                 "the fingertip slides past the object: it grazes it at the first touch and, \
                  pressed {} further along its approach, no longer overlaps it",
                 fmt_num(depth)
-            )));
+            ))
+            .because(crate::grasp::Reason::DegeneratePatch));
         }
         let q_uv = pressed.to_tip(&q).xy();
         if let Some(s) = sampler.sample(q_uv)
@@ -395,6 +399,7 @@ fn centre_sample(
                  (depth {}): the fingertip slides past the object",
             fmt_num(depth)
         ))
+        .because(crate::grasp::Reason::DegeneratePatch)
     })
 }
 
