@@ -8,6 +8,12 @@ from numpy.typing import NDArray
 
 __version__: str
 FC_TOL: float
+MAX_CONE_EDGES: int
+MAX_WRENCHES: int
+MAX_COORDINATE: float
+MIN_LENGTH: float
+MIN_FRICTION_REL_TOL: float
+MAX_FRICTION: float
 MAX_PATCH_SAMPLES: int
 PATCH_PROFILES: tuple[str, ...]
 CONTACT_MODELS: tuple[str, ...]

@@ -187,7 +187,9 @@ def min_friction(
         (B,) floats: μ, ``inf`` where not in closure up to ``mu_max``, NaN where not valid.
 
     Raises:
-        ValueError: bad poses, ``mu_max`` ≤ 0, ``tol`` ≤ 0 or ``tol > mu_max``, empty batch.
+        ValueError: bad poses, ``mu_max`` ≤ 0 or above ``_core.MAX_FRICTION`` (1e8),
+            ``tol > mu_max`` or ``tol < mu_max × _core.MIN_FRICTION_REL_TOL`` (1e-15: finer
+            than float64 resolves near ``mu_max``), an empty batch.
     """
     _check(obj, tip)
     p = _batch_poses(poses)

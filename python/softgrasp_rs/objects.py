@@ -28,7 +28,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
 
-__all__ = ["Fingertip", "Object"]
+__all__ = ["MAX_COORDINATE", "MIN_LENGTH", "Fingertip", "Object"]
+
+
+#: Largest |coordinate| or size accepted anywhere (objects, centres, patch points), in the
+#: length unit: the kernel's bound, so that no area, volume or torque derived overflows.
+MAX_COORDINATE: float = _core.MAX_COORDINATE
+
+#: Smallest size of an object (radius, half-extent, a hull's or mesh's length): the kernel's.
+MIN_LENGTH: float = _core.MIN_LENGTH
 
 
 def _float_rows(name: str, value: ArrayLike) -> NDArray[np.float64]:
@@ -63,6 +71,10 @@ def _triple(name: str, value: ArrayLike | None) -> list[float] | None:
 class Object:
     """An object to grasp. Build one with :meth:`sphere`, :meth:`cylinder`, :meth:`box`,
     :meth:`capsule`, :meth:`convex_hull`, :meth:`from_mesh` or :meth:`from_trimesh`.
+
+    Sizes (radii, half-extents, a hull's or mesh's length) must lie in
+    [:data:`MIN_LENGTH`, :data:`MAX_COORDINATE`] = [1e-50, 1e50] and every coordinate within
+    ±:data:`MAX_COORDINATE` (any length unit); outside, a ValueError says so.
 
     Attributes:
         kind: ``"sphere"``, ``"cylinder"``, ``"box"``, ``"capsule"``, ``"convex_hull"`` or

@@ -43,6 +43,8 @@ from softgrasp_rs.patch import (
 __all__ = [
     "CONTACT_MODELS",
     "GRASP_MODELS",
+    "MAX_CONE_EDGES",
+    "MAX_WRENCHES",
     "cone_edges",
     "contact_wrenches",
     "grasp_wrenches_2d",
@@ -59,6 +61,13 @@ DEFAULT_N_POINTS: int = _core.SWEEP_DEFAULT_N_POINTS
 
 #: Grasp models of :func:`grasp_wrenches_2d` (the kernel's names).
 GRASP_MODELS: tuple[str, ...] = _core.GRASP_MODELS
+
+#: Most edges of a linearised spatial cone (the kernel's bound; ``edges`` of every function).
+MAX_CONE_EDGES: int = _core.MAX_CONE_EDGES
+
+#: Most primitive wrenches of one wrench set (fingers × patch points × wrenches per point);
+#: a larger request raises :class:`softgrasp_rs.TooLargeError` before allocating.
+MAX_WRENCHES: int = _core.MAX_WRENCHES
 
 
 def _rows(name: str, value: ArrayLike, dims: tuple[int, ...]) -> NDArray[np.float64]:
@@ -90,7 +99,8 @@ def cone_edges(normal: ArrayLike, mu: float, edges: int = 8) -> NDArray[np.float
     Args:
         normal: (2,) or (3,) unit normal pointing into the object.
         mu: coefficient of static friction ≥ 0.
-        edges: number m ≥ 3 of edges of a spatial cone (ignored in the plane).
+        edges: number m of edges of a spatial cone, 3 to :data:`MAX_CONE_EDGES` (ignored in
+            the plane).
 
     Returns:
         (2, 2) ``[n + μt, n − μt]`` for a planar normal, (m, 3) for a spatial one.

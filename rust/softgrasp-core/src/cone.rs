@@ -10,7 +10,7 @@
 
 use nalgebra::{Vector2, Vector3};
 
-use crate::error::{Error, Result, check_non_negative};
+use crate::error::{Error, Result, check_non_negative, fmt_num};
 
 /// The two edges `n + μt`, `n − μt` of the planar Coulomb cone at a contact with unit inward
 /// normal `normal` (`t` = `normal` rotated by +90°).
@@ -49,15 +49,53 @@ pub fn tangent_basis(n: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     (t1, n.cross(&t1))
 }
 
-/// Checks the number of edges of a linearised spatial cone (`m ≥ 3`).
+/// Most edges of a linearised spatial cone. The inscribed `m`-gon's radius is `cos(π/m)` of
+/// the circle's, so at this bound it is within `3·10⁻⁷` of Coulomb's cone: more edges only cost
+/// memory and time.
+pub const MAX_CONE_EDGES: usize = 4096;
+
+/// Most primitive wrenches one wrench set may hold (fingers × points per patch × wrenches per
+/// point; 48 bytes each, so 192 MiB at the bound). Checked before the set is allocated.
+pub const MAX_WRENCHES: usize = 1 << 22;
+
+/// Checks the number of edges of a linearised spatial cone (`3 ≤ m ≤` [`MAX_CONE_EDGES`]).
 pub fn check_cone_edge_count(m: usize) -> Result<()> {
-    if m < 3 {
+    if !(3..=MAX_CONE_EDGES).contains(&m) {
+        let bound = if m < 3 {
+            ">= 3".to_string()
+        } else {
+            format!("<= {MAX_CONE_EDGES} (MAX_CONE_EDGES)")
+        };
         return Err(Error::argument(
             "edges",
-            format!("edges must be >= 3 (edges of a spatial friction cone), got {m}"),
+            format!("edges must be {bound}: edges of a spatial friction cone, got {m}"),
         ));
     }
     Ok(())
+}
+
+/// The size of a wrench set of `contacts` contact points (fingers × points per patch), each
+/// with `per_point` primitive wrenches (e.g. `m` cone edges, `2m` for a soft finger), after
+/// checking it is at most [`MAX_WRENCHES`] (without overflow).
+///
+/// # Errors
+/// [`Error::TooLarge`] beyond the bound; the message says what to reduce.
+///
+/// # Example
+/// ```
+/// use softgrasp_core::cone::{MAX_WRENCHES, check_wrench_count};
+/// assert_eq!(check_wrench_count(2 * 64, 8).unwrap(), 1024);
+/// assert!(check_wrench_count(MAX_WRENCHES, 2).is_err());
+/// ```
+pub fn check_wrench_count(contacts: usize, per_point: usize) -> Result<usize> {
+    match contacts.checked_mul(per_point) {
+        Some(n) if n <= MAX_WRENCHES => Ok(n),
+        _ => Err(Error::TooLarge(format!(
+            "{contacts} contact points × {per_point} wrenches each is more than \
+             {MAX_WRENCHES} primitive wrenches in one set (MAX_WRENCHES); use fewer edges, \
+             patch points or fingers"
+        ))),
+    }
 }
 
 /// Checks that `normal` is a finite unit vector (to 1e-6).
@@ -68,8 +106,11 @@ pub fn check_unit_normal(normal: &Vector3<f64>) -> Result<()> {
             "normal",
             format!(
                 "normal must be a finite unit vector (normals are unit vectors, to 1e-6), got \
-                 ({}, {}, {}) of length {len}",
-                normal.x, normal.y, normal.z
+                 ({}, {}, {}) of length {}",
+                fmt_num(normal.x),
+                fmt_num(normal.y),
+                fmt_num(normal.z),
+                fmt_num(len)
             ),
         ));
     }
@@ -80,7 +121,8 @@ pub fn check_unit_normal(normal: &Vector3<f64>) -> Result<()> {
 /// normal `normal` to `out` (no other allocation).
 ///
 /// # Errors
-/// `mu` not finite and ≥ 0, `m < 3`, or `normal` not a finite unit vector.
+/// `mu` not finite and ≥ 0, `m` outside `[3,` [`MAX_CONE_EDGES`]`]`, or `normal` not a finite
+/// unit vector (all checked before anything is allocated).
 pub fn cone_edges_into(
     normal: &Vector3<f64>,
     mu: f64,
@@ -110,6 +152,7 @@ pub fn cone_edges_into(
 /// assert!(e.iter().all(|f| (f.z - 1.0).abs() < 1e-15 && (f.xy().norm() - 0.5).abs() < 1e-15));
 /// ```
 pub fn cone_edges(normal: &Vector3<f64>, mu: f64, m: usize) -> Result<Vec<Vector3<f64>>> {
+    check_cone_edge_count(m)?;
     let mut out = Vec::with_capacity(m);
     cone_edges_into(normal, mu, m, &mut out)?;
     Ok(out)
@@ -154,8 +197,37 @@ mod tests {
         assert!(cone_edges(&Vector3::z(), -0.1, 4).is_err());
         assert!(cone_edges(&Vector3::z(), f64::NAN, 4).is_err());
         assert!(cone_edges(&Vector3::z(), 0.5, 2).is_err());
+        // Huge edge counts are refused before anything is allocated (2³¹ used to abort).
+        for m in [MAX_CONE_EDGES + 1, 1 << 31, usize::MAX] {
+            let e = cone_edges(&Vector3::z(), 0.5, m).unwrap_err().to_string();
+            assert!(e.contains("edges must be <= 4096"), "{e}");
+        }
+        assert_eq!(
+            cone_edges(&Vector3::z(), 0.5, MAX_CONE_EDGES)
+                .unwrap()
+                .len(),
+            4096
+        );
         assert!(cone_edges(&(Vector3::z() * 2.0), 0.5, 4).is_err());
         assert!(cone_edges(&Vector3::new(f64::NAN, 0.0, 1.0), 0.5, 4).is_err());
+        let e = cone_edges(&Vector3::new(0.0, 0.0, 1e308), 0.5, 4)
+            .unwrap_err()
+            .to_string();
+        assert!(e.len() < 150 && e.contains("1e308"), "{e}");
+    }
+
+    #[test]
+    fn wrench_counts_are_bounded_without_overflow() {
+        assert_eq!(check_wrench_count(3, 8).unwrap(), 24);
+        assert_eq!(check_wrench_count(MAX_WRENCHES, 1).unwrap(), MAX_WRENCHES);
+        assert!(matches!(
+            check_wrench_count(MAX_WRENCHES / 8 + 1, 8),
+            Err(Error::TooLarge(_))
+        ));
+        assert!(matches!(
+            check_wrench_count(usize::MAX, 2),
+            Err(Error::TooLarge(_))
+        ));
     }
 
     #[test]

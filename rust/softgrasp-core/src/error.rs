@@ -159,6 +159,74 @@ pub fn check_finite(name: &'static str, value: f64) -> Result<()> {
     Ok(())
 }
 
+/// Largest magnitude of any coordinate or size the crate accepts (object vertices and sizes,
+/// centres, fingertip poses' translations, patch points): `10⁵⁰` (length unit). Squares,
+/// cubes and fifth powers of lengths (areas, volumes, a hull's inertia) then stay finite in
+/// `f64`, so no quantity derived from accepted input overflows.
+pub const MAX_COORDINATE: f64 = 1e50;
+
+/// Smallest size of an object (a radius, a half-extent, a hull's or mesh's length): `10⁻⁵⁰`
+/// (length unit), so that the same powers stay normal floats (no underflow to 0).
+pub const MIN_LENGTH: f64 = 1e-50;
+
+/// Checks that `value` is finite and `|value| ≤` [`MAX_COORDINATE`].
+pub fn check_coordinate(name: &'static str, value: f64) -> Result<()> {
+    check_finite(name, value)?;
+    if value.abs() > MAX_COORDINATE {
+        return Err(Error::argument(
+            name,
+            format!(
+                "{name} must have |coordinates| <= {} (MAX_COORDINATE), got {}",
+                fmt_num(MAX_COORDINATE),
+                fmt_num(value)
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks every component of every row of `rows` with [`check_coordinate`]; the message
+/// names the row.
+pub fn check_coordinate_rows<'a, I>(name: &'static str, rows: I) -> Result<()>
+where
+    I: IntoIterator<Item = &'a nalgebra::Vector3<f64>>,
+{
+    for (i, r) in rows.into_iter().enumerate() {
+        if let Some(&x) = r
+            .iter()
+            .find(|x| !(x.is_finite() && x.abs() <= MAX_COORDINATE))
+        {
+            return Err(Error::argument(
+                name,
+                format!(
+                    "{name} must be finite with |coordinates| <= {} (MAX_COORDINATE), got {} \
+                     in row {i}",
+                    fmt_num(MAX_COORDINATE),
+                    fmt_num(x)
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Checks that a size is finite and in `[`[`MIN_LENGTH`]`, `[`MAX_COORDINATE`]`]`.
+pub fn check_length(name: &'static str, value: f64) -> Result<()> {
+    check_positive(name, value)?;
+    if !(MIN_LENGTH..=MAX_COORDINATE).contains(&value) {
+        return Err(Error::argument(
+            name,
+            format!(
+                "{name} must be in [{}, {}] (MIN_LENGTH, MAX_COORDINATE), got {}",
+                fmt_num(MIN_LENGTH),
+                fmt_num(MAX_COORDINATE),
+                fmt_num(value)
+            ),
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -172,5 +240,30 @@ mod tests {
         assert_eq!(fmt_num(3.0), "3");
         assert_eq!(fmt_num(f64::NAN), "NaN");
         assert_eq!(fmt_num(1.5e20), "1.5e20");
+    }
+
+    #[test]
+    fn coordinates_and_lengths_are_bounded() {
+        for x in [0.0, -0.0, 5e-324, -1e50, 1e50, 3.0] {
+            assert!(check_coordinate("x", x).is_ok(), "{x}");
+        }
+        for x in [f64::NAN, f64::INFINITY, -1.1e50, 1e308] {
+            let e = check_coordinate("x", x).unwrap_err().to_string();
+            assert!(e.starts_with("x must"), "{e}");
+        }
+        for x in [1e-50, 1.0, 1e50] {
+            assert!(check_length("r", x).is_ok(), "{x}");
+        }
+        for x in [0.0, -0.0, 5e-324, 1e-51, 2e50, f64::NAN, -1.0] {
+            assert!(check_length("r", x).is_err(), "{x}");
+        }
+        let rows = [
+            nalgebra::Vector3::new(1.0, 2.0, 3.0),
+            nalgebra::Vector3::new(0.0, 1e60, 0.0),
+        ];
+        let e = check_coordinate_rows("points", &rows)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("row 1") && e.contains("1e60"), "{e}");
     }
 }

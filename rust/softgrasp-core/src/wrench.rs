@@ -83,6 +83,17 @@ impl ContactKind {
         })
     }
 
+    /// Most spatial primitive wrenches of one contact point with `m` cone edges: 1
+    /// (frictionless), `m` (point with friction), `2m` (soft finger), `m + 2` (decoupled).
+    pub fn max_spatial_wrenches(self, m: usize) -> usize {
+        match self {
+            Self::Frictionless => 1,
+            Self::PointWithFriction => m,
+            Self::SoftFinger { .. } => m.saturating_mul(2),
+            Self::SoftFingerDecoupled { .. } => m.saturating_add(2),
+        }
+    }
+
     fn check(self) -> Result<()> {
         match self {
             Self::SoftFinger { torsion } | Self::SoftFingerDecoupled { torsion } => {
@@ -393,7 +404,10 @@ pub fn set_of_cones_wrenches_spatial(
     let kind = ContactKind::SoftFinger { torsion };
     kind.check()?;
     let per_point = if torsion > 0.0 { 2 * m } else { m };
-    out.reserve(patches.iter().map(|p| per_point * p.len()).sum());
+    let points = patches
+        .iter()
+        .fold(0usize, |n, p| n.saturating_add(p.len()));
+    out.reserve(crate::cone::check_wrench_count(points, per_point)?);
     for patch in patches {
         if patch.points.len() != patch.normals.len() {
             return Err(Error::invalid(

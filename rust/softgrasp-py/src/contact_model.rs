@@ -1,17 +1,40 @@
 //! Bindings of `softgrasp_core::contact_model`: torsion, limit surfaces and MuJoCo
 //! coefficients of a spatial patch, and the limit curve of a planar one, given as numpy arrays
 //! `(points, normals, weights)`.
-//! The GIL is released.
+//! The GIL is released; Ctrl-C stops a long call (see [`interruptible`]).
 
 use nalgebra::{Vector2, Vector3};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
-use softgrasp_core::contact_model::{self, PatchFrame};
-use softgrasp_core::{PlanarPatch, SpatialPatch};
+use softgrasp_core::contact_model::{self, Checkpoint, PatchFrame};
+use softgrasp_core::{Error, PlanarPatch, SpatialPatch};
 
 use crate::convert::{as_rows, as_slice, count, same_len};
 use crate::errors::to_py_err;
+
+/// Runs `f` with the GIL released, handing it a [`Checkpoint`] that checks for a pending
+/// Ctrl-C (taking the GIL for a moment, every `CHECK_EVERY` sample evaluations): a long call
+/// stops with the `KeyboardInterrupt`.
+pub(crate) fn interruptible<T: Send>(
+    py: Python<'_>,
+    f: impl FnOnce(&mut Checkpoint<'_>) -> softgrasp_core::Result<T> + Send,
+) -> PyResult<T> {
+    let mut pending: Option<PyErr> = None;
+    let result = py.detach(|| {
+        let mut check = || {
+            Python::attach(|py| py.check_signals()).map_err(|e| {
+                pending = Some(e);
+                Error::Cancelled
+            })
+        };
+        f(&mut Checkpoint::new(&mut check))
+    });
+    result.map_err(|e| match (e, pending.take()) {
+        (Error::Cancelled, Some(interrupt)) => interrupt,
+        (e, _) => to_py_err(e),
+    })
+}
 
 /// A 3-vector as a Python tuple.
 type Vec3 = (f64, f64, f64);
@@ -67,9 +90,9 @@ pub fn max_torsion(
     normal_force: f64,
 ) -> PyResult<(f64, f64, Vec3, Frame)> {
     let p = patch(&points, &normals, &weights)?;
-    let t = py
-        .detach(|| contact_model::max_torsion(&p, mu, normal_force))
-        .map_err(to_py_err)?;
+    let t = interruptible(py, |cp| {
+        contact_model::max_torsion_with(&p, mu, normal_force, cp)
+    })?;
     Ok((
         t.tau_max,
         t.gamma,
@@ -93,9 +116,9 @@ pub fn limit_surface<'py>(
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, f64, f64, Frame)> {
     let k = count(n_directions, "n_directions", 0)?;
     let p = patch(&points, &normals, &weights)?;
-    let ls = py
-        .detach(|| contact_model::limit_surface(&p, mu, normal_force, k))
-        .map_err(to_py_err)?;
+    let ls = interruptible(py, |cp| {
+        contact_model::limit_surface_with(&p, mu, normal_force, k, cp)
+    })?;
     let flat: Vec<f64> = ls.samples.iter().flatten().copied().collect();
     let samples = Array2::from_shape_vec((ls.samples.len(), 3), flat)
         .expect("K × 3")
@@ -121,9 +144,7 @@ pub fn mujoco_friction(
     mu: f64,
 ) -> PyResult<(f64, f64, f64)> {
     let p = patch(&points, &normals, &weights)?;
-    let m = py
-        .detach(|| contact_model::mujoco_friction(&p, mu))
-        .map_err(to_py_err)?;
+    let m = interruptible(py, |cp| contact_model::mujoco_friction_with(&p, mu, cp))?;
     Ok((m.sliding, m.torsional, m.rolling))
 }
 
@@ -172,9 +193,9 @@ pub fn limit_curve<'py>(
         weights: w.to_vec(),
         arc_length: 0.0,
     };
-    let c = py
-        .detach(|| contact_model::limit_curve(&patch, mu, normal_force, k))
-        .map_err(to_py_err)?;
+    let c = interruptible(py, |cp| {
+        contact_model::limit_curve_with(&patch, mu, normal_force, k, cp)
+    })?;
     let flat: Vec<f64> = c.samples.iter().flatten().copied().collect();
     let samples = Array2::from_shape_vec((c.samples.len(), 2), flat)
         .expect("K × 2")

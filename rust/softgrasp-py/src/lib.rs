@@ -69,6 +69,15 @@ mod _core {
         use softgrasp_core::sweep;
         let names = |v: &[&str]| PyTuple::new(m.py(), v.iter().copied()).map(Bound::unbind);
         m.add("FC_TOL", softgrasp_core::FC_TOL)?;
+        m.add("MAX_CONE_EDGES", softgrasp_core::cone::MAX_CONE_EDGES)?;
+        m.add("MAX_WRENCHES", softgrasp_core::cone::MAX_WRENCHES)?;
+        m.add("MAX_COORDINATE", softgrasp_core::error::MAX_COORDINATE)?;
+        m.add("MIN_LENGTH", softgrasp_core::error::MIN_LENGTH)?;
+        m.add(
+            "MIN_FRICTION_REL_TOL",
+            softgrasp_core::grasp::batch::MIN_FRICTION_REL_TOL,
+        )?;
+        m.add("MAX_FRICTION", softgrasp_core::grasp::batch::MAX_FRICTION)?;
         m.add(
             "MAX_PATCH_SAMPLES",
             softgrasp_core::patch::MAX_PATCH_SAMPLES,

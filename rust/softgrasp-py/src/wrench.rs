@@ -120,9 +120,14 @@ pub fn contact_wrenches_3d<'py>(
     let torque_scale =
         torque_scale_or_default(torque_scale, p, 3, &[centre.0, centre.1, centre.2])?;
     let c = Vector3::new(centre.0, centre.1, centre.2);
+    // Sized before anything is allocated (edges × points could exceed memory).
+    softgrasp_core::cone::check_cone_edge_count(edges).map_err(to_py_err)?;
+    let n_wrenches =
+        softgrasp_core::cone::check_wrench_count(p.len() / 3, k.max_spatial_wrenches(edges))
+            .map_err(to_py_err)?;
     let out = py
         .detach(|| {
-            let mut out: Vec<Vector6<f64>> = Vec::new();
+            let mut out: Vec<Vector6<f64>> = Vec::with_capacity(n_wrenches);
             for (pp, nn) in p.chunks_exact(3).zip(n.chunks_exact(3)) {
                 let pp = Vector3::new(pp[0], pp[1], pp[2]);
                 let nn = Vector3::new(nn[0], nn[1], nn[2]);

@@ -17,8 +17,8 @@
 
 use nalgebra::Vector2;
 
-use super::check_load;
 use super::limit_surface::{MAX_DIRECTIONS, MIN_DIRECTIONS, fit_ellipsoid};
+use super::{Checkpoint, check_load, check_patch_points, check_scale};
 use crate::error::{Error, Result, fmt_num};
 use crate::patch::PlanarPatch;
 
@@ -54,6 +54,28 @@ pub fn limit_curve(
     normal_force: f64,
     n_directions: usize,
 ) -> Result<LimitCurve> {
+    limit_curve_with(
+        patch,
+        mu,
+        normal_force,
+        n_directions,
+        &mut Checkpoint::none(),
+    )
+}
+
+/// [`limit_curve`], calling `checkpoint` as it goes (to stop it, e.g. on Ctrl-C).
+///
+/// # Errors
+/// As [`limit_curve`], points beyond `±`[`crate::error::MAX_COORDINATE`], a patch spanning
+/// less than [`crate::error::MIN_LENGTH`] (but more than one point), `μN × size`
+/// overflowing, and the checkpoint's error.
+pub fn limit_curve_with(
+    patch: &PlanarPatch,
+    mu: f64,
+    normal_force: f64,
+    n_directions: usize,
+    checkpoint: &mut Checkpoint<'_>,
+) -> Result<LimitCurve> {
     check_load(mu, normal_force)?;
     if !(MIN_DIRECTIONS..=MAX_DIRECTIONS).contains(&n_directions) {
         return Err(Error::invalid(
@@ -75,6 +97,7 @@ pub fn limit_curve(
     if !(patch.points.iter().all(finite) && patch.normals.iter().all(finite)) {
         return Err(Error::invalid("patch", "points and normals must be finite"));
     }
+    check_patch_points(patch.points.iter().map(|p| p.as_slice()))?;
     if let Some(w) = patch
         .weights
         .iter()
@@ -107,6 +130,12 @@ pub fn limit_curve(
         return Err(Error::invalid("patch", "its normals cancel"));
     }
     let nbar = mean.normalize();
+    let scale = patch
+        .points
+        .iter()
+        .map(|x| (x - centre).norm())
+        .fold(0.0, f64::max);
+    check_scale(scale, mu, normal_force)?;
     let ebar = Vector2::new(-nbar.y, nbar.x);
     let (a, m): (Vec<f64>, Vec<f64>) = patch
         .points
@@ -119,7 +148,14 @@ pub fn limit_curve(
         })
         .unzip();
     let k = mu * normal_force;
+    checkpoint.tick(n)?;
     let torsion = weighted_median_min(&w, &a, &m);
+    if !torsion.is_finite() {
+        return Err(Error::invalid(
+            "patch",
+            "its normals are too close to perpendicular to their mean (no finite torsion)",
+        ));
+    }
     let support = |df: f64, dt: f64| -> [f64; 2] {
         let (mut f, mut t) = (0.0, 0.0);
         for i in 0..n {
@@ -137,12 +173,12 @@ pub fn limit_curve(
         [k * f, k * t]
     };
     let t_scale = if torsion > 0.0 { torsion } else { 1.0 };
-    let samples: Vec<[f64; 2]> = (0..n_directions)
-        .map(|j| {
-            let phi = 2.0 * std::f64::consts::PI * (j as f64 + 0.5) / n_directions as f64;
-            support(phi.cos(), phi.sin() / t_scale)
-        })
-        .collect();
+    let mut samples: Vec<[f64; 2]> = Vec::with_capacity(n_directions);
+    for j in 0..n_directions {
+        checkpoint.tick(n)?;
+        let phi = 2.0 * std::f64::consts::PI * (j as f64 + 0.5) / n_directions as f64;
+        samples.push(support(phi.cos(), phi.sin() / t_scale));
+    }
     let as3: Vec<[f64; 3]> = samples.iter().map(|s| [s[0], 0.0, s[1]]).collect();
     let (force_max, torque_max, fit_error) = fit_ellipsoid(&as3, k, k * torsion);
     Ok(LimitCurve {

@@ -19,7 +19,7 @@
 //! golden-section search on its logarithm.
 
 use super::torsion::minimise;
-use super::{Discs, PatchFrame, check_load};
+use super::{Checkpoint, Discs, PatchFrame, check_load, check_scale};
 use crate::error::{Error, Result};
 use crate::patch::SpatialPatch;
 
@@ -66,6 +66,26 @@ pub fn limit_surface(
     normal_force: f64,
     n_directions: usize,
 ) -> Result<LimitSurface> {
+    limit_surface_with(
+        patch,
+        mu,
+        normal_force,
+        n_directions,
+        &mut Checkpoint::none(),
+    )
+}
+
+/// [`limit_surface`], calling `checkpoint` as it goes (to stop it, e.g. on Ctrl-C).
+///
+/// # Errors
+/// As [`super::max_torsion_with`], and `n_directions` outside `[4, 2²⁰]`.
+pub fn limit_surface_with(
+    patch: &SpatialPatch,
+    mu: f64,
+    normal_force: f64,
+    n_directions: usize,
+    checkpoint: &mut Checkpoint<'_>,
+) -> Result<LimitSurface> {
     check_load(mu, normal_force)?;
     if !(MIN_DIRECTIONS..=MAX_DIRECTIONS).contains(&n_directions) {
         return Err(Error::invalid(
@@ -74,22 +94,25 @@ pub fn limit_surface(
         ));
     }
     let discs = Discs::new(patch)?;
+    check_scale(discs.scale, mu, normal_force)?;
     let k = mu * normal_force;
-    let (torsion, _) = minimise(&discs);
+    let (torsion, _) = minimise(&discs, checkpoint)?;
     // Scaled directions: force per μN, torque per τ_max (or per μN·ℓ on a one-point patch,
     // which carries no torque).
-    let t_scale = if torsion > 0.0 {
+    // (A torsion below 1e-12 of the patch's size is the minimiser's round-off: no torque.)
+    let t_scale = if torsion > 1e-12 * discs.scale {
         torsion
     } else {
         discs.scale.max(1.0)
     };
-    let samples: Vec<[f64; 3]> = (0..n_directions)
-        .map(|i| {
-            let u = fibonacci_direction(i, n_directions);
-            let (_, load) = discs.support([u[0], u[1], u[2] / t_scale]);
-            [k * load[0], k * load[1], k * load[2]]
-        })
-        .collect();
+    let n = discs.weights.len();
+    let mut samples: Vec<[f64; 3]> = Vec::with_capacity(n_directions);
+    for i in 0..n_directions {
+        checkpoint.tick(n)?;
+        let u = fibonacci_direction(i, n_directions);
+        let (_, load) = discs.support([u[0], u[1], u[2] / t_scale]);
+        samples.push([k * load[0], k * load[1], k * load[2]]);
+    }
     let (force_max, torque_max, fit_error) = fit_ellipsoid(&samples, k, k * torsion);
     Ok(LimitSurface {
         samples,
@@ -104,11 +127,31 @@ pub fn limit_surface(
 /// The minimax axisymmetric ellipsoid `(F, T, error)` through `samples`, from the guesses
 /// `F ≈ f0`, `T ≈ t0` (see the module docs). A degenerate surface (`μ = 0`, or no torque on
 /// a one-point patch) gives zero axes and the error of the non-degenerate part.
+///
+/// Fitted in units of the guesses (`f / f0`, `τ / t0`), where every value is of order 1,
+/// and scaled back: no square overflows whatever the loads' units. Bounded: 80
+/// golden-section steps.
 pub(crate) fn fit_ellipsoid(samples: &[[f64; 3]], f0: f64, t0: f64) -> (f64, f64, f64) {
-    if f0 <= 0.0 {
+    if f0.is_nan() || f0 <= 0.0 {
         return (0.0, 0.0, 0.0);
     }
-    if t0 <= 0.0 {
+    let unit: Vec<[f64; 3]> = samples
+        .iter()
+        .map(|s| [s[0] / f0, s[1] / f0, if t0 > 0.0 { s[2] / t0 } else { 0.0 }])
+        .collect();
+    // A torque guess so small that the samples' torques overflow in its units is no torque.
+    let t0 = if unit.iter().all(|u| u[2].abs() <= 1e150) {
+        t0
+    } else {
+        0.0
+    };
+    let (f, t, e) = fit_unit(&unit, t0 > 0.0);
+    (f * f0, if t0 > 0.0 { t * t0 } else { 0.0 }, e)
+}
+
+/// [`fit_ellipsoid`] of samples in units of the guesses (guesses `F = T = 1`).
+fn fit_unit(samples: &[[f64; 3]], with_torque: bool) -> (f64, f64, f64) {
+    if !with_torque {
         // No torque: a disc of force. Fit its radius alone.
         let r: Vec<f64> = samples.iter().map(|s| s[0].hypot(s[1])).collect();
         let (lo, hi) = min_max(&r);
@@ -126,8 +169,7 @@ pub(crate) fn fit_ellipsoid(samples: &[[f64; 3]], f0: f64, t0: f64) -> (f64, f64
         let f = 0.5 * (lo + hi);
         (f, f / kappa, (hi - lo) / (hi + lo))
     };
-    let centre = (f0 / t0).ln();
-    let (mut a, mut b) = (centre - 1.0, centre + 1.0);
+    let (mut a, mut b) = (-1.0, 1.0);
     let phi = 0.5 * (5f64.sqrt() - 1.0);
     let (mut x1, mut x2) = (b - phi * (b - a), a + phi * (b - a));
     let (mut e1, mut e2) = (spread(x1).2, spread(x2).2);

@@ -28,16 +28,117 @@ pub mod limit_surface;
 pub mod simulator;
 pub mod torsion;
 
-pub use limit_curve::{LimitCurve, limit_curve};
-pub use limit_surface::{LimitSurface, limit_surface};
-pub use simulator::{MujocoFriction, mujoco_friction};
-pub use torsion::{Torsion, max_torsion};
+pub use limit_curve::{LimitCurve, limit_curve, limit_curve_with};
+pub use limit_surface::{LimitSurface, limit_surface, limit_surface_with};
+pub use simulator::{MujocoFriction, mujoco_friction, mujoco_friction_with};
+pub use torsion::{Torsion, max_torsion, max_torsion_with};
 
 use nalgebra::Vector3;
 
 use crate::cone::tangent_basis;
-use crate::error::{Error, Result, check_non_negative, check_positive, fmt_num};
+use crate::error::{
+    Error, MAX_COORDINATE, MIN_LENGTH, Result, check_non_negative, check_positive, fmt_num,
+};
 use crate::patch::SpatialPatch;
+
+/// Work (sample evaluations) between two calls of a [`Checkpoint`]'s check: a few
+/// milliseconds.
+pub const CHECK_EVERY: usize = 1 << 20;
+
+/// A cancellation check for the long contact-model computations (`*_with` functions): called
+/// about every [`CHECK_EVERY`] sample evaluations; an error it returns (e.g.
+/// [`Error::Cancelled`]) stops the computation and is returned. The bindings pass one that
+/// checks for Ctrl-C.
+pub struct Checkpoint<'a> {
+    check: Option<&'a mut dyn FnMut() -> Result<()>>,
+    work: usize,
+}
+
+impl<'a> Checkpoint<'a> {
+    /// A checkpoint calling `check`.
+    pub fn new(check: &'a mut dyn FnMut() -> Result<()>) -> Self {
+        Self {
+            check: Some(check),
+            work: 0,
+        }
+    }
+
+    /// A checkpoint that never stops the computation.
+    pub fn none() -> Self {
+        Self {
+            check: None,
+            work: 0,
+        }
+    }
+
+    /// Counts `work` sample evaluations; calls the check once [`CHECK_EVERY`] have
+    /// accumulated.
+    pub(crate) fn tick(&mut self, work: usize) -> Result<()> {
+        self.work = self.work.saturating_add(work);
+        if self.work >= CHECK_EVERY {
+            self.work = 0;
+            if let Some(check) = self.check.as_mut() {
+                check()?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Checks that every coordinate of a patch's points is finite and within
+/// `±`[`MAX_COORDINATE`] (the crate's bound on coordinates), with the offending value.
+pub(crate) fn check_patch_points<'a>(points: impl IntoIterator<Item = &'a [f64]>) -> Result<()> {
+    for (i, p) in points.into_iter().enumerate() {
+        if let Some(&x) = p.iter().find(|x| !x.is_finite()) {
+            return Err(Error::invalid(
+                "patch",
+                format!("points must be finite, got {} in row {i}", fmt_num(x)),
+            ));
+        }
+        if let Some(&x) = p.iter().find(|x| x.abs() > MAX_COORDINATE) {
+            return Err(Error::invalid(
+                "patch",
+                format!(
+                    "points must have |coordinates| <= {} (MAX_COORDINATE), got {} in row {i}",
+                    fmt_num(MAX_COORDINATE),
+                    fmt_num(x)
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Checks that a patch spanning `scale` (largest distance of a point from its centre of
+/// pressure) is 0 (one point) or at least [`MIN_LENGTH`], and that the loads `μN` and
+/// torques `μN × scale` are finite.
+pub(crate) fn check_scale(scale: f64, mu: f64, normal_force: f64) -> Result<()> {
+    if scale > 0.0 && scale < MIN_LENGTH {
+        return Err(Error::invalid(
+            "patch",
+            format!(
+                "its points span {} (largest distance from the centre of pressure), below \
+                 {} (MIN_LENGTH): use a smaller length unit",
+                fmt_num(scale),
+                fmt_num(MIN_LENGTH)
+            ),
+        ));
+    }
+    let k = mu * normal_force;
+    if !(k * scale.max(1.0)).is_finite() {
+        return Err(Error::invalid(
+            "normal_force",
+            format!(
+                "mu × normal_force × the patch's size overflows (mu = {}, normal_force = {}, \
+                 size {}): the loads must stay below about 1.8e308",
+                fmt_num(mu),
+                fmt_num(normal_force),
+                fmt_num(scale)
+            ),
+        ));
+    }
+    Ok(())
+}
 
 /// The frame in which a patch's friction loads are measured (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -87,9 +188,7 @@ impl Discs {
             ));
         }
         let finite = |v: &Vector3<f64>| v.iter().all(|c| c.is_finite());
-        if !patch.points.iter().all(finite) {
-            return Err(Error::invalid("patch", "points must be finite"));
-        }
+        check_patch_points(patch.points.iter().map(|p| p.as_slice()))?;
         if !patch.normals.iter().all(finite) {
             return Err(Error::invalid("patch", "normals must be finite"));
         }

@@ -15,7 +15,8 @@
 //! geometry does not give), so the exported rolling coefficient is 0 (MuJoCo clamps it to its
 //! `mjMINMU = 1e-5`).
 
-use super::torsion::max_torsion;
+use super::Checkpoint;
+use super::torsion::max_torsion_with;
 use crate::error::Result;
 use crate::patch::SpatialPatch;
 
@@ -36,9 +37,21 @@ pub struct MujocoFriction {
 /// growth with the squeeze comes from the patch's growth (see the Python layer's load laws).
 ///
 /// # Errors
-/// As [`max_torsion`].
+/// As [`super::max_torsion`].
 pub fn mujoco_friction(patch: &SpatialPatch, mu: f64) -> Result<MujocoFriction> {
-    let t = max_torsion(patch, mu, 1.0)?;
+    mujoco_friction_with(patch, mu, &mut Checkpoint::none())
+}
+
+/// [`mujoco_friction`], calling `checkpoint` as it goes (to stop it, e.g. on Ctrl-C).
+///
+/// # Errors
+/// As [`max_torsion_with`].
+pub fn mujoco_friction_with(
+    patch: &SpatialPatch,
+    mu: f64,
+    checkpoint: &mut Checkpoint<'_>,
+) -> Result<MujocoFriction> {
+    let t = max_torsion_with(patch, mu, 1.0, checkpoint)?;
     Ok(MujocoFriction {
         sliding: mu,
         torsional: t.gamma,
@@ -49,6 +62,7 @@ pub fn mujoco_friction(patch: &SpatialPatch, mu: f64) -> Result<MujocoFriction> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::contact_model::max_torsion;
     use crate::patch::{PressureProfile, cylinder_patch_from_depth};
 
     #[test]

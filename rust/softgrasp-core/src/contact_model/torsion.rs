@@ -22,11 +22,13 @@
 //! The minimisation is convex in two variables: Newton's method on the smoothed
 //! `Σ w_i √(|P_i(t_i − λ)|² + ε²)` with ε shrunk from `10⁻² ℓ` to `10⁻¹² ℓ` (ℓ the patch's
 //! size), with a backtracking line search; the returned value is the unsmoothed sum at the
-//! final `λ` (an upper bound within `10⁻¹² μNℓ` of the minimum).
+//! final `λ` (an upper bound within `10⁻¹² μNℓ` of the minimum). Every loop is bounded (six
+//! stages of at most 100 Newton steps of at most 40 line-search halvings), and the work is in
+//! units of `ℓ`, so any patch within the crate's coordinate bounds converges the same way.
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 
-use super::{Discs, PatchFrame, check_load};
+use super::{Checkpoint, Discs, PatchFrame, check_load, check_scale};
 use crate::error::Result;
 use crate::patch::SpatialPatch;
 
@@ -62,9 +64,24 @@ pub struct Torsion {
 /// assert!((t.gamma - t.tau_max / 2.0).abs() < 1e-15 && t.tau_max > 0.0);
 /// ```
 pub fn max_torsion(patch: &SpatialPatch, mu: f64, normal_force: f64) -> Result<Torsion> {
+    max_torsion_with(patch, mu, normal_force, &mut Checkpoint::none())
+}
+
+/// [`max_torsion`], calling `checkpoint` as it goes (to stop it, e.g. on Ctrl-C).
+///
+/// # Errors
+/// As [`max_torsion`], a patch spanning less than [`crate::error::MIN_LENGTH`] (but more
+/// than one point), `μN × size` overflowing, and the checkpoint's error.
+pub fn max_torsion_with(
+    patch: &SpatialPatch,
+    mu: f64,
+    normal_force: f64,
+    checkpoint: &mut Checkpoint<'_>,
+) -> Result<Torsion> {
     check_load(mu, normal_force)?;
     let discs = Discs::new(patch)?;
-    let (value, lambda) = minimise(&discs);
+    check_scale(discs.scale, mu, normal_force)?;
+    let (value, lambda) = minimise(&discs, checkpoint)?;
     let f = discs.frame;
     let shift = f.e1 * lambda.x + f.e2 * lambda.y;
     let tau_max = mu * normal_force * value;
@@ -76,18 +93,31 @@ pub fn max_torsion(patch: &SpatialPatch, mu: f64, normal_force: f64) -> Result<T
     })
 }
 
+/// The smoothing lengths `ε` of the successive Newton solves, per unit patch size `ℓ`.
+const EPS_STAGES: [f64; 6] = [1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12];
+/// Most Newton steps per smoothing stage.
+const MAX_NEWTON_STEPS: usize = 100;
+/// Most halvings of a Newton step in its line search (`2⁻⁴⁰ ≈ 10⁻¹²`).
+const MAX_HALVINGS: usize = 40;
+
 /// `(min φ, λ*)` of `φ(λ) = Σ w_i |P_i(t_i − λ_1 e_1 − λ_2 e_2)|` (per unit `μN`).
-pub(crate) fn minimise(d: &Discs) -> (f64, Vector2<f64>) {
+///
+/// Solved in units of the patch's size `ℓ` (levers `t_i / ℓ`, so every intermediate is of
+/// order 1 whatever the length unit) and scaled back. Bounded: at most
+/// `6 × 100 × (1 + 40)` evaluations of `φ` (stages × Newton steps × line-search trials).
+pub(crate) fn minimise(d: &Discs, checkpoint: &mut Checkpoint<'_>) -> Result<(f64, Vector2<f64>)> {
     let scale = d.scale;
     if scale == 0.0 {
-        return (0.0, Vector2::zeros());
+        return Ok((0.0, Vector2::zeros()));
     }
     let (e1, e2) = (d.frame.e1, d.frame.e2);
-    // Value, gradient and Hessian of the smoothed φ at λ.
+    let levers: Vec<Vector3<f64>> = d.levers.iter().map(|t| t / scale).collect();
+    let n = levers.len();
+    // Value, gradient and Hessian of the smoothed φ (unit size) at λ.
     let eval = |lam: &Vector2<f64>, eps: f64, with_derivatives: bool| {
         let shift = e1 * lam.x + e2 * lam.y;
         let (mut f, mut g, mut h) = (0.0, Vector2::zeros(), Matrix2::zeros());
-        for ((w, n), t) in d.weights.iter().zip(&d.normals).zip(&d.levers) {
+        for ((w, n), t) in d.weights.iter().zip(&d.normals).zip(&levers) {
             let v = t - shift;
             let pv = v - n * n.dot(&v);
             let s = (pv.norm_squared() + eps * eps).sqrt();
@@ -105,23 +135,23 @@ pub(crate) fn minimise(d: &Discs) -> (f64, Vector2<f64>) {
         (f, g, h)
     };
     let mut lam = Vector2::zeros();
-    let mut eps = 1e-2 * scale;
-    while eps >= 1e-13 * scale {
-        for _ in 0..100 {
+    for eps in EPS_STAGES {
+        for _ in 0..MAX_NEWTON_STEPS {
+            checkpoint.tick(n)?;
             let (f0, g, h) = eval(&lam, eps, true);
-            let reg = 1e-12 * (h.trace().abs() + 1.0 / scale);
+            let reg = 1e-12 * (h.trace().abs() + 1.0);
             let h = h + Matrix2::identity() * reg;
             let step = match h.cholesky() {
                 Some(c) => -c.solve(&g),
-                None => -g * scale,
+                None => -g,
             };
             let slope = g.dot(&step);
             if slope.is_nan() || slope >= 0.0 {
-                break;
+                break; // NaN or not a descent direction: converged
             }
             let mut t = 1.0;
             let mut moved = false;
-            while t > 1e-12 {
+            for _ in 0..MAX_HALVINGS {
                 let cand = lam + step * t;
                 if eval(&cand, eps, false).0 <= f0 + 1e-4 * t * slope {
                     lam = cand;
@@ -130,13 +160,13 @@ pub(crate) fn minimise(d: &Discs) -> (f64, Vector2<f64>) {
                 }
                 t *= 0.5;
             }
-            if !moved || (step * t).norm() < 1e-15 * scale {
+            checkpoint.tick(n * MAX_HALVINGS)?;
+            if !moved || (step * t).norm() < 1e-15 {
                 break;
             }
         }
-        eps *= 1e-2;
     }
-    (eval(&lam, 0.0, false).0, lam)
+    Ok((eval(&lam, 0.0, false).0 * scale, lam * scale))
 }
 
 #[cfg(test)]
@@ -222,6 +252,66 @@ mod tests {
         let p =
             sphere_patch_from_depth(3.0, 1.0, 0.0, 0.2, 0, 1, PressureProfile::Uniform).unwrap();
         assert_eq!(max_torsion(&p, 0.5, 1.0).unwrap().tau_max, 0.0);
+    }
+
+    fn scaled(p: &SpatialPatch, s: f64) -> SpatialPatch {
+        let mut q = p.clone();
+        q.points.iter_mut().for_each(|x| *x *= s);
+        q
+    }
+
+    #[test]
+    fn huge_or_tiny_patches_are_errors_or_scale_exactly() {
+        let (p, _) = flat_disc(PressureProfile::Hertz, 2, 6);
+        let base = max_torsion(&p, 0.5, 2.0).unwrap().tau_max;
+        // Patches beyond ~1e155 used to loop forever (an infinite scale in the ε loop).
+        for s in [1e51, 1e156, 1e300] {
+            let e = max_torsion(&scaled(&p, s), 0.5, 2.0)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("MAX_COORDINATE"), "{e}");
+        }
+        let e = max_torsion(&scaled(&p, 1e-60), 0.5, 2.0)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("MIN_LENGTH"), "{e}");
+        // Solved in units of the patch's size: the same answer in every unit.
+        for s in [1e-45, 1e-10, 1e10, 1e45] {
+            let t = max_torsion(&scaled(&p, s), 0.5, 2.0).unwrap().tau_max;
+            assert!((t / (base * s) - 1.0).abs() < 1e-9, "{s}: {t}");
+        }
+        let e = max_torsion(&scaled(&p, 1e45), 1e8, 1e300)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("overflows"), "{e}");
+    }
+
+    #[test]
+    fn a_checkpoint_can_stop_the_solver() {
+        // A patch of 2²⁰ points: the checkpoint is called within the first Newton step.
+        let (p, _) = flat_disc(PressureProfile::Uniform, 4, 8);
+        let mut q = p.clone();
+        for _ in 0..15 {
+            q.points.extend_from_within(..);
+            q.normals.extend_from_within(..);
+            q.weights.extend_from_within(..);
+        }
+        let mut calls = 0;
+        let mut stop = || {
+            calls += 1;
+            Err(crate::Error::Cancelled)
+        };
+        let r = max_torsion_with(&q, 0.5, 1.0, &mut Checkpoint::new(&mut stop));
+        assert_eq!(r.unwrap_err(), crate::Error::Cancelled);
+        assert_eq!(calls, 1);
+        let mut count = 0;
+        let mut go = || {
+            count += 1;
+            Ok(())
+        };
+        let t = max_torsion_with(&q, 0.5, 1.0, &mut Checkpoint::new(&mut go)).unwrap();
+        let t0 = max_torsion(&p, 0.5, 1.0).unwrap();
+        assert!((t.tau_max / t0.tau_max - 1.0).abs() < 1e-9 && count > 0);
     }
 
     #[test]

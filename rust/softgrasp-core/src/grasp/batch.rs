@@ -91,14 +91,33 @@ pub fn check_batch(
         )));
     }
     crate::cone::check_cone_edge_count(spec.edges)?;
+    // Each grasp's wrench set, sized before any is allocated.
+    let (points, per_point) = match spec.model {
+        GraspModel::Point => (1, spec.edges),
+        GraspModel::SoftFinger => (1, 2 * spec.edges),
+        GraspModel::SetOfCones => (spec.layout.len(), spec.edges),
+    };
+    crate::cone::check_wrench_count(fingers.saturating_mul(points), per_point)?;
     crate::patch::surface::check_depth(tip, spec.depth)?;
     Ok(b)
 }
 
 /// Checks the friction coefficient of a labelled batch: `μ > 0` (a dataset's friction;
-/// frictionless grasps are the `model = "point"`, μ → 0 limit of [`min_friction`]).
+/// frictionless grasps are the `model = "point"`, μ → 0 limit of [`min_friction`]), at most
+/// [`MAX_FRICTION`].
 pub fn check_batch_mu(mu: f64) -> Result<()> {
-    check_positive("mu", mu)
+    check_positive("mu", mu)?;
+    if mu > MAX_FRICTION {
+        return Err(Error::argument(
+            "mu",
+            format!(
+                "mu must be <= {} (MAX_FRICTION), got {}",
+                fmt_num(MAX_FRICTION),
+                fmt_num(mu)
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// The label of one grasp (`poses` its `F` fingertip poses) under `spec`.
@@ -151,17 +170,52 @@ pub fn evaluate(
     });
 }
 
-/// Checks `0 < tol ≤ mu_max` (both finite).
+/// Smallest tolerance of the least-μ search relative to `mu_max`: `tol ≥ mu_max ×` this.
+/// Near `mu_max` consecutive floats are `mu_max × 2⁻⁵²` (2.2e-16) apart, so a finer
+/// bracket cannot be resolved; this leaves a few ulps of margin.
+pub const MIN_FRICTION_REL_TOL: f64 = 1e-15;
+
+/// Largest `mu_max` of the least-μ search (the bound of the sweeps' friction axis).
+pub const MAX_FRICTION: f64 = crate::sweep::MU_MAX;
+
+/// Most bisection steps of [`min_friction`]: `log2(1 / MIN_FRICTION_REL_TOL) < 50` are
+/// enough for any accepted `tol`; the cap only guards against a bracket that stops shrinking.
+pub const MAX_BISECTIONS: usize = 64;
+
+/// Checks `mu_max × MIN_FRICTION_REL_TOL ≤ tol ≤ mu_max`, `0 < mu_max ≤ MAX_FRICTION` (all
+/// finite).
 pub fn check_friction_search(mu_max: f64, tol: f64) -> Result<()> {
     check_positive("mu_max", mu_max)?;
     check_positive("tol", tol)?;
     check_finite("mu_max", mu_max)?;
+    if mu_max > MAX_FRICTION {
+        return Err(Error::invalid(
+            "mu_max",
+            format!(
+                "must be <= {} (MAX_FRICTION), got {}",
+                fmt_num(MAX_FRICTION),
+                fmt_num(mu_max)
+            ),
+        ));
+    }
     if tol > mu_max {
         return Err(Error::invalid(
             "tol",
             format!(
                 "must be <= mu_max ({}), got {}",
                 fmt_num(mu_max),
+                fmt_num(tol)
+            ),
+        ));
+    }
+    let least = mu_max * MIN_FRICTION_REL_TOL;
+    if tol < least {
+        return Err(Error::invalid(
+            "tol",
+            format!(
+                "must be >= mu_max × {} = {} (finer than float64 resolves near mu_max), got {}",
+                fmt_num(MIN_FRICTION_REL_TOL),
+                fmt_num(least),
                 fmt_num(tol)
             ),
         ));
@@ -242,8 +296,16 @@ pub fn min_friction(
     if c.closes(object, 0.0, spec.edges) {
         return 0.0;
     }
-    while hi - lo > tol {
+    // Bounded: the bracket halves each step, so `log2(mu_max / tol) < 50` steps reach `tol`
+    // (see `check_friction_search`); the cap and the midpoint test stop it regardless.
+    for _ in 0..MAX_BISECTIONS {
+        if hi - lo <= tol {
+            break;
+        }
         let mid = 0.5 * (lo + hi);
+        if !(mid > lo && mid < hi) {
+            break; // the bracket is two adjacent floats
+        }
         if c.closes(object, mid, spec.edges) {
             hi = mid;
         } else {
@@ -381,5 +443,34 @@ mod tests {
         assert!(
             check_friction_search(0.1, 1.0).is_err() && check_friction_search(1.0, 0.0).is_err()
         );
+    }
+
+    #[test]
+    fn friction_search_tolerances_are_bounded() {
+        // tol = 1e-30 used to bisect forever (the midpoint stops moving).
+        let e = check_friction_search(2.0, 1e-30).unwrap_err().to_string();
+        assert!(e.contains("tol") && e.contains("must be >= mu_max"), "{e}");
+        assert!(check_friction_search(2.0, 2e-15).is_ok());
+        assert!(check_friction_search(2.0, 1.9e-15).is_err());
+        for bad in [f64::NAN, f64::INFINITY, 1e308, -0.0, 5e-324] {
+            assert!(check_friction_search(bad, 1e-4).is_err(), "{bad}");
+            assert!(check_friction_search(2.0, bad).is_err(), "{bad}");
+        }
+        // The least tolerance ends in a bracket of adjacent floats, in at most 64 steps.
+        let obj = Object::sphere(3.0).unwrap();
+        let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
+        let poses = [side(10.0, 0.8), side(-10.0, -0.8)];
+        let spec = BatchSpec {
+            model: GraspModel::SetOfCones,
+            mu: 0.0,
+            edges: 8,
+            depth: 0.2,
+            layout: PatchLayout::new(1, 6).unwrap(),
+            epsilon: false,
+        };
+        let m = min_friction(&obj, &tip, &poses, &spec, 2.0, 2.0 * MIN_FRICTION_REL_TOL);
+        assert!(m > 0.0 && m < 2.0, "{m}");
+        let at = |mu: f64| label(&obj, &tip, &poses, &BatchSpec { mu, ..spec }).force_closure;
+        assert!(at(m) && !at(m - 4.0 * MIN_FRICTION_REL_TOL), "{m}");
     }
 }

@@ -178,7 +178,15 @@ pub fn contact_set_wrenches(
         None => object.length(),
     };
     let c = object.centre();
-    let mut out = Vec::new();
+    crate::cone::check_cone_edge_count(edges)?;
+    let mut n_wrenches = 0usize;
+    for (pts, &g) in contacts.points.iter().zip(&contacts.torsion) {
+        let per_point = if g > 0.0 { 2 * edges } else { edges };
+        n_wrenches =
+            n_wrenches.saturating_add(crate::cone::check_wrench_count(pts.len(), per_point)?);
+    }
+    crate::cone::check_wrench_count(n_wrenches, 1)?;
+    let mut out = Vec::with_capacity(n_wrenches);
     let mut ranges = Vec::with_capacity(contacts.points.len());
     for (((pts, ns), &g), t) in contacts
         .points

@@ -7,6 +7,11 @@
 //! held as a parry [`TriMesh`] with its BVH (see [`mesh`]). Lengths are in whatever unit the
 //! geometry uses (many mesh files are in millimetres): every answer of the crate scales with
 //! it.
+//!
+//! Sizes (radii, half-extents, a hull's or mesh's length) must lie in
+//! `[`[`MIN_LENGTH`]`, `[`MAX_COORDINATE`]`]` and every coordinate within `±`[`MAX_COORDINATE`]
+//! (`10⁻⁵⁰` to `10⁵⁰`), so that no area, volume or inertia derived from them overflows or
+//! underflows: larger or smaller input is refused with an error saying so.
 
 pub mod mesh;
 
@@ -20,7 +25,10 @@ use parry3d_f64::shape::{
 };
 
 use crate::convert::{vector3_from_parry, vector3_to_parry};
-use crate::error::{Error, Result, check_finite, check_positive};
+use crate::error::{
+    Error, MAX_COORDINATE, MIN_LENGTH, Result, check_coordinate, check_coordinate_rows,
+    check_length, fmt_num,
+};
 
 use std::f64::consts::FRAC_PI_2;
 
@@ -87,8 +95,11 @@ impl std::fmt::Debug for Object {
 
 impl Object {
     /// A ball of radius `radius` > 0 at the origin.
+    ///
+    /// # Errors
+    /// `radius` not finite or outside `[MIN_LENGTH, MAX_COORDINATE]`.
     pub fn sphere(radius: f64) -> Result<Self> {
-        check_positive("radius", radius)?;
+        check_length("radius", radius)?;
         let volume = 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3);
         Ok(Self::primitive(
             SharedShape::new(Ball::new(radius)),
@@ -100,9 +111,12 @@ impl Object {
     }
 
     /// A solid cylinder of radius `radius` > 0 and half-height `half_height` > 0, axis z.
+    ///
+    /// # Errors
+    /// Either size not finite or outside `[MIN_LENGTH, MAX_COORDINATE]`.
     pub fn cylinder(radius: f64, half_height: f64) -> Result<Self> {
-        check_positive("radius", radius)?;
-        check_positive("half_height", half_height)?;
+        check_length("radius", radius)?;
+        check_length("half_height", half_height)?;
         let volume = std::f64::consts::PI * radius * radius * 2.0 * half_height;
         // parry's cylinder axis is y; turn it onto z.
         let pose = Pose::rotation(PVector::new(FRAC_PI_2, 0.0, 0.0));
@@ -116,9 +130,12 @@ impl Object {
     }
 
     /// A box with half-extents `half_extents` (each > 0), centred at the origin.
+    ///
+    /// # Errors
+    /// A half-extent not finite or outside `[MIN_LENGTH, MAX_COORDINATE]`.
     pub fn cuboid(half_extents: [f64; 3]) -> Result<Self> {
         for h in half_extents {
-            check_positive("half_extents", h)?;
+            check_length("half_extents", h)?;
         }
         let [a, b, c] = half_extents;
         Ok(Self::primitive(
@@ -132,9 +149,13 @@ impl Object {
 
     /// A capsule: the points within `radius` > 0 of the segment `z ∈ [−h, h]`, `h` =
     /// `half_height` ≥ 0 (0: a ball).
+    ///
+    /// # Errors
+    /// `radius` not finite or outside `[MIN_LENGTH, MAX_COORDINATE]`, `half_height` not
+    /// finite, negative or above `MAX_COORDINATE`.
     pub fn capsule(radius: f64, half_height: f64) -> Result<Self> {
-        check_positive("radius", radius)?;
-        check_finite("half_height", half_height)?;
+        check_length("radius", radius)?;
+        check_coordinate("half_height", half_height)?;
         if half_height < 0.0 {
             return Err(Error::invalid(
                 "half_height",
@@ -156,6 +177,11 @@ impl Object {
 
     /// The convex hull of `points` (at least 4, not all in a plane). The centre is the hull's
     /// centroid unless `centre` is given.
+    ///
+    /// # Errors
+    /// Fewer than 4 points, a coordinate (of `points` or `centre`) not finite or beyond
+    /// `±MAX_COORDINATE`, a flat hull, or a hull whose length (largest distance from the
+    /// centre to a point) is below `MIN_LENGTH`.
     pub fn convex_hull(points: &[Vector3<f64>], centre: Option<Vector3<f64>>) -> Result<Self> {
         if points.len() < 4 {
             return Err(Error::invalid(
@@ -166,11 +192,9 @@ impl Object {
                 ),
             ));
         }
-        if let Some(i) = points.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
-            return Err(Error::invalid(
-                "points",
-                format!("must be finite, got NaN or inf in row {i}"),
-            ));
+        check_coordinate_rows("points", points)?;
+        if let Some(c) = &centre {
+            check_centre(*c)?;
         }
         let pts: Vec<PVector> = points.iter().map(vector3_to_parry).collect();
         let hull = ConvexPolyhedron::from_convex_hull(&pts).ok_or_else(|| {
@@ -192,10 +216,10 @@ impl Object {
             ));
         }
         let c = match centre {
-            Some(c) => check_centre(c)?,
+            Some(c) => c,
             None => vector3_from_parry(props.local_com),
         };
-        let length = max_distance(points, &c);
+        let length = check_object_length(max_distance(points, &c))?;
         Ok(Self {
             shape: SharedShape::new(hull),
             shape_pose: Pose::IDENTITY,
@@ -214,7 +238,12 @@ impl Object {
         faces: &[[i64; 3]],
         centre: Option<Vector3<f64>>,
     ) -> Result<(Self, MeshReport)> {
+        check_coordinate_rows("vertices", vertices)?;
+        if let Some(c) = &centre {
+            check_centre(*c)?;
+        }
         let built = mesh::build(vertices, faces, centre)?;
+        check_object_length(built.length)?;
         let obj = Self {
             shape: SharedShape::new(built.trimesh),
             shape_pose: Pose::IDENTITY,
@@ -411,10 +440,30 @@ fn smooth_normal(
 
 fn check_centre(c: Vector3<f64>) -> Result<Vector3<f64>> {
     if c.iter().all(|x| x.is_finite()) {
+        c.iter().try_for_each(|&x| check_coordinate("centre", x))?;
         Ok(c)
     } else {
         Err(Error::invalid("centre", "must be finite, got NaN or inf"))
     }
+}
+
+/// An object's length (largest distance from its centre to its points), after checking it is
+/// a size the crate computes with: finite and in `[MIN_LENGTH, MAX_COORDINATE]`·√12 at most
+/// (the farthest two points within `±MAX_COORDINATE` can be).
+fn check_object_length(length: f64) -> Result<f64> {
+    if !(length.is_finite() && length >= MIN_LENGTH) {
+        return Err(Error::invalid(
+            "points",
+            format!(
+                "the object's size (largest distance from its centre to a point) must be \
+                 finite and >= {} (MIN_LENGTH), got {}",
+                fmt_num(MIN_LENGTH),
+                fmt_num(length)
+            ),
+        ));
+    }
+    debug_assert!(length <= 4.0 * MAX_COORDINATE);
+    Ok(length)
 }
 
 /// Largest `|p − c|` over `points` (0 for none).
@@ -444,6 +493,48 @@ mod tests {
         assert!((p.x - 3.0).abs() < 1e-12);
         assert!(Object::capsule(1.0, -1.0).is_err());
         assert!(Object::cuboid([1.0, 0.0, 1.0]).is_err());
+    }
+
+    #[test]
+    fn sizes_and_coordinates_are_bounded() {
+        for bad in [1e51, 1e-51, 5e-324, -0.0, f64::NAN, f64::INFINITY, 1e308] {
+            assert!(Object::sphere(bad).is_err(), "{bad}");
+            assert!(Object::cylinder(1.0, bad).is_err(), "{bad}");
+            assert!(Object::cuboid([1.0, bad, 1.0]).is_err(), "{bad}");
+            assert!(Object::capsule(bad, 1.0).is_err(), "{bad}");
+        }
+        for good in [MIN_LENGTH, 1.0, MAX_COORDINATE] {
+            let s = Object::sphere(good).unwrap();
+            assert!(s.volume().unwrap().is_finite() && s.volume().unwrap() > 0.0);
+        }
+        let tet = [
+            Vector3::new(0.0, 0.0, 0.0),
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(0.0, 1.0, 0.0),
+            Vector3::new(0.0, 0.0, 1.0),
+        ];
+        let scale = |s: f64| tet.iter().map(|p| p * s).collect::<Vec<_>>();
+        // A hull of huge points had an infinite length (or 0: its centroid overflowed).
+        for s in [1e100, 1.5e154, 1e300] {
+            let e = Object::convex_hull(&scale(s), None)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("MAX_COORDINATE"), "{e}");
+        }
+        let e = Object::convex_hull(&scale(1e-60), Some(Vector3::zeros()))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("MIN_LENGTH"), "{e}");
+        let one = Object::convex_hull(&tet, None).unwrap();
+        for s in [1e-40, 1e40] {
+            let h = Object::convex_hull(&scale(s), None).unwrap();
+            assert!((h.length() / (one.length() * s) - 1.0).abs() < 1e-9, "{s}");
+        }
+        let faces = [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
+        assert!(Object::mesh(&scale(1e200), &faces, None).is_err());
+        assert!(Object::mesh(&scale(1e-60), &faces, None).is_err());
+        assert!(Object::mesh(&tet, &faces, Some(Vector3::new(1e60, 0.0, 0.0))).is_err());
+        assert!(Object::mesh(&scale(1e40), &faces, None).is_ok());
     }
 
     #[test]
