@@ -344,3 +344,49 @@ def test_hostile_batch_arguments(x, which):
         return
     # min_friction: inf / NaN are its documented answers (no closure, invalid grasp).
     assert np.all(~np.isnan(out) | (which < 2)) or which in (2, 3)
+
+
+# --- Ctrl-C stops long contact-model calls ------------------------------------------------
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGINT to a child process")
+@pytest.mark.parametrize(
+    "call",
+    [
+        "sg.limit_surface(p, 0.5, 1.0, 2**20)",
+        "sg.max_torsion(p, 0.5, 1.0)",
+        "sg.soft_contact.limit_curve(q, 0.5, 1.0, 2**20)",
+    ],
+)
+def test_ctrl_c_stops_long_contact_model_calls(call):
+    import signal
+    import time
+
+    # ~2²⁰ samples × 2²⁰ directions: hours of work unless Ctrl-C stops it.
+    code = f"""
+import numpy as np, softgrasp_rs as sg, sys
+s = sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, 4, 8)
+k = 2**20 // len(s.weights)
+class P: pass
+p = P(); p.points = np.tile(s.points, (k, 1)) * (1 + 1e-9 * np.arange(k * len(s.weights)))[:, None]
+p.normals = np.tile(s.normals, (k, 1)); p.weights = np.tile(s.weights, k)
+a = sg.contact_patch_2d(3.0, 1.0, 0.3, 0.2, 2**20)
+q = P(); q.points, q.normals, q.weights = a.points, a.normals, a.weights
+print("ready", flush=True)
+try:
+    {call}
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+"""
+    child = subprocess.Popen(
+        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        assert child.stdout is not None
+        assert child.stdout.readline().strip() == "ready"
+        time.sleep(1.0)
+        child.send_signal(signal.SIGINT)
+        out, err = child.communicate(timeout=60)
+    finally:
+        child.kill()
+    assert "interrupted" in out, err[-2000:]
