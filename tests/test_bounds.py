@@ -23,6 +23,7 @@ from hypothesis import strategies as st
 
 import softgrasp_rs as sg
 from softgrasp_rs import _core, soft_contact
+from softgrasp_rs.errors import InvalidInputError, SoftgraspError
 from softgrasp_rs.objects import MAX_COORDINATE, MIN_LENGTH
 from softgrasp_rs.wrench import MAX_CONE_EDGES
 
@@ -58,10 +59,13 @@ def _isolated(code: str, timeout: float = 120.0) -> subprocess.CompletedProcess[
 
 def _raises_value_error(code: str, match: str) -> None:
     body = textwrap.indent(textwrap.dedent(code).strip(), "    ")
-    script = f"try:\n{body}\nexcept ValueError as e:\n    print('VALUE_ERROR:', e)\n"
+    script = (
+        f"try:\n{body}\nexcept ValueError as e:\n"
+        "    print('VALUE_ERROR:', isinstance(e, sg.SoftgraspError), e)\n"
+    )
     r = _isolated(script + "else:\n    print('NO_ERROR')\n")
     assert r.returncode == 0, f"child died ({r.returncode}): {r.stderr[-2000:]}"
-    assert "VALUE_ERROR:" in r.stdout, r.stdout
+    assert "VALUE_ERROR: True" in r.stdout, r.stdout
     assert match in r.stdout, r.stdout
 
 
@@ -90,6 +94,18 @@ class _Patch:
 
 
 # --- the constants come from the kernel ---------------------------------------------------
+
+
+def test_kernel_refusals_are_softgrasp_errors():
+    assert issubclass(InvalidInputError, SoftgraspError) and issubclass(
+        InvalidInputError, ValueError
+    )
+    with pytest.raises(InvalidInputError, match="edges must be <= 4096"):
+        sg.cone_edges([0, 0, 1.0], 0.5, 10**6)
+    import pickle
+
+    e = pickle.loads(pickle.dumps(InvalidInputError("x")))
+    assert type(e) is InvalidInputError and str(e) == "x"
 
 
 def test_bounds_are_the_kernels():
@@ -253,6 +269,8 @@ def _finite_or_value_error(f) -> None:
     try:
         out = f()
     except ValueError as e:
+        # The kernel's refusals are the package's own class (and ValueErrors).
+        assert isinstance(e, SoftgraspError), repr(e)
         msg = str(e)
         assert 0 < len(msg) < 400, msg
         return
@@ -340,7 +358,7 @@ def test_hostile_batch_arguments(x, which):
     try:
         out = calls[which]()
     except ValueError as e:
-        assert 0 < len(str(e)) < 400
+        assert isinstance(e, SoftgraspError) and 0 < len(str(e)) < 400, repr(e)
         return
     # min_friction: inf / NaN are its documented answers (no closure, invalid grasp).
     assert np.all(~np.isnan(out) | (which < 2)) or which in (2, 3)

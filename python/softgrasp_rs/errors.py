@@ -5,6 +5,9 @@ was wrong and what is allowed) or :class:`TypeError` (not a number, not an int, 
 the kernel or from the Python layer's array coercion alike. The package's own classes:
 
 - :class:`SoftgraspError`: the base of every exception class defined here.
+- :class:`InvalidInputError`: an argument the kernel refuses (outside its domain: NaN, a
+  coordinate beyond ``MAX_COORDINATE``, an edge count above ``MAX_CONE_EDGES``, ...) or an
+  impossible geometry. It is a :class:`ValueError`.
 - :class:`TooLargeError`: a request refused *before* anything is allocated because its
   output (a patch, a sweep grid, a θ_max map) would be too large. It is both a
   :class:`ValueError` (a bad argument) and a :class:`MemoryError`.
@@ -19,11 +22,16 @@ importing it from here).
 
 from __future__ import annotations
 
-__all__ = ["GridTooLargeError", "SoftgraspError", "TooLargeError"]
+__all__ = ["GridTooLargeError", "InvalidInputError", "SoftgraspError", "TooLargeError"]
 
 
 class SoftgraspError(Exception):
     """Base of the exception classes defined by softgrasp_rs."""
+
+
+class InvalidInputError(SoftgraspError, ValueError):
+    """An argument the kernel refuses, or an impossible geometry: a ValueError whose message
+    says what was wrong and what is allowed."""
 
 
 class TooLargeError(SoftgraspError, ValueError, MemoryError):
