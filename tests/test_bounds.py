@@ -372,7 +372,6 @@ def test_hostile_batch_arguments(x, which):
     "call",
     [
         "sg.limit_surface(p, 0.5, 1.0, 2**20)",
-        "sg.max_torsion(p, 0.5, 1.0)",
         "sg.soft_contact.limit_curve(q, 0.5, 1.0, 2**20)",
     ],
 )
@@ -380,7 +379,8 @@ def test_ctrl_c_stops_long_contact_model_calls(call):
     import signal
     import time
 
-    # ~2²⁰ samples × 2²⁰ directions: hours of work unless Ctrl-C stops it.
+    # ~2²⁰ samples × 2²⁰ directions: hours of work unless Ctrl-C stops it (the child would
+    # outlive the timeout below). The torsion solver's checkpoint is tested in the core.
     code = f"""
 import numpy as np, softgrasp_rs as sg, sys
 s = sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, 4, 8)
