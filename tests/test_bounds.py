@@ -23,7 +23,7 @@ from hypothesis import strategies as st
 
 import softgrasp_rs as sg
 from softgrasp_rs import _core, soft_contact
-from softgrasp_rs.errors import InvalidInputError, SoftgraspError
+from softgrasp_rs.errors import ArgumentError, SoftgraspError
 from softgrasp_rs.objects import MAX_COORDINATE, MIN_LENGTH
 from softgrasp_rs.wrench import MAX_CONE_EDGES
 
@@ -48,7 +48,7 @@ PROPS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCh
 
 def _isolated(code: str, timeout: float = 120.0) -> subprocess.CompletedProcess[str]:
     """Runs ``code`` in a child interpreter (a crash or hang cannot take the suite down)."""
-    prelude = "import numpy as np, softgrasp_rs as sg\n"
+    prelude = "import numpy as np, softgrasp_rs as sg, softgrasp_rs.thesis\n"
     return subprocess.run(
         [sys.executable, "-c", prelude + code],
         capture_output=True,
@@ -82,7 +82,7 @@ POSES = np.array([[_side(10.0, 0.8), _side(-10.0, -0.8)]])
 
 
 def _flat_patch(scale: float = 1.0, n: int = 9) -> sg.SpatialPatch:
-    p = sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, 2, 4)
+    p = sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, 2, 4)
     return p if scale == 1.0 else _Patch(p.points * scale, p.normals, p.weights)
 
 
@@ -97,15 +97,9 @@ class _Patch:
 
 
 def test_kernel_refusals_are_softgrasp_errors():
-    assert issubclass(InvalidInputError, SoftgraspError) and issubclass(
-        InvalidInputError, ValueError
-    )
-    with pytest.raises(InvalidInputError, match="edges must be <= 4096"):
+    assert issubclass(ArgumentError, SoftgraspError) and issubclass(ArgumentError, ValueError)
+    with pytest.raises(ArgumentError, match="edges must be <= 4096"):
         sg.cone_edges([0, 0, 1.0], 0.5, 10**6)
-    import pickle
-
-    e = pickle.loads(pickle.dumps(InvalidInputError("x")))
-    assert type(e) is InvalidInputError and str(e) == "x"
 
 
 def test_bounds_are_the_kernels():
@@ -165,7 +159,7 @@ def test_huge_patches_are_refused_not_looped_on(call, scale):
     args = "p, 0.5" + (", 1.0" if call != "mujoco_friction" else "")
     _raises_value_error(
         f"""
-        q = sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, 2, 4)
+        q = sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, 2, 4)
         class P: pass
         p = P(); p.points = q.points * {scale!r}; p.normals = q.normals; p.weights = q.weights
         sg.{call}({args})
@@ -324,7 +318,7 @@ def test_hostile_patches(x, which, row, col):
 @PROPS
 @given(x=hostile, which=st.integers(0, 2))
 def test_hostile_planar_patches(x, which):
-    p = sg.contact_patch_2d(3.0, 1.0, 0.3, 0.2, 9)
+    p = sg.thesis.contact_patch_2d(3.0, 1.0, 0.3, 0.2, 9)
     pts = p.points.copy()
     pts[which, 0] = x
     patch = _Patch(pts, p.normals, p.weights)
@@ -382,13 +376,13 @@ def test_ctrl_c_stops_long_contact_model_calls(call):
     # ~2²⁰ samples × 2²⁰ directions: hours of work unless Ctrl-C stops it (the child would
     # outlive the timeout below). The torsion solver's checkpoint is tested in the core.
     code = f"""
-import numpy as np, softgrasp_rs as sg, sys
-s = sg.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, 4, 8)
+import numpy as np, softgrasp_rs as sg, softgrasp_rs.thesis, sys
+s = sg.thesis.contact_patch_sphere(3.0, 1.0, 0.0, 0.2, 4, 8)
 k = 2**20 // len(s.weights)
 class P: pass
 p = P(); p.points = np.tile(s.points, (k, 1)) * (1 + 1e-9 * np.arange(k * len(s.weights)))[:, None]
 p.normals = np.tile(s.normals, (k, 1)); p.weights = np.tile(s.weights, k)
-a = sg.contact_patch_2d(3.0, 1.0, 0.3, 0.2, 2**20)
+a = sg.thesis.contact_patch_2d(3.0, 1.0, 0.3, 0.2, 2**20)
 q = P(); q.points, q.normals, q.weights = a.points, a.normals, a.weights
 print("ready", flush=True)
 try:

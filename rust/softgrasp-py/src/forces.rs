@@ -1,7 +1,6 @@
 //! Bindings of `softgrasp_core::equilibrium`: least squeeze force, slip angle, contact forces.
 
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyReadonlyArray1};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use softgrasp_core::equilibrium::{
@@ -9,16 +8,54 @@ use softgrasp_core::equilibrium::{
     slip_angle_batch,
 };
 
-use crate::convert::{as_slice, count, same_len};
-use crate::errors::to_py_err;
+use crate::convert::{as_slice, count, py_tuple, same_len};
+use crate::errors::{to_py_err, value_error};
 
 fn force_model(name: &str) -> PyResult<ForceModel> {
     ForceModel::parse(name).ok_or_else(|| {
-        PyValueError::new_err(format!(
-            "unknown model '{name}': expected one of ('{}')",
-            ForceModel::NAMES.join("', '")
+        value_error(format!(
+            "unknown model '{name}': expected one of {}",
+            py_tuple(&ForceModel::NAMES)
         ))
     })
+}
+
+/// The options every force binding takes after its per-cell arrays: the model, the object's
+/// radius, the load's direction ψ (radians) and the patch samples per finger, parsed once
+/// (the grasp bindings' counterpart is [`crate::convert::ContactOptions`]).
+struct ForceOptions {
+    model: ForceModel,
+    radius: f64,
+    load_angle: f64,
+    n_points: usize,
+}
+
+impl ForceOptions {
+    fn parse(
+        model: &str,
+        radius: f64,
+        load_angle: f64,
+        n_points: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        Ok(Self {
+            n_points: count(n_points, "n_points", 1)?,
+            model: force_model(model)?,
+            radius,
+            load_angle,
+        })
+    }
+
+    /// The grasp of one cell (the core checks every value).
+    fn grasp(&self, weight: f64, mu: f64, arc_length: f64) -> CylinderGrasp {
+        CylinderGrasp {
+            weight,
+            load_angle: self.load_angle,
+            mu,
+            arc_length,
+            radius: self.radius,
+            n_points: self.n_points,
+        }
+    }
 }
 
 /// The force model and one grasp per cell of the batch functions' equal-length arrays.
@@ -31,8 +68,7 @@ fn batch(
     load_angle: f64,
     n_points: &Bound<'_, PyAny>,
 ) -> PyResult<(ForceModel, Vec<CylinderGrasp>)> {
-    let n_points = count(n_points, "n_points", 1)?;
-    let model = force_model(model)?;
+    let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
     let weight = as_slice("weight", weight)?;
     let mu = as_slice("mu", mu)?;
     let arc_length = as_slice("arc_length", arc_length)?;
@@ -45,16 +81,9 @@ fn batch(
         ],
     )?;
     let grasps = (0..weight.len())
-        .map(|i| CylinderGrasp {
-            weight: weight[i],
-            load_angle,
-            mu: mu[i],
-            arc_length: arc_length[i],
-            radius,
-            n_points,
-        })
+        .map(|i| o.grasp(weight[i], mu[i], arc_length[i]))
         .collect();
-    Ok((model, grasps))
+    Ok((o.model, grasps))
 }
 
 /// Least squeeze force per finger (N) for each cell of equal-length 1-D arrays; +inf where
@@ -141,16 +170,8 @@ pub fn contact_forces<'py>(
     load_angle: f64,
     n_points: &Bound<'_, PyAny>,
 ) -> PyResult<Option<Bound<'py, PyDict>>> {
-    let n_points = count(n_points, "n_points", 1)?;
-    let model = force_model(model)?;
-    let g = CylinderGrasp {
-        weight,
-        load_angle,
-        mu,
-        arc_length,
-        radius,
-        n_points,
-    };
+    let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
+    let (model, g) = (o.model, o.grasp(weight, mu, arc_length));
     let Some(out) = py
         .detach(|| core_contact_forces(model, &g, theta))
         .map_err(to_py_err)?
@@ -160,12 +181,12 @@ pub fn contact_forces<'py>(
     let d = PyDict::new(py);
     let m = out.fingers[0].points.len();
     let pack = |rows: Vec<Vec<f64>>| -> PyResult<Bound<'py, PyArray2<f64>>> {
-        PyArray2::from_vec2(py, &rows).map_err(|e| PyValueError::new_err(e.to_string()))
+        PyArray2::from_vec2(py, &rows).map_err(|e| value_error(e.to_string()))
     };
     let to3 = |flat: Vec<f64>| -> PyResult<Bound<'py, PyArray3<f64>>> {
         PyArray1::from_vec(py, flat)
             .reshape([2, m, 2])
-            .map_err(|e| PyValueError::new_err(e.to_string()))
+            .map_err(|e| value_error(e.to_string()))
     };
     d.set_item("min_squeeze", out.forces.min_squeeze)?;
     d.set_item("squeeze", out.forces.squeeze.clone().into_pyarray(py))?;
@@ -217,9 +238,7 @@ pub fn effective_half_angle_array<'py>(
     for (&m, &a) in mu.iter().zip(s) {
         let beta = softgrasp_core::equilibrium::effective_half_angle(parsed, m, a, radius)
             .map_err(to_py_err)?
-            .ok_or_else(|| {
-                PyValueError::new_err(format!("model '{model}' has no single effective cone"))
-            })?;
+            .ok_or_else(|| value_error(format!("model '{model}' has no single effective cone")))?;
         out.push(beta);
     }
     Ok(out.into_pyarray(py))
