@@ -41,15 +41,28 @@ half_length, profile="uniform")``, ``Fingertip.box((a, b, c), profile="uniform")
 ``profile`` of None is ``"uniform"``; ``Object.from_file``'s ``scale`` of None is 1).
 Attributes: ``kind`` (``"ball"``, ``"capsule"`` or ``"box"``), ``profile`` and
 ``thickness`` (its extent along the approach; an indentation must be smaller).
+
+Sizes (radii, half-extents, a hull's or mesh's length) must lie in
+[:data:`MIN_LENGTH`, :data:`MAX_COORDINATE`] = [1e-50, 1e50] and every coordinate within
+±:data:`MAX_COORDINATE` (any length unit), so that no area, volume or torque derived from them
+overflows or underflows; outside, an :class:`~softgrasp_rs.errors.ArgumentError` says so.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
+from softgrasp_rs import _core
 from softgrasp_rs._core import Fingertip, Object
 
 __all__ = ["Fingertip", "Object"]
+
+#: Largest |coordinate| or size accepted anywhere (objects, centres, patch points), in the
+#: length unit: the kernel's bound, so that no area, volume or torque derived overflows.
+MAX_COORDINATE: float = _core.MAX_COORDINATE
+
+#: Smallest size of an object (radius, half-extent, a hull's or mesh's length): the kernel's.
+MIN_LENGTH: float = _core.MIN_LENGTH
 
 
 # Pickles written before the classes moved into the kernel name these rebuilders; they still
