@@ -14,14 +14,9 @@ import softgrasp_rs as sg
 
 PACKAGE = Path(sg.__file__).resolve().parent
 
-# Edges whose cycles other helpers of issue 18 are removing; the lead deletes each line when
-# its fix is merged:
-# - batch.py <-> _dask_batch.py: a private block runner for Dask moves below both;
-# - plot.py -> cli.grasp: the fingertip parser moves out of the CLI.
-KNOWN_CYCLE_EDGES = {
-    ("softgrasp_rs._dask_batch", "softgrasp_rs.batch"),
-    ("softgrasp_rs.plot", "softgrasp_rs.cli.grasp"),
-}
+# Edges allowed to close a cycle: none (batch.py <-> _dask_batch.py went with Dask's private
+# block runner, plot.py -> cli.grasp with the fingertip parser's move to _tipspec).
+KNOWN_CYCLE_EDGES: set[tuple[str, str]] = set()
 
 
 def module_name(path: Path) -> str:

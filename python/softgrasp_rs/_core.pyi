@@ -9,6 +9,12 @@ from numpy.typing import ArrayLike, NDArray
 
 __version__: str
 FC_TOL: float
+MAX_CONE_EDGES: int
+MAX_WRENCHES: int
+MAX_COORDINATE: float
+MIN_LENGTH: float
+MIN_FRICTION_REL_TOL: float
+MAX_FRICTION: float
 MAX_PATCH_SAMPLES: int
 PATCH_PROFILES: tuple[str, ...]
 CONTACT_MODELS: tuple[str, ...]
@@ -214,6 +220,7 @@ def tangent_basis(
 # objects, fingertips, patches and grasps on any shape (grasp.rs)
 GRASP_CONTACT_MODELS: tuple[str, ...]
 OBJECT_KINDS: list[str]
+REASON_CODES: tuple[str, ...]
 
 @final
 class Object:
@@ -342,6 +349,7 @@ def evaluate_grasps_into(
     with_epsilon: bool,
     n_threads: int | None = None,
     progress: Callable[[int, int], object] | None = None,
+    reason: NDArray[np.uint8] | None = None,
 ) -> None: ...
 def min_friction_into(
     out: NDArray[np.float64],

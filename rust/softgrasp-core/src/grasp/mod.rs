@@ -16,6 +16,9 @@
 //! normal force.
 
 pub mod batch;
+pub mod reason;
+
+pub use reason::Reason;
 
 use nalgebra::{Vector3, Vector6};
 
@@ -128,6 +131,11 @@ pub fn grasp_contacts(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<Grasp
     check_poses(g.poses)?;
     check_non_negative("mu", mu)?;
     check_depth(g.tip, g.depth)?;
+    contacts_checked(g, model, mu)
+}
+
+/// [`grasp_contacts`] of a grasp whose poses, μ and depth are already checked (a batch's).
+pub(crate) fn contacts_checked(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<GraspContacts> {
     let mut out = GraspContacts {
         points: Vec::with_capacity(g.poses.len()),
         normals: Vec::with_capacity(g.poses.len()),
@@ -178,7 +186,15 @@ pub fn contact_set_wrenches(
         None => object.length(),
     };
     let c = object.centre();
-    let mut out = Vec::new();
+    crate::cone::check_cone_edge_count(edges)?;
+    let mut n_wrenches = 0usize;
+    for (pts, &g) in contacts.points.iter().zip(&contacts.torsion) {
+        let per_point = if g > 0.0 { 2 * edges } else { edges };
+        n_wrenches =
+            n_wrenches.saturating_add(crate::cone::check_wrench_count(pts.len(), per_point)?);
+    }
+    crate::cone::check_wrench_count(n_wrenches, 1)?;
+    let mut out = Vec::with_capacity(n_wrenches);
     let mut ranges = Vec::with_capacity(contacts.points.len());
     for (((pts, ns), &g), t) in contacts
         .points

@@ -167,15 +167,19 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
         tip.parry_shape(),
         opts,
     )
-    .map_err(|_| Error::Geometry("parry cannot cast this fingertip against this object".into()))?
+    .map_err(|_| {
+        Error::Geometry("parry cannot cast this fingertip against this object".into())
+            .because(crate::grasp::Reason::CastFailed)
+    })?
     .ok_or_else(misses)?;
     if hit.status == ShapeCastStatus::PenetratingOrWithinTargetDist || hit.time_of_impact <= 0.0 {
         return Err(overlaps());
     }
     if hit.status == ShapeCastStatus::Failed {
-        return Err(Error::Geometry(
-            "parry's shape cast failed to converge".into(),
-        ));
+        return Err(
+            Error::Geometry("parry's shape cast failed to converge".into())
+                .because(crate::grasp::Reason::CastFailed),
+        );
     }
     let mut point = vector3_from_parry(shape_pose.transform_point(hit.witness1));
     let mut normal = -vector3_from_parry(shape_pose.transform_vector(hit.normal1));
@@ -200,7 +204,10 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
         fallback,
         hit.time_of_impact,
     );
-    touch.ok_or_else(|| Error::Geometry("no surface normal at the first touch".into()))
+    touch.ok_or_else(|| {
+        Error::Geometry("no surface normal at the first touch".into())
+            .because(crate::grasp::Reason::NoNormal)
+    })
 }
 
 /// [`first_touch`] of a ball fingertip on a mesh, in closed form ([`ball_sweep`]).
@@ -219,8 +226,10 @@ fn ball_touch(
     }
     let centre = pose.translation + dir * t;
     let normal = (point - centre).normalize();
-    refine(object, dir, radius, point, Some(normal), Some(normal), t)
-        .ok_or_else(|| Error::Geometry("no surface normal at the first touch".into()))
+    refine(object, dir, radius, point, Some(normal), Some(normal), t).ok_or_else(|| {
+        Error::Geometry("no surface normal at the first touch".into())
+            .because(crate::grasp::Reason::NoNormal)
+    })
 }
 
 fn misses() -> Error {
@@ -228,6 +237,7 @@ fn misses() -> Error {
         "pose",
         "the fingertip misses the object: moving along its approach (+z) it never touches it",
     )
+    .because(crate::grasp::Reason::Miss)
 }
 
 fn overlaps() -> Error {
@@ -236,6 +246,7 @@ fn overlaps() -> Error {
         "the fingertip already overlaps the object at its pose: start it outside, approaching \
          along +z",
     )
+    .because(crate::grasp::Reason::StartsInside)
 }
 
 /// The normal a round fingertip defines at a touch: from the ball's centre, or the closest
