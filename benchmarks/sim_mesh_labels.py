@@ -71,7 +71,14 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--n", type=int, default=100, help="candidates per object")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(__file__), "results"))
+    ap.add_argument(
+        "--figure-only", action="store_true", help="redraw the figure from the results file"
+    )
     args = ap.parse_args()
+    if args.figure_only:
+        with open(os.path.join(args.out, "sim_mesh_labels.json"), encoding="utf-8") as fh:
+            figure(json.load(fh), os.path.join(args.out, "sim_mesh_labels.png"))
+        return
     models = list(sg.GRASP_CONTACT_MODELS)  # a model the kernel gains gets its rows
     tip = sg.Fingertip.ball(TIP_RADIUS)
     t_start = time.perf_counter()
@@ -231,8 +238,9 @@ def markdown(out: dict[str, Any], models: list[str]) -> str:
 
 
 def figure(out: dict[str, Any], path: str) -> None:
-    """The candidates whose ×1.15 label says holds but the simulation dropped, per model:
-    their grasp lines on the object's hull points."""
+    """The disagreements per model: the grasp line between the two first-touch points of each
+    candidate the simulation dropped at ×1.15 (red) or held at ×0.85 (blue), on the mesh's
+    vertices (grey)."""
     try:
         import matplotlib
 
@@ -247,6 +255,8 @@ def figure(out: dict[str, Any], path: str) -> None:
         scale = dict(OBJECTS)[name]
         mesh = trimesh.load(os.path.join(pybullet_data.getDataPath(), name), force="mesh")
         v = np.asarray(mesh.vertices) * scale
+        obj = hull(name, scale)
+        tip = sg.Fingertip.ball(TIP_RADIUS)
         for j, m in enumerate(models):
             ax = fig.add_subplot(len(objs), len(models), i * len(models) + j + 1, projection="3d")
             ax.scatter(v[::3, 0], v[::3, 1], v[::3, 2], s=0.3, c="0.7")
@@ -260,7 +270,9 @@ def figure(out: dict[str, Any], path: str) -> None:
                     wrong = (r["factor"] > 1) != (r["verdict"] == "held")
                     if not wrong:
                         continue
-                    c = np.array([np.asarray(P)[:3, 3] for P in g["pose"]])
+                    c = np.array(
+                        [sg.contact_patch(obj, tip, P, DEPTH).contact_point for P in g["pose"]]
+                    )
                     ax.plot(c[:, 0], c[:, 1], c[:, 2], "r-" if r["factor"] > 1 else "b-", lw=1)
             ax.set_title(f"{name}, {m}: red ×1.15 dropped, blue ×0.85 held", fontsize=8)
             ax.set_axis_off()
