@@ -16,7 +16,8 @@ from softgrasp_rs.batch import REASON_CODES
 MESSAGE = {
     "miss": ("misses the object",),
     "starts_inside": ("already overlaps the object",),
-    "degenerate_patch": ("degenerate patch", "slides past the object"),
+    "degenerate_patch": ("degenerate patch",),
+    "slides_past": ("slides past the object",),
     "empty_patch": ("degenerate patch",),
     "no_normal": ("no surface normal",),
 }

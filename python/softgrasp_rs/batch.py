@@ -43,13 +43,14 @@ __all__ = [
 #: graspnetAPI's friction coefficients (``fc_list`` of its ``eval_utils.py``), descending.
 GRASPNET_MU = (1.2, 1.0, 0.8, 0.6, 0.4, 0.2)
 
-#: Why a grasp is not valid, the kernel's codes (``rust/softgrasp-core/src/grasp/reason.rs``):
+#: Why a grasp is not valid, the kernel's codes (``rust/softgrasp-core/src/reason.rs``):
 #: ``""`` (valid), then ``"miss"`` (a fingertip never touches the object along its approach),
 #: ``"starts_inside"`` (it overlaps the object at its starting pose), ``"degenerate_patch"``
 #: (the surface below the first touch is not inside the pressed fingertip),
 #: ``"empty_patch"`` (a patch with no area), ``"no_normal"`` (no surface normal at the first
 #: touch), ``"cast_failed"`` (the shape cast failed), ``"overflow"`` (the patch or its
-#: wrenches left the floating-point range) and ``"other"``. ``REASON_CODES[k]`` is code ``k``.
+#: wrenches left the floating-point range), ``"other"`` and ``"slides_past"`` (a grazing touch:
+#: once pressed, the fingertip no longer overlaps the object). ``REASON_CODES[k]`` is code ``k``.
 REASON_CODES: tuple[str, ...] = tuple(_core.REASON_CODES)
 _REASONS = np.array(REASON_CODES)
 

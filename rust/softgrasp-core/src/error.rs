@@ -33,11 +33,11 @@ pub enum Error {
     #[error("cancelled")]
     Cancelled,
     /// Another error tagged with the reason a grasp fails for it (see
-    /// [`crate::grasp::reason`]); it reads, and maps to Python, as the error it wraps.
+    /// [`crate::reason`]); it reads, and maps to Python, as the error it wraps.
     #[error("{error}")]
     Tagged {
         /// Why a grasp that meets this error is not valid.
-        reason: crate::grasp::reason::Reason,
+        reason: crate::reason::Reason,
         /// The error itself (never itself tagged).
         error: Box<Error>,
     },
@@ -71,9 +71,21 @@ impl Error {
         }
     }
 
+    /// Why a grasp whose evaluation raised this error is not valid: its tag if it has one,
+    /// [`Reason::Overflow`](crate::reason::Reason::Overflow) for a too-large request, else
+    /// [`Reason::Other`](crate::reason::Reason::Other).
+    pub fn reason(&self) -> crate::reason::Reason {
+        use crate::reason::Reason;
+        match self {
+            Self::Tagged { reason, .. } => *reason,
+            Self::TooLarge(_) => Reason::Overflow,
+            _ => Reason::Other,
+        }
+    }
+
     /// The error tagged with the reason a grasp fails for it (one line at the error's
-    /// construction site, see [`crate::grasp::reason`]); a tagged error is re-tagged.
-    pub fn because(self, reason: crate::grasp::reason::Reason) -> Self {
+    /// construction site, see [`crate::reason`]); a tagged error is re-tagged.
+    pub fn because(self, reason: crate::reason::Reason) -> Self {
         let error = match self {
             Self::Tagged { error, .. } => error,
             e => Box::new(e),
@@ -328,5 +340,20 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("row 1") && e.contains("1e60"), "{e}");
+    }
+
+    #[test]
+    fn tags_keep_the_message_and_give_the_reason() {
+        use crate::reason::Reason;
+        let plain = Error::invalid("pose", "misses");
+        let tagged = plain.clone().because(Reason::Miss);
+        assert_eq!(tagged.to_string(), plain.to_string());
+        assert_eq!(tagged.reason(), Reason::Miss);
+        assert_eq!(plain.reason(), Reason::Other);
+        assert_eq!(Error::TooLarge("x".into()).reason(), Reason::Overflow);
+        // Tagging twice keeps the innermost error and the latest reason.
+        let twice = tagged.because(Reason::Other);
+        assert_eq!(twice.reason(), Reason::Other);
+        assert_eq!(twice.untagged(), &plain);
     }
 }

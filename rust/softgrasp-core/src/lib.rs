@@ -24,6 +24,7 @@ pub mod object;
 pub mod patch;
 pub mod placement;
 pub mod profile;
+pub mod reason;
 pub mod sweep;
 pub mod theta_max;
 pub mod wrench;

@@ -654,7 +654,7 @@ pub fn check_finite_wrenches(flat: &[f64], mu: f64) -> Result<()> {
             crate::error::fmt_num(mu)
         ),
     )
-    .because(crate::grasp::Reason::Overflow))
+    .because(crate::reason::Reason::Overflow))
 }
 
 #[cfg(test)]

@@ -8,9 +8,9 @@ use pyo3::prelude::*;
 use softgrasp_core::Error;
 use softgrasp_core::grasp::GraspModel;
 use softgrasp_core::grasp::batch::{self, BatchSpec, poses_from_matrices};
-use softgrasp_core::grasp::reason::Reason;
 use softgrasp_core::patch::PatchLayout;
 use softgrasp_core::placement::TipPose;
+use softgrasp_core::reason::Reason;
 use softgrasp_core::sweep::chunk::resolve_threads;
 
 use crate::convert::count;

@@ -9,7 +9,6 @@
 
 use std::ops::Range;
 
-use super::reason::Reason;
 use super::{
     Grasp, GraspContacts, GraspModel, contact_set_wrenches, contacts_checked, grasp_contacts,
     torsion_coefficient,
@@ -20,6 +19,7 @@ use crate::force_closure_spatial;
 use crate::object::Object;
 use crate::patch::{PatchLayout, object_patch};
 use crate::placement::{TipPose, first_touch};
+use crate::reason::Reason;
 use crate::sweep::chunk::{fill_par, flat_chunks, run_flat, thread_pool};
 use nalgebra::Vector6;
 
@@ -186,7 +186,7 @@ pub fn label(object: &Object, tip: &Fingertip, poses: &[TipPose], spec: &BatchSp
     });
     let w = match wrenches {
         Ok(w) => w,
-        Err(e) => return GraspLabel::invalid(Reason::of(&e)),
+        Err(e) => return GraspLabel::invalid(e.reason()),
     };
     let (fc, epsilon) = if spec.epsilon {
         let (fc, eps) = crate::closure::closure_and_epsilon_spatial(&w);

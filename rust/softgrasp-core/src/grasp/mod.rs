@@ -16,9 +16,8 @@
 //! normal force.
 
 pub mod batch;
-pub mod reason;
 
-pub use reason::Reason;
+pub use crate::reason::{self, Reason};
 
 use nalgebra::{Vector3, Vector6};
 

@@ -15,8 +15,12 @@ use parry3d_f64::bounding_volume::Aabb;
 use super::ray::{BARY_TOL, MeshRays, TIE_TOL};
 use crate::convert::{vector3_from_parry, vector3_to_parry};
 
-/// Cells per side of the grid.
-const BINS: usize = 8;
+/// Fewest and most cells per side of the grid (chosen for about [`PER_CELL`] triangles a
+/// cell).
+const MIN_BINS: usize = 4;
+const MAX_BINS: usize = 32;
+/// Triangles a cell aims at.
+const PER_CELL: usize = 2;
 /// Most faces a hit gathers (as [`super::ray`]).
 const MAX_FACES: usize = 32;
 
@@ -63,6 +67,8 @@ pub struct Window<'a> {
     /// The rays' direction in the object's frame.
     dir: Vector3<f64>,
     f: f64,
+    /// Cells per side.
+    bins: usize,
     z_lo: f64,
     z_hi: f64,
     tie: f64,
@@ -96,16 +102,21 @@ impl<'a> Window<'a> {
         }
         let pad = Vector3::repeat(1e-6 * (f + (z_hi - z_lo).abs()));
         let aabb = Aabb::new(vector3_to_parry(&(lo - pad)), vector3_to_parry(&(hi + pad)));
-        let cell = |x: f64| {
-            (((x + f) / (2.0 * f)) * BINS as f64)
-                .floor()
-                .clamp(0.0, (BINS - 1) as f64) as usize
-        };
         let verts = rays.mesh.vertices();
-        let mut flats = Vec::new();
-        let mut spans = Vec::new();
-        let mut count = vec![0u32; BINS * BINS + 1];
-        for tri in rays.mesh.bvh().intersect_aabb(&aabb) {
+        let candidates: Vec<u32> = rays.mesh.bvh().intersect_aabb(&aabb).collect();
+        let bins = ((candidates.len() / PER_CELL) as f64)
+            .sqrt()
+            .ceil()
+            .clamp(MIN_BINS as f64, MAX_BINS as f64) as usize;
+        let cell = |x: f64| {
+            (((x + f) / (2.0 * f)) * bins as f64)
+                .floor()
+                .clamp(0.0, (bins - 1) as f64) as usize
+        };
+        let mut flats = Vec::with_capacity(candidates.len());
+        let mut spans = Vec::with_capacity(candidates.len());
+        let mut count = vec![0u32; bins * bins + 1];
+        for tri in candidates {
             let Some(idx) = rays.mesh.indices().get(tri as usize) else {
                 continue;
             };
@@ -140,7 +151,7 @@ impl<'a> Window<'a> {
             );
             for i in span.0..=span.1 {
                 for j in span.2..=span.3 {
-                    count[i * BINS + j + 1] += 1;
+                    count[i * bins + j + 1] += 1;
                 }
             }
             spans.push(span);
@@ -155,11 +166,11 @@ impl<'a> Window<'a> {
             count[k] += count[k - 1];
         }
         let mut fill = count.clone();
-        let mut cells = vec![0u32; count[BINS * BINS] as usize];
+        let mut cells = vec![0u32; count[bins * bins] as usize];
         for (k, span) in spans.into_iter().enumerate() {
             for i in span.0..=span.1 {
                 for j in span.2..=span.3 {
-                    let c = i * BINS + j;
+                    let c = i * bins + j;
                     cells[fill[c] as usize] = k as u32;
                     fill[c] += 1;
                 }
@@ -170,6 +181,7 @@ impl<'a> Window<'a> {
             rays,
             dir: rotation.column(2).into_owned(),
             f,
+            bins,
             z_lo,
             z_hi,
             tie,
@@ -183,13 +195,13 @@ impl<'a> Window<'a> {
     /// `None` where it misses or `uv` is outside the window.
     pub fn cast(&self, uv: Vector2<f64>, from: f64) -> Option<WindowHit> {
         let z_lo = from.max(self.z_lo);
-        let (f, g) = (self.f, BINS as f64);
+        let (f, g) = (self.f, self.bins as f64);
         if !(uv.x.abs() <= f && uv.y.abs() <= f) {
             return None;
         }
         let i = (((uv.x + f) / (2.0 * f)) * g).floor().clamp(0.0, g - 1.0) as usize;
         let j = (((uv.y + f) / (2.0 * f)) * g).floor().clamp(0.0, g - 1.0) as usize;
-        let c = i * BINS + j;
+        let c = i * self.bins + j;
         let run = &self.cells[self.start[c] as usize..self.start[c + 1] as usize];
         // One pass: the crossings no deeper than the best so far plus the tie tolerance.
         let mut found = [(0.0f64, 0.0f64, 0.0f64, 0u32); MAX_FACES];

@@ -238,7 +238,7 @@ pub fn object_patch(
                  depth {} (a contact along a line or at a point)",
             fmt_num(depth)
         ))
-        .because(crate::grasp::Reason::EmptyPatch));
+        .because(crate::reason::Reason::EmptyPatch));
     }
     if rings == 0 {
         // The area of the one-ring layout on these sectors (consistent loads, below).
@@ -309,7 +309,7 @@ pub fn object_patch(
             "degenerate patch: zero area inside the pressed fingertip at depth {}",
             fmt_num(depth)
         ))
-        .because(crate::grasp::Reason::EmptyPatch));
+        .because(crate::reason::Reason::EmptyPatch));
     }
     normalise(&mut weights, profile, "max_points", false, |i| areas[i])?;
     finish(
@@ -334,7 +334,7 @@ fn finish(patch: SpatialPatch, touch: FirstTouch, pressed: TipPose) -> Result<Ob
         return Err(Error::Geometry(
             "the patch left the floating-point range; rescale the lengths".into(),
         )
-        .because(crate::grasp::Reason::Overflow));
+        .because(crate::reason::Reason::Overflow));
     }
     Ok(ObjectPatch {
         patch,
@@ -373,7 +373,7 @@ fn centre_sample(
                  pressed {} further along its approach, no longer overlaps it",
                 fmt_num(depth)
             ))
-            .because(crate::grasp::Reason::DegeneratePatch));
+            .because(crate::reason::Reason::SlidesPast));
         }
         let q_uv = pressed.to_tip(&q).xy();
         if let Some(s) = sampler.sample(q_uv)
@@ -396,10 +396,10 @@ fn centre_sample(
     best.ok_or_else(|| {
         Error::Geometry(format!(
             "degenerate patch: no surface inside the pressed fingertip below its first touch \
-                 (depth {}): the fingertip slides past the object",
+                 (depth {})",
             fmt_num(depth)
         ))
-        .because(crate::grasp::Reason::DegeneratePatch)
+        .because(crate::reason::Reason::DegeneratePatch)
     })
 }
 
@@ -521,9 +521,10 @@ impl<'a> Sampler<'a> {
             // Samples inside the fingertip to 1e-12 of its size (finer for shallow presses).
             tol: (INSIDE_TOL * tip.size()).min(1e-3 * depth),
             scale: object.length().max(tip.size()),
+            // The fingertip spans z ∈ [−t/2, t/2] and its rays start at its back.
             window: object
                 .mesh_rays()
-                .map(|rays| Window::new(rays, &pose.rotation, &pose.translation, f, -t, t)),
+                .map(|rays| Window::new(rays, &pose.rotation, &pose.translation, f, -0.51 * t, t)),
         }
     }
 

@@ -169,7 +169,7 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
     )
     .map_err(|_| {
         Error::Geometry("parry cannot cast this fingertip against this object".into())
-            .because(crate::grasp::Reason::CastFailed)
+            .because(crate::reason::Reason::CastFailed)
     })?
     .ok_or_else(misses)?;
     if hit.status == ShapeCastStatus::PenetratingOrWithinTargetDist || hit.time_of_impact <= 0.0 {
@@ -178,7 +178,7 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
     if hit.status == ShapeCastStatus::Failed {
         return Err(
             Error::Geometry("parry's shape cast failed to converge".into())
-                .because(crate::grasp::Reason::CastFailed),
+                .because(crate::reason::Reason::CastFailed),
         );
     }
     let mut point = vector3_from_parry(shape_pose.transform_point(hit.witness1));
@@ -206,7 +206,7 @@ pub fn first_touch(object: &Object, tip: &Fingertip, pose: &TipPose) -> Result<F
     );
     touch.ok_or_else(|| {
         Error::Geometry("no surface normal at the first touch".into())
-            .because(crate::grasp::Reason::NoNormal)
+            .because(crate::reason::Reason::NoNormal)
     })
 }
 
@@ -228,7 +228,7 @@ fn ball_touch(
     let normal = (point - centre).normalize();
     refine(object, dir, radius, point, Some(normal), Some(normal), t).ok_or_else(|| {
         Error::Geometry("no surface normal at the first touch".into())
-            .because(crate::grasp::Reason::NoNormal)
+            .because(crate::reason::Reason::NoNormal)
     })
 }
 
@@ -237,7 +237,7 @@ fn misses() -> Error {
         "pose",
         "the fingertip misses the object: moving along its approach (+z) it never touches it",
     )
-    .because(crate::grasp::Reason::Miss)
+    .because(crate::reason::Reason::Miss)
 }
 
 fn overlaps() -> Error {
@@ -246,7 +246,7 @@ fn overlaps() -> Error {
         "the fingertip already overlaps the object at its pose: start it outside, approaching \
          along +z",
     )
-    .because(crate::grasp::Reason::StartsInside)
+    .because(crate::reason::Reason::StartsInside)
 }
 
 /// The normal a round fingertip defines at a touch: from the ball's centre, or the closest

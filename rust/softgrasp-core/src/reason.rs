@@ -9,7 +9,8 @@
 //! |---|---|
 //! | `"miss"` | a fingertip moving along its approach (+z) never touches the object |
 //! | `"starts_inside"` | a fingertip already overlaps the object at its starting pose |
-//! | `"degenerate_patch"` | no surface inside the pressed fingertip below its first touch: the fingertip slides past the object (a grazing touch) |
+//! | `"slides_past"` | a grazing first touch: pressed `depth` further along its approach, the fingertip no longer overlaps the object (a real geometric condition of the pose) |
+//! | `"degenerate_patch"` | no surface inside the pressed fingertip below its first touch (not expected on any mesh; reported as a bug if seen) |
 //! | `"empty_patch"` | the surface inside the pressed fingertip has no extent or no area (a contact along a line or at a point, e.g. a box pad on a box edge) |
 //! | `"no_normal"` | the object has no surface normal at the first touch |
 //! | `"cast_failed"` | the fingertip–object shape cast failed (parry cannot cast the pair or did not converge) |
@@ -18,9 +19,7 @@
 //!
 //! Core errors carry their reason when the code that raises them knows it: build the error
 //! as usual and tag it, `Error::invalid("pose", "...").because(Reason::Miss)`. The tag does
-//! not change the message or the Python exception; [`Reason::of`] reads it back.
-
-use crate::error::Error;
+//! not change the message or the Python exception; [`Error::reason`] reads it back.
 
 /// Why a grasp is not valid (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -42,11 +41,13 @@ pub enum Reason {
     Overflow,
     /// Any other failure.
     Other,
+    /// A grazing touch: once pressed, the fingertip no longer overlaps the object.
+    SlidesPast,
 }
 
 impl Reason {
     /// Every reason, in code order (code `k` is `ALL[k − 1]`; 0 means valid).
-    pub const ALL: [Self; 8] = [
+    pub const ALL: [Self; 9] = [
         Self::Miss,
         Self::StartsInside,
         Self::DegeneratePatch,
@@ -55,10 +56,11 @@ impl Reason {
         Self::CastFailed,
         Self::Overflow,
         Self::Other,
+        Self::SlidesPast,
     ];
 
     /// The codes' names indexed by code: `CODES[0] = ""` (valid), then [`Reason::ALL`]'s.
-    pub const CODES: [&'static str; 9] = [
+    pub const CODES: [&'static str; 10] = [
         "",
         "miss",
         "starts_inside",
@@ -68,6 +70,7 @@ impl Reason {
         "cast_failed",
         "overflow",
         "other",
+        "slides_past",
     ];
 
     /// The reason's small integer code (≥ 1; 0 is reserved for a valid grasp).
@@ -84,16 +87,6 @@ impl Reason {
     pub fn code_of(reason: Option<Self>) -> u8 {
         reason.map_or(0, Self::code)
     }
-
-    /// Classifies a core error raised while evaluating one grasp: its tag if it has one,
-    /// [`Reason::Overflow`] for a too-large request, else [`Reason::Other`].
-    pub fn of(error: &Error) -> Self {
-        match error {
-            Error::Tagged { reason, .. } => *reason,
-            Error::TooLarge(_) => Self::Overflow,
-            _ => Self::Other,
-        }
-    }
 }
 
 impl std::fmt::Display for Reason {
@@ -107,24 +100,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn codes_index_their_names_and_tags_keep_the_message() {
+    fn codes_index_their_names() {
         assert_eq!(Reason::CODES.len(), Reason::ALL.len() + 1);
         for (k, r) in Reason::ALL.iter().enumerate() {
             assert_eq!(r.code() as usize, k + 1);
             assert_eq!(Reason::CODES[k + 1], r.name());
             assert!(!r.name().is_empty());
         }
-        let plain = Error::invalid("pose", "misses");
-        let tagged = plain.clone().because(Reason::Miss);
-        assert_eq!(tagged.to_string(), plain.to_string());
-        assert_eq!(tagged.argument_name(), Some("pose"));
-        assert_eq!(Reason::of(&tagged), Reason::Miss);
-        assert_eq!(Reason::of(&plain), Reason::Other);
-        assert_eq!(Reason::of(&Error::TooLarge("x".into())), Reason::Overflow);
         assert_eq!(Reason::code_of(None), 0);
-        // Tagging twice keeps the innermost error and the latest reason.
-        let twice = tagged.because(Reason::Other);
-        assert_eq!(Reason::of(&twice), Reason::Other);
-        assert_eq!(twice.untagged(), &plain);
     }
 }
