@@ -74,7 +74,7 @@ class GraspLabels:
     epsilon: NDArray[np.float64]
     complete: bool = True
     cells_done: int = field(default=-1)
-    reason: NDArray[np.str_] = field(default=None)  # type: ignore[arg-type]
+    reason: NDArray[Any] = field(default=None)  # type: ignore[arg-type]  # (B,) str
 
     def __post_init__(self) -> None:
         if self.reason is None:
