@@ -2,7 +2,7 @@
 
     python benchmarks/soak_closure.py [--seeds 100] [--sets 80]
 
-Uses the random set kinds of ``tests/test_closure_oracles.py`` (FC and not, one-sided,
+Uses the random set kinds of ``tests/closure/test_closure_oracles.py`` (FC and not, one-sided,
 rank-deficient, duplicates and zero rows, sizes spanning 12 decades, thin), planar and
 spatial, more of them than the test-suite runs. Prints the number of force-closure answers
 that disagree with Qhull outside the band |margin − FC_TOL| ≤ 1e-10 and the worst
@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "closure"))
 
 from test_closure_oracles import qhull_depth, qhull_margin, random_sets
 

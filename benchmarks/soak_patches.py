@@ -4,7 +4,7 @@
 
 Convex meshes (icospheres of 80 to 81 920 faces, a box and a 32-sided cylinder), ball, capsule
 and box-pad fingertips, placements aimed at vertices, edge midpoints and random directions
-(``feature_poses`` of ``tests/test_mesh_robustness.py``): every placement whose fingertip
+(``feature_poses`` of ``tests/grasp/test_mesh_robustness.py``): every placement whose fingertip
 reaches the mesh must give a patch (area > 0, weights ≥ 0 summing to 1, points inside the
 pressed fingertip). Then pybullet's duck and bunny, ``--real`` random two-finger grasps
 (``opposed_poses``) per mesh and fingertip: the share of invalid grasps by reason. Exits 1 on
@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "grasp"))
 
 import pybullet_data
 import trimesh

@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 import softgrasp_rs as sg
 from softgrasp_rs import _core
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PACKAGE = Path(sg.__file__).resolve().parent
 STUB = PACKAGE / "_core.pyi"
 ALLOWLIST = ROOT / ".stubtest-allowlist"

@@ -24,7 +24,7 @@ from softgrasp_rs.grasp import DEFAULT_MAX_POINTS
 pybullet_data = pytest.importorskip("pybullet_data")
 pytest.importorskip("trimesh")
 DUCK = os.path.join(pybullet_data.getDataPath(), "duck.obj")
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _sub_parsers() -> dict[str, argparse.ArgumentParser]:

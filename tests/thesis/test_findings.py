@@ -22,7 +22,7 @@ from softgrasp_rs.reproduce.derive import derive
 from softgrasp_rs.reproduce.records import within_half_unit
 from softgrasp_rs.reproduce.report import fmt
 
-THESIS = Path(__file__).resolve().parents[1].parent / "shared" / "thesis.txt"
+THESIS = Path(__file__).resolve().parents[2].parent / "shared" / "thesis.txt"
 
 
 @pytest.fixture(scope="module")
@@ -446,7 +446,7 @@ def test_report_numbers_are_the_json_records(capsys, tmp_path):
 def test_readme_findings_are_the_reports(tmp_path):
     """Every decimal number of the docs' findings section (docs/thesis.md, moved there from
     the README by issue 19) is in the generated report."""
-    page = Path(__file__).resolve().parents[1] / "docs" / "thesis.md"
+    page = Path(__file__).resolve().parents[2] / "docs" / "thesis.md"
     text = page.read_text(encoding="utf-8")
     heading = "## Conventions, claims and the 3-D check"
     assert heading in text
@@ -604,7 +604,7 @@ def test_committed_findings_are_current(tmp_path):
     """docs/findings/findings.md is the report the code writes (regenerate with
     `softgrasp reproduce --report docs/findings`), up to the figures and Appendix A's long
     evidence, whose last digits follow the kernel's numerics (LP, sampled patches)."""
-    committed = Path(__file__).resolve().parents[1] / "docs" / "findings" / "findings.md"
+    committed = Path(__file__).resolve().parents[2] / "docs" / "findings" / "findings.md"
     records, claims = findings()
     generated = report.write(tmp_path, records, claims, figures=False).read_text(encoding="utf-8")
 

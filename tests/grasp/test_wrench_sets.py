@@ -175,7 +175,7 @@ def test_readme_worked_example_shows_what_the_kernel_returns():
     by issue 19) are the kernel's (to their digits)."""
     from pathlib import Path
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     readme = (root / "docs" / "thesis.md").read_text(encoding="utf-8")
     right = sg.thesis.contact_patch_2d(
         3.0, 1.0, theta=0.55, depth=0.2, n_points=17, profile="hertz"

@@ -332,7 +332,7 @@ def test_squeeze_forces_of_an_antipodal_pinch():
 def test_the_docs_mesh_example_prints_the_kernels_numbers():
     import importlib.util
 
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
     spec = importlib.util.spec_from_file_location(
         "mesh_grasp", os.path.join(root, "examples", "mesh_grasp.py")
     )

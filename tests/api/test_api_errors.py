@@ -667,7 +667,7 @@ CASES = [
             ("batch antipodal", lambda: sg.sample_antipodal(_SPH, 0), ValueError, "n must"),
         ]
     ],
-    # soft contact (tests/test_soft_contact.py has the full set)
+    # soft contact (tests/soft_contact/test_soft_contact.py has the full set)
     (
         "torsion planar",
         lambda: sg.max_torsion(sg.thesis.contact_patch_2d(3, 1, 0, 0.2, 5), 0.5),

@@ -305,7 +305,7 @@ def test_readme_soft_contact_example():
     are the kernel's."""
     from pathlib import Path
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     text = (root / "docs" / "soft-contact.md").read_text(encoding="utf-8")
     p = sg.thesis.contact_patch_cylinder(3.0, 1.0, 0.0, 0.2, profile="hertz")
     tau = f"{round(sg.max_torsion(p, 0.8, normal_force=2.0), 4)}"
