@@ -11,27 +11,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from _audit import INF, NAN, W2, call
 
 import softgrasp_rs as sg
 from softgrasp_rs import reference as ref
-
-NAN, INF = float("nan"), float("inf")
-W2 = sg.thesis.grasp_wrenches_2d(
-    0.2, 0.5, 0.5, n_points=4, radius=3.0
-)  # a planar grasp in force closure
-
-
-def call(f):
-    """Run ``f``; re-raise a PanicException as a test failure with a clear message."""
-    try:
-        return f()
-    except (ValueError, TypeError):
-        raise
-    except BaseException as exc:
-        if type(exc).__name__ == "PanicException":
-            pytest.fail(f"Rust panic crossed into Python: {exc}")
-        raise
-
 
 # --- Table: every public callable, bad input -> (exception type, message naming the argument)
 

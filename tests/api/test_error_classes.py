@@ -11,24 +11,6 @@ import pytest
 import softgrasp_rs as sg
 from softgrasp_rs import errors
 
-NAN, INF = float("nan"), float("inf")
-W2 = sg.thesis.grasp_wrenches_2d(
-    0.2, 0.5, 0.5, n_points=4, radius=3.0
-)  # a planar grasp in force closure
-
-
-def call(f):
-    """Run ``f``; re-raise a PanicException as a test failure with a clear message."""
-    try:
-        return f()
-    except (ValueError, TypeError):
-        raise
-    except BaseException as exc:
-        if type(exc).__name__ == "PanicException":
-            pytest.fail(f"Rust panic crossed into Python: {exc}")
-        raise
-
-
 # --- issue 18: every error the library raises is a SoftgraspError (and its built-in class)
 
 _SPHERE = sg.Object.sphere(3.0)

@@ -8,24 +8,6 @@ import pytest
 import softgrasp_rs as sg
 from softgrasp_rs import _core, errors
 
-NAN, INF = float("nan"), float("inf")
-W2 = sg.thesis.grasp_wrenches_2d(
-    0.2, 0.5, 0.5, n_points=4, radius=3.0
-)  # a planar grasp in force closure
-
-
-def call(f):
-    """Run ``f``; re-raise a PanicException as a test failure with a clear message."""
-    try:
-        return f()
-    except (ValueError, TypeError):
-        raise
-    except BaseException as exc:
-        if type(exc).__name__ == "PanicException":
-            pytest.fail(f"Rust panic crossed into Python: {exc}")
-        raise
-
-
 _SPHERE = sg.Object.sphere(3.0)
 # A fingertip above the sphere, approaching it straight down.
 _DOWN = np.array([[1.0, 0, 0, 0], [0, -1.0, 0, 0], [0, 0, -1.0, 10.0], [0, 0, 0, 1.0]])
