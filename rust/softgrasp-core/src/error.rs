@@ -63,14 +63,6 @@ impl Error {
         }
     }
 
-    /// The name of the offending argument, if the error is about one.
-    pub fn argument_name(&self) -> Option<&'static str> {
-        match self.untagged() {
-            Self::InvalidInput { name, .. } | Self::Argument { name, .. } => Some(name),
-            _ => None,
-        }
-    }
-
     /// Why a grasp whose evaluation raised this error is not valid: its tag if it has one,
     /// [`Reason::Overflow`](crate::reason::Reason::Overflow) for a too-large request, else
     /// [`Reason::Other`](crate::reason::Reason::Other).

@@ -306,8 +306,3 @@ pub(crate) fn check_load(mu: f64, normal_force: f64) -> Result<()> {
     check_non_negative("mu", mu)?;
     check_positive("normal_force", normal_force)
 }
-
-/// The [`PatchFrame`] of a patch (after the checks of the contact-model functions).
-pub fn patch_frame(patch: &SpatialPatch) -> Result<PatchFrame> {
-    Ok(Discs::new(patch)?.frame)
-}

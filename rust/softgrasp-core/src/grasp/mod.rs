@@ -28,7 +28,7 @@ use crate::object::Object;
 use crate::patch::surface::check_depth;
 use crate::patch::{ObjectPatch, PatchLayout, object_patch};
 use crate::placement::{TipPose, first_touch};
-use crate::wrench::{ContactKind, contact_wrenches_spatial_along, set_of_cones_wrenches_spatial};
+use crate::wrench::{ContactKind, contact_wrenches_spatial_along};
 
 /// The contact model of a grasp (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -72,10 +72,6 @@ impl GraspModel {
         Self::NAMES[self as usize]
     }
 
-    /// Does the model need the fingertips' patches?
-    pub fn needs_patch(self) -> bool {
-        self != Self::Point
-    }
 }
 
 /// One grasp: an object, a fingertip shape shared by all fingers, their poses and depth.
@@ -105,15 +101,6 @@ pub struct GraspContacts {
     pub torsion: Vec<f64>,
     /// Per fingertip: its x axis, the direction of its cones' first edges.
     pub tangent: Vec<Vector3<f64>>,
-}
-
-/// The patches of every fingertip of a grasp.
-pub fn grasp_patches(g: &Grasp<'_>) -> Result<Vec<ObjectPatch>> {
-    check_poses(g.poses)?;
-    g.poses
-        .iter()
-        .map(|pose| object_patch(g.object, g.tip, pose, g.depth, g.layout))
-        .collect()
 }
 
 /// The torsion coefficient γ of a patch at friction `mu` (a length): the largest torque about
@@ -225,22 +212,6 @@ pub fn grasp_wrenches(
 ) -> Result<Vec<Vector6<f64>>> {
     let contacts = grasp_contacts(g, model, mu)?;
     Ok(contact_set_wrenches(g.object, &contacts, mu, edges, torque_scale)?.0)
-}
-
-/// The set-of-cones wrenches of given patches about the object's centre (for callers that
-/// reuse patches across μ).
-pub fn patch_wrenches(
-    object: &Object,
-    patches: &[ObjectPatch],
-    mu: f64,
-    edges: usize,
-    torque_scale: Option<f64>,
-) -> Result<Vec<Vector6<f64>>> {
-    let l = torque_scale.unwrap_or(object.length());
-    let refs: Vec<_> = patches.iter().map(|p| &p.patch).collect();
-    let mut out = Vec::new();
-    set_of_cones_wrenches_spatial(&refs, mu, edges, 0.0, object.centre(), l, &mut out)?;
-    Ok(out)
 }
 
 /// The least-squeeze contact forces of a grasp under an external wrench.
