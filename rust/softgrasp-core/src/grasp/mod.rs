@@ -71,7 +71,6 @@ impl GraspModel {
     pub fn name(self) -> &'static str {
         Self::NAMES[self as usize]
     }
-
 }
 
 /// One grasp: an object, a fingertip shape shared by all fingers, their poses and depth.
