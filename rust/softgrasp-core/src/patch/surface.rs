@@ -63,6 +63,9 @@ const MIN_COS: f64 = 1e-3;
 /// How far outside the fingertip (relative to its size) a sample may lie: the patch's edge
 /// is found to this tolerance.
 pub const INSIDE_TOL: f64 = 1e-12;
+/// The patch's edge is found to this distance inside the fingertip's boundary (relative to
+/// its size).
+pub const EDGE_TOL: f64 = 1e-9;
 /// Shallowest indentation, relative to the fingertip's thickness: below it, round-off in the
 /// coordinates is comparable with the indentation and the patch is noise.
 pub const MIN_DEPTH: f64 = 1e-9;
@@ -202,10 +205,20 @@ pub fn object_patch(
         })
         .collect();
     // Per sector: the edge radius and the edge sample.
+    // The first sector's guess: a ball pressed `d` (the centre's depth) into a flat surface
+    // touches it over a disc of radius √(2rd − d²); the next sectors start from their
+    // neighbour's edge.
+    let first_guess = |s: &Sample| match tip.tip_shape() {
+        TipShape::Ball { radius } => {
+            let d = s.depth.min(radius);
+            Some((2.0 * radius * d - d * d).sqrt()).filter(|g| *g > 0.0)
+        }
+        _ => None,
+    };
     let find_edges = |c: Vector2<f64>, s: Sample| -> Vec<(f64, Sample)> {
         let mut out: Vec<(f64, Sample)> = Vec::with_capacity(edge_sectors);
         for &e in &dirs {
-            let guess = out.last().map(|e| e.0);
+            let guess = out.last().map(|e| e.0).or_else(|| first_guess(&s));
             out.push(sampler.edge(c, e, reach, s, guess));
         }
         out
@@ -503,6 +516,8 @@ struct Sampler<'a> {
     pose: &'a TipPose,
     dir: Vector3<f64>,
     tol: f64,
+    /// The edge search stops this close inside the fingertip's boundary.
+    edge_tol: f64,
     /// The object's length (the scale of point comparisons).
     scale: f64,
     /// On a mesh: the rays' window ([`crate::object::window`]).
@@ -520,6 +535,7 @@ impl<'a> Sampler<'a> {
             dir: pose.approach(),
             // Samples inside the fingertip to 1e-12 of its size (finer for shallow presses).
             tol: (INSIDE_TOL * tip.size()).min(1e-3 * depth),
+            edge_tol: (EDGE_TOL * tip.size()).min(1e-6 * depth),
             scale: object.length().max(tip.size()),
             // The fingertip spans z ∈ [−t/2, t/2] and its rays start at its back.
             window: object
@@ -616,7 +632,7 @@ impl<'a> Sampler<'a> {
         let (mut w_lo, mut w_hi) = (f_lo, f_hi);
         let mut last = 0i8; // −1: lo moved last, +1: hi moved last
         for _ in 0..EDGE_ITERATIONS {
-            if f_lo >= -self.tol || hi - lo <= 1e-13 * reach {
+            if f_lo >= -self.edge_tol || hi - lo <= 1e-13 * reach {
                 break;
             }
             let x = match w_hi {
