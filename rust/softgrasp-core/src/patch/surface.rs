@@ -63,6 +63,9 @@ const MIN_COS: f64 = 1e-3;
 /// How far outside the fingertip (relative to its size) a sample may lie: the patch's edge
 /// is found to this tolerance.
 pub const INSIDE_TOL: f64 = 1e-12;
+/// The patch's edge is found to this distance inside the fingertip's boundary (relative to
+/// its size).
+pub const EDGE_TOL: f64 = 1e-9;
 /// Shallowest indentation, relative to the fingertip's thickness: below it, round-off in the
 /// coordinates is comparable with the indentation and the patch is noise.
 pub const MIN_DEPTH: f64 = 1e-9;
@@ -202,10 +205,20 @@ pub fn object_patch(
         })
         .collect();
     // Per sector: the edge radius and the edge sample.
+    // The first sector's guess: a ball pressed `d` (the centre's depth) into a flat surface
+    // touches it over a disc of radius √(2rd − d²); the next sectors start from their
+    // neighbour's edge.
+    let first_guess = |s: &Sample| match tip.tip_shape() {
+        TipShape::Ball { radius } => {
+            let d = s.depth.min(radius);
+            Some((2.0 * radius * d - d * d).sqrt()).filter(|g| *g > 0.0)
+        }
+        _ => None,
+    };
     let find_edges = |c: Vector2<f64>, s: Sample| -> Vec<(f64, Sample)> {
         let mut out: Vec<(f64, Sample)> = Vec::with_capacity(edge_sectors);
         for &e in &dirs {
-            let guess = out.last().map(|e| e.0);
+            let guess = out.last().map(|e| e.0).or_else(|| first_guess(&s));
             out.push(sampler.edge(c, e, reach, s, guess));
         }
         out
@@ -238,7 +251,7 @@ pub fn object_patch(
                  depth {} (a contact along a line or at a point)",
             fmt_num(depth)
         ))
-        .because(crate::grasp::Reason::EmptyPatch));
+        .because(crate::reason::Reason::EmptyPatch));
     }
     if rings == 0 {
         // The area of the one-ring layout on these sectors (consistent loads, below).
@@ -309,7 +322,7 @@ pub fn object_patch(
             "degenerate patch: zero area inside the pressed fingertip at depth {}",
             fmt_num(depth)
         ))
-        .because(crate::grasp::Reason::EmptyPatch));
+        .because(crate::reason::Reason::EmptyPatch));
     }
     normalise(&mut weights, profile, "max_points", false, |i| areas[i])?;
     finish(
@@ -334,7 +347,7 @@ fn finish(patch: SpatialPatch, touch: FirstTouch, pressed: TipPose) -> Result<Ob
         return Err(Error::Geometry(
             "the patch left the floating-point range; rescale the lengths".into(),
         )
-        .because(crate::grasp::Reason::Overflow));
+        .because(crate::reason::Reason::Overflow));
     }
     Ok(ObjectPatch {
         patch,
@@ -373,7 +386,7 @@ fn centre_sample(
                  pressed {} further along its approach, no longer overlaps it",
                 fmt_num(depth)
             ))
-            .because(crate::grasp::Reason::DegeneratePatch));
+            .because(crate::reason::Reason::SlidesPast));
         }
         let q_uv = pressed.to_tip(&q).xy();
         if let Some(s) = sampler.sample(q_uv)
@@ -396,10 +409,10 @@ fn centre_sample(
     best.ok_or_else(|| {
         Error::Geometry(format!(
             "degenerate patch: no surface inside the pressed fingertip below its first touch \
-                 (depth {}): the fingertip slides past the object",
+                 (depth {})",
             fmt_num(depth)
         ))
-        .because(crate::grasp::Reason::DegeneratePatch)
+        .because(crate::reason::Reason::DegeneratePatch)
     })
 }
 
@@ -503,6 +516,8 @@ struct Sampler<'a> {
     pose: &'a TipPose,
     dir: Vector3<f64>,
     tol: f64,
+    /// The edge search stops this close inside the fingertip's boundary.
+    edge_tol: f64,
     /// The object's length (the scale of point comparisons).
     scale: f64,
     /// On a mesh: the rays' window ([`crate::object::window`]).
@@ -520,10 +535,12 @@ impl<'a> Sampler<'a> {
             dir: pose.approach(),
             // Samples inside the fingertip to 1e-12 of its size (finer for shallow presses).
             tol: (INSIDE_TOL * tip.size()).min(1e-3 * depth),
+            edge_tol: (EDGE_TOL * tip.size()).min(1e-6 * depth),
             scale: object.length().max(tip.size()),
+            // The fingertip spans z ∈ [−t/2, t/2] and its rays start at its back.
             window: object
                 .mesh_rays()
-                .map(|rays| Window::new(rays, &pose.rotation, &pose.translation, f, -t, t)),
+                .map(|rays| Window::new(rays, &pose.rotation, &pose.translation, f, -0.51 * t, t)),
         }
     }
 
@@ -615,7 +632,7 @@ impl<'a> Sampler<'a> {
         let (mut w_lo, mut w_hi) = (f_lo, f_hi);
         let mut last = 0i8; // −1: lo moved last, +1: hi moved last
         for _ in 0..EDGE_ITERATIONS {
-            if f_lo >= -self.tol || hi - lo <= 1e-13 * reach {
+            if f_lo >= -self.edge_tol || hi - lo <= 1e-13 * reach {
                 break;
             }
             let x = match w_hi {
