@@ -124,7 +124,8 @@ def evaluate_grasps(
     Args:
         poses: (B, F, 4, 4) fingertip poses (see :func:`softgrasp_rs.contact_patch`).
         depth: every fingertip's indentation; mu: friction coefficient ≥ 0.
-        model: ``"point"``, ``"soft_finger"`` or ``"set_of_cones"``.
+        model: ``"point"``, ``"soft_finger"``, ``"set_of_cones"`` or ``"elastic_patch"``
+            (:mod:`softgrasp_rs.grasp`).
         edges, max_points: cone edges per contact, most samples per patch.
         epsilon: also compute ε (costlier than force closure alone).
         n_threads: threads (default: all cores); the labels do not depend on it.

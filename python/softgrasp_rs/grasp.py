@@ -9,7 +9,10 @@ edge (see ``rust/softgrasp-core/src/patch/surface.rs``).
 
 Contact models (``model=``): ``"point"`` — a friction cone at each first-touch point (the
 model of Dex-Net and graspnetAPI); ``"soft_finger"`` — that point plus torsion ``|τ_n| ≤ γ
-f_n`` (Table 1) with γ from the patch; ``"set_of_cones"`` — a cone at every patch sample.
+f_n`` (Table 1) with γ from the patch; ``"set_of_cones"`` — a cone at every patch sample;
+``"elastic_patch"`` — the patch's pressure fixed by elasticity (its weights), per-point
+friction on it, one magnitude per contact: ``edges`` support points of its limit set plus its
+two torsions (the kernel's ``grasp::elastic_generators``), a cone inside the set of cones'.
 
 Lengths in the object's unit, forces in newtons, angles in radians.
 """
@@ -136,7 +139,8 @@ def grasp_wrenches(
     Args:
         poses: (F, 4, 4) fingertip poses (see :func:`contact_patch`).
         depth: every fingertip's indentation; mu: friction coefficient ≥ 0.
-        model: ``"point"``, ``"soft_finger"`` or ``"set_of_cones"`` (module docs).
+        model: ``"point"``, ``"soft_finger"``, ``"set_of_cones"`` or ``"elastic_patch"``
+            (module docs).
         edges: m ≥ 3 cone edges per contact point.
         torque_scale: L > 0 (default ``obj.length``).
 

@@ -114,6 +114,7 @@ pub fn check_batch(
         GraspModel::Point => (1, spec.edges),
         GraspModel::SoftFinger => (1, 2 * spec.edges),
         GraspModel::SetOfCones => (spec.layout.len(), spec.edges),
+        GraspModel::ElasticPatch => (1, spec.edges + 2),
     };
     crate::cone::check_wrench_count(fingers.saturating_mul(points), per_point)?;
     crate::patch::surface::check_depth(tip, spec.depth)?;
@@ -337,6 +338,7 @@ fn levered(g: &Grasp<'_>, model: GraspModel) -> Result<Levered> {
         normals: Vec::new(),
         torsion: Vec::new(),
         tangent: Vec::new(),
+        weights: Vec::new(),
     };
     let mut lever = Vec::new();
     for pose in g.poses {
@@ -346,6 +348,7 @@ fn levered(g: &Grasp<'_>, model: GraspModel) -> Result<Levered> {
         contacts.normals.push(vec![p.touch.normal]);
         contacts.torsion.push(0.0);
         contacts.tangent.push(pose.rotation.column(0).into_owned());
+        contacts.weights.push(Vec::new());
     }
     Ok(Levered::new(contacts, lever))
 }

@@ -39,13 +39,21 @@ pub enum GraspModel {
     SoftFinger,
     /// A friction cone at every patch sample.
     SetOfCones,
+    /// The patch's fixed pressure with per-point Coulomb friction: one magnitude per contact
+    /// times the cone over the patch's limit set ([`elastic_generators`]).
+    ElasticPatch,
 }
 
 impl GraspModel {
     /// Every model, in the order of [`GraspModel::NAMES`].
-    pub const ALL: [Self; 3] = [Self::Point, Self::SoftFinger, Self::SetOfCones];
+    pub const ALL: [Self; 4] = [
+        Self::Point,
+        Self::SoftFinger,
+        Self::SetOfCones,
+        Self::ElasticPatch,
+    ];
     /// The models' names.
-    pub const NAMES: [&'static str; 3] = ["point", "soft_finger", "set_of_cones"];
+    pub const NAMES: [&'static str; 4] = ["point", "soft_finger", "set_of_cones", "elastic_patch"];
 
     /// Parses a model name.
     ///
@@ -100,6 +108,9 @@ pub struct GraspContacts {
     pub torsion: Vec<f64>,
     /// Per fingertip: its x axis, the direction of its cones' first edges.
     pub tangent: Vec<Vector3<f64>>,
+    /// Per fingertip: the patch's fixed pressure weights (`"elastic_patch"`; empty otherwise,
+    /// where every point carries its own cone).
+    pub weights: Vec<Vec<f64>>,
 }
 
 /// The torsion coefficient γ of a patch at friction `mu` (a length): the largest torque about
@@ -126,6 +137,7 @@ pub(crate) fn contacts_checked(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Res
         normals: Vec::with_capacity(g.poses.len()),
         torsion: Vec::with_capacity(g.poses.len()),
         tangent: Vec::with_capacity(g.poses.len()),
+        weights: Vec::with_capacity(g.poses.len()),
     };
     for pose in g.poses {
         out.tangent.push(pose.rotation.column(0).into_owned());
@@ -134,6 +146,7 @@ pub(crate) fn contacts_checked(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Res
             out.points.push(vec![t.point]);
             out.normals.push(vec![t.normal]);
             out.torsion.push(0.0);
+            out.weights.push(Vec::new());
             continue;
         }
         let patch = object_patch(g.object, g.tip, pose, g.depth, g.layout)?;
@@ -141,10 +154,16 @@ pub(crate) fn contacts_checked(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Res
             out.torsion.push(torsion_coefficient(&patch, mu)?);
             out.points.push(vec![patch.touch.point]);
             out.normals.push(vec![patch.touch.normal]);
+            out.weights.push(Vec::new());
         } else {
             out.torsion.push(0.0);
             out.points.push(patch.patch.points);
             out.normals.push(patch.patch.normals);
+            out.weights.push(if model == GraspModel::ElasticPatch {
+                patch.patch.weights
+            } else {
+                Vec::new()
+            });
         }
     }
     Ok(out)
@@ -173,22 +192,36 @@ pub fn contact_set_wrenches(
     let c = object.centre();
     crate::cone::check_cone_edge_count(edges)?;
     let mut n_wrenches = 0usize;
-    for (pts, &g) in contacts.points.iter().zip(&contacts.torsion) {
+    for ((pts, &g), w) in contacts
+        .points
+        .iter()
+        .zip(&contacts.torsion)
+        .zip(&contacts.weights)
+    {
         let per_point = if g > 0.0 { 2 * edges } else { edges };
-        n_wrenches =
-            n_wrenches.saturating_add(crate::cone::check_wrench_count(pts.len(), per_point)?);
+        n_wrenches = n_wrenches.saturating_add(if w.is_empty() {
+            crate::cone::check_wrench_count(pts.len(), per_point)?
+        } else {
+            edges + 2
+        });
     }
     crate::cone::check_wrench_count(n_wrenches, 1)?;
     let mut out = Vec::with_capacity(n_wrenches);
     let mut ranges = Vec::with_capacity(contacts.points.len());
-    for (((pts, ns), &g), t) in contacts
+    for ((((pts, ns), &g), t), w) in contacts
         .points
         .iter()
         .zip(&contacts.normals)
         .zip(&contacts.torsion)
         .zip(&contacts.tangent)
+        .zip(&contacts.weights)
     {
         let start = out.len();
+        if !w.is_empty() {
+            elastic_generators(pts, ns, w, t, mu, edges, &c, l, &mut out)?;
+            ranges.push(start..out.len());
+            continue;
+        }
         let kind = ContactKind::SoftFinger { torsion: g };
         for (p, n) in pts.iter().zip(ns) {
             contact_wrenches_spatial_along(p, n, t, kind, mu, edges, &c, l, &mut out)?;
@@ -196,6 +229,85 @@ pub fn contact_set_wrenches(
         ranges.push(start..out.len());
     }
     Ok((out, ranges))
+}
+
+/// The generators of an elastic patch's wrench cone (`model = "elastic_patch"`): the
+/// pressure is fixed by the fingertip's elasticity (the patch's weights `w_j`, summing to 1),
+/// so the contact's wrenches are one magnitude `λ ≥ 0` times the patch's *limit set*
+/// `{Σ_j w_j (n_j + μ u_j), Σ_j w_j r_j × (n_j + μ u_j) : u_j ⊥ n_j, |u_j| ≤ 1}` (per-point
+/// Coulomb discs of radius `μ w_j`; `r_j` about `c`, torques divided by `l`). Its exact support
+/// point in a wrench direction `(d_f, d_τ)` takes every `u_j` along the tangential part of
+/// `d_f + d_τ × r_j`. The generators are the support points of `edges` pure tangential-force
+/// directions (at angles `2πk/edges` from the fingertip's x axis `t`, in the plane normal to
+/// the patch's mean normal) and of the two pure torsions about that normal: points of the limit
+/// set, so their cone is inside the exact one, and inside the set of cones' (each term lies in
+/// its point's cone). On a flat patch the tangential ones are the point cone at the pressure's
+/// centroid.
+#[allow(clippy::too_many_arguments)]
+pub fn elastic_generators(
+    points: &[Vector3<f64>],
+    normals: &[Vector3<f64>],
+    weights: &[f64],
+    t: &Vector3<f64>,
+    mu: f64,
+    edges: usize,
+    c: &Vector3<f64>,
+    l: f64,
+    out: &mut Vec<Vector6<f64>>,
+) -> Result<()> {
+    let mean: Vector3<f64> = normals.iter().zip(weights).map(|(n, w)| n * *w).sum();
+    let nrm = mean.norm();
+    if !(nrm > 0.0 && nrm.is_finite()) {
+        return Err(Error::Geometry(
+            "elastic patch: its normals cancel (no mean normal)".into(),
+        ));
+    }
+    let n0 = mean / nrm;
+    let x = t - n0 * t.dot(&n0);
+    let x = if x.norm() > 1e-9 {
+        x.normalize()
+    } else {
+        crate::cone::tangent_basis(&n0).0
+    };
+    let y = n0.cross(&x);
+    let support = |dir: &dyn Fn(&Vector3<f64>) -> Vector3<f64>| -> Vector6<f64> {
+        let mut f = Vector3::zeros();
+        let mut tau = Vector3::zeros();
+        for ((p, n), w) in points.iter().zip(normals).zip(weights) {
+            let g = dir(p);
+            let u = g - n * g.dot(n);
+            let un = u.norm();
+            let u = if un > 1e-12 * g.norm().max(f64::MIN_POSITIVE) {
+                u / un
+            } else {
+                Vector3::zeros()
+            };
+            let fj = (n + u * mu) * *w;
+            f += fj;
+            tau += (p - c).cross(&fj);
+        }
+        let tau = tau / l;
+        Vector6::new(f.x, f.y, f.z, tau.x, tau.y, tau.z)
+    };
+    for k in 0..edges {
+        let (s, co) = (2.0 * std::f64::consts::PI * k as f64 / edges as f64).sin_cos();
+        let d = x * co + y * s;
+        out.push(support(&|_| d));
+    }
+    for sign in [1.0, -1.0] {
+        // Torsion about n0: d_τ = ±n0, so u_j along n0 × r_j (r_j about the patch's centroid).
+        let centroid: Vector3<f64> = points.iter().zip(weights).map(|(p, w)| p * *w).sum();
+        out.push(support(&|p| n0.cross(&(p - centroid)) * sign));
+    }
+    if out
+        .iter()
+        .rev()
+        .take(edges + 2)
+        .any(|w| !w.iter().all(|v| v.is_finite()))
+    {
+        return Err(Error::Geometry("elastic patch: wrenches not finite".into()));
+    }
+    Ok(())
 }
 
 /// The primitive wrenches of a grasp under `model` (rows `(f, τ/L)`, fingertip by fingertip).
