@@ -126,17 +126,21 @@ pub fn check_batch(
 /// [`MAX_FRICTION`].
 pub fn check_batch_mu(mu: f64) -> Result<()> {
     check_positive("mu", mu)?;
-    if mu > MAX_FRICTION {
-        return Err(Error::argument(
-            "mu",
-            format!(
-                "mu must be <= {} (MAX_FRICTION), got {}",
-                fmt_num(MAX_FRICTION),
-                fmt_num(mu)
-            ),
-        ));
+    match above_max_friction(mu) {
+        Some(m) => Err(Error::argument("mu", format!("mu must be {m}"))),
+        None => Ok(()),
     }
-    Ok(())
+}
+
+/// `"<= MAX (MAX_FRICTION), got x"` when a friction coefficient `x` exceeds [`MAX_FRICTION`].
+fn above_max_friction(x: f64) -> Option<String> {
+    (x > MAX_FRICTION).then(|| {
+        format!(
+            "<= {} (MAX_FRICTION), got {}",
+            fmt_num(MAX_FRICTION),
+            fmt_num(x)
+        )
+    })
 }
 
 /// The poses of a batch from row-major 4 × 4 matrices (`16·B·F` numbers, grasp by grasp,
@@ -274,15 +278,8 @@ pub fn check_friction_search(mu_max: f64, tol: f64) -> Result<()> {
     check_positive("mu_max", mu_max)?;
     check_positive("tol", tol)?;
     check_finite("mu_max", mu_max)?;
-    if mu_max > MAX_FRICTION {
-        return Err(Error::invalid(
-            "mu_max",
-            format!(
-                "must be <= {} (MAX_FRICTION), got {}",
-                fmt_num(MAX_FRICTION),
-                fmt_num(mu_max)
-            ),
-        ));
+    if let Some(m) = above_max_friction(mu_max) {
+        return Err(Error::invalid("mu_max", format!("must be {m}")));
     }
     if tol > mu_max {
         return Err(Error::invalid(

@@ -26,7 +26,7 @@ pub const BARY_TOL: f64 = 1e-9;
 /// Crossings this close to the first one (times the object's length) are the same hit.
 pub const TIE_TOL: f64 = 1e-9;
 /// Most faces a hit gathers (a vertex of higher valence keeps the first ones found).
-const MAX_FACES: usize = 32;
+pub(crate) const MAX_FACES: usize = 32;
 
 /// Where a ray first meets an object's surface.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,6 +47,26 @@ impl RayHit {
     pub fn on_feature(&self) -> bool {
         self.faces > 1
     }
+}
+
+/// The normal of a hit on several faces: the normalised sum of their normals (`None` where a
+/// face has none), each oriented along `dir`; where they cancel (a sheet seen edge-on), the
+/// first face's. Give the faces in a fixed order (by index) so the sum is the same in every
+/// frame.
+pub(crate) fn tie_normal(
+    normals: impl Iterator<Item = Option<Vector3<f64>>>,
+    dir: &Vector3<f64>,
+) -> Option<Vector3<f64>> {
+    let mut sum = Vector3::zeros();
+    let mut first = None;
+    for n in normals.flatten() {
+        let n = if n.dot(dir) < 0.0 { -n } else { n };
+        first.get_or_insert(n);
+        sum += n;
+    }
+    let first = first?;
+    let len = sum.norm();
+    Some(if len > 1e-6 { sum / len } else { first })
 }
 
 /// The ray parameter `t ∈ [0, max_t]` where `origin + t·dir` crosses the triangle `abc`
@@ -153,20 +173,7 @@ impl MeshRays<'_> {
         let mut sorted = faces.to_vec();
         sorted.sort_unstable();
         sorted.dedup();
-        let mut sum = Vector3::zeros();
-        let mut first = None;
-        for &tri in &sorted {
-            let Some(n) = self.face_normal(tri, &p) else {
-                continue;
-            };
-            let n = if n.dot(dir) < 0.0 { -n } else { n };
-            first.get_or_insert(n);
-            sum += n;
-        }
-        let first = first?;
-        let len = sum.norm();
-        // Faces whose normals cancel (a sheet seen edge-on): the first face's.
-        let normal = if len > 1e-6 { sum / len } else { first };
+        let normal = tie_normal(sorted.iter().map(|&tri| self.face_normal(tri, &p)), dir)?;
         Some(RayHit {
             point: p,
             normal,

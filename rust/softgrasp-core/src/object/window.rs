@@ -12,7 +12,7 @@
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 use parry3d_f64::bounding_volume::Aabb;
 
-use super::ray::{BARY_TOL, MeshRays, TIE_TOL};
+use super::ray::{BARY_TOL, MAX_FACES, MeshRays, TIE_TOL, tie_normal};
 use crate::convert::{vector3_from_parry, vector3_to_parry};
 
 /// Fewest and most cells per side of the grid (chosen for about [`PER_CELL`] triangles a
@@ -21,8 +21,6 @@ const MIN_BINS: usize = 4;
 const MAX_BINS: usize = 32;
 /// Triangles a cell aims at.
 const PER_CELL: usize = 2;
-/// Most faces a hit gathers (as [`super::ray`]).
-const MAX_FACES: usize = 32;
 
 /// A triangle seen in the view frame.
 #[derive(Debug, Clone, Copy)]
@@ -238,21 +236,12 @@ impl<'a> Window<'a> {
         let found = &mut found[..n];
         // The same sum whatever order the cell lists the faces in.
         found.sort_unstable_by_key(|e| e.3);
-        let mut sum = Vector3::zeros();
-        let mut first = None;
-        for &(_, l1, l2, tri) in found.iter() {
-            let Some(nrm) = self.rays.normal_at(tri, 1.0 - l1 - l2, l1, l2) else {
-                continue;
-            };
-            let nrm = if nrm.dot(&self.dir) < 0.0 { -nrm } else { nrm };
-            first.get_or_insert(nrm);
-            sum += nrm;
-        }
-        let first = first?;
-        let len = sum.norm();
+        let normals = found
+            .iter()
+            .map(|&(_, l1, l2, tri)| self.rays.normal_at(tri, 1.0 - l1 - l2, l1, l2));
         Some(WindowHit {
             z: best,
-            normal: if len > 1e-6 { sum / len } else { first },
+            normal: tie_normal(normals, &self.dir)?,
             faces: n,
         })
     }

@@ -416,22 +416,20 @@ fn centre_sample(
     })
 }
 
-/// [`hat_moments`] of every node of a `rings`-ring layout, computed once per ring count.
-fn layout_moments(rings: usize) -> std::sync::Arc<[(f64, f64)]> {
-    use std::collections::HashMap;
-    use std::sync::{Arc, Mutex, OnceLock};
-    type Moments = Arc<[(f64, f64)]>;
-    static CACHE: OnceLock<Mutex<HashMap<usize, Moments>>> = OnceLock::new();
-    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
-    let compute = || -> Moments { (0..=rings).map(|k| hat_moments(k, rings)).collect() };
-    // (Cached up to 64 rings: at most 64 · 65 / 2 + 64 pairs.)
-    if rings > 64 {
-        return compute();
+/// Ring counts whose [`hat_moments`] are tabulated once (larger ones are computed per call).
+const TABULATED_RINGS: usize = 64;
+
+/// [`hat_moments`] of every node of a `rings`-ring layout: from a table built once for up to
+/// [`TABULATED_RINGS`] rings (no lock on the per-patch path), computed otherwise.
+fn layout_moments(rings: usize) -> std::borrow::Cow<'static, [(f64, f64)]> {
+    use std::borrow::Cow;
+    use std::sync::OnceLock;
+    let compute = |r: usize| -> Vec<(f64, f64)> { (0..=r).map(|k| hat_moments(k, r)).collect() };
+    static TABLE: OnceLock<Vec<Vec<(f64, f64)>>> = OnceLock::new();
+    if rings > TABULATED_RINGS {
+        return Cow::Owned(compute(rings));
     }
-    match cache.lock() {
-        Ok(mut map) => map.entry(rings).or_insert_with(compute).clone(),
-        Err(_) => compute(),
-    }
+    Cow::Borrowed(&TABLE.get_or_init(|| (0..=TABULATED_RINGS).map(compute).collect())[rings])
 }
 
 /// `(∫ L_k t dt, ∫ L_k t √(1 − t²) dt)` over `[0, 1]` for the hat function `L_k` of node
