@@ -7,7 +7,11 @@ cell of a grid θ × μ × s the kernel decides force closure under one contact 
 - ``"centre"``, ``"top"``, ``"bottom"``: Nguyen's condition on one cone per arc, the closed
   forms θ < θ_max with θ_max = atan μ (eq. 19), atan μ − s/2R (eq. 21), atan μ + s/2R (eq. 22);
 - ``"set_of_cones"``: the rigorous test, a Coulomb cone at each of ``n_points`` points of each
-  arc (ends included), force closure iff their wrenches positively span the planar wrench space.
+  arc (ends included), force closure iff their wrenches positively span the planar wrench space;
+- ``"elastic_patch"``: the same points with the pressure fixed (uniform, one magnitude per
+  finger) and Coulomb friction at each point (``n_points`` ≤ 64). Its θ_max is eq. 19's
+  atan μ for every arc: a fixed symmetric pressure does not widen the range (docs: "The
+  elastic patch"); the widening of eq. 22 needs the pressure free to move to the arc's ends.
 
 Units: radians (θ, θ_max), lengths in any unit consistent with ``radius`` (thesis: cm).
 The radius is a scalar, not an axis: force closure depends on s and R only through s/R (the

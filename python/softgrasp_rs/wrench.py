@@ -239,9 +239,12 @@ def grasp_wrenches_2d(
         radius: R > 0 (the thesis: ``thesis.RADIUS``, 3 cm).
         model: ``"set_of_cones"`` (a cone at every sample: 4·n_points wrenches),
             ``"centre"`` (one cone at each arc's centre, eq. 19), ``"top"`` / ``"bottom"`` (one
-            cone at each arc's top / bottom end, eq. 21 / 22) or ``"frictionless"`` (the
-            centre normals).
-        n_points: samples per arc for ``"set_of_cones"`` (≥ 1, both arc ends included;
+            cone at each arc's top / bottom end, eq. 21 / 22), ``"frictionless"`` (the
+            centre normals) or ``"elastic_patch"`` (uniform fixed pressure over the samples with
+            per-point friction: the vertices of each arc's limit zonotope, at most
+            2·(n² − n + 2) wrenches per arc with duplicates, ``n_points`` ≤ 64).
+        n_points: samples per arc for ``"set_of_cones"`` and ``"elastic_patch"`` (≥ 1, both
+            arc ends included;
             default :data:`~softgrasp_rs.sweep.DEFAULT_N_POINTS`, as in the sweeps).
         torque_scale: L > 0 (default: R).
 

@@ -90,7 +90,7 @@ def test_theta_max_and_sweep_on_garbage(mu, s, model, theta):
     r = attempt(lambda: sg.theta_max([mu], [s], 3.0, model, tol=1e-3, n_points=3))
     if r is not None:
         assert r.shape == (1, 1) and r.dtype == np.float64
-        if model != "set_of_cones":
+        if model not in ("set_of_cones", "elastic_patch"):  # the closed forms
             assert np.isfinite(r).all()
         elif 1e-6 < mu < 1e8 and moderate(s):
             # NaN means "not even θ = 0 holds": that needs μ = 0 (documented) or μ below the

@@ -142,7 +142,8 @@ def test_constants_are_the_kernels():
 
     sweep = sys.modules["softgrasp_rs.sweep"]
 
-    assert sweep.MODELS == _core.SWEEP_MODELS == ("centre", "top", "bottom", "set_of_cones")
+    assert sweep.MODELS == _core.SWEEP_MODELS
+    assert sweep.MODELS == ("centre", "top", "bottom", "set_of_cones", "elastic_patch")
     assert (sweep.MIN_N_POINTS, sweep.MAX_N_POINTS) == (2, 4096)
     assert sweep.DEFAULT_N_POINTS == _core.SWEEP_DEFAULT_N_POINTS
     assert sweep.SET_OF_CONES_MU_MAX == _core.SET_OF_CONES_MU_MAX == 1e8

@@ -308,3 +308,14 @@ def test_lp_holds_where_highs_holds_on_degenerate_hertz_patches(mu, th):
     want = _oracle(geo.points, geo.normals, [mu, mu], weights, axes, np.array([0.0, -1.0]))
     got = forces.min_normal_force(1.0, mu, th, 0.1, R, "set_of_cones_hertz", n_points=33)
     assert math.isfinite(want) and got == pytest.approx(want, rel=1e-7, abs=1e-12)
+
+
+@pytest.mark.parametrize("profile", ["", "_hertz", "_winkler"])
+def test_elastic_patch_names_the_prescribed_pressure_set_of_cones(profile):
+    """Section 7.1's set of cones with prescribed pressure is the elastic patch (pressure fixed
+    by the profile, per-point friction): the force API takes ``elastic_patch[_profile]`` for it,
+    as everywhere ``set_of_cones`` is accepted, and the free-pressure bound stays below it."""
+    for th in (0.1, 0.3):
+        named = forces.min_normal_force(W, 0.8, th, 0.6, R, "elastic_patch" + profile)
+        assert named == forces.min_normal_force(W, 0.8, th, 0.6, R, "set_of_cones" + profile)
+        assert forces.min_normal_force(W, 0.8, th, 0.6, R, "set_of_cones_free") <= named

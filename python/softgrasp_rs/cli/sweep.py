@@ -35,6 +35,10 @@ from softgrasp_rs.sweep import (
     theta_max,
 )
 
+# The thesis's four models by default (its tables and figures); the elastic patch, whose θ_max
+# is eq. 19's, on request (``--models ...,elastic_patch``).
+DEFAULT_MODELS: tuple[str, ...] = tuple(m for m in MODELS if m != "elastic_patch")
+
 
 def _axis_spec(text: str) -> tuple[float, float, int]:
     parts = text.replace(",", " ").split()
@@ -82,8 +86,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--models",
-        default=",".join(MODELS),
-        help=f"comma-separated models (default: {','.join(MODELS)})",
+        default=",".join(DEFAULT_MODELS),
+        help=f"comma-separated models, some of {','.join(MODELS)} "
+        f"(default: {','.join(DEFAULT_MODELS)})",
     )
     parser.add_argument(
         "--n-points",

@@ -44,14 +44,13 @@
 pub mod batch;
 pub mod closed_form;
 pub mod cylinder;
-pub mod model;
 pub mod planar;
 
+pub use crate::model::ForceModel;
 pub use batch::{min_normal_force_batch, slip_angle_batch};
 pub use closed_form::{
     effective_half_angle, min_normal_force_closed_form, resultant_force_closed_form,
     slip_angle_closed_form,
 };
 pub use cylinder::{CylinderGrasp, GraspForces, contact_forces, min_normal_force, slip_angle};
-pub use model::ForceModel;
 pub use planar::{ContactForces, FingerContact, Load, least_squeeze};

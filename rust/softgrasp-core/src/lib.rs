@@ -20,6 +20,8 @@ pub mod error;
 pub mod fingertip;
 pub mod grasp;
 pub mod lp;
+pub mod model;
+pub mod names;
 pub mod object;
 pub mod patch;
 pub mod placement;
@@ -35,12 +37,13 @@ pub use closure::{
 };
 pub use cone::{cone_edges, cone_edges_into, planar_cone_edges, tangent_basis};
 pub use error::{Error, Result};
+pub use model::{Cones, Contact};
 pub use patch::{
     PlanarPatch, PressureProfile, SpatialPatch, convex_patch_planar, cylinder_patch_from_depth,
     disk_patch_from_arc, disk_patch_from_depth, sphere_patch_from_depth,
 };
-pub use theta_max::{ContactModel, theta_max_asymmetric, theta_max_symmetric};
+pub use theta_max::{theta_max_asymmetric, theta_max_symmetric};
 pub use wrench::{
-    ContactKind, contact_wrenches_planar, contact_wrenches_spatial, set_of_cones_wrenches_planar,
+    PointContact, contact_wrenches_planar, contact_wrenches_spatial, set_of_cones_wrenches_planar,
     set_of_cones_wrenches_spatial, symmetric_grasp_planar,
 };

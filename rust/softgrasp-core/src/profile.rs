@@ -2,6 +2,8 @@
 //! (section 4 of the thesis, eq. 14–16). The one registry of profile names: fingertips carry
 //! one, patches weight their samples by it ([`crate::patch`]).
 
+use crate::names::Names;
+
 /// How the normal pressure is distributed over a contact patch.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum PressureProfile {
@@ -14,27 +16,27 @@ pub enum PressureProfile {
     Winkler,
 }
 
-impl PressureProfile {
-    /// The names [`PressureProfile::parse`] accepts.
-    pub const NAMES: [&'static str; 3] = ["uniform", "hertz", "winkler"];
+/// The profiles' names (`profile=` arguments).
+pub const PROFILES: Names<PressureProfile> = Names {
+    what: "profile",
+    argument: "profile",
+    entries: &[
+        ("uniform", PressureProfile::Uniform),
+        ("hertz", PressureProfile::Hertz),
+        ("winkler", PressureProfile::Winkler),
+    ],
+    aliases: &[],
+};
 
-    /// Parses `"uniform"`, `"hertz"` or `"winkler"`.
+impl PressureProfile {
+    /// Parses one of [`PROFILES`]' names.
     pub fn parse(name: &str) -> Option<Self> {
-        match name {
-            "uniform" => Some(Self::Uniform),
-            "hertz" => Some(Self::Hertz),
-            "winkler" => Some(Self::Winkler),
-            _ => None,
-        }
+        PROFILES.get(name)
     }
 
     /// The lower-case name accepted by [`PressureProfile::parse`].
     pub fn name(self) -> &'static str {
-        match self {
-            Self::Uniform => "uniform",
-            Self::Hertz => "hertz",
-            Self::Winkler => "winkler",
-        }
+        PROFILES.name_of(self).unwrap_or_default()
     }
 
     /// Relative pressure at a sample: `rho2` is its squared elliptic patch coordinate

@@ -11,50 +11,15 @@
 //! - centre point, eq. 31/45: θ_max = 2 atan μ
 //! - bottom point, eq. 32/46: θ_max = 2 atan μ + s/R
 
-use crate::error::{Result, check_non_negative, check_positive};
-
-/// Which cone of the contact arc decides Nguyen's condition in the closed forms.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum ContactModel {
-    /// One cone at the centre of the arc (a point contact with friction; eq. 19).
-    Centre,
-    /// The cone at the top end of the arc (eq. 21).
-    Top,
-    /// The cone at the bottom end of the arc: the set-of-cones limit (eq. 22).
-    Bottom,
-}
-
-impl ContactModel {
-    /// The canonical names [`ContactModel::parse`] accepts (`"center"` is an alias).
-    pub const NAMES: [&'static str; 3] = ["centre", "top", "bottom"];
-
-    /// Parses the model names used across the project (`"centre"`, `"top"`, `"bottom"`;
-    /// `"center"` is accepted as an alias).
-    pub fn parse(name: &str) -> Option<Self> {
-        match name {
-            "centre" | "center" => Some(Self::Centre),
-            "top" => Some(Self::Top),
-            "bottom" => Some(Self::Bottom),
-            _ => None,
-        }
-    }
-
-    /// Sign of the `s/(2R)` term: −1 for top, 0 for centre, +1 for bottom.
-    fn arc_sign(self) -> f64 {
-        match self {
-            Self::Centre => 0.0,
-            Self::Top => -1.0,
-            Self::Bottom => 1.0,
-        }
-    }
-}
+use crate::error::{Error, Result, check_non_negative, check_positive};
+use crate::model::Cones;
 
 fn check(mu: f64, arc_length: f64, radius: f64) -> Result<()> {
     check_non_negative("mu", mu)?;
     check_non_negative("arc_length", arc_length)?;
     check_positive("radius", radius)?;
     if arc_length > 2.0 * std::f64::consts::PI * radius {
-        return Err(crate::Error::invalid(
+        return Err(Error::invalid(
             "arc_length",
             format!(
                 "must not exceed the circumference 2*pi*R = {}, got {arc_length}",
@@ -74,28 +39,18 @@ fn check(mu: f64, arc_length: f64, radius: f64) -> Result<()> {
 ///
 /// # Example
 /// ```
-/// use softgrasp_core::{ContactModel, theta_max_symmetric};
-/// let t = theta_max_symmetric(ContactModel::Bottom, 1.0, 0.0, 3.0).unwrap();
+/// use softgrasp_core::{Cones, theta_max_symmetric};
+/// let t = theta_max_symmetric(Cones::Bottom, 1.0, 0.0, 3.0).unwrap();
 /// assert!((t - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
 /// ```
-pub fn theta_max_symmetric(
-    model: ContactModel,
-    mu: f64,
-    arc_length: f64,
-    radius: f64,
-) -> Result<f64> {
+pub fn theta_max_symmetric(model: Cones, mu: f64, arc_length: f64, radius: f64) -> Result<f64> {
     check(mu, arc_length, radius)?;
     Ok(mu.atan() + model.arc_sign() * arc_length / (2.0 * radius))
 }
 
 /// θ_max (radians) of the asymmetric grasp, eq. 31 (centre) and 32 (bottom); the top model
 /// is the mirror image, 2 atan μ − s/R.
-pub fn theta_max_asymmetric(
-    model: ContactModel,
-    mu: f64,
-    arc_length: f64,
-    radius: f64,
-) -> Result<f64> {
+pub fn theta_max_asymmetric(model: Cones, mu: f64, arc_length: f64, radius: f64) -> Result<f64> {
     check(mu, arc_length, radius)?;
     Ok(2.0 * mu.atan() + model.arc_sign() * arc_length / radius)
 }
@@ -107,25 +62,25 @@ mod tests {
     #[test]
     fn thesis_table_8_30a() {
         // Table 8, 30A fingertip: mu = 0.832 (atan -> 39.76 deg), s = 0.4 cm-ish; centre = atan mu.
-        let c = theta_max_symmetric(ContactModel::Centre, 0.832, 0.4, 3.0).unwrap();
+        let c = theta_max_symmetric(Cones::Centre, 0.832, 0.4, 3.0).unwrap();
         assert!((c - 0.832f64.atan()).abs() < 1e-15);
-        let b = theta_max_symmetric(ContactModel::Bottom, 0.832, 0.4, 3.0).unwrap();
-        let t = theta_max_symmetric(ContactModel::Top, 0.832, 0.4, 3.0).unwrap();
+        let b = theta_max_symmetric(Cones::Bottom, 0.832, 0.4, 3.0).unwrap();
+        let t = theta_max_symmetric(Cones::Top, 0.832, 0.4, 3.0).unwrap();
         assert!((b - c - 0.4 / 6.0).abs() < 1e-15);
         assert!((c - t - 0.4 / 6.0).abs() < 1e-15);
     }
 
     #[test]
     fn rejects_bad_input() {
-        assert!(theta_max_symmetric(ContactModel::Centre, -0.1, 0.0, 3.0).is_err());
-        assert!(theta_max_symmetric(ContactModel::Centre, f64::NAN, 0.0, 3.0).is_err());
-        assert!(theta_max_symmetric(ContactModel::Centre, 0.5, 100.0, 3.0).is_err());
-        assert!(theta_max_symmetric(ContactModel::Centre, 0.5, 0.1, 0.0).is_err());
+        assert!(theta_max_symmetric(Cones::Centre, -0.1, 0.0, 3.0).is_err());
+        assert!(theta_max_symmetric(Cones::Centre, f64::NAN, 0.0, 3.0).is_err());
+        assert!(theta_max_symmetric(Cones::Centre, 0.5, 100.0, 3.0).is_err());
+        assert!(theta_max_symmetric(Cones::Centre, 0.5, 0.1, 0.0).is_err());
     }
 
     #[test]
     fn asymmetric_is_twice_alpha() {
-        let a = theta_max_asymmetric(ContactModel::Centre, 0.2, 0.0, 3.0).unwrap();
+        let a = theta_max_asymmetric(Cones::Centre, 0.2, 0.0, 3.0).unwrap();
         assert!((a - 2.0 * 0.2f64.atan()).abs() < 1e-15);
     }
 }

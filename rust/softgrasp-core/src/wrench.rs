@@ -9,13 +9,13 @@
 //! which makes torques commensurate with forces, so force-closure margins and ε qualities are
 //! unit-free. Edge forces have unit normal component (see [`crate::cone`]).
 //!
-//! Contact models (Table 1, [`ContactKind`]):
+//! Contact models (Table 1, [`PointContact`]):
 //! - frictionless point: the normal alone (`f₁ ≥ 0`);
 //! - point with friction: the Coulomb cone's edges (the centre-point cone of eq. 19);
 //! - soft finger: the Coulomb cone plus torsion about the normal, `|f₄| ≤ γ f₃` (eq. 6), with
 //!   `γ` the torsional friction coefficient (a length, same unit as the geometry). Its exact
 //!   linearisation pairs every edge with both torsions, `(f_k, (p−c)×f_k/L ± γn/L)`: 2m wrenches.
-//!   [`ContactKind::SoftFingerDecoupled`] is the looser model common in grasp libraries: the
+//!   [`Contact::SoftFingerDecoupled`] is the looser model common in grasp libraries: the
 //!   `m` edges plus two pure torques `(0, ±γn/L)` (it admits torsion without normal force).
 //!   In the plane the torsion acts about the in-plane normal, outside the `(f_x, f_y, τ_z)`
 //!   wrench space, so both soft-finger kinds reduce to the point with friction there.
@@ -26,80 +26,76 @@ use nalgebra::{Vector2, Vector3, Vector6};
 
 use crate::cone::{check_cone_edge_count, planar_cone_edges, tangent_basis};
 use crate::error::{Error, Result, check_angle, check_finite, check_non_negative, check_positive};
-use crate::patch::{PlanarPatch, SpatialPatch, arc_half_angle, arc_sample_angle};
+use crate::model::{Cones, Contact, PLANAR_GRASP, POINT_CONTACT};
+use crate::patch::{
+    PlanarPatch, PressureProfile::Uniform, SpatialPatch, arc_half_angle, arc_sample_angle,
+    disk_patch_from_arc,
+};
 
-/// The contact models of Table 1.
+/// A point contact's law: its model (one of [`POINT_CONTACT`]'s) and, for the soft fingers,
+/// the torsional friction coefficient γ ≥ 0 (a length).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ContactKind {
-    /// Frictionless point contact: the normal force only.
-    Frictionless,
-    /// Point contact with friction (hard finger): the Coulomb cone.
-    PointWithFriction,
-    /// Soft finger: Coulomb cone and torsion `|f₄| ≤ γ f₃` (eq. 6), exact linearisation.
-    SoftFinger {
-        /// Torsional friction coefficient γ ≥ 0 (length unit).
-        torsion: f64,
-    },
-    /// Soft finger with the torsion as two independent pure torques `±γn`.
-    SoftFingerDecoupled {
-        /// Torsional friction coefficient γ ≥ 0 (length unit).
-        torsion: f64,
-    },
+pub struct PointContact {
+    /// How the contact pushes: [`Contact::Frictionless`], [`Contact::Point`],
+    /// [`Contact::SoftFinger`] or [`Contact::SoftFingerDecoupled`].
+    pub model: Contact,
+    /// Torsional friction coefficient γ ≥ 0 (length unit; used by the soft fingers only).
+    pub torsion: f64,
 }
 
-impl ContactKind {
-    /// The names [`ContactKind::parse`] accepts, in Table 1's order.
-    pub const NAMES: [&'static str; 4] = [
-        "frictionless",
-        "point_with_friction",
-        "soft_finger",
-        "soft_finger_decoupled",
-    ];
+impl PointContact {
+    /// The frictionless point.
+    pub const FRICTIONLESS: Self = Self {
+        model: Contact::Frictionless,
+        torsion: 0.0,
+    };
+    /// The point with friction (hard finger).
+    pub const POINT: Self = Self {
+        model: Contact::Point,
+        torsion: 0.0,
+    };
 
-    /// Parses one of [`ContactKind::NAMES`] (no aliases: the names are the API's), with
-    /// torsion coefficient `torsion`.
-    pub fn parse(name: &str, torsion: f64) -> Option<Self> {
-        match name {
-            "frictionless" => Some(Self::Frictionless),
-            "point_with_friction" => Some(Self::PointWithFriction),
-            "soft_finger" => Some(Self::SoftFinger { torsion }),
-            "soft_finger_decoupled" => Some(Self::SoftFingerDecoupled { torsion }),
-            _ => None,
-        }
-    }
-
-    /// Parses `name` (one of [`ContactKind::NAMES`]) after checking `torsion` γ ≥ 0 (for
-    /// every model, so that a call is valid or not whatever its model).
-    pub fn from_name(name: &str, torsion: f64) -> Result<Self> {
+    /// A point contact of model `model` with torsion `torsion`, checking γ ≥ 0 (for every
+    /// model, so that a call is valid or not whatever its model) and that the model is one
+    /// of a single point.
+    pub fn new(model: Contact, torsion: f64) -> Result<Self> {
         check_non_negative("torsion", torsion)?;
-        Self::parse(name, torsion).ok_or_else(|| {
-            Error::argument(
+        if POINT_CONTACT.name_of(model).is_none() {
+            return Err(Error::argument(
                 "model",
                 format!(
-                    "unknown contact model '{name}': expected one of ('frictionless', \
-                     'point_with_friction', 'soft_finger', 'soft_finger_decoupled')"
+                    "contact model '{}' is not a point contact: expected one of {}",
+                    model.name(),
+                    POINT_CONTACT.expected()
                 ),
-            )
-        })
+            ));
+        }
+        Ok(Self { model, torsion })
+    }
+
+    /// The soft finger with torsion coefficient γ = `torsion` ≥ 0.
+    pub fn soft_finger(torsion: f64) -> Result<Self> {
+        Self::new(Contact::SoftFinger, torsion)
+    }
+
+    /// Parses `name` (one of [`POINT_CONTACT`]'s names) after checking `torsion` γ ≥ 0.
+    pub fn from_name(name: &str, torsion: f64) -> Result<Self> {
+        check_non_negative("torsion", torsion)?;
+        Self::new(POINT_CONTACT.parse(name)?, torsion)
+    }
+
+    fn check(self) -> Result<()> {
+        Self::new(self.model, self.torsion).map(|_| ())
     }
 
     /// Most spatial primitive wrenches of one contact point with `m` cone edges: 1
     /// (frictionless), `m` (point with friction), `2m` (soft finger), `m + 2` (decoupled).
     pub fn max_spatial_wrenches(self, m: usize) -> usize {
-        match self {
-            Self::Frictionless => 1,
-            Self::PointWithFriction => m,
-            Self::SoftFinger { .. } => m.saturating_mul(2),
-            Self::SoftFingerDecoupled { .. } => m.saturating_add(2),
-        }
-    }
-
-    fn check(self) -> Result<()> {
-        match self {
-            Self::SoftFinger { torsion } | Self::SoftFingerDecoupled { torsion } => {
-                check_non_negative("torsion", torsion)
-            }
-            _ => Ok(()),
+        match self.model {
+            Contact::Frictionless => 1,
+            Contact::SoftFinger => m.saturating_mul(2),
+            Contact::SoftFingerDecoupled => m.saturating_add(2),
+            _ => m,
         }
     }
 }
@@ -160,14 +156,14 @@ fn check_contact<const D: usize>(point: &[f64; D], normal: &[f64; D]) -> Result<
 fn push_planar_point(
     p: &Vector2<f64>,
     n: &Vector2<f64>,
-    kind: ContactKind,
+    kind: PointContact,
     mu: f64,
     c: &Vector2<f64>,
     l: f64,
     out: &mut Vec<Vector3<f64>>,
 ) {
-    match kind {
-        ContactKind::Frictionless => out.push(planar_wrench(p, n, c, l)),
+    match kind.model {
+        Contact::Frictionless => out.push(planar_wrench(p, n, c, l)),
         _ => push_planar_cone_point(p, n, mu, c, l, out),
     }
 }
@@ -201,7 +197,7 @@ fn push_planar_cone_point(
 pub fn contact_wrenches_planar(
     point: &Vector2<f64>,
     normal: &Vector2<f64>,
-    kind: ContactKind,
+    kind: PointContact,
     mu: f64,
     centre: &Vector2<f64>,
     torque_scale: f64,
@@ -223,7 +219,7 @@ pub fn contact_wrenches_planar(
 pub fn contact_wrenches_spatial(
     point: &Vector3<f64>,
     normal: &Vector3<f64>,
-    kind: ContactKind,
+    kind: PointContact,
     mu: f64,
     m: usize,
     centre: &Vector3<f64>,
@@ -239,7 +235,7 @@ pub fn contact_wrenches_spatial(
 fn check_spatial_contact(
     point: &Vector3<f64>,
     normal: &Vector3<f64>,
-    kind: ContactKind,
+    kind: PointContact,
     mu: f64,
     m: usize,
     centre: &Vector3<f64>,
@@ -267,7 +263,7 @@ pub fn contact_wrenches_spatial_along(
     point: &Vector3<f64>,
     normal: &Vector3<f64>,
     tangent: &Vector3<f64>,
-    kind: ContactKind,
+    kind: PointContact,
     mu: f64,
     m: usize,
     centre: &Vector3<f64>,
@@ -294,7 +290,7 @@ pub fn contact_wrenches_spatial_along(
 fn push_spatial_point(
     p: &Vector3<f64>,
     n: &Vector3<f64>,
-    kind: ContactKind,
+    kind: PointContact,
     mu: f64,
     m: usize,
     c: &Vector3<f64>,
@@ -310,14 +306,14 @@ fn push_spatial_point_in(
     p: &Vector3<f64>,
     n: &Vector3<f64>,
     (t1, t2): (Vector3<f64>, Vector3<f64>),
-    kind: ContactKind,
+    kind: PointContact,
     mu: f64,
     m: usize,
     c: &Vector3<f64>,
     l: f64,
     out: &mut Vec<Vector6<f64>>,
 ) {
-    if kind == ContactKind::Frictionless {
+    if kind.model == Contact::Frictionless {
         out.push(spatial_wrench(p, n, c, l));
         return;
     }
@@ -325,17 +321,16 @@ fn push_spatial_point_in(
     for k in 0..m {
         let (s, co) = (2.0 * std::f64::consts::PI * k as f64 / m as f64).sin_cos();
         let w = spatial_wrench(p, &(n + (t1 * co + t2 * s) * mu), c, l);
-        match kind {
-            ContactKind::SoftFinger { torsion: g } if g > 0.0 => {
-                out.push(w + torsion(g));
-                out.push(w - torsion(g));
-            }
-            _ => out.push(w),
+        if kind.model == Contact::SoftFinger && kind.torsion > 0.0 {
+            out.push(w + torsion(kind.torsion));
+            out.push(w - torsion(kind.torsion));
+        } else {
+            out.push(w);
         }
     }
-    if let ContactKind::SoftFingerDecoupled { torsion: g } = kind {
-        out.push(torsion(g));
-        out.push(-torsion(g));
+    if kind.model == Contact::SoftFingerDecoupled {
+        out.push(torsion(kind.torsion));
+        out.push(-torsion(kind.torsion));
     }
 }
 
@@ -383,9 +378,93 @@ pub fn set_of_cones_wrenches_planar(
     Ok(())
 }
 
+/// Most points per patch of a planar elastic patch ([`elastic_patch_wrenches_planar`]): its
+/// wrench cone has up to `n² − n + 2` generators, found in `O(n³)`.
+pub const MAX_ELASTIC_POINTS: usize = 64;
+
+/// Refuses more than [`MAX_ELASTIC_POINTS`] points per planar elastic patch.
+pub(crate) fn check_elastic_points(n: usize) -> Result<()> {
+    if n > MAX_ELASTIC_POINTS {
+        return Err(Error::argument(
+            "n_points",
+            format!(
+                "n_points must be <= {MAX_ELASTIC_POINTS} for model 'elastic_patch' (its wrench \
+                 cone has n² − n + 2 generators), got {n}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Appends the generators of the planar *elastic-patch* wrench cones of `patches` to `out`:
+/// the pressure is fixed by each patch's weights `w_i` (summing to 1) up to one magnitude per
+/// patch, and every point has Coulomb friction `|f_t,i| ≤ μ w_i`. One patch's wrenches are
+/// that magnitude times its *limit set*, the zonotope
+/// `Z = Σ_i w_i ŵ(p_i, n_i) + Σ_i [−1, 1] μ w_i ŵ(p_i, t_i)` (`ŵ` the planar wrench about
+/// `centre`, [`planar_wrench`]), so the cone is generated by the vertices of `Z`: for every
+/// pair of friction generators `(g_i, g_j)`, the four corners of the faces of `Z` normal to
+/// `±(g_i × g_j)`, and the two vertices with every friction force at one sign (which are also
+/// the whole set when the points coincide). Extra points of `Z` never change the cone, so
+/// duplicates are harmless. `out` is not cleared.
+///
+/// # Errors
+/// Non-finite input, μ < 0, `L ≤ 0`, non-unit normals, weights that are negative or do not
+/// match the points, more than [`MAX_ELASTIC_POINTS`] points in a patch.
+pub fn elastic_patch_wrenches_planar(
+    patches: &[&PlanarPatch],
+    mu: f64,
+    centre: Vector2<f64>,
+    torque_scale: f64,
+    out: &mut Vec<Vector3<f64>>,
+) -> Result<()> {
+    check_frame(mu, torque_scale, centre.as_slice())?;
+    for patch in patches {
+        let n = patch.len();
+        if patch.normals.len() != n || patch.weights.len() != n {
+            return Err(Error::invalid(
+                "patches",
+                "points, normals and weights differ in length",
+            ));
+        }
+        check_elastic_points(n)?;
+        let mut base = Vector3::zeros();
+        let mut gens = Vec::with_capacity(n);
+        for ((p, nrm), &w) in patch.points.iter().zip(&patch.normals).zip(&patch.weights) {
+            check_contact(&[p.x, p.y], &[nrm.x, nrm.y])?;
+            check_non_negative("weights", w)?;
+            let t = Vector2::new(-nrm.y, nrm.x);
+            base += planar_wrench(p, nrm, &centre, torque_scale) * w;
+            gens.push(planar_wrench(p, &t, &centre, torque_scale) * (mu * w));
+        }
+        out.reserve(4 * n * n.saturating_sub(1) + 2);
+        let all: Vector3<f64> = gens.iter().sum();
+        out.push(base + all);
+        out.push(base - all);
+        for i in 0..n {
+            for j in i + 1..n {
+                let d = gens[i].cross(&gens[j]);
+                if d.norm_squared() == 0.0 {
+                    continue;
+                }
+                // The face normal to +d; the one normal to −d has every sign flipped.
+                let rest: Vector3<f64> = (0..n)
+                    .filter(|&k| k != i && k != j)
+                    .map(|k| gens[k] * d.dot(&gens[k]).signum())
+                    .sum();
+                for (si, sj) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+                    let corner = gens[i] * si + gens[j] * sj;
+                    out.push(base + rest + corner);
+                    out.push(base - rest + corner);
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Appends the set-of-cones wrenches of spatial patches to `out`: per patch point, the `m`
 /// cone edges, each paired with torsions `±γn` when `torsion` γ > 0 (then `2m` wrenches per
-/// point; see [`ContactKind::SoftFinger`]). `out` is not cleared.
+/// point; see [`Contact::SoftFinger`]). `out` is not cleared.
 ///
 /// # Errors
 /// Non-finite input, μ < 0, γ < 0, `m < 3`, `L ≤ 0`, non-unit normals.
@@ -401,8 +480,7 @@ pub fn set_of_cones_wrenches_spatial(
 ) -> Result<()> {
     check_frame(mu, torque_scale, centre.as_slice())?;
     check_cone_edge_count(m)?;
-    let kind = ContactKind::SoftFinger { torsion };
-    kind.check()?;
+    let kind = PointContact::soft_finger(torsion)?;
     let per_point = if torsion > 0.0 { 2 * m } else { m };
     let points = patches
         .iter()
@@ -473,59 +551,24 @@ pub fn symmetric_grasp_planar(
     Ok(())
 }
 
-/// The grasp models of [`grasp_wrenches_planar`]: which cones of the thesis's symmetric
-/// two-finger grasp of a disk enter the wrench set.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum GraspModel {
-    /// A cone at every one of `n_points` samples of each arc (the set of cones).
-    SetOfCones,
-    /// One cone at each arc's centre (a point contact with friction, eq. 19).
-    Centre,
-    /// One cone at each arc's top end (eq. 21).
-    Top,
-    /// One cone at each arc's bottom end (eq. 22).
-    Bottom,
-    /// The normal force at each arc's centre only (Table 1's frictionless point).
-    Frictionless,
-}
-
-impl GraspModel {
-    /// The names [`GraspModel::parse`] accepts.
-    pub const NAMES: [&'static str; 5] =
-        ["set_of_cones", "centre", "top", "bottom", "frictionless"];
-
-    /// Parses one of [`GraspModel::NAMES`].
-    pub fn parse(name: &str) -> Result<Self> {
-        Ok(match name {
-            "set_of_cones" => Self::SetOfCones,
-            "centre" => Self::Centre,
-            "top" => Self::Top,
-            "bottom" => Self::Bottom,
-            "frictionless" => Self::Frictionless,
-            _ => {
-                return Err(Error::argument(
-                    "model",
-                    format!(
-                        "unknown grasp model '{name}': expected one of ('set_of_cones', \
-                         'centre', 'top', 'bottom', 'frictionless')"
-                    ),
-                ));
-            }
-        })
-    }
-}
-
 /// Clears `out` and fills it with the planar primitive wrenches of the thesis's symmetric
-/// two-finger grasp of a disk (figure 19) under grasp model `model`, about the disk's centre.
+/// two-finger grasp of a disk (figure 19), about the disk's centre: cones at the arc points
+/// `cones` names, each pushing as `contact` does (one of [`PLANAR_GRASP`]'s models).
 ///
 /// The right finger's arc is centred at `R (cos θ, sin θ)`, the left finger's at
 /// `R (−cos θ, sin θ)`, both of length `s` (half-angle `β = s/2R`):
-/// * [`GraspModel::SetOfCones`] – [`symmetric_grasp_planar`] with `n_points` ≥ 1 samples per
-///   arc (`4·n_points` wrenches);
-/// * [`GraspModel::Centre`] – the same with one sample (eq. 19);
-/// * [`GraspModel::Top`] / [`GraspModel::Bottom`] – one cone at polar angles `θ ± β` and
-///   `π − θ ∓ β` (eq. 21 / 22; 4 wrenches);
-/// * [`GraspModel::Frictionless`] – the two centre normals (2 wrenches).
+/// * [`Cones::Patch`] – [`symmetric_grasp_planar`] with `n_points` ≥ 1 samples per arc
+///   (`4·n_points` wrenches);
+/// * [`Cones::Centre`] – the same with one sample (eq. 19);
+/// * [`Cones::Top`] / [`Cones::Bottom`] – one cone at polar angles `θ ± β` and `π − θ ∓ β`
+///   (eq. 21 / 22; 4 wrenches);
+/// * [`Contact::Frictionless`] – the normals alone (2 wrenches at the centres);
+/// * [`Contact::ElasticPatch`] on [`Cones::Patch`] – uniform pressure over `n_points`
+///   samples per arc (1 ≤ `n_points` ≤ [`MAX_ELASTIC_POINTS`]) and per-point friction:
+///   [`elastic_patch_wrenches_planar`] of both arcs.
+///
+/// In the plane a soft finger's torsion acts outside the `(f_x, f_y, τ_z)` wrench space, so
+/// the soft fingers are not planar models here.
 ///
 /// # Arguments
 /// * `object_radius` – `R` > 0; `theta` – contact angle above the horizontal (radians).
@@ -534,14 +577,16 @@ impl GraspModel {
 ///
 /// # Example
 /// ```
-/// use softgrasp_core::wrench::{GraspModel, grasp_wrenches_planar};
+/// use softgrasp_core::model::{Cones, Contact};
+/// use softgrasp_core::wrench::grasp_wrenches_planar;
 /// let mut w = Vec::new();
-/// grasp_wrenches_planar(GraspModel::Bottom, 3.0, 0.3, 1.0, 1, 0.5, None, &mut w).unwrap();
+/// let bottom = (Cones::Bottom, Contact::Point);
+/// grasp_wrenches_planar(bottom, 3.0, 0.3, 1.0, 1, 0.5, None, &mut w).unwrap();
 /// assert_eq!(w.len(), 4);
 /// ```
 #[allow(clippy::too_many_arguments)]
 pub fn grasp_wrenches_planar(
-    model: GraspModel,
+    (cones, contact): (Cones, Contact),
     object_radius: f64,
     theta: f64,
     arc_length: f64,
@@ -553,39 +598,43 @@ pub fn grasp_wrenches_planar(
     check_angle("theta", theta)?;
     check_non_negative("mu", mu)?;
     check_positive("radius", object_radius)?;
-    let scale = torque_scale.unwrap_or(object_radius);
-    match model {
-        GraspModel::SetOfCones | GraspModel::Centre => {
-            let n = if model == GraspModel::Centre {
-                1
-            } else {
-                n_points
-            };
-            symmetric_grasp_planar(object_radius, theta, arc_length, n, mu, scale, out)
-        }
-        GraspModel::Top | GraspModel::Bottom | GraspModel::Frictionless => {
-            let beta = arc_half_angle(object_radius, arc_length)?;
-            check_frame(mu, scale, &[])?;
-            let offset = match model {
-                GraspModel::Top => beta,
-                GraspModel::Bottom => -beta,
-                _ => 0.0,
-            };
-            let kind = if model == GraspModel::Frictionless {
-                ContactKind::Frictionless
-            } else {
-                ContactKind::PointWithFriction
-            };
-            out.clear();
-            let centre = Vector2::zeros();
-            for angle in [theta + offset, std::f64::consts::PI - theta - offset] {
-                let radial = Vector2::new(angle.cos(), angle.sin());
-                let (p, n) = (radial * object_radius, -radial);
-                push_planar_point(&p, &n, kind, mu, &centre, scale, out);
-            }
-            Ok(())
-        }
+    if PLANAR_GRASP.name_of((cones, contact)).is_none() {
+        return Err(Error::argument(
+            "model",
+            format!(
+                "no planar grasp model of {cones:?} cones pushing as '{}': expected one of {}",
+                contact.name(),
+                PLANAR_GRASP.expected()
+            ),
+        ));
     }
+    let scale = torque_scale.unwrap_or(object_radius);
+    if contact == Contact::ElasticPatch {
+        let arc = |mid| disk_patch_from_arc(object_radius, mid, arc_length, n_points, Uniform);
+        let (right, left) = (arc(theta)?, arc(std::f64::consts::PI - theta)?);
+        out.clear();
+        return elastic_patch_wrenches_planar(&[&right, &left], mu, Vector2::zeros(), scale, out);
+    }
+    let kind = PointContact::new(contact, 0.0)?;
+    if contact == Contact::Point && matches!(cones, Cones::Patch | Cones::Centre) {
+        let n = if cones == Cones::Centre { 1 } else { n_points };
+        return symmetric_grasp_planar(object_radius, theta, arc_length, n, mu, scale, out);
+    }
+    let beta = arc_half_angle(object_radius, arc_length)?;
+    check_frame(mu, scale, &[])?;
+    let offset = match cones {
+        Cones::Top => beta,
+        Cones::Bottom => -beta,
+        _ => 0.0,
+    };
+    out.clear();
+    let centre = Vector2::zeros();
+    for angle in [theta + offset, std::f64::consts::PI - theta - offset] {
+        let radial = Vector2::new(angle.cos(), angle.sin());
+        let (p, n) = (radial * object_radius, -radial);
+        push_planar_point(&p, &n, kind, mu, &centre, scale, out);
+    }
+    Ok(())
 }
 
 /// The default torque scale `L` of a set of contacts: the largest `|p − c|` over the `dim`-D
@@ -695,7 +744,7 @@ mod tests {
     fn soft_finger_counts_and_torsion() {
         let (p, n, c) = (Vector3::new(1.0, 0.0, 0.0), -Vector3::x(), Vector3::zeros());
         let mut w = Vec::new();
-        let soft = ContactKind::SoftFinger { torsion: 0.2 };
+        let soft = PointContact::soft_finger(0.2).unwrap();
         contact_wrenches_spatial(&p, &n, soft, 0.5, 6, &c, 1.0, &mut w).unwrap();
         assert_eq!(w.len(), 12);
         // Torque about the normal through p is ±γ (the lever arm is along n).
@@ -704,12 +753,12 @@ mod tests {
             assert!((tn - if k % 2 == 0 { 0.2 } else { -0.2 }).abs() < 1e-14);
         }
         w.clear();
-        let dec = ContactKind::SoftFingerDecoupled { torsion: 0.2 };
+        let dec = PointContact::new(Contact::SoftFingerDecoupled, 0.2).unwrap();
         contact_wrenches_spatial(&p, &n, dec, 0.5, 6, &c, 1.0, &mut w).unwrap();
         assert_eq!(w.len(), 8);
         assert_eq!(w[7].fixed_rows::<3>(0).norm(), 0.0);
         w.clear();
-        contact_wrenches_spatial(&p, &n, ContactKind::Frictionless, 0.5, 6, &c, 1.0, &mut w)
+        contact_wrenches_spatial(&p, &n, PointContact::FRICTIONLESS, 0.5, 6, &c, 1.0, &mut w)
             .unwrap();
         assert_eq!(w, vec![Vector6::new(-1.0, 0.0, 0.0, 0.0, 0.0, 0.0)]);
     }
@@ -723,10 +772,13 @@ mod tests {
         assert!(symmetric_grasp_planar(3.0, f64::NAN, 1.0, 3, 0.5, 3.0, &mut w).is_err());
         assert!(symmetric_grasp_planar(3.0, 0.1, 19.0, 3, 0.5, 3.0, &mut w).is_err());
         let (p, n) = (Vector2::new(1.0, 0.0), Vector2::new(-2.0, 0.0));
-        let pwf = ContactKind::PointWithFriction;
+        let pwf = PointContact::POINT;
         let c = Vector2::zeros();
         assert!(contact_wrenches_planar(&p, &n, pwf, 0.5, &c, 1.0, &mut w).is_err());
-        let soft = ContactKind::SoftFinger { torsion: -1.0 };
+        let soft = PointContact {
+            model: Contact::SoftFinger,
+            torsion: -1.0,
+        };
         let (p3, n3) = (Vector3::x(), -Vector3::x());
         let c3 = Vector3::zeros();
         assert!(

@@ -5,7 +5,7 @@ use softgrasp_core::sweep::{
     ClosedFormSweep, ClosedFormThetaMax, Grid, SweepModel, SweepOptions, sweep, sweep_into,
     theta_max_map,
 };
-use softgrasp_core::{ContactModel, Error, theta_max_symmetric};
+use softgrasp_core::{Cones, Error, theta_max_symmetric};
 
 fn axis(n: usize, lo: f64, hi: f64) -> Vec<f64> {
     (0..n)
@@ -23,11 +23,7 @@ fn thesis_grid(nt: usize, nm: usize, ns: usize) -> Grid {
     .unwrap()
 }
 
-const MODELS: [ContactModel; 3] = [
-    ContactModel::Centre,
-    ContactModel::Top,
-    ContactModel::Bottom,
-];
+const MODELS: [Cones; 3] = [Cones::Centre, Cones::Top, Cones::Bottom];
 
 #[test]
 fn sweep_equals_per_cell_closed_form() {
@@ -100,7 +96,7 @@ impl SweepModel for Costly {
 #[test]
 fn cancelled_sweep_keeps_finished_chunks() {
     let g = thesis_grid(60, 30, 30); // 54 000 cells of a declared 10 µs: many chunks
-    let m = Costly(ClosedFormSweep::new(ContactModel::Bottom, &g));
+    let m = Costly(ClosedFormSweep::new(Cones::Bottom, &g));
     let full = sweep(&m, &g, &SweepOptions::default()).unwrap();
     let mut out = vec![false; g.n_cells()];
     let mut calls = Vec::new();
@@ -122,7 +118,7 @@ fn cancelled_sweep_keeps_finished_chunks() {
 #[test]
 fn oversize_grid_is_refused_up_front() {
     let g = thesis_grid(2000, 2000, 2000); // 8e9 cells
-    let m = ClosedFormSweep::new(ContactModel::Centre, &g);
+    let m = ClosedFormSweep::new(Cones::Centre, &g);
     let err = sweep(&m, &g, &SweepOptions::default()).unwrap_err();
     assert!(matches!(err, Error::TooLarge(_)));
     assert!(err.to_string().contains("7.5 GiB"), "{err}");

@@ -11,7 +11,7 @@ use softgrasp_core::sweep::{
     sweep, theta_max_map,
 };
 use softgrasp_core::wrench::{set_of_cones_wrenches_planar, symmetric_grasp_planar};
-use softgrasp_core::{ContactModel, theta_max_symmetric};
+use softgrasp_core::{Cones, theta_max_symmetric};
 
 fn axis(n: usize, lo: f64, hi: f64) -> Vec<f64> {
     (0..n)
@@ -142,7 +142,7 @@ fn theta_max_map_brackets_the_rigorous_limit() {
             );
             assert!(!per_cell(t + tol, m, a, 3.0, 8), "tol above it is not");
             // The rigorous limit is the bottom-point closed form, eq. 22.
-            let bottom = theta_max_symmetric(ContactModel::Bottom, m, a, 3.0).unwrap();
+            let bottom = theta_max_symmetric(Cones::Bottom, m, a, 3.0).unwrap();
             assert!(
                 (t - bottom).abs() <= 2.0 * tol,
                 "mu {m} s {a}: {t} vs eq. 22 {bottom}"
@@ -187,4 +187,47 @@ fn set_of_cones_mu_range() {
     assert!(err.contains("mu"), "{err}");
     assert!(check_mu_supported(&[f64::NAN]).is_err());
     assert!(min_theta_tol(MU_MAX) <= 2e-6 && min_theta_tol(0.5) == 1e-12);
+}
+
+/// The elastic patch's θ_max is eq. 19's `atan μ` for every arc (docs, "the elastic patch"):
+/// with the pressure fixed and symmetric about the arc's centre, the patch's support function
+/// is at least `C` times a centre point's (`C = Σ w_i cos δ_i > 0`), so it closes wherever the
+/// centre points do, and the pure upward push `u = (0, 1)` separates it from θ = atan μ on.
+#[test]
+fn elastic_patch_theta_max_is_atan_mu_for_every_arc() {
+    let mu = [0.2, 0.8, 1.5];
+    let s = [0.0, 0.1, 0.6, 2.0];
+    let tol = 1e-8;
+    for n in [2, 5, 8] {
+        let model = SetOfConesThetaMax {
+            model: SetOfCones::elastic(n).unwrap(),
+            tol,
+        };
+        let map = theta_max_map(&model, &mu, &s, 3.0, &threads(2)).unwrap();
+        for (j, &m) in mu.iter().enumerate() {
+            for (k, &a) in s.iter().enumerate() {
+                let t = map[j * s.len() + k];
+                assert!(
+                    (t - m.atan()).abs() <= 2.0 * tol,
+                    "n {n} mu {m} s {a}: {t} vs atan mu {}",
+                    m.atan()
+                );
+            }
+        }
+        // The sweep agrees with the map on each side of the limit, and is never wider than
+        // the set of cones.
+        let grid = Grid::new(vec![0.5, 0.9], mu.to_vec(), s.to_vec(), 3.0).unwrap();
+        let elastic = sweep(&SetOfCones::elastic(n).unwrap(), &grid, &threads(1)).unwrap();
+        let cones = sweep(&SetOfCones::new(n).unwrap(), &grid, &threads(1)).unwrap();
+        for (i, &th) in grid.theta.iter().enumerate() {
+            for (j, &m) in mu.iter().enumerate() {
+                for k in 0..s.len() {
+                    let c = (i * mu.len() + j) * s.len() + k;
+                    assert_eq!(elastic[c], th < m.atan() - 1e-6, "θ {th} μ {m}");
+                    assert!(!elastic[c] || cones[c]);
+                }
+            }
+        }
+    }
+    assert!(SetOfCones::elastic(65).is_err());
 }

@@ -6,8 +6,8 @@ use numpy::{PyReadonlyArray4, PyReadwriteArray1, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use softgrasp_core::Error;
-use softgrasp_core::grasp::GraspModel;
 use softgrasp_core::grasp::batch::{self, BatchSpec, poses_from_matrices};
+use softgrasp_core::model::GRASP;
 use softgrasp_core::patch::PatchLayout;
 use softgrasp_core::placement::TipPose;
 use softgrasp_core::reason::Reason;
@@ -45,7 +45,7 @@ fn spec(
     epsilon: bool,
 ) -> PyResult<BatchSpec> {
     Ok(BatchSpec {
-        model: GraspModel::parse(model).map_err(to_py_err)?,
+        model: GRASP.parse(model).map_err(to_py_err)?,
         mu,
         edges: count(edges, "edges", 0)?,
         depth,

@@ -6,11 +6,12 @@ use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArray, PyReadonlyArray2, PyUnt
 use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyString};
+use softgrasp_core::PressureProfile;
 use softgrasp_core::error::py_shape;
-use softgrasp_core::grasp::GraspModel;
+use softgrasp_core::model::{CLOSED_FORM, Cones, Contact, GRASP};
 use softgrasp_core::patch::PatchLayout;
 use softgrasp_core::placement::TipPose;
-use softgrasp_core::{ContactModel, PressureProfile};
+use softgrasp_core::profile::PROFILES;
 
 use crate::errors::{to_py_err, type_error, value_error};
 
@@ -106,29 +107,13 @@ fn and_list<S: AsRef<str>>(items: &[S]) -> String {
 }
 
 /// Parses a closed-form model name.
-pub fn closed_form_model(name: &str) -> PyResult<ContactModel> {
-    ContactModel::parse(name).ok_or_else(|| {
-        value_error(format!(
-            "unknown model '{name}': expected one of {}",
-            py_tuple(&ContactModel::NAMES)
-        ))
-    })
+pub fn closed_form_model(name: &str) -> PyResult<Cones> {
+    CLOSED_FORM.parse(name).map_err(to_py_err)
 }
 
 /// A pressure profile by name (`"uniform"`, `"hertz"`, `"winkler"`), or the ValueError users see.
 pub fn profile(name: &str) -> PyResult<PressureProfile> {
-    PressureProfile::parse(name).ok_or_else(|| {
-        value_error(format!(
-            "unknown profile '{name}': expected one of {}",
-            py_tuple(&PressureProfile::NAMES)
-        ))
-    })
-}
-
-/// Names as a Python tuple literal, `('a', 'b', 'c')`: the allowed values of an error message,
-/// formatted from the core's name list.
-pub fn py_tuple(names: &[&str]) -> String {
-    format!("('{}')", names.join("', '"))
+    PROFILES.parse(name).map_err(to_py_err)
 }
 
 /// A real-number argument as `f64`: an int or float (numpy scalars included, bool not), or an
@@ -290,7 +275,7 @@ pub fn patch_layout(rings: &Bound<'_, PyAny>, sectors: &Bound<'_, PyAny>) -> PyR
 #[derive(Debug, Clone, Copy)]
 pub struct ContactOptions {
     /// How each contact pushes: point, soft finger or set of cones.
-    pub model: GraspModel,
+    pub model: Contact,
     /// Friction-cone edges per contact point (m ≥ 3, checked by the core).
     pub edges: usize,
     /// The patch sampling.
@@ -306,7 +291,7 @@ impl ContactOptions {
         sectors: &Bound<'_, PyAny>,
     ) -> PyResult<Self> {
         Ok(Self {
-            model: GraspModel::parse(model).map_err(to_py_err)?,
+            model: GRASP.parse(model).map_err(to_py_err)?,
             edges: count(edges, "edges", 0)?,
             layout: patch_layout(rings, sectors)?,
         })

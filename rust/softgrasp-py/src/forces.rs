@@ -7,17 +7,13 @@ use softgrasp_core::equilibrium::{
     CylinderGrasp, ForceModel, contact_forces as core_contact_forces, min_normal_force_batch,
     slip_angle_batch,
 };
+use softgrasp_core::model::FORCE;
 
-use crate::convert::{as_slice, count, py_tuple, same_len};
+use crate::convert::{as_slice, count, same_len};
 use crate::errors::{to_py_err, value_error};
 
 fn force_model(name: &str) -> PyResult<ForceModel> {
-    ForceModel::parse(name).ok_or_else(|| {
-        value_error(format!(
-            "unknown model '{name}': expected one of {}",
-            py_tuple(&ForceModel::NAMES)
-        ))
-    })
+    FORCE.parse(name).map_err(to_py_err)
 }
 
 /// The options every force binding takes after its per-cell arrays: the model, the object's

@@ -16,6 +16,7 @@ mod theta_max;
 mod wrench;
 
 use pyo3::prelude::*;
+use softgrasp_core::model;
 
 /// The compiled kernel of softgrasp_rs. Use the public API in `softgrasp_rs` instead.
 #[pymodule(gil_used = false)]
@@ -84,25 +85,13 @@ mod _core {
         )?;
         m.add(
             "PATCH_PROFILES",
-            names(&softgrasp_core::PressureProfile::NAMES)?,
+            names(&softgrasp_core::profile::PROFILES.names())?,
         )?;
-        m.add(
-            "CONTACT_MODELS",
-            names(&softgrasp_core::ContactKind::NAMES)?,
-        )?;
-        m.add(
-            "GRASP_MODELS",
-            names(&softgrasp_core::wrench::GraspModel::NAMES)?,
-        )?;
-        m.add(
-            "CLOSED_FORM_MODELS",
-            names(&softgrasp_core::ContactModel::NAMES)?,
-        )?;
-        m.add(
-            "FORCE_MODELS",
-            names(&softgrasp_core::equilibrium::ForceModel::NAMES)?,
-        )?;
-        m.add("SWEEP_MODELS", names(&sweep::SWEEP_MODELS)?)?;
+        m.add("CONTACT_MODELS", names(&model::POINT_CONTACT.names())?)?;
+        m.add("GRASP_MODELS", names(&model::PLANAR_GRASP.names())?)?;
+        m.add("CLOSED_FORM_MODELS", names(&model::CLOSED_FORM.names())?)?;
+        m.add("FORCE_MODELS", names(&model::FORCE.names())?)?;
+        m.add("SWEEP_MODELS", names(&model::SWEEP.names())?)?;
         m.add(
             "FORCE_DEFAULT_N_POINTS",
             softgrasp_core::equilibrium::cylinder::DEFAULT_N_POINTS,
@@ -113,10 +102,7 @@ mod _core {
         m.add("SWEEP_DEFAULT_TOL", sweep::DEFAULT_TOL)?;
         m.add("SWEEP_DEFAULT_MAX_BYTES", sweep::DEFAULT_MAX_BYTES)?;
         m.add("SET_OF_CONES_MU_MAX", sweep::MU_MAX)?;
-        m.add(
-            "GRASP_CONTACT_MODELS",
-            names(&softgrasp_core::grasp::GraspModel::NAMES)?,
-        )?;
+        m.add("GRASP_CONTACT_MODELS", names(&model::GRASP.names())?)?;
         m.add("OBJECT_KINDS", super::grasp::object_kind_names())?;
         m.add(
             "REASON_CODES",

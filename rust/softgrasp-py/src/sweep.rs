@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyInt};
 use softgrasp_core::sweep::{
     self, ClosedFormSweep, ClosedFormThetaMax, Grid, MapArgs, Plan, SetOfConesThetaMax, SweepArgs,
-    SweepModel, SweepModelKind, ThetaMaxModel, check_map_args, check_sweep_args, thread_pool,
+    SweepModel, ThetaMaxModel, check_map_args, check_sweep_args, thread_pool,
 };
 
 use crate::convert::{as_slice, count};
@@ -234,18 +234,12 @@ pub fn sweep_into<'py>(
     let grid = &args.grid;
     let mut guard = writeable_out::<bool, Ix3>(out, &grid.shape(), "bool")?;
     let slice = contiguous(&mut guard, "bool")?;
-    match args.model {
-        SweepModelKind::Closed(m) => run_sweep(
-            py,
-            &ClosedFormSweep::new(m, grid),
-            grid,
-            args.threads,
-            slice,
-            progress,
-        ),
-        SweepModelKind::SetOfCones(cones) => {
-            run_sweep(py, &cones, grid, args.threads, slice, progress)
-        }
+    let cones = args.model.patch;
+    if args.model.is_rigorous() {
+        run_sweep(py, &cones, grid, args.threads, slice, progress)
+    } else {
+        let closed = ClosedFormSweep::new(args.model.cones, grid);
+        run_sweep(py, &closed, grid, args.threads, slice, progress)
     }
 }
 
@@ -367,21 +361,15 @@ pub fn theta_max_map_into<'py>(
     let s = as_slice("arc_length", &arc_length)?;
     let mut guard = writeable_out::<f64, Ix2>(out, &[mu.len(), s.len()], "float64")?;
     let slice = contiguous(&mut guard, "float64")?;
-    match args.model {
-        SweepModelKind::Closed(m) => run_map(
-            py,
-            &ClosedFormThetaMax(m),
-            mu,
-            s,
-            radius,
-            args.threads,
-            slice,
-            progress,
-        ),
-        SweepModelKind::SetOfCones(cones) => {
-            let model = SetOfConesThetaMax { model: cones, tol };
-            run_map(py, &model, mu, s, radius, args.threads, slice, progress)
-        }
+    if args.model.is_rigorous() {
+        let model = SetOfConesThetaMax {
+            model: args.model.patch,
+            tol,
+        };
+        run_map(py, &model, mu, s, radius, args.threads, slice, progress)
+    } else {
+        let model = ClosedFormThetaMax(args.model.cones);
+        run_map(py, &model, mu, s, radius, args.threads, slice, progress)
     }
 }
 

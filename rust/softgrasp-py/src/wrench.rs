@@ -6,16 +6,17 @@ use nalgebra::{Vector2, Vector3, Vector6};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
 use pyo3::prelude::*;
+use softgrasp_core::model::{Contact, PLANAR_GRASP};
 use softgrasp_core::wrench::{
-    ContactKind, GraspModel, contact_wrenches_planar, contact_wrenches_spatial,
-    default_torque_scale, grasp_wrenches_planar, symmetric_grasp_planar,
+    PointContact, contact_wrenches_planar, contact_wrenches_spatial, default_torque_scale,
+    grasp_wrenches_planar, symmetric_grasp_planar,
 };
 
 use crate::convert::{as_rows, count, same_len};
 use crate::errors::to_py_err;
 
-fn kind(name: &str, torsion: f64) -> PyResult<ContactKind> {
-    ContactKind::from_name(name, torsion).map_err(to_py_err)
+fn kind(name: &str, torsion: f64) -> PyResult<PointContact> {
+    PointContact::from_name(name, torsion).map_err(to_py_err)
 }
 
 /// Checks that the flat `(n, dim)` rows of points and normals hold as many rows.
@@ -63,10 +64,7 @@ pub fn contact_wrenches_2d<'py>(
     torsion: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let k = kind(model, torsion)?;
-    if !matches!(
-        k,
-        ContactKind::Frictionless | ContactKind::PointWithFriction
-    ) {
+    if !matches!(k.model, Contact::Frictionless | Contact::Point) {
         softgrasp_core::error::check_non_negative("torsion", torsion).map_err(to_py_err)?;
     }
     let k = kind(model, 0.0)?;
@@ -190,7 +188,7 @@ pub fn grasp_wrenches_2d<'py>(
     mu: f64,
     torque_scale: Option<f64>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let model = GraspModel::parse(model).map_err(to_py_err)?;
+    let model = PLANAR_GRASP.parse(model).map_err(to_py_err)?;
     let n_points = count(n_points, "n_points", 0)?; // the core checks the range
     let out = py
         .detach(|| {

@@ -24,8 +24,8 @@
 //! `F_y = W/2`, with `F` at angle γ from `a`, gives `N(γ) = (W/2) cos γ / sin(γ − θ)`, whose
 //! derivative in γ is `−(W/2) cos θ / sin²(γ − θ) < 0`; so γ = β, the upper edge.
 
-use super::model::ForceModel;
 use crate::error::{Result, check_non_negative, check_positive};
+use crate::model::{Contact, ForceModel};
 
 /// Half-angle β of the one cone that stands for `model` in the symmetric grasp: α = atan μ
 /// (centre), α − ω (resultant, eq. 28) or α + ω (free set of cones), with ω = s/(2R).
@@ -43,11 +43,11 @@ pub fn effective_half_angle(
     check_positive("radius", radius)?;
     let alpha = mu.atan();
     let omega = arc_length / (2.0 * radius);
-    Ok(match model {
-        ForceModel::Centre => Some(alpha),
-        ForceModel::Resultant => Some(alpha - omega),
-        ForceModel::SetOfConesFree => Some(alpha + omega),
-        ForceModel::SetOfCones(_) => None,
+    Ok(match model.contact {
+        Contact::Point => Some(alpha),
+        Contact::Resultant => Some(alpha - omega),
+        Contact::SetOfCones => Some(alpha + omega),
+        _ => None,
     })
 }
 
@@ -126,12 +126,12 @@ mod tests {
         ];
         for (mu, s, th, r_t5, n_t5, n_c) in cases {
             let th = f64::to_radians(th);
-            let b = effective_half_angle(ForceModel::Resultant, mu, s, 3.0)
+            let b = effective_half_angle(ForceModel::RESULTANT, mu, s, 3.0)
                 .unwrap()
                 .unwrap();
             assert!((resultant_force_closed_form(W, b, th) - r_t5).abs() < 5e-4);
             assert!((min_normal_force_closed_form(W, b, th) - n_t5).abs() < 5e-4);
-            let a = effective_half_angle(ForceModel::Centre, mu, s, 3.0)
+            let a = effective_half_angle(ForceModel::CENTRE, mu, s, 3.0)
                 .unwrap()
                 .unwrap();
             assert!((min_normal_force_closed_form(W, a, th) - n_c).abs() < 5e-4);

@@ -10,9 +10,10 @@ use nalgebra::Vector2;
 use super::closed_form::{
     effective_half_angle, min_normal_force_closed_form, slip_angle_closed_form,
 };
-pub use super::model::ForceModel;
 use super::planar::{ContactForces, FingerContact, Load, least_squeeze};
 use crate::error::{Error, Result, check_angle, check_non_negative, check_positive};
+pub use crate::model::ForceModel;
+use crate::model::{Contact, FORCE};
 use crate::patch::{PressureProfile, arc_half_angle, disk_patch_from_arc};
 
 /// Patch points per finger of the set-of-cones force models by default: enough to resolve
@@ -111,9 +112,9 @@ impl CylinderGrasp {
     pub fn fingers(&self, model: ForceModel, theta: f64) -> Result<Option<[FingerContact; 2]>> {
         let omega = self.check_theta(theta)?;
         let axis = -Vector2::new(theta.cos(), theta.sin());
-        let right = match model {
-            ForceModel::Centre | ForceModel::Resultant => {
-                let mu = if model == ForceModel::Centre {
+        let right = match model.contact {
+            Contact::Point | Contact::Resultant => {
+                let mu = if model.contact == Contact::Point {
                     self.mu
                 } else {
                     let beta = self.mu.atan() - omega;
@@ -130,9 +131,10 @@ impl CylinderGrasp {
                     axis,
                 }
             }
-            ForceModel::SetOfCones(_) | ForceModel::SetOfConesFree => {
-                let profile = if let ForceModel::SetOfCones(p) = model {
-                    p
+            Contact::ElasticPatch | Contact::SetOfCones => {
+                let elastic = model.contact == Contact::ElasticPatch;
+                let profile = if elastic {
+                    model.profile
                 } else {
                     PressureProfile::Uniform
                 };
@@ -143,7 +145,7 @@ impl CylinderGrasp {
                     self.n_points,
                     profile,
                 )?;
-                let weights = matches!(model, ForceModel::SetOfCones(_)).then_some(p.weights);
+                let weights = elastic.then_some(p.weights);
                 FingerContact {
                     points: p.points,
                     normals: p.normals,
@@ -151,6 +153,16 @@ impl CylinderGrasp {
                     mu: self.mu,
                     axis,
                 }
+            }
+            other => {
+                return Err(Error::argument(
+                    "model",
+                    format!(
+                        "contact model '{}' is not a grasp-force model: expected one of {}",
+                        other.name(),
+                        FORCE.expected()
+                    ),
+                ));
             }
         };
         let flip = |v: &Vector2<f64>| Vector2::new(-v.x, v.y);
@@ -187,12 +199,12 @@ pub struct GraspForces {
 /// use softgrasp_core::equilibrium::{CylinderGrasp, ForceModel, min_normal_force};
 /// // Table 5, 15A fingertip: W = 0.2502 N, μ = 1.1509, s = 0.634 cm, R = 3 cm, θ = 24.5°.
 /// let g = CylinderGrasp::new(0.0255 * 9.81, 1.1509, 0.634, 3.0);
-/// let n = min_normal_force(ForceModel::Resultant, &g, 24.5_f64.to_radians()).unwrap();
+/// let n = min_normal_force(ForceModel::RESULTANT, &g, 24.5_f64.to_radians()).unwrap();
 /// assert!((n - 0.289).abs() < 5e-4);
 /// ```
 pub fn min_normal_force(model: ForceModel, grasp: &CylinderGrasp, theta: f64) -> Result<f64> {
     grasp.check_theta(theta)?;
-    if grasp.is_vertical() && model == ForceModel::Centre {
+    if grasp.is_vertical() && model.contact == Contact::Point {
         // Eq. 30 in μ itself, (W/2)/(μ cos θ − sin θ) = (W/2) cos β/sin(β − θ): β = atan μ
         // rounds to π/2 for μ > 1e16, where cos β would be 6e-17 instead of 1/μ.
         let den = grasp.mu * theta.cos() - theta.sin();
@@ -204,7 +216,7 @@ pub fn min_normal_force(model: ForceModel, grasp: &CylinderGrasp, theta: f64) ->
             f64::INFINITY
         });
     }
-    if grasp.is_vertical() && matches!(model, ForceModel::Centre | ForceModel::Resultant) {
+    if grasp.is_vertical() && matches!(model.contact, Contact::Point | Contact::Resultant) {
         let beta =
             effective_half_angle(model, grasp.mu, grasp.arc_length, grasp.radius)?.unwrap_or(0.0);
         return Ok(min_normal_force_closed_form(grasp.weight, beta, theta));
@@ -255,7 +267,7 @@ pub fn slip_angle(model: ForceModel, grasp: &CylinderGrasp, normal_force: f64) -
             grasp.weight
         ))
     };
-    if grasp.is_vertical() && matches!(model, ForceModel::Centre | ForceModel::Resultant) {
+    if grasp.is_vertical() && matches!(model.contact, Contact::Point | Contact::Resultant) {
         let beta =
             effective_half_angle(model, grasp.mu, grasp.arc_length, grasp.radius)?.unwrap_or(0.0);
         let theta =
@@ -319,11 +331,7 @@ mod tests {
             (0.3, 0.0, 0.1),
         ] {
             let g = CylinderGrasp::new(W, mu, s, 3.0);
-            for model in [
-                ForceModel::Centre,
-                ForceModel::Resultant,
-                ForceModel::SetOfConesFree,
-            ] {
+            for model in [ForceModel::CENTRE, ForceModel::RESULTANT, ForceModel::FREE] {
                 let beta = effective_half_angle(model, mu, s, 3.0).unwrap().unwrap();
                 let cf = min_normal_force_closed_form(W, beta, th);
                 let lp = lp_force(model, &g, th);
@@ -339,17 +347,17 @@ mod tests {
     fn free_never_needs_more_than_prescribed_and_centre_is_between() {
         let g = CylinderGrasp::new(W, 0.9, 0.8, 3.0);
         for th in [-0.5, 0.0, 0.3, 0.6] {
-            let free = lp_force(ForceModel::SetOfConesFree, &g, th);
+            let free = lp_force(ForceModel::FREE, &g, th);
             for p in [
                 PressureProfile::Uniform,
                 PressureProfile::Hertz,
                 PressureProfile::Winkler,
             ] {
-                let pres = lp_force(ForceModel::SetOfCones(p), &g, th);
+                let pres = lp_force(ForceModel::elastic(p), &g, th);
                 assert!(free <= pres * (1.0 + 1e-12), "{p:?} {th}: {free} > {pres}");
             }
-            let res = min_normal_force(ForceModel::Resultant, &g, th).unwrap();
-            let cen = min_normal_force(ForceModel::Centre, &g, th).unwrap();
+            let res = min_normal_force(ForceModel::RESULTANT, &g, th).unwrap();
+            let cen = min_normal_force(ForceModel::CENTRE, &g, th).unwrap();
             assert!(free <= cen && cen <= res);
         }
     }
@@ -358,7 +366,7 @@ mod tests {
     fn equilibrium_and_cones_hold() {
         let mut g = CylinderGrasp::new(W, 0.9, 0.8, 3.0);
         g.load_angle = -1.2;
-        for model in ForceModel::NAMES.map(|n| ForceModel::parse(n).unwrap()) {
+        for model in FORCE.entries.iter().map(|(_, m)| *m) {
             let out = contact_forces(model, &g, 0.3).unwrap().unwrap();
             let r = out.forces.residual(&out.fingers, &g.load());
             assert!(r.iter().all(|x| x.abs() < 1e-12), "{model:?}: {r:?}");
@@ -381,27 +389,27 @@ mod tests {
         let mut g = CylinderGrasp::new(W, 0.831, 0.399, 3.0);
         g.n_points = 9;
         for n in [0.2, 0.316, 1.0] {
-            let beta = effective_half_angle(ForceModel::SetOfConesFree, g.mu, g.arc_length, 3.0)
+            let beta = effective_half_angle(ForceModel::FREE, g.mu, g.arc_length, 3.0)
                 .unwrap()
                 .unwrap();
             let cf = slip_angle_closed_form(W, beta, n).unwrap();
-            let scan = slip_angle(ForceModel::SetOfConesFree, &g, n).unwrap();
+            let scan = slip_angle(ForceModel::FREE, &g, n).unwrap();
             assert!((scan - cf).abs() < 1e-10, "{n}: {scan} vs {cf}");
             // The closed-form models, and their resultant forces.
-            let t = slip_angle(ForceModel::Resultant, &g, n).unwrap();
+            let t = slip_angle(ForceModel::RESULTANT, &g, n).unwrap();
             let b = g.mu.atan() - g.arc_length / 6.0;
-            assert!((min_normal_force(ForceModel::Resultant, &g, t).unwrap() - n).abs() < 1e-12);
+            assert!((min_normal_force(ForceModel::RESULTANT, &g, t).unwrap() - n).abs() < 1e-12);
             assert!(resultant_force_closed_form(W, b, t) > n);
         }
-        assert!(slip_angle(ForceModel::Centre, &g, 1e-4).is_err());
-        assert!(slip_angle(ForceModel::SetOfConesFree, &g, 1e-4).is_err());
+        assert!(slip_angle(ForceModel::CENTRE, &g, 1e-4).is_err());
+        assert!(slip_angle(ForceModel::FREE, &g, 1e-4).is_err());
     }
 
     #[test]
     fn bad_grasps_are_rejected() {
         let g = CylinderGrasp::new(W, 0.8, 0.4, 3.0);
-        assert!(min_normal_force(ForceModel::Centre, &g, 1.6).is_err());
-        assert!(min_normal_force(ForceModel::Centre, &g, f64::NAN).is_err());
+        assert!(min_normal_force(ForceModel::CENTRE, &g, 1.6).is_err());
+        assert!(min_normal_force(ForceModel::CENTRE, &g, f64::NAN).is_err());
         for bad in [
             CylinderGrasp { weight: -1.0, ..g },
             CylinderGrasp { mu: f64::NAN, ..g },
@@ -413,12 +421,12 @@ mod tests {
             CylinderGrasp { n_points: 0, ..g },
         ] {
             assert!(
-                min_normal_force(ForceModel::SetOfConesFree, &bad, 0.1).is_err(),
+                min_normal_force(ForceModel::FREE, &bad, 0.1).is_err(),
                 "{bad:?}"
             );
         }
-        assert!(slip_angle(ForceModel::Centre, &g, 0.0).is_err());
-        assert!(ForceModel::parse("hertz").is_none());
+        assert!(slip_angle(ForceModel::CENTRE, &g, 0.0).is_err());
+        assert!(FORCE.get("hertz").is_none());
     }
 
     #[test]
@@ -427,7 +435,7 @@ mod tests {
         let th = 0.2_f64;
         for mu in [1e3, 1e17, 1e160] {
             let g = CylinderGrasp::new(1.0, mu, 0.1, 3.0);
-            let n = min_normal_force(ForceModel::Centre, &g, th).unwrap();
+            let n = min_normal_force(ForceModel::CENTRE, &g, th).unwrap();
             let want = 0.5 / (mu * th.cos() - th.sin());
             assert!((n / want - 1.0).abs() < 1e-14, "{mu}: {n} vs {want}");
         }

@@ -10,17 +10,19 @@
 use std::ops::Range;
 
 use super::{
-    Grasp, GraspContacts, GraspModel, contact_set_wrenches, contacts_checked, grasp_contacts,
+    Grasp, GraspContacts, contact_set_wrenches, contacts_checked, grasp_contacts,
     torsion_coefficient,
 };
 use crate::error::{Error, Result, check_finite, check_positive, fmt_num};
 use crate::fingertip::Fingertip;
 use crate::force_closure_spatial;
+use crate::model::Contact;
 use crate::object::Object;
 use crate::patch::{PatchLayout, object_patch};
 use crate::placement::{TipPose, first_touch};
 use crate::reason::Reason;
 use crate::sweep::chunk::{fill_par, flat_chunks, run_flat, thread_pool};
+use crate::wrench::PointContact;
 use nalgebra::Vector6;
 
 /// Most grasps a batch may hold (the caller cuts bigger jobs into batches).
@@ -38,7 +40,7 @@ pub const SEARCHES_PER_THREAD: usize = 64;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BatchSpec {
     /// The contact model.
-    pub model: GraspModel,
+    pub model: Contact,
     /// Friction coefficient μ ≥ 0 (for [`evaluate`]).
     pub mu: f64,
     /// Cone edges per contact point (≥ 3).
@@ -110,11 +112,15 @@ pub fn check_batch(
     }
     crate::cone::check_cone_edge_count(spec.edges)?;
     // Each grasp's wrench set, sized before any is allocated.
+    super::check_grasp_model(spec.model)?;
     let (points, per_point) = match spec.model {
-        GraspModel::Point => (1, spec.edges),
-        GraspModel::SoftFinger => (1, 2 * spec.edges),
-        GraspModel::SetOfCones => (spec.layout.len(), spec.edges),
-        GraspModel::ElasticPatch => (1, spec.edges + 2),
+        Contact::SetOfCones => (spec.layout.len(), spec.edges),
+        Contact::ElasticPatch => (1, spec.edges + 2),
+        // The single-point models (the grasp API's are the point and the soft finger).
+        single => (
+            1,
+            PointContact::new(single, 0.0)?.max_spatial_wrenches(spec.edges),
+        ),
     };
     crate::cone::check_wrench_count(fingers.saturating_mul(points), per_point)?;
     crate::patch::surface::check_depth(tip, spec.depth)?;
@@ -324,8 +330,8 @@ struct LinearWrenches {
     at: Vec<Vector6<f64>>,
 }
 
-fn levered(g: &Grasp<'_>, model: GraspModel) -> Result<Levered> {
-    if model != GraspModel::SoftFinger {
+fn levered(g: &Grasp<'_>, model: Contact) -> Result<Levered> {
+    if model != Contact::SoftFinger {
         let contacts = grasp_contacts(g, model, 0.0)?;
         let lever = vec![0.0; contacts.points.len()];
         return Ok(Levered::new(contacts, lever));
@@ -541,7 +547,7 @@ mod tests {
             })
             .collect();
         let spec = BatchSpec {
-            model: GraspModel::SetOfCones,
+            model: Contact::SetOfCones,
             mu: 0.3,
             edges: 6,
             depth: 0.2,
@@ -583,7 +589,7 @@ mod tests {
         let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
         // Offset fingers: the grasp line is oblique, so it needs friction.
         let poses = [side(10.0, 0.8), side(-10.0, -0.8)];
-        for model in [GraspModel::SoftFinger, GraspModel::SetOfCones] {
+        for model in [Contact::SoftFinger, Contact::SetOfCones] {
             let spec = BatchSpec {
                 model,
                 mu: 0.0,
@@ -599,7 +605,7 @@ mod tests {
             assert!(at(m) && !at(m - tol), "{model:?} {m}");
         }
         let spec = BatchSpec {
-            model: GraspModel::Point,
+            model: Contact::Point,
             mu: 0.0,
             edges: 8,
             depth: 0.2,
@@ -643,7 +649,7 @@ mod tests {
         let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
         let poses = [side(10.0, 0.8), side(-10.0, -0.8)];
         let spec = BatchSpec {
-            model: GraspModel::SetOfCones,
+            model: Contact::SetOfCones,
             mu: 0.0,
             edges: 8,
             depth: 0.2,

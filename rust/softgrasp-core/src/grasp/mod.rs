@@ -1,7 +1,7 @@
 //! Grasps of any object by any fingertips: `F` fingertip poses → patches → primitive wrenches
 //! about the object's centre → force closure, ε, and the least squeeze under a load.
 //!
-//! Contact models per grasp ([`GraspModel`]):
+//! Contact models per grasp ([`GRASP`]'s names of [`Contact`]):
 //! - `"point"`: a point contact with friction at each fingertip's first-touch point (the model
 //!   of Dex-Net and graspnetAPI; Table 1's hard finger);
 //! - `"soft_finger"`: the same point plus torsion about its normal, `|τ_n| ≤ γ f_n` (Table 1,
@@ -24,62 +24,12 @@ use nalgebra::{Vector3, Vector6};
 use crate::error::{Error, Result, check_finite, check_non_negative, check_positive};
 use crate::fingertip::Fingertip;
 use crate::lp::{LinearProgram, LpOutcome};
+use crate::model::{Contact, GRASP};
 use crate::object::Object;
 use crate::patch::surface::check_depth;
 use crate::patch::{ObjectPatch, PatchLayout, object_patch};
 use crate::placement::{TipPose, first_touch};
-use crate::wrench::{ContactKind, contact_wrenches_spatial_along};
-
-/// The contact model of a grasp (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum GraspModel {
-    /// Point contact with friction at the first touch.
-    Point,
-    /// Point contact with friction and patch torsion at the first touch.
-    SoftFinger,
-    /// A friction cone at every patch sample.
-    SetOfCones,
-    /// The patch's fixed pressure with per-point Coulomb friction: one magnitude per contact
-    /// times the cone over the patch's limit set ([`elastic_generators`]).
-    ElasticPatch,
-}
-
-impl GraspModel {
-    /// Every model, in the order of [`GraspModel::NAMES`].
-    pub const ALL: [Self; 4] = [
-        Self::Point,
-        Self::SoftFinger,
-        Self::SetOfCones,
-        Self::ElasticPatch,
-    ];
-    /// The models' names.
-    pub const NAMES: [&'static str; 4] = ["point", "soft_finger", "set_of_cones", "elastic_patch"];
-
-    /// Parses a model name.
-    ///
-    /// # Errors
-    /// An unknown name (the message lists the known ones).
-    pub fn parse(name: &str) -> Result<Self> {
-        Self::NAMES
-            .iter()
-            .position(|&n| n == name)
-            .map(|i| Self::ALL[i])
-            .ok_or_else(|| {
-                Error::invalid(
-                    "model",
-                    format!(
-                        "unknown grasp model {name:?}: expected one of {:?}",
-                        Self::NAMES
-                    ),
-                )
-            })
-    }
-
-    /// The model's name.
-    pub fn name(self) -> &'static str {
-        Self::NAMES[self as usize]
-    }
-}
+use crate::wrench::{PointContact, contact_wrenches_spatial_along};
 
 /// One grasp: an object, a fingertip shape shared by all fingers, their poses and depth.
 #[derive(Debug, Clone, Copy)]
@@ -122,8 +72,23 @@ pub fn torsion_coefficient(patch: &ObjectPatch, mu: f64) -> Result<f64> {
     Ok(crate::contact_model::max_torsion(&patch.patch, mu, 1.0)?.gamma)
 }
 
+/// Refuses a contact model the grasp API does not build (one outside [`GRASP`]).
+pub(crate) fn check_grasp_model(model: Contact) -> Result<()> {
+    match GRASP.name_of(model) {
+        Some(_) => Ok(()),
+        None => Err(Error::argument(
+            "model",
+            format!(
+                "contact model '{}' is not a grasp model: expected one of {}",
+                model.name(),
+                GRASP.expected()
+            ),
+        )),
+    }
+}
+
 /// The contacts of a grasp under `model` (see the module docs).
-pub fn grasp_contacts(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<GraspContacts> {
+pub fn grasp_contacts(g: &Grasp<'_>, model: Contact, mu: f64) -> Result<GraspContacts> {
     check_poses(g.poses)?;
     check_non_negative("mu", mu)?;
     check_depth(g.tip, g.depth)?;
@@ -131,7 +96,8 @@ pub fn grasp_contacts(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<Grasp
 }
 
 /// [`grasp_contacts`] of a grasp whose poses, μ and depth are already checked (a batch's).
-pub(crate) fn contacts_checked(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Result<GraspContacts> {
+pub(crate) fn contacts_checked(g: &Grasp<'_>, model: Contact, mu: f64) -> Result<GraspContacts> {
+    check_grasp_model(model)?;
     let mut out = GraspContacts {
         points: Vec::with_capacity(g.poses.len()),
         normals: Vec::with_capacity(g.poses.len()),
@@ -141,7 +107,7 @@ pub(crate) fn contacts_checked(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Res
     };
     for pose in g.poses {
         out.tangent.push(pose.rotation.column(0).into_owned());
-        if model == GraspModel::Point {
+        if model == Contact::Point {
             let t = first_touch(g.object, g.tip, pose)?;
             out.points.push(vec![t.point]);
             out.normals.push(vec![t.normal]);
@@ -150,7 +116,7 @@ pub(crate) fn contacts_checked(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Res
             continue;
         }
         let patch = object_patch(g.object, g.tip, pose, g.depth, g.layout)?;
-        if model == GraspModel::SoftFinger {
+        if model == Contact::SoftFinger {
             out.torsion.push(torsion_coefficient(&patch, mu)?);
             out.points.push(vec![patch.touch.point]);
             out.normals.push(vec![patch.touch.normal]);
@@ -159,7 +125,7 @@ pub(crate) fn contacts_checked(g: &Grasp<'_>, model: GraspModel, mu: f64) -> Res
             out.torsion.push(0.0);
             out.points.push(patch.patch.points);
             out.normals.push(patch.patch.normals);
-            out.weights.push(if model == GraspModel::ElasticPatch {
+            out.weights.push(if model == Contact::ElasticPatch {
                 patch.patch.weights
             } else {
                 Vec::new()
@@ -222,7 +188,7 @@ pub fn contact_set_wrenches(
             ranges.push(start..out.len());
             continue;
         }
-        let kind = ContactKind::SoftFinger { torsion: g };
+        let kind = PointContact::soft_finger(g)?;
         for (p, n) in pts.iter().zip(ns) {
             contact_wrenches_spatial_along(p, n, t, kind, mu, edges, &c, l, &mut out)?;
         }
@@ -317,7 +283,7 @@ pub fn elastic_generators(
 pub fn grasp_wrenches(
     g: &Grasp<'_>,
     mu: f64,
-    model: GraspModel,
+    model: Contact,
     edges: usize,
     torque_scale: Option<f64>,
 ) -> Result<Vec<Vector6<f64>>> {
@@ -343,7 +309,7 @@ pub struct SqueezeForces {
 pub fn squeeze_forces(
     g: &Grasp<'_>,
     mu: f64,
-    model: GraspModel,
+    model: Contact,
     edges: usize,
     load: &Vector6<f64>,
 ) -> Result<Option<SqueezeForces>> {
@@ -408,20 +374,20 @@ mod tests {
             layout: PatchLayout::new(3, 8).unwrap(),
         };
         // Two point contacts never resist torsion about the grasp axis; patches do.
-        let point = grasp_wrenches(&g, 0.5, GraspModel::Point, 8, None).unwrap();
+        let point = grasp_wrenches(&g, 0.5, Contact::Point, 8, None).unwrap();
         assert_eq!(point.len(), 16);
         assert!(!force_closure_spatial(&point));
-        for model in [GraspModel::SoftFinger, GraspModel::SetOfCones] {
+        for model in [Contact::SoftFinger, Contact::SetOfCones] {
             let w = grasp_wrenches(&g, 0.5, model, 8, None).unwrap();
             assert!(force_closure_spatial(&w), "{model:?}");
             assert!(epsilon_spatial(&w) > 0.0);
         }
         assert!(!force_closure_spatial(
-            &grasp_wrenches(&g, 0.0, GraspModel::SetOfCones, 8, None).unwrap()
+            &grasp_wrenches(&g, 0.0, Contact::SetOfCones, 8, None).unwrap()
         ));
         // Holding a 1 N weight (−z) needs 1/μ N of squeeze in all.
         let load = Vector6::new(0.0, 0.0, -1.0, 0.0, 0.0, 0.0);
-        let f = squeeze_forces(&g, 0.5, GraspModel::Point, 8, &load)
+        let f = squeeze_forces(&g, 0.5, Contact::Point, 8, &load)
             .unwrap()
             .unwrap();
         assert!((f.total - 2.0).abs() < 1e-6, "{}", f.total);
@@ -446,15 +412,27 @@ mod tests {
     }
 
     #[test]
-    fn models_parse_and_print() {
-        for m in GraspModel::ALL {
-            assert_eq!(GraspModel::parse(m.name()).unwrap(), m);
+    fn models_parse_print_and_refuse_the_others() {
+        for &(name, m) in GRASP.entries {
+            assert_eq!(GRASP.parse(name).unwrap(), m);
+            assert_eq!(m.name(), name, "the grasp API spells models canonically");
         }
-        assert!(
-            GraspModel::parse("hard")
-                .unwrap_err()
-                .to_string()
-                .contains("set_of_cones")
+        assert_eq!(
+            GRASP.parse("hard").unwrap_err().to_string(),
+            "unknown grasp model 'hard': expected one of ('point', 'soft_finger', \
+             'set_of_cones', 'elastic_patch')"
         );
+        let obj = Object::sphere(3.0).unwrap();
+        let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
+        let poses = [side(10.0), side(-10.0)];
+        let g = Grasp {
+            object: &obj,
+            tip: &tip,
+            poses: &poses,
+            depth: 0.2,
+            layout: PatchLayout::new(3, 8).unwrap(),
+        };
+        let e = grasp_wrenches(&g, 0.5, Contact::Resultant, 8, None).unwrap_err();
+        assert!(e.to_string().contains("not a grasp model"), "{e}");
     }
 }

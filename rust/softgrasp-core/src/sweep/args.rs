@@ -3,46 +3,39 @@
 //! axes, tolerance, threads and output size, in this order, with the messages users see.
 
 use crate::error::{Error, Result};
-use crate::theta_max::ContactModel;
+use crate::model::{Cones, Contact, SWEEP};
 
 use super::grid::{Grid, check_output_size};
 use super::set_of_cones::{SetOfCones, check_mu_supported, min_theta_tol};
 use super::theta_max_map::check_map_axes;
 use super::{chunk::resolve_threads, grid::py_float};
 
-/// The model names a sweep or map understands: the closed forms (eq. 19, 21, 22) and the
-/// rigorous set-of-cones model.
-pub const SWEEP_MODELS: [&str; 4] = ["centre", "top", "bottom", "set_of_cones"];
-
-/// The contact model of a sweep or map, parsed from its name.
+/// A sweep's or map's model, parsed from its name ([`SWEEP`]) with its patch size.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SweepModelKind {
-    /// A closed form θ < θ_max (eq. 19, 21, 22).
-    Closed(ContactModel),
-    /// The rigorous set-of-cones test with its patch size.
-    SetOfCones(SetOfCones),
+pub struct SweepModelArgs {
+    /// Which arc points carry cones: a closed form (eq. 19, 21, 22) or, for
+    /// [`Cones::Patch`], the rigorous test of the set of cones or of the elastic patch.
+    pub cones: Cones,
+    /// The rigorous test's model and patch size (the size is checked for every model, so that
+    /// a call is valid or not whatever its model).
+    pub patch: SetOfCones,
 }
 
-impl SweepModelKind {
-    /// Parses `model` (one of [`SWEEP_MODELS`]; `"center"` is an alias of `"centre"`) and
-    /// checks `n_points` (used by `"set_of_cones"` only, checked for every model so that a
-    /// call is valid or not whatever its model).
+impl SweepModelArgs {
+    /// Parses `model` (one of [`SWEEP`]'s names) and checks `n_points`.
     pub fn parse(model: &str, n_points: usize) -> Result<Self> {
-        let closed = ContactModel::parse(model);
-        if closed.is_none() && model != "set_of_cones" {
-            return Err(Error::argument(
-                "model",
-                format!(
-                    "unknown model '{model}': expected one of ('centre', 'top', 'bottom', \
-                     'set_of_cones')"
-                ),
-            ));
-        }
-        let cones = SetOfCones::new(n_points)?;
-        Ok(match closed {
-            Some(m) => Self::Closed(m),
-            None => Self::SetOfCones(cones),
-        })
+        let (cones, contact) = SWEEP.parse(model)?;
+        let patch = if contact == Contact::ElasticPatch {
+            SetOfCones::elastic(n_points)?
+        } else {
+            SetOfCones::new(n_points)?
+        };
+        Ok(Self { cones, patch })
+    }
+
+    /// Whether this is the rigorous set-of-cones test.
+    pub fn is_rigorous(&self) -> bool {
+        self.cones == Cones::Patch
     }
 }
 
@@ -52,7 +45,7 @@ pub struct SweepArgs {
     /// The validated axes.
     pub grid: Grid,
     /// The parsed model.
-    pub model: SweepModelKind,
+    pub model: SweepModelArgs,
     /// Worker threads (resolved: all cores for `None`).
     pub threads: usize,
 }
@@ -79,9 +72,9 @@ pub fn check_sweep_args(
     n_threads: Option<usize>,
     max_bytes: u64,
 ) -> Result<SweepArgs> {
-    let model = SweepModelKind::parse(model, n_points)?;
+    let model = SweepModelArgs::parse(model, n_points)?;
     let grid = Grid::new(theta.to_vec(), mu.to_vec(), arc_length.to_vec(), radius)?;
-    if matches!(model, SweepModelKind::SetOfCones(_)) {
+    if model.is_rigorous() {
         check_mu_supported(mu)?;
     }
     let threads = resolve_threads(n_threads)?;
@@ -97,7 +90,7 @@ pub fn check_sweep_args(
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MapArgs {
     /// The parsed model.
-    pub model: SweepModelKind,
+    pub model: SweepModelArgs,
     /// Worker threads (resolved).
     pub threads: usize,
 }
@@ -116,9 +109,9 @@ pub fn check_map_args(
     n_threads: Option<usize>,
     max_bytes: u64,
 ) -> Result<MapArgs> {
-    let model = SweepModelKind::parse(model, n_points)?;
+    let model = SweepModelArgs::parse(model, n_points)?;
     check_map_axes(mu, arc_length, radius, tol)?;
-    if matches!(model, SweepModelKind::SetOfCones(_)) {
+    if model.is_rigorous() {
         check_mu_supported(mu)?;
         let mu_max = mu.iter().copied().fold(0.0, f64::max);
         let min_tol = min_theta_tol(mu_max);
@@ -145,7 +138,7 @@ mod tests {
 
     #[test]
     fn n_points_is_checked_for_every_model_with_one_rule() {
-        for model in SWEEP_MODELS {
+        for model in SWEEP.names() {
             for n in [0, 1, 4097] {
                 let e = check_sweep_args(&[0.1], &[0.5], &[0.1], 3.0, model, n, None, 1 << 20);
                 assert!(

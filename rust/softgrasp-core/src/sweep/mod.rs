@@ -17,9 +17,7 @@ pub mod model;
 pub mod set_of_cones;
 pub mod theta_max_map;
 
-pub use args::{
-    MapArgs, SWEEP_MODELS, SweepArgs, SweepModelKind, check_map_args, check_sweep_args,
-};
+pub use args::{MapArgs, SweepArgs, SweepModelArgs, check_map_args, check_sweep_args};
 pub use chunk::{Chunk, Plan, Tile, resolve_threads, thread_pool};
 pub use grid::{DEFAULT_MAX_BYTES, Grid, check_output_size};
 pub use model::{ClosedFormSweep, SweepModel};
@@ -88,10 +86,10 @@ pub fn sweep_into<M: SweepModel>(
 ///
 /// # Example
 /// ```
-/// use softgrasp_core::ContactModel;
+/// use softgrasp_core::Cones;
 /// use softgrasp_core::sweep::{ClosedFormSweep, Grid, SweepOptions, sweep};
 /// let grid = Grid::new(vec![0.0, 0.7, 0.8], vec![0.831], vec![0.0, 0.4], 3.0).unwrap();
-/// let model = ClosedFormSweep::new(ContactModel::Bottom, &grid);
+/// let model = ClosedFormSweep::new(Cones::Bottom, &grid);
 /// let fc = sweep(&model, &grid, &SweepOptions::default()).unwrap();
 /// // atan(0.831) = 0.6934, + 0.4/6 = 0.7600: θ = 0.7 holds only with the arc.
 /// assert_eq!(fc, vec![true, true, false, true, false, false]);

@@ -7,7 +7,7 @@
 
 use std::ops::Range;
 
-use crate::theta_max::ContactModel;
+use crate::model::Cones;
 
 use super::grid::Grid;
 
@@ -45,7 +45,7 @@ pub trait SweepModel: Sync {
 /// the per-cell formula gives, at memory speed.
 #[derive(Debug, Clone)]
 pub struct ClosedFormSweep {
-    model: ContactModel,
+    model: Cones,
     /// `atan μ` per μ index.
     alpha: Vec<f64>,
     /// `sign · s / (2R)` per s index (sign −1 top, 0 centre, +1 bottom).
@@ -67,12 +67,8 @@ enum Layout {
 
 impl ClosedFormSweep {
     /// Precomputes `atan μ` and the arc term of `model` for every axis value of `grid`.
-    pub fn new(model: ContactModel, grid: &Grid) -> Self {
-        let sign = match model {
-            ContactModel::Centre => 0.0,
-            ContactModel::Top => -1.0,
-            ContactModel::Bottom => 1.0,
-        };
+    pub fn new(model: Cones, grid: &Grid) -> Self {
+        let sign = model.arc_sign();
         let alpha = grid.mu.iter().map(|m| m.atan()).collect();
         let offset: Vec<f64> = grid
             .arc_length
@@ -108,7 +104,7 @@ impl ClosedFormSweep {
     }
 
     /// The contact model these closed forms belong to.
-    pub fn model(&self) -> ContactModel {
+    pub fn model(&self) -> Cones {
         self.model
     }
 }
@@ -181,11 +177,7 @@ mod tests {
             3.0,
         )
         .unwrap();
-        for model in [
-            ContactModel::Centre,
-            ContactModel::Top,
-            ContactModel::Bottom,
-        ] {
+        for model in [Cones::Centre, Cones::Top, Cones::Bottom] {
             let m = ClosedFormSweep::new(model, &grid);
             for (i, &theta) in grid.theta.iter().enumerate() {
                 let mut out = vec![false; 4 * 4];

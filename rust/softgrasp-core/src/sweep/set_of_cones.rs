@@ -15,8 +15,14 @@ use nalgebra::{Vector2, Vector3};
 
 use crate::closure::{FC_TOL, MIN_MARGIN, force_closure_planar, force_closure_planar_with_margin};
 use crate::error::{Error, Result, fmt_num};
+use crate::model::{Cones, Contact};
 use crate::patch::{PressureProfile, disk_patch_from_arc};
-use crate::wrench::{set_of_cones_wrenches_planar, symmetric_grasp_planar};
+#[cfg(doc)]
+use crate::wrench::MAX_ELASTIC_POINTS;
+use crate::wrench::{
+    check_elastic_points, elastic_patch_wrenches_planar, grasp_wrenches_planar,
+    set_of_cones_wrenches_planar, symmetric_grasp_planar,
+};
 
 use super::grid::Grid;
 use super::model::SweepModel;
@@ -63,10 +69,12 @@ pub fn min_theta_tol(mu_max: f64) -> f64 {
     (16.0 * mu_max.max(1.0) * MIN_MARGIN).max(1e-12)
 }
 
-/// The set-of-cones model of the symmetric grasp with `n_points` cones per finger.
+/// The set-of-cones model of the symmetric grasp with `n_points` cones per finger, or its
+/// elastic patch ([`SetOfCones::elastic`]): the same points under uniform fixed pressure.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct SetOfCones {
     n_points: usize,
+    elastic: bool,
 }
 
 impl SetOfCones {
@@ -81,7 +89,46 @@ impl SetOfCones {
                 format!("n_points must be in [{MIN_N_POINTS}, {MAX_N_POINTS}], got {n_points}"),
             ));
         }
-        Ok(Self { n_points })
+        Ok(Self {
+            n_points,
+            elastic: false,
+        })
+    }
+
+    /// The elastic patch on the same `n_points` (at most [`MAX_ELASTIC_POINTS`]): uniform
+    /// pressure fixed up to one magnitude per finger, Coulomb friction at every point
+    /// ([`elastic_patch_wrenches_planar`]).
+    pub fn elastic(n_points: usize) -> Result<Self> {
+        let cones = Self::new(n_points)?;
+        check_elastic_points(n_points)?;
+        Ok(Self {
+            elastic: true,
+            ..cones
+        })
+    }
+
+    /// Whether this is the elastic patch.
+    pub fn is_elastic(&self) -> bool {
+        self.elastic
+    }
+
+    /// Fills `buf` with the cell's wrenches (torque scale `R`); false if they cannot be built
+    /// (unreachable on a validated grid).
+    fn cell_wrenches(
+        &self,
+        theta: f64,
+        mu: f64,
+        arc_length: f64,
+        radius: f64,
+        buf: &mut Vec<Vector3<f64>>,
+    ) -> bool {
+        let (n, s, r) = (self.n_points, arc_length, radius);
+        if self.elastic {
+            let model = (Cones::Patch, Contact::ElasticPatch);
+            grasp_wrenches_planar(model, r, theta, s, n, mu, Some(r), buf).is_ok()
+        } else {
+            symmetric_grasp_planar(r, theta, s, n, mu, r, buf).is_ok()
+        }
     }
 
     /// Cones per finger.
@@ -98,8 +145,7 @@ impl SetOfCones {
         radius: f64,
         buf: &mut Vec<Vector3<f64>>,
     ) -> bool {
-        symmetric_grasp_planar(radius, theta, arc_length, self.n_points, mu, radius, buf).is_ok()
-            && force_closure_planar(buf)
+        self.cell_wrenches(theta, mu, arc_length, radius, buf) && force_closure_planar(buf)
     }
 
     /// [`Self::in_closure`] with closure decided by `m̂ > min_margin` (see
@@ -113,13 +159,18 @@ impl SetOfCones {
         min_margin: f64,
         buf: &mut Vec<Vector3<f64>>,
     ) -> bool {
-        symmetric_grasp_planar(radius, theta, arc_length, self.n_points, mu, radius, buf).is_ok()
+        self.cell_wrenches(theta, mu, arc_length, radius, buf)
             && force_closure_planar_with_margin(buf, min_margin)
     }
 
     /// Cost estimate of one force-closure test in nanoseconds (chunk sizing only).
     fn test_cost_ns(&self) -> f64 {
-        150.0 + 60.0 * self.n_points as f64
+        let n = self.n_points as f64;
+        if self.elastic {
+            150.0 + 60.0 * n * n + 2.0 * n * n * n
+        } else {
+            150.0 + 60.0 * n
+        }
     }
 }
 
@@ -153,14 +204,12 @@ impl SweepModel for SetOfCones {
                 out[jj * ns + k] = match &patches {
                     Ok((right, left)) => {
                         wrenches.clear();
-                        set_of_cones_wrenches_planar(
-                            &[right, left],
-                            mu,
-                            Vector2::zeros(),
-                            r,
-                            wrenches,
-                        )
-                        .is_ok()
+                        let build = if self.elastic {
+                            elastic_patch_wrenches_planar
+                        } else {
+                            set_of_cones_wrenches_planar
+                        };
+                        build(&[right, left], mu, Vector2::zeros(), r, wrenches).is_ok()
                             && force_closure_planar(wrenches)
                     }
                     Err(_) => false, // unreachable: the grid was validated
@@ -194,7 +243,9 @@ impl SetOfCones {
         tol: f64,
         buf: &mut Vec<Vector3<f64>>,
     ) -> f64 {
-        let guess = mu.atan() + s / (2.0 * r);
+        // Eq. 22 for the set of cones; atan μ (eq. 19) for the elastic patch, whose symmetric
+        // fixed pressure does not widen the range (docs: the elastic patch).
+        let guess = mu.atan() + if self.elastic { 0.0 } else { s / (2.0 * r) };
         let tau = (tol / (8.0 * mu.max(1.0))).clamp(MIN_MARGIN, FC_TOL);
         largest_in_closure(
             |theta| self.in_closure_margin(theta, mu, s, r, tau, buf),

@@ -11,7 +11,8 @@ use std::ops::Range;
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
-use crate::theta_max::{ContactModel, theta_max_symmetric};
+use crate::model::Cones;
+use crate::theta_max::theta_max_symmetric;
 
 use super::grid::{check_arc_axis, check_mu_axis, check_non_empty, check_radius, py_float};
 
@@ -35,7 +36,7 @@ pub trait ThetaMaxModel: Sync {
 
 /// The exact closed forms of the symmetric grasp, eq. 19, 21 and 22 (not clipped).
 #[derive(Debug, Clone, Copy)]
-pub struct ClosedFormThetaMax(pub ContactModel);
+pub struct ClosedFormThetaMax(pub Cones);
 
 impl ThetaMaxModel for ClosedFormThetaMax {
     type Scratch = ();
