@@ -6,7 +6,7 @@ This module only hands names on: see the submodules for the formulas.
 
 from __future__ import annotations
 
-from softgrasp_rs.reference import experiment, forces  # noqa: F401  (eq. 23-30)
+from softgrasp_rs.reference import elastic, experiment, forces  # noqa: F401  (eq. 23-30)
 from softgrasp_rs.reference.closure import (
     eq8_wrench_matrix,
     force_closure_hull,
@@ -37,6 +37,12 @@ from softgrasp_rs.reference.contact import (
     hertz_pressure,
     hertz_radius_scaling,
     winkler_pressure,
+)
+from softgrasp_rs.reference.elastic import (
+    elastic_min_pressure,
+    elastic_slip_angle,
+    elastic_squeeze_force,
+    elastic_theta_max,
 )
 from softgrasp_rs.reference.limit_surface import limit_surface_value, within_limit_surface
 from softgrasp_rs.reference.patch import (
@@ -81,6 +87,10 @@ __all__ = [
     "coulomb_condition",
     "effective_modulus",
     "effective_radius",
+    "elastic_min_pressure",
+    "elastic_slip_angle",
+    "elastic_squeeze_force",
+    "elastic_theta_max",
     "eq8_wrench_matrix",
     "force_closure_hull",
     "friction_half_angle",
