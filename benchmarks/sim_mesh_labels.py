@@ -27,11 +27,8 @@ Writes ``benchmarks/results/sim_mesh_labels.{json,md}`` and a figure of the disa
 from __future__ import annotations
 
 import argparse
-import datetime as dt
 import json
 import os
-import platform
-import subprocess
 import sys
 import time
 from typing import Any
@@ -39,6 +36,7 @@ from typing import Any
 import numpy as np
 import pybullet_data
 import trimesh
+from sim_common import provenance  # benchmarks/, on sys.path when run as a script
 
 import softgrasp_rs as sg
 from softgrasp_rs import sim
@@ -57,16 +55,6 @@ def hull(name: str, scale: float) -> sg.Object:
     return sg.Object.convex_hull(np.asarray(mesh.vertices, dtype=np.float64) * scale)
 
 
-def git_commit() -> str:
-    try:
-        here = os.path.dirname(os.path.abspath(__file__))
-        return subprocess.check_output(
-            ["git", "rev-parse", "--short", "HEAD"], cwd=here, text=True
-        ).strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--n", type=int, default=100, help="candidates per object")
@@ -83,15 +71,9 @@ def main() -> None:
     tip = sg.Fingertip.ball(TIP_RADIUS)
     t_start = time.perf_counter()
     out: dict[str, Any] = {
-        "provenance": {
-            "command": f"python benchmarks/sim_mesh_labels.py --n {args.n}",
-            "date": dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds"),
-            "softgrasp_rs": sg.__version__,
-            "git_commit": git_commit(),
-            "drake": sim.drake_version(),
-            "python": platform.python_version(),
-            "machine": f"{platform.machine()}, {os.cpu_count()} cpus",
-            "settings": {
+        "provenance": provenance(
+            f"python benchmarks/sim_mesh_labels.py --n {args.n}",
+            {
                 "mu": MU,
                 "depth_m": DEPTH,
                 "mass_kg": MASS,
@@ -103,7 +85,7 @@ def main() -> None:
                 "objects": OBJECTS,
                 "n_per_object": args.n,
             },
-        },
+        ),
         "objects": [],
         "grasps": [],
     }
