@@ -5,10 +5,12 @@ verdict under the standard :data:`VERDICT_STANDARD` (applied by :func:`agreement
 :func:`effect` and the explicit constructions below): ``"supported"``, ``"refuted"``, ``"not
 supported"`` or ``"not testable"``. Each record states its ``test`` (the criterion), a short
 ``note`` (≤ :data:`NOTE_LIMIT` characters, the key numbers), the long ``evidence``, a one-line
-``caveat`` when the verdict is vacuous or holds only under an assumption, and the
-``contact_model`` it holds under. Numbers come from the raw data
+``caveat`` when the verdict is vacuous or holds only under an assumption, the
+``contact_model`` it holds under, and the ``simulation`` evidence where the committed Drake
+study bears on it. Numbers come from the raw data
 (:class:`~softgrasp_rs.reproduce.derive.Derived`), the kernel (force closure, least squeeze
-forces, equilibrium constructions) and the fitted patch-size law (:mod:`softgrasp_rs.patch_law`).
+forces, equilibrium constructions), the fitted patch-size law (:mod:`softgrasp_rs.patch_law`)
+and the shipped simulation results (:mod:`.simulation`, read, never run).
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ from softgrasp_rs import patch_law
 from softgrasp_rs.reference import theta_max as tm
 from softgrasp_rs.reproduce.build import printed
 from softgrasp_rs.reproduce.derive import SOFT, Derived, asymmetric_arc, theta_max_symmetric
+from softgrasp_rs.reproduce.simulation import NO_SIMULATION, Simulation, load_simulation
 from softgrasp_rs.thesis_data import ThesisData
 
 CLAIM_VERDICTS = ("supported", "refuted", "not supported", "not testable")
@@ -49,9 +52,7 @@ VERDICT_STANDARD = (
         "no number in or derivable from the thesis bears on it (the record says why)",
     ),
 )
-#: the issue-17 physics check (an elastic-patch simulation) has not landed: claims that it
-#: would test say so instead of citing a simulation
-NO_SIMULATION = "no simulation of the elastic patch is committed (issue 17 has not landed)"
+__all__ = ["NO_SIMULATION"]  # re-exported: claims without a shipped simulation say so
 
 
 @dataclass(frozen=True)
@@ -61,7 +62,9 @@ class Claim:
     ``value`` is the claim's key number (or None), in ``unit``; ``test`` the criterion behind
     the verdict; ``note`` the key numbers (≤ :data:`NOTE_LIMIT` characters); ``evidence`` the
     full computation; ``caveat`` one line when the verdict is vacuous or conditional;
-    ``contact_model`` the contact model the verdict holds under ("" when none is involved).
+    ``contact_model`` the contact model the verdict holds under ("" when none is involved);
+    ``simulation`` the committed Drake study's evidence with its provenance ("" when it does
+    not bear on the claim; :func:`new_claim` also appends it to ``evidence``).
     """
 
     table: str
@@ -76,6 +79,7 @@ class Claim:
     evidence: str = ""
     caveat: str = ""
     contact_model: str = ""
+    simulation: str = ""
 
     def as_dict(self) -> dict[str, object]:
         """The JSON record (same keys as a number's; ``thesis`` is the quoted words)."""
@@ -98,6 +102,7 @@ class Claim:
             "evidence": self.evidence,
             "caveat": self.caveat,
             "contact_model": self.contact_model,
+            "simulation": self.simulation or None,
             "mismatch_kind": None,
             "hypothesis": None,
             "should_be": None,
@@ -139,9 +144,11 @@ def new_claim(
     evidence: str = "",
     caveat: str = "",
     contact_model: str = "",
+    simulation: str = "",
 ) -> Claim:
     """A claim. ``verdict``: one of :data:`CLAIM_VERDICTS`, or a bool (an agreement test:
-    True supported, False refuted) or None (not testable)."""
+    True supported, False refuted) or None (not testable). ``simulation`` (the Drake study's
+    evidence) is also appended to ``evidence``."""
     if verdict is None:
         verdict = "not testable"
     elif isinstance(verdict, bool):
@@ -150,6 +157,8 @@ def new_claim(
         raise ValueError(f"claim verdict {verdict!r}; expected one of {CLAIM_VERDICTS}")
     if len(note) > NOTE_LIMIT:
         raise ValueError(f"claim note of line {line} has {len(note)} > {NOTE_LIMIT} characters")
+    if simulation:
+        evidence = f"{evidence}; simulation: {simulation}" if evidence else simulation
     return Claim(
         table,
         quantity,
@@ -163,6 +172,7 @@ def new_claim(
         evidence,
         caveat,
         contact_model,
+        simulation,
     )
 
 
@@ -740,6 +750,8 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
         for t in SOFT
         for m in ("set_of_cones", "set_of_cones_hertz", "set_of_cones_free")
     )
+    simulated = load_simulation()
+    sim_force = _simulated_holding(simulated)
     for line, quote in (
         (971, "a slightly higher net normal force has to be applied"),
         (973, "a higher net normal force would have to be applied for a soft finger contact"),
@@ -755,8 +767,14 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
                 "pressure: is their least squeeze above the centre cone's (eq. 30)?",
                 evidence="; ".join(tension_long),
                 caveat="more only if all the pressure sits at the limiting edge (= eq. 29); yet "
-                "the measured angles sit nearer eq. 28–29 (line 1051); " + NO_SIMULATION,
+                "the measured angles sit nearer eq. 28–29 (line 1051); "
+                + (
+                    "simulated elastic fingertips need the centre cone's force, not more"
+                    if sim_force
+                    else NO_SIMULATION
+                ),
                 contact_model="per-point cones, rigid pressure shape (symmetric) or free",
+                simulation=sim_force,
             )
         )
 
@@ -832,6 +850,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
     )
 
     # line 1053: the resultant cone widens the force-closure range — under which model?
+    sim_squeeze = _simulated_squeeze(simulated)
     parts, short, ok = [], [], True
     for tip in SOFT:
         s = d.arc_exp[tip]
@@ -858,8 +877,14 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             "θ_max",
             evidence="; ".join(parts),
             caveat="holds only if the closure test may move all of a contact's pressure to the "
-            "patch's edge; with a fixed symmetric pressure θ_max stays atan μ; " + NO_SIMULATION,
+            "patch's edge; with a fixed symmetric pressure θ_max stays atan μ"
+            + (
+                ", and simulated elastic fingertips (issue 17) slip just above it"
+                if sim_squeeze
+                else "; " + NO_SIMULATION
+            ),
             contact_model="per-point cones, free pressures (eq. 22)",
+            simulation=sim_squeeze,
         )
     )
 
@@ -933,6 +958,55 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             )
         )
     return sorted(out, key=lambda c: c.line)  # thesis order
+
+
+def _simulated_holding(sim: Simulation | None) -> str:
+    """The Drake study's least holding forces at the measured angles against the models'
+    (the evidence for lines 971–973), or "" without a shipped results file."""
+    if sim is None:
+        return ""
+    parts = []
+    for tip in SOFT:
+        h = sim.holding(tip)
+        k = h["kernel_N"]
+        parts.append(
+            f"{tip} at {h['theta_deg']}°: {h['sim_hydroelastic_N']:.3f} N simulated "
+            f"(Drake point contact {h['sim_point_N']:.3f} N) vs centre cone (eq. 30) "
+            f"{k['centre']:.3f} N, eq. 29 {k['resultant']:.3f} N, free pressure "
+            f"{k['set_of_cones_free']:.3f} N"
+        )
+    return (
+        "Drake's compliant fingertips (a pressure field fixed by elasticity, Coulomb friction "
+        "at every point) hold the cylinder with the centre cone's least force, not more: "
+        + "; ".join(parts)
+        + f" ({sim.provenance})"
+    )
+
+
+def _simulated_squeeze(sim: Simulation | None) -> str:
+    """The Drake squeeze test's limits against atan μ and eq. 22 (the evidence for line
+    1053), or "" without a shipped results file."""
+    if sim is None:
+        return ""
+    parts = []
+    for tip in SOFT:
+        for scale in (1.0, 3.0):
+            q = sim.squeeze(tip, scale)
+            k = q["kernel_theta_max_deg"]
+            above = [g for g in q["grid"] if g["k"] > 0]
+            slipped = sum(g["verdict"] == "slipped" for g in above)
+            parts.append(
+                f"{tip}, patch ×{scale:g} (ω = {q['omega_deg']:.2f}°): simulated limit "
+                f"{q['sim_hydroelastic_theta_max_deg']:.2f}° vs atan μ {k['centre']:.2f}° and "
+                f"eq. 22 {k['bottom']:.2f}°; slipped at {slipped} of {len(above)} angles tried "
+                "above atan μ"
+            )
+    return (
+        "Drake squeeze test (no gravity; compliant fingertips, a fixed pressure field): the "
+        "cylinder squirts out just above atan μ, the patch widens nothing: "
+        + "; ".join(parts)
+        + f" ({sim.provenance})"
+    )
 
 
 def _heavier(d: Derived) -> tuple[str, str]:

@@ -9,7 +9,9 @@ list of records with keys ``kind`` (``"number"`` or ``"claim"``), ``table, quant
 thesis, recomputed, verdict, note`` (and ``thesis_printed, difference, unit, thesis_line,
 from_printed_intermediates, convention, convention_value``); a claim's ``thesis`` is its
 quoted words, its verdict one of ``supported, refuted, not supported, not testable`` (and keys
-``test, evidence, caveat, contact_model, mismatch_kind, hypothesis, should_be``). ``--report DIR``
+``test, evidence, caveat, contact_model, simulation, mismatch_kind, hypothesis,
+should_be``; ``simulation`` is the committed Drake study's evidence, read from the shipped
+results file, never run). ``--report DIR``
 also writes ``DIR/findings.md`` (and PNG figures if matplotlib is installed). Exit status 0
 when the run completes (mismatches are findings), 2 on a malformed data file.
 """

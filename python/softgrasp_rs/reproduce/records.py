@@ -154,6 +154,7 @@ class Record:
             "evidence": None,
             "caveat": None,
             "contact_model": None,
+            "simulation": None,
             "mismatch_kind": self.mismatch_kind,
             "hypothesis": self.hypothesis,
             "should_be": self.should_be,

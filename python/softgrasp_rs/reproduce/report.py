@@ -124,6 +124,8 @@ def _claims(claims: list[Claim], table: str) -> list[str]:
             out.append(f"  - caveat: {_md(c.caveat)}")
         if c.contact_model:
             out.append(f"  - contact model: {_md(c.contact_model)}")
+        if c.simulation:
+            out.append(f"  - simulation: {_md(c.simulation)}")
     return out
 
 
