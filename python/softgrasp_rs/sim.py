@@ -59,6 +59,7 @@ import math
 import os
 import tempfile
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -873,30 +874,48 @@ def slip_angle(
     hi = min(hi, 0.5 * math.pi - s / (2 * R) - 0.05)
 
     def held(theta: float) -> bool:
-        res = None
-        for k in (1, 2):
-            res = simulate_grasp(
+        return _settled_held(
+            lambda k: simulate_grasp(
                 obj, tip, cylinder_poses(theta, R, r), f, mu_, gravity=(0.0, -g, 0.0),
                 mass=mass, duration=k * duration, time_step=time_step, contact=contact,
                 modulus=modulus if contact == "hydroelastic" else None,
-            )  # fmt: skip
-            if verbose:
-                print(f"  theta={math.degrees(theta):.3f} deg: {res.verdict} "
-                      f"(drift {res.drift:.2e} m, {res.wall_time:.1f} s)", flush=True)  # fmt: skip
-            if res.verdict != "unsettled":
-                return res.verdict == "held"
-        assert res is not None
-        return res.held  # raises SimulationNotSettledError
+            ),
+            f"theta={math.degrees(theta):.3f} deg", verbose,
+        )  # fmt: skip
 
     if not held(lo):
         raise ArgumentError(f"the grasp slips already at the bracket's low end θ={lo:g} rad")
     if held(hi):
         raise ArgumentError(f"the grasp holds still at the bracket's high end θ={hi:g} rad")
+    return _bisect(held, lo, hi, tol, held_low=True)
+
+
+def _settled_held(run: Callable[[int], SimResult], label: str, verbose: bool) -> bool:
+    """Whether ``run(k)`` (a simulation of k × the duration) holds; an unsettled run is rerun
+    once at twice the duration, and one still unsettled raises
+    :class:`SimulationNotSettledError`."""
+    res = None
+    for k in (1, 2):
+        res = run(k)
+        if verbose:
+            print(f"  {label}: {res.verdict} (drift {res.drift:.2e} m, {res.wall_time:.1f} s)",
+                  flush=True)  # fmt: skip
+        if res.verdict != "unsettled":
+            return res.verdict == "held"
+    assert res is not None
+    return res.held  # raises SimulationNotSettledError
+
+
+def _bisect(
+    held: Callable[[float], bool], lo: float, hi: float, tol: float, held_low: bool
+) -> float:
+    """The held/slipped boundary in [lo, hi] to ``tol`` (at most 64 halvings); ``held_low``:
+    the grasp holds at ``lo`` (and slips at ``hi``), else the reverse."""
     for _ in range(64):
         if hi - lo <= tol:
             break
         mid = 0.5 * (lo + hi)
-        if held(mid):
+        if held(mid) == held_low:
             lo = mid
         else:
             hi = mid
@@ -978,31 +997,17 @@ def holding_force(
     lo, hi = (_positive("bracket[0]", bracket[0]), _positive("bracket[1]", bracket[1]))
 
     def held(force: float) -> bool:
-        res = None
-        for k in (1, 2):
-            res = simulate_grasp(
+        return _settled_held(
+            lambda k: simulate_grasp(
                 obj, tip, cylinder_poses(theta, R, r), force, mu_, gravity=(0.0, -g, 0.0),
                 mass=mass, duration=k * duration, time_step=time_step, contact=contact,
                 modulus=modulus if contact == "hydroelastic" else None,
-            )  # fmt: skip
-            if verbose:
-                print(f"  N={force:.4f} N: {res.verdict} (drift {res.drift:.2e} m, "
-                      f"{res.wall_time:.1f} s)", flush=True)  # fmt: skip
-            if res.verdict != "unsettled":
-                return res.verdict == "held"
-        assert res is not None
-        return res.held
+            ),
+            f"N={force:.4f} N", verbose,
+        )  # fmt: skip
 
     if held(lo):
         raise ArgumentError(f"the grasp holds already at the bracket's low force {lo:g} N")
     if not held(hi):
         raise ArgumentError(f"the grasp slips still at the bracket's high force {hi:g} N")
-    for _ in range(64):
-        if hi - lo <= tol:
-            break
-        mid = 0.5 * (lo + hi)
-        if held(mid):
-            hi = mid
-        else:
-            lo = mid
-    return 0.5 * (lo + hi)
+    return _bisect(held, lo, hi, tol, held_low=False)

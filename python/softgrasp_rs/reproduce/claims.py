@@ -25,6 +25,7 @@ from softgrasp_rs import patch_law
 from softgrasp_rs.reference import theta_max as tm
 from softgrasp_rs.reproduce.build import printed
 from softgrasp_rs.reproduce.derive import SOFT, Derived, asymmetric_arc, theta_max_symmetric
+from softgrasp_rs.reproduce.records import record_dict
 from softgrasp_rs.reproduce.simulation import NO_SIMULATION, Simulation, load_simulation
 from softgrasp_rs.thesis_data import ThesisData
 
@@ -81,32 +82,38 @@ class Claim:
     contact_model: str = ""
     simulation: str = ""
 
+    def details(self) -> list[tuple[str, str]]:
+        """The lines shown under the claim (the CLI's ``--all`` and ``findings.md``):
+        ``(label, text)`` for its test, note, caveat, contact model and simulation evidence,
+        those it has; the note's label is ""."""
+        rows = [
+            ("test", self.test),
+            ("", self.note),
+            ("caveat", self.caveat),
+            ("contact model", self.contact_model),
+            ("simulation", self.simulation),
+        ]
+        return [(label, text) for label, text in rows if text or not label]
+
     def as_dict(self) -> dict[str, object]:
         """The JSON record (same keys as a number's; ``thesis`` is the quoted words)."""
-        return {
-            "kind": "claim",
-            "table": self.table,
-            "quantity": self.quantity,
-            "thesis": self.quote,
-            "thesis_printed": self.quote,
-            "recomputed": self.value,
-            "difference": None,
-            "unit": self.unit,
-            "verdict": self.verdict,
-            "note": self.note,
-            "thesis_line": self.line,
-            "from_printed_intermediates": None,
-            "convention": None,
-            "convention_value": None,
-            "test": self.test,
-            "evidence": self.evidence,
-            "caveat": self.caveat,
-            "contact_model": self.contact_model,
-            "simulation": self.simulation or None,
-            "mismatch_kind": None,
-            "hypothesis": None,
-            "should_be": None,
-        }
+        return record_dict(
+            kind="claim",
+            table=self.table,
+            quantity=self.quantity,
+            thesis=self.quote,
+            thesis_printed=self.quote,
+            recomputed=self.value,
+            unit=self.unit,
+            verdict=self.verdict,
+            note=self.note,
+            thesis_line=self.line,
+            test=self.test,
+            evidence=self.evidence,
+            caveat=self.caveat,
+            contact_model=self.contact_model,
+            simulation=self.simulation or None,
+        )
 
 
 def tiny(x: float, bound: float) -> str:
@@ -128,6 +135,14 @@ def effect(statistic: float, critical: float, sign: float = 1.0) -> str:
     if abs(statistic) <= critical:
         return "not supported"
     return "supported" if statistic * sign > 0 else "refuted"
+
+
+def combined(verdicts: list[str]) -> str:
+    """One verdict from several (e.g. one per fingertip): refuted if any is, supported if all
+    are, otherwise not supported."""
+    if "refuted" in verdicts:
+        return "refuted"
+    return "supported" if set(verdicts) == {"supported"} else "not supported"
 
 
 def new_claim(
@@ -703,11 +718,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
                 f"needed){'' if sig else ', not significant'}"
             )
     verdicts = [effect(tt, crit) for tip, _, _, tt, crit in stats if tip == "15A"]
-    verdict = (
-        "refuted"
-        if "refuted" in verdicts
-        else ("supported" if set(verdicts) == {"supported"} else "not supported")
-    )
+    verdict = combined(verdicts)
     out.append(
         new_claim(
             "arc fluctuations follow the scale-reading fluctuations",
@@ -825,11 +836,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             f"{deg(ang['centre'][2]):.2f}]; measured {deg(d.theta_exp[tip]):.2f}° ± 2 SE "
             f"[{deg(lo_m):.2f}, {deg(hi_m):.2f}]"
         )
-    verdict = (
-        "refuted"
-        if "refuted" in verdicts
-        else ("supported" if set(verdicts) == {"supported"} else "not supported")
-    )
+    verdict = combined(verdicts)
     out.append(
         new_claim(
             "measured slip angles correspond to the resultant cone with Coulomb's law",

@@ -126,11 +126,10 @@ def render_text(records: list[Record], claims: list[Claim] | None = None) -> str
         for c in claim_group:
             lines.append(f"  line {c.line:>4}  {c.verdict:<13}  {c.quantity}")
             lines.append(f"              “{c.quote}”")
-            if c.test:
-                lines.append(f"              test: {c.test}")
-            lines.append(f"              {c.note}")
-            if c.caveat:
-                lines.append(f"              caveat: {c.caveat}")
+            lines += [
+                f"              {label + ': ' if label else ''}{text}"
+                for label, text in c.details()
+            ]
     lines.append("\n" + _summary(records, claims))
     return "\n".join(lines).lstrip("\n")
 

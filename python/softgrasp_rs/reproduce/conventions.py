@@ -368,7 +368,7 @@ def apply(records: list[Record], columns: list[Column]) -> list[Record]:
                     f"convention search: none of {f.tried} variants of the column "
                     f"'{column.name}' reproduces this number"
                 )
-                updated[f.key] = replace(r, note=_join(r.note, note))
+                updated[f.key] = _noted(r, note)
                 continue
             if f.scope == "slip":
                 note = (
@@ -376,11 +376,8 @@ def apply(records: list[Record], columns: list[Column]) -> list[Record]:
                     f"{_fmt(f.value, r.printed)}, one unit of the last printed digit from "
                     f"{r.printed}; the stated computation gives {_fmt(r.recomputed, r.printed)}"
                 )
-                updated[f.key] = replace(
-                    r,
-                    note=_join(r.note, note),
-                    hypothesis=f"last-digit slip ({f.label} gives {_fmt(f.value, r.printed)})",
-                )
+                hyp = f"last-digit slip ({f.label} gives {_fmt(f.value, r.printed)})"
+                updated[f.key] = _noted(r, note, hyp)
                 continue
             typo = (
                 f.scope == "number"
@@ -395,11 +392,8 @@ def apply(records: list[Record], columns: list[Column]) -> list[Record]:
                     f"'{column.name}' that follow the stated computation; the stated "
                     f"computation gives {_fmt(r.recomputed, r.printed)}"
                 )
-                updated[f.key] = replace(
-                    r,
-                    note=_join(r.note, note),
-                    hypothesis=f"typo (not {f.label}, which would give {_fmt(f.value, r.printed)})",
-                )
+                hyp = f"typo (not {f.label}, which would give {_fmt(f.value, r.printed)})"
+                updated[f.key] = _noted(r, note, hyp)
                 continue
             if f.scope == "column":
                 scope = f"reproduces all {n} printed numbers of the column '{column.name}'"
@@ -442,6 +436,13 @@ def apply(records: list[Record], columns: list[Column]) -> list[Record]:
 def _digits(text: str) -> int:
     """Significant digits of a printed number ("0.0255" → 3)."""
     return len(text.strip().lstrip("+-").replace(".", "").lstrip("0")) or 1
+
+
+def _noted(r: Record, note: str, hypothesis: str | None = None) -> Record:
+    """``r`` with ``note`` appended (and its ``hypothesis`` set, if given)."""
+    if hypothesis is None:
+        return replace(r, note=_join(r.note, note))
+    return replace(r, note=_join(r.note, note), hypothesis=hypothesis)
 
 
 def _join(a: str, b: str) -> str:

@@ -26,9 +26,24 @@ import math
 from dataclasses import dataclass
 
 VERDICTS = ("match", "rounding", "convention", "mismatch")
+#: the keys of every JSON record, a number's and a claim's alike, in this order
+RECORD_KEYS = (
+    "kind", "table", "quantity", "thesis", "thesis_printed", "recomputed", "difference",
+    "unit", "verdict", "note", "thesis_line", "from_printed_intermediates", "convention",
+    "convention_value", "test", "evidence", "caveat", "contact_model", "simulation",
+    "mismatch_kind", "hypothesis", "should_be",
+)  # fmt: skip
 #: groups whose "printed" value is a measurement a model is compared with, not the result of
 #: a computation of the thesis: their mismatches are model errors (``mismatch_kind``)
 MODEL_COMPARISONS = ("Best model (fitted law)",)
+
+
+def record_dict(**values: object) -> dict[str, object]:
+    """A JSON record: every key of :data:`RECORD_KEYS`, None where ``values`` has none."""
+    unknown = set(values) - set(RECORD_KEYS)
+    if unknown:
+        raise KeyError(f"not record keys: {sorted(unknown)}")
+    return {k: values.get(k) for k in RECORD_KEYS}
 
 
 def last_digit_unit(printed: str) -> float:
@@ -134,28 +149,24 @@ class Record:
         return f"{value:.{decimals}f}"
 
     def as_dict(self) -> dict[str, object]:
-        """The JSON record: ``table, quantity, thesis, recomputed, verdict, note`` and more."""
-        return {
-            "kind": "number",
-            "table": self.table,
-            "quantity": self.quantity,
-            "thesis": self.thesis,
-            "thesis_printed": self.printed,
-            "recomputed": self.recomputed,
-            "difference": self.difference,
-            "unit": self.unit,
-            "verdict": self.verdict,
-            "note": self.note,
-            "thesis_line": self.line,
-            "from_printed_intermediates": self.from_printed,
-            "convention": self.convention,
-            "convention_value": self.convention_value,
-            "test": None,
-            "evidence": None,
-            "caveat": None,
-            "contact_model": None,
-            "simulation": None,
-            "mismatch_kind": self.mismatch_kind,
-            "hypothesis": self.hypothesis,
-            "should_be": self.should_be,
-        }
+        """The JSON record: ``table, quantity, thesis, recomputed, verdict, note`` and more
+        (every key of :data:`RECORD_KEYS`)."""
+        return record_dict(
+            kind="number",
+            table=self.table,
+            quantity=self.quantity,
+            thesis=self.thesis,
+            thesis_printed=self.printed,
+            recomputed=self.recomputed,
+            difference=self.difference,
+            unit=self.unit,
+            verdict=self.verdict,
+            note=self.note,
+            thesis_line=self.line,
+            from_printed_intermediates=self.from_printed,
+            convention=self.convention,
+            convention_value=self.convention_value,
+            mismatch_kind=self.mismatch_kind,
+            hypothesis=self.hypothesis,
+            should_be=self.should_be,
+        )

@@ -117,15 +117,7 @@ def _claims(claims: list[Claim], table: str) -> list[str]:
         if c.table != table:
             continue
         out.append(f"- **{c.verdict}** — {_md(c.quantity)} (line {c.line}: “{_md(c.quote)}”)")
-        if c.test:
-            out.append(f"  - test: {_md(c.test)}")
-        out.append(f"  - {_md(c.note)}")
-        if c.caveat:
-            out.append(f"  - caveat: {_md(c.caveat)}")
-        if c.contact_model:
-            out.append(f"  - contact model: {_md(c.contact_model)}")
-        if c.simulation:
-            out.append(f"  - simulation: {_md(c.simulation)}")
+        out += [f"  - {label + ': ' if label else ''}{_md(text)}" for label, text in c.details()]
     return out
 
 
