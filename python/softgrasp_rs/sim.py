@@ -873,21 +873,46 @@ def slip_angle(
     lo, hi = bracket if bracket is not None else (0.0, math.atan(mu_) + s / R + 0.1)
     hi = min(hi, 0.5 * math.pi - s / (2 * R) - 0.05)
 
+    scene = _SymmetricScene(obj, tip, R, r, mu_, g, mass, duration, time_step, contact, modulus)
+
     def held(theta: float) -> bool:
-        return _settled_held(
-            lambda k: simulate_grasp(
-                obj, tip, cylinder_poses(theta, R, r), f, mu_, gravity=(0.0, -g, 0.0),
-                mass=mass, duration=k * duration, time_step=time_step, contact=contact,
-                modulus=modulus if contact == "hydroelastic" else None,
-            ),
-            f"theta={math.degrees(theta):.3f} deg", verbose,
-        )  # fmt: skip
+        return scene.held(theta, f, f"theta={math.degrees(theta):.3f} deg", verbose)
 
     if not held(lo):
         raise ArgumentError(f"the grasp slips already at the bracket's low end θ={lo:g} rad")
     if held(hi):
         raise ArgumentError(f"the grasp holds still at the bracket's high end θ={hi:g} rad")
     return _bisect(held, lo, hi, tol, held_low=True)
+
+
+@dataclass(frozen=True)
+class _SymmetricScene:
+    """The thesis's symmetric grasp of a cylinder under gravity ``g`` (−y), for the
+    bisections: whether it holds at ±θ with a squeeze per finger."""
+
+    obj: Object
+    tip: Fingertip
+    radius: float
+    finger_radius: float
+    mu: float
+    g: float
+    mass: float
+    duration: float
+    time_step: float
+    contact: str
+    modulus: float | None
+
+    def held(self, theta: float, force: float, label: str, verbose: bool) -> bool:
+        poses = cylinder_poses(theta, self.radius, self.finger_radius)
+        return _settled_held(
+            lambda k: simulate_grasp(
+                self.obj, self.tip, poses, force, self.mu, gravity=(0.0, -self.g, 0.0),
+                mass=self.mass, duration=k * self.duration, time_step=self.time_step,
+                contact=self.contact,
+                modulus=self.modulus if self.contact == "hydroelastic" else None,
+            ),
+            label, verbose,
+        )  # fmt: skip
 
 
 def _settled_held(run: Callable[[int], SimResult], label: str, verbose: bool) -> bool:
@@ -996,15 +1021,10 @@ def holding_force(
         ).modulus  # fmt: skip
     lo, hi = (_positive("bracket[0]", bracket[0]), _positive("bracket[1]", bracket[1]))
 
+    scene = _SymmetricScene(obj, tip, R, r, mu_, g, mass, duration, time_step, contact, modulus)
+
     def held(force: float) -> bool:
-        return _settled_held(
-            lambda k: simulate_grasp(
-                obj, tip, cylinder_poses(theta, R, r), force, mu_, gravity=(0.0, -g, 0.0),
-                mass=mass, duration=k * duration, time_step=time_step, contact=contact,
-                modulus=modulus if contact == "hydroelastic" else None,
-            ),
-            f"N={force:.4f} N", verbose,
-        )  # fmt: skip
+        return scene.held(theta, force, f"N={force:.4f} N", verbose)
 
     if held(lo):
         raise ArgumentError(f"the grasp holds already at the bracket's low force {lo:g} N")

@@ -3,6 +3,9 @@ unsettled simulation, on stand-in runs (no Drake needed)."""
 
 from __future__ import annotations
 
+import importlib.util
+import math
+
 import pytest
 
 from softgrasp_rs import sim
@@ -62,3 +65,17 @@ def test_bisect_finds_the_boundary_either_way(held_low):
     assert got == pytest.approx(0.3, abs=1e-6)
     assert len(calls) <= 21  # bounded: log2(1/1e-6) halvings
     assert sim._bisect(held, 0.0, 1.0, 2.0, held_low=held_low) == 0.5  # tol met at once
+
+
+@pytest.mark.skipif(
+    importlib.util.find_spec("pydrake") is None,
+    reason='Drake is not installed (pip install "softgrasp_rs[sim]")',
+)
+def test_the_point_contact_slip_angle_is_the_centre_cones():
+    """One real bisection (Drake's point contact, ~10 short runs): the simulated slip angle
+    at 0.316 N is eq. 30's centre-cone angle — the committed study's 21.95° — within the
+    bisection's tolerance."""
+    mu, force, tol = 0.8310, 0.316, math.radians(0.4)
+    got = sim.slip_angle(mu, force, 0.03, 0.01, contact="point", tol=tol, duration=0.4)
+    want = math.atan(mu) - math.asin(0.0255 * 9.81 * math.cos(math.atan(mu)) / (2 * force))
+    assert abs(got - want) < tol + math.radians(0.1)
