@@ -206,9 +206,9 @@ def test_least_forces_against_the_highs_oracle(profile, mu, s):
         assert bool(el.elastic_closed_form_holds(mu, theta, s, R))
         n, _ = oracle_holding(theta, mu, offsets, weights, W, "squeeze")
         p, per = oracle_holding(theta, mu, offsets, weights, W, "pressure")
-        assert n == pytest.approx(float(el.elastic_squeeze_force(W, mu, theta, s, R)), rel=1e-7)
-        assert n == pytest.approx(W / (2 * (mu * math.cos(theta) - math.sin(theta))), rel=1e-7)
-        assert p == pytest.approx(float(el.elastic_min_pressure(W, mu, theta, c1)), rel=1e-7)
+        assert n == pytest.approx(float(el.elastic_squeeze_force(W, mu, theta, s, R)), rel=1e-9)
+        assert n == pytest.approx(W / (2 * (mu * math.cos(theta) - math.sin(theta))), rel=1e-9)
+        assert p == pytest.approx(float(el.elastic_min_pressure(W, mu, theta, c1)), rel=1e-9)
         assert per[0] == pytest.approx(per[1], rel=1e-6)
     # beyond θ_max nothing holds the weight
     assert oracle_holding(math.atan(mu) + 0.01, mu, offsets, weights, W, "squeeze")[0] == math.inf
@@ -227,7 +227,7 @@ def test_outside_e6_the_profile_solution_matches_the_oracle():
         offsets, weights = el.arc_profile(profile, beta, 31)
         want = el.elastic_squeeze_force_profile(W, mu, theta, offsets, weights)
         got, _ = oracle_holding(theta, mu, offsets, weights, W, "squeeze")
-        assert got == pytest.approx(want, rel=1e-7)
+        assert got == pytest.approx(want, rel=1e-9)
         assert want < W / (2 * (mu * math.cos(theta) - math.sin(theta))) * (1 - 1e-3)
 
 
@@ -306,7 +306,7 @@ def test_kernel_squeeze_forces_on_the_cylinder(profile):
         np.testing.assert_allclose(sq.per_finger, [want, want], rtol=1e-7)
         keep = weights > 0
         oracle, _ = oracle_holding(theta, mu, offsets[keep], weights[keep], W, "pressure")
-        assert oracle == pytest.approx(want, rel=1e-7)
+        assert oracle == pytest.approx(want, rel=1e-9)
 
 
 @pytest.mark.parametrize("model", ["set_of_cones", "set_of_cones_hertz", "set_of_cones_winkler"])
