@@ -76,15 +76,19 @@ pub fn torsion_coefficient(patch: &ObjectPatch, mu: f64) -> Result<f64> {
 pub(crate) fn check_grasp_model(model: Contact) -> Result<()> {
     match GRASP.name_of(model) {
         Some(_) => Ok(()),
-        None => Err(Error::argument(
-            "model",
-            format!(
-                "contact model '{}' is not a grasp model: expected one of {}",
-                model.name(),
-                GRASP.expected()
-            ),
-        )),
+        None => Err(not_a_grasp_model(model)),
     }
+}
+
+fn not_a_grasp_model(model: Contact) -> Error {
+    Error::argument(
+        "model",
+        format!(
+            "contact model '{}' is not a grasp model: expected one of {}",
+            model.name(),
+            GRASP.expected()
+        ),
+    )
 }
 
 /// The contacts of a grasp under `model` (see the module docs).
@@ -97,7 +101,6 @@ pub fn grasp_contacts(g: &Grasp<'_>, model: Contact, mu: f64) -> Result<GraspCon
 
 /// [`grasp_contacts`] of a grasp whose poses, μ and depth are already checked (a batch's).
 pub(crate) fn contacts_checked(g: &Grasp<'_>, model: Contact, mu: f64) -> Result<GraspContacts> {
-    check_grasp_model(model)?;
     let mut out = GraspContacts {
         points: Vec::with_capacity(g.poses.len()),
         normals: Vec::with_capacity(g.poses.len()),
@@ -107,30 +110,38 @@ pub(crate) fn contacts_checked(g: &Grasp<'_>, model: Contact, mu: f64) -> Result
     };
     for pose in g.poses {
         out.tangent.push(pose.rotation.column(0).into_owned());
-        if model == Contact::Point {
-            let t = first_touch(g.object, g.tip, pose)?;
-            out.points.push(vec![t.point]);
-            out.normals.push(vec![t.normal]);
-            out.torsion.push(0.0);
-            out.weights.push(Vec::new());
-            continue;
-        }
-        let patch = object_patch(g.object, g.tip, pose, g.depth, g.layout)?;
-        if model == Contact::SoftFinger {
-            out.torsion.push(torsion_coefficient(&patch, mu)?);
-            out.points.push(vec![patch.touch.point]);
-            out.normals.push(vec![patch.touch.normal]);
-            out.weights.push(Vec::new());
-        } else {
-            out.torsion.push(0.0);
-            out.points.push(patch.patch.points);
-            out.normals.push(patch.patch.normals);
-            out.weights.push(if model == Contact::ElasticPatch {
-                patch.patch.weights
-            } else {
-                Vec::new()
-            });
-        }
+        // (points, normals, torsion γ, fixed pressure weights) of this fingertip's contact.
+        let (points, normals, torsion, weights) = match model {
+            Contact::Point => {
+                let t = first_touch(g.object, g.tip, pose)?;
+                (vec![t.point], vec![t.normal], 0.0, Vec::new())
+            }
+            Contact::SoftFinger => {
+                let patch = object_patch(g.object, g.tip, pose, g.depth, g.layout)?;
+                let gamma = torsion_coefficient(&patch, mu)?;
+                (
+                    vec![patch.touch.point],
+                    vec![patch.touch.normal],
+                    gamma,
+                    Vec::new(),
+                )
+            }
+            Contact::SetOfCones => {
+                let p = object_patch(g.object, g.tip, pose, g.depth, g.layout)?.patch;
+                (p.points, p.normals, 0.0, Vec::new())
+            }
+            Contact::ElasticPatch => {
+                let p = object_patch(g.object, g.tip, pose, g.depth, g.layout)?.patch;
+                (p.points, p.normals, 0.0, p.weights)
+            }
+            Contact::Frictionless | Contact::SoftFingerDecoupled | Contact::Resultant => {
+                return Err(not_a_grasp_model(model));
+            }
+        };
+        out.points.push(points);
+        out.normals.push(normals);
+        out.torsion.push(torsion);
+        out.weights.push(weights);
     }
     Ok(out)
 }
