@@ -19,7 +19,11 @@ pub mod equilibrium;
 pub mod error;
 pub mod fingertip;
 pub mod grasp;
+#[cfg(feature = "internals")]
+#[doc(hidden)]
 pub mod lp;
+#[cfg(not(feature = "internals"))]
+pub(crate) mod lp;
 pub mod model;
 pub mod names;
 pub mod object;

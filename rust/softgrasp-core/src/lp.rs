@@ -59,25 +59,16 @@ pub enum LpOutcome {
     Unbounded,
 }
 
+/// The relation of a constraint row to its right-hand side.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Relation {
+pub enum Relation {
+    /// `row · x = rhs`.
     Eq,
+    /// `row · x ≤ rhs`.
     Le,
 }
 
 /// A linear program in the form `min cᵀx, A_eq x = b_eq, A_le x ≤ b_le, x ≥ 0`.
-///
-/// # Example
-/// ```
-/// use softgrasp_core::lp::{LinearProgram, LpOutcome};
-/// // min −x − y  s.t.  x + 2y ≤ 4,  3x + y ≤ 6
-/// let mut lp = LinearProgram::new(vec![-1.0, -1.0]);
-/// lp.add_le(vec![1.0, 2.0], 4.0).unwrap();
-/// lp.add_le(vec![3.0, 1.0], 6.0).unwrap();
-/// let LpOutcome::Optimal { x, objective } = lp.solve().unwrap() else { panic!() };
-/// assert!((objective + 2.8).abs() < 1e-12);
-/// assert!((x[0] - 1.6).abs() < 1e-12 && (x[1] - 1.2).abs() < 1e-12);
-/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearProgram {
     c: Vec<f64>,
@@ -91,6 +82,13 @@ impl LinearProgram {
             c,
             rows: Vec::new(),
         }
+    }
+
+    /// The objective coefficients and the constraints `(row, relation, rhs)` in the order
+    /// they were added (for the LP benchmark's other solvers).
+    #[cfg(feature = "internals")]
+    pub fn parts(&self) -> (&[f64], &[(Vec<f64>, Relation, f64)]) {
+        (&self.c, &self.rows)
     }
 
     /// Adds the equality `row · x = rhs`.

@@ -140,36 +140,17 @@ fn check_finger(k: usize, f: &FingerContact) -> Result<()> {
     Ok(())
 }
 
-/// The least squeeze force that holds the object, and one equilibrium attaining it.
-///
-/// # Arguments
-/// * `fingers` – the contacts (at least one), each with its points, normals, μ, axis and
-///   optional prescribed pressure shares.
-/// * `load` – the external wrench on the object (e.g. [`Load::weight`]).
-///
-/// # Returns
-/// `Ok(None)` if no squeeze force, however large, holds the object (the LP is infeasible);
-/// otherwise the contact forces of an optimal equilibrium. With a zero load the answer is
-/// zero force everywhere.
-///
-/// # Example
-/// ```
-/// use nalgebra::Vector2;
-/// use softgrasp_core::equilibrium::{FingerContact, Load, least_squeeze};
-/// // Two point contacts on the horizontal diameter of a unit disk, μ = 0.5, weight 1 N:
-/// // each finger carries 0.5 N by friction, so N* = 0.5/μ = 1 N.
-/// let finger = |x: f64| FingerContact {
-///     points: vec![Vector2::new(x, 0.0)],
-///     normals: vec![Vector2::new(-x.signum(), 0.0)],
-///     weights: None,
-///     mu: 0.5,
-///     axis: Vector2::new(-x.signum(), 0.0),
-/// };
-/// let fingers = [finger(1.0), finger(-1.0)];
-/// let out = least_squeeze(&fingers, &Load::weight(1.0, -std::f64::consts::FRAC_PI_2)).unwrap().unwrap();
-/// assert!((out.min_squeeze - 1.0).abs() < 1e-12);
-/// ```
-pub fn least_squeeze(fingers: &[FingerContact], load: &Load) -> Result<Option<ContactForces>> {
+/// The checked least-squeeze program of [`least_squeeze`], at unit load and unit length.
+struct SqueezeProgram {
+    lp: LinearProgram,
+    /// The load's scale: `N* = objective × scale`.
+    scale: f64,
+    /// The column of `N*`.
+    s_var: usize,
+}
+
+/// The linear program of [`least_squeeze`] (`None` for a zero load, held by no force).
+fn squeeze_program(fingers: &[FingerContact], load: &Load) -> Result<Option<SqueezeProgram>> {
     if fingers.is_empty() {
         return Err(Error::invalid("fingers", "need at least one finger"));
     }
@@ -191,20 +172,8 @@ pub fn least_squeeze(fingers: &[FingerContact], load: &Load) -> Result<Option<Co
         .x
         .hypot(load.force.y)
         .max(load.torque.abs() / length);
-    let zeros =
-        |v: f64| -> Vec<Vec<f64>> { fingers.iter().map(|f| vec![v; f.points.len()]).collect() };
     if scale == 0.0 {
-        return Ok(Some(ContactForces {
-            min_squeeze: 0.0,
-            squeeze: vec![0.0; fingers.len()],
-            pressure: vec![0.0; fingers.len()],
-            normal: zeros(0.0),
-            tangential: zeros(0.0),
-            forces: fingers
-                .iter()
-                .map(|f| vec![Vector2::zeros(); f.points.len()])
-                .collect(),
-        }));
+        return Ok(None);
     }
     // Variable layout: [a_ki, b_ki for every point] [P_k for prescribed fingers] [N*].
     let n_edge: usize = fingers.iter().map(|f| 2 * f.points.len()).sum();
@@ -262,6 +231,64 @@ pub fn least_squeeze(fingers: &[FingerContact], load: &Load) -> Result<Option<Co
     for r in squeeze_rows {
         lp.add_le(r, 0.0)?;
     }
+    Ok(Some(SqueezeProgram { lp, scale, s_var }))
+}
+
+/// [`least_squeeze`]'s program and load scale, for the repository's LP benchmark.
+#[cfg(feature = "internals")]
+#[doc(hidden)]
+pub fn squeeze_program_parts(
+    fingers: &[FingerContact],
+    load: &Load,
+) -> Result<Option<(LinearProgram, f64)>> {
+    Ok(squeeze_program(fingers, load)?.map(|p| (p.lp, p.scale)))
+}
+
+/// The least squeeze force that holds the object, and one equilibrium attaining it.
+///
+/// # Arguments
+/// * `fingers` – the contacts (at least one), each with its points, normals, μ, axis and
+///   optional prescribed pressure shares.
+/// * `load` – the external wrench on the object (e.g. [`Load::weight`]).
+///
+/// # Returns
+/// `Ok(None)` if no squeeze force, however large, holds the object (the LP is infeasible);
+/// otherwise the contact forces of an optimal equilibrium. With a zero load the answer is
+/// zero force everywhere.
+///
+/// # Example
+/// ```
+/// use nalgebra::Vector2;
+/// use softgrasp_core::equilibrium::{FingerContact, Load, least_squeeze};
+/// // Two point contacts on the horizontal diameter of a unit disk, μ = 0.5, weight 1 N:
+/// // each finger carries 0.5 N by friction, so N* = 0.5/μ = 1 N.
+/// let finger = |x: f64| FingerContact {
+///     points: vec![Vector2::new(x, 0.0)],
+///     normals: vec![Vector2::new(-x.signum(), 0.0)],
+///     weights: None,
+///     mu: 0.5,
+///     axis: Vector2::new(-x.signum(), 0.0),
+/// };
+/// let fingers = [finger(1.0), finger(-1.0)];
+/// let out = least_squeeze(&fingers, &Load::weight(1.0, -std::f64::consts::FRAC_PI_2)).unwrap().unwrap();
+/// assert!((out.min_squeeze - 1.0).abs() < 1e-12);
+/// ```
+pub fn least_squeeze(fingers: &[FingerContact], load: &Load) -> Result<Option<ContactForces>> {
+    let Some(SqueezeProgram { lp, scale, s_var }) = squeeze_program(fingers, load)? else {
+        let zeros =
+            |v: f64| -> Vec<Vec<f64>> { fingers.iter().map(|f| vec![v; f.points.len()]).collect() };
+        return Ok(Some(ContactForces {
+            min_squeeze: 0.0,
+            squeeze: vec![0.0; fingers.len()],
+            pressure: vec![0.0; fingers.len()],
+            normal: zeros(0.0),
+            tangential: zeros(0.0),
+            forces: fingers
+                .iter()
+                .map(|f| vec![Vector2::zeros(); f.points.len()])
+                .collect(),
+        }));
+    };
     let x = match lp.solve()? {
         LpOutcome::Optimal { x, .. } => x,
         LpOutcome::Infeasible => return Ok(None),
