@@ -40,6 +40,13 @@ def _down(x: float = 0.0, z: float = 10.0, last: float = 1.0) -> np.ndarray:
 
 _DOWN = _down()
 
+
+def _sweep(**kw):
+    """A call of :func:`softgrasp_rs.sweep` on the one-cell grid (0.1, 0.5, 0.1), radius 3,
+    with the keywords ``kw``."""
+    return lambda: sg.sweep([0.1], [0.5], [0.1], **{"radius": 3.0, **kw})
+
+
 CASES = [
     # closure
     ("fc NaN", lambda: sg.force_closure([[NAN, 0, 0], [1, 0, 0]]), ValueError, "wrenches.*finite"),
@@ -271,69 +278,23 @@ CASES = [
     ),
     ("sweep empty", lambda: sg.sweep([], [0.5], [0.1], radius=3.0), ValueError, "theta.*empty"),
     ("sweep 2-D axis", lambda: sg.sweep([0.1], [[0.5]], [0.1], radius=3.0), ValueError, "mu"),
-    (
-        "sweep model",
-        lambda: sg.sweep([0.1], [0.5], [0.1], model="x", radius=3.0),
-        ValueError,
-        "model",
-    ),
+    ("sweep model", _sweep(model="x"), ValueError, "model"),
     ("sweep mu NaN", lambda: sg.sweep([0.1], [NAN], [0.1], radius=3.0), ValueError, "mu"),
     ("sweep mu<0", lambda: sg.sweep([0.1], [-0.5], [0.1], radius=3.0), ValueError, "mu"),
     ("sweep s<0", lambda: sg.sweep([0.1], [0.5], [-0.1], radius=3.0), ValueError, "arc_length"),
-    (
-        "sweep n=1",
-        lambda: sg.sweep([0.1], [0.5], [0.1], n_points=1, radius=3.0),
-        ValueError,
-        "n_points",
-    ),
-    (
-        "sweep n float",
-        lambda: sg.sweep([0.1], [0.5], [0.1], n_points=8.0, radius=3.0),
-        TypeError,
-        "n_points",
-    ),
-    (
-        "sweep n huge",
-        lambda: sg.sweep([0.1], [0.5], [0.1], n_points=10**6, radius=3.0),
-        ValueError,
-        "n_points",
-    ),
-    ("sweep R NaN", lambda: sg.sweep([0.1], [0.5], [0.1], radius=NAN), ValueError, "radius"),
-    (
-        "sweep threads=0",
-        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads=0, radius=3.0),
-        ValueError,
-        "n_threads",
-    ),
-    (
-        "sweep threads 2^40",
-        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads=2**40, radius=3.0),
-        ValueError,
-        "n_threads",
-    ),
-    (
-        "sweep threads str",
-        lambda: sg.sweep([0.1], [0.5], [0.1], n_threads="2", radius=3.0),
-        TypeError,
-        "n_threads",
-    ),
+    ("sweep n=1", _sweep(n_points=1), ValueError, "n_points"),
+    ("sweep n float", _sweep(n_points=8.0), TypeError, "n_points"),
+    ("sweep n huge", _sweep(n_points=10**6), ValueError, "n_points"),
+    ("sweep R NaN", _sweep(radius=NAN), ValueError, "radius"),
+    ("sweep threads=0", _sweep(n_threads=0), ValueError, "n_threads"),
+    ("sweep threads 2^40", _sweep(n_threads=2**40), ValueError, "n_threads"),
+    ("sweep threads str", _sweep(n_threads="2"), TypeError, "n_threads"),
     ("sweep axis str", lambda: sg.sweep(["a"], [0.5], [0.1], radius=3.0), TypeError, "theta"),
     ("sweep axis complex", lambda: sg.sweep([0.1], [0.5j], [0.1], radius=3.0), TypeError, "mu"),
-    (
-        "sweep out shape",
-        lambda: sg.sweep([0.1], [0.5], [0.1], out=np.zeros((2, 1, 1), bool), radius=3.0),
-        ValueError,
-        "out",
-    ),
+    ("sweep out shape", _sweep(out=np.zeros((2, 1, 1), bool)), ValueError, "out"),
     (
         "sweep out read-only",
-        lambda: sg.sweep(
-            [0.1],
-            [0.5],
-            [0.1],
-            out=np.broadcast_to(np.zeros((1, 1, 1), bool), (1, 1, 1)),
-            radius=3.0,
-        ),
+        _sweep(out=np.broadcast_to(np.zeros((1, 1, 1), bool), (1, 1, 1))),
         ValueError,
         "out",
     ),

@@ -64,10 +64,7 @@ def test_closure_on_garbage(m, d, data):
 
 @FAST
 @given(
-    GARBAGE,
-    GARBAGE,
-    GARBAGE,
-    GARBAGE,
+    *[GARBAGE] * 4,
     st.integers(-2, 12),
     st.sampled_from(sg.patch.PATCH_PROFILES),
 )
@@ -103,11 +100,7 @@ def test_theta_max_and_sweep_on_garbage(mu, s, model, theta):
 
 @FAST
 @given(
-    GARBAGE,
-    GARBAGE,
-    GARBAGE,
-    GARBAGE,
-    GARBAGE,
+    *[GARBAGE] * 5,
     st.sampled_from(sg.forces.FORCE_MODELS),
     st.integers(-1, 9),
 )

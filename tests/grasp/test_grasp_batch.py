@@ -14,22 +14,17 @@ import numpy as np
 import pytest
 
 import softgrasp_rs as sg
+from softgrasp_rs.batch import _approach
 
 trimesh = pytest.importorskip("trimesh")
 pybullet_data = pytest.importorskip("pybullet_data")
 
 
 def aimed(centre, direction, distance: float, roll: float = 0.0) -> np.ndarray:
+    """A pose ``distance`` from ``centre`` along ``direction``, approaching the centre (the
+    library's own approach frame, as :func:`softgrasp_rs.sample_antipodal` builds it)."""
     z = -np.asarray(direction, float) / np.linalg.norm(direction)
-    a = np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0])
-    x = np.cross(a, z)
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    c, s = math.cos(roll), math.sin(roll)
-    pose = np.eye(4)
-    pose[:3, 0], pose[:3, 1], pose[:3, 2] = c * x + s * y, -s * x + c * y, z
-    pose[:3, 3] = np.asarray(centre) - distance * z
-    return pose
+    return _approach(np.asarray(centre) - distance * z, z, roll)
 
 
 @pytest.fixture(scope="module")

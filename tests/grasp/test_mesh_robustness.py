@@ -252,6 +252,20 @@ def opposed_poses(obj, n: int, rng: np.random.Generator) -> np.ndarray:
     return out
 
 
+def frame_case(name: str):
+    """The frame and unit tests' case on mesh ``name``: vertices, faces, the object, the random
+    generator (after drawing), 2 500 poses (antipodal candidates whose first touches are inside
+    faces, and random opposed ones on edges and vertices) and the fingertip radius."""
+    mesh = trimesh.load(os.path.join(DATA, name), force="mesh")
+    v, f = np.asarray(mesh.vertices, float), np.asarray(mesh.faces)
+    obj = sg.Object.from_mesh(v, f)
+    rng = np.random.default_rng(11)
+    poses = np.concatenate(
+        [sg.sample_antipodal(obj, 1250, seed=2), opposed_poses(obj, 1250, rng)], axis=0
+    )
+    return v, f, obj, rng, poses, 0.06 * obj.length
+
+
 _EPS_BUG = pytest.mark.xfail(
     strict=True,
     reason="BUG: the kernel's ε differs from Qhull's by up to 15 % on 2 of the duck's 2 500 "
@@ -271,14 +285,7 @@ def test_labels_are_the_same_in_every_frame_and_unit(name, model):
     """Force closure identical and ε to 1e-9 relative under a rigid motion and a unit change
     (×1000, metres → millimetres) of object and poses, over 2 500 grasps per mesh: antipodal
     candidates (first touches inside faces) and random opposed ones (on edges and vertices)."""
-    mesh = trimesh.load(os.path.join(DATA, name), force="mesh")
-    v, f = np.asarray(mesh.vertices, float), np.asarray(mesh.faces)
-    obj = sg.Object.from_mesh(v, f)
-    rng = np.random.default_rng(11)
-    poses = np.concatenate(
-        [sg.sample_antipodal(obj, 1250, seed=2), opposed_poses(obj, 1250, rng)], axis=0
-    )
-    r = 0.06 * obj.length
+    v, f, obj, rng, poses, r = frame_case(name)
     base = sg.evaluate_grasps(
         obj, sg.Fingertip.ball(r), poses, 0.3 * r, 0.5, model=model, max_points=16
     )
@@ -299,14 +306,7 @@ def test_labels_are_the_same_in_every_frame_and_unit(name, model):
 
 @pytest.mark.parametrize("name", ["duck.obj", "bunny.obj"])
 def test_elastic_patch_closure_is_the_same_in_every_frame_and_unit(name):
-    mesh = trimesh.load(os.path.join(DATA, name), force="mesh")
-    v, f = np.asarray(mesh.vertices, float), np.asarray(mesh.faces)
-    obj = sg.Object.from_mesh(v, f)
-    rng = np.random.default_rng(11)
-    poses = np.concatenate(
-        [sg.sample_antipodal(obj, 1250, seed=2), opposed_poses(obj, 1250, rng)], axis=0
-    )
-    r = 0.06 * obj.length
+    v, f, obj, rng, poses, r = frame_case(name)
     kw = {"model": "elastic_patch", "max_points": 16, "epsilon": False}
     base = sg.evaluate_grasps(obj, sg.Fingertip.ball(r), poses, 0.3 * r, 0.5, **kw)
     for scale in (1.0, 1000.0):

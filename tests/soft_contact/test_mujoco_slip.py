@@ -28,9 +28,9 @@ mujoco = pytest.importorskip("mujoco")
 R, r = 0.03, 0.01  # the thesis's cylinder and fingertip, metres
 
 
-def slip_ratio(pair: str, tau_max: float, normal_force: float, **option: str) -> float:
-    """τ at which the fingertip's spin about the normal exceeds 1e-3 rad/s, over ``tau_max``,
-    with the torque ramped from 0 to 2 τ_max in 2 s after 0.2 s of settling under N."""
+def pressed(pair: str, normal_force: float, **option: str):
+    """The fingertip on the cylinder's side through ``pair``, pressed with ``normal_force``
+    along −x and settled for 0.2 s: MuJoCo's (model, data)."""
     opts = " ".join(f'{k}="{v}"' for k, v in {"cone": "elliptic", **option}.items())
     xml = f"""
 <mujoco>
@@ -49,6 +49,13 @@ def slip_ratio(pair: str, tau_max: float, normal_force: float, **option: str) ->
     d.xfrc_applied[1, 0] = -normal_force  # press along −x, into the cylinder's side
     for _ in range(400):
         mujoco.mj_step(m, d)
+    return m, d
+
+
+def slip_ratio(pair: str, tau_max: float, normal_force: float, **option: str) -> float:
+    """τ at which the fingertip's spin about the normal exceeds 1e-3 rad/s, over ``tau_max``,
+    with the torque ramped from 0 to 2 τ_max in 2 s after 0.2 s of settling under N."""
+    m, d = pressed(pair, normal_force, **option)
     steps = 4000
     force = np.zeros(6)
     for k in range(steps):
@@ -114,24 +121,8 @@ def combined_slip_ratio(pair: str, tau_max: float, normal_force: float, f_axial:
     """As :func:`slip_ratio` with a tangential force ``f_axial`` along the cylinder's axis held
     first (ramped in over 0.2 s, with the torque that keeps the contact free of rolling moment
     about MuJoCo's contact point)."""
-    xml = f"""
-<mujoco>
-  <option timestep="5e-4" gravity="0 0 0" cone="elliptic" noslip_iterations="10"/>
-  <worldbody>
-    <geom name="object" type="cylinder" size="{R} 0.05" contype="0" conaffinity="0"/>
-    <body name="tip" pos="{R + r - 1e-4} 0 0">
-      <freejoint/>
-      <geom name="tip" type="sphere" size="{r}" mass="0.02" contype="0" conaffinity="0"/>
-    </body>
-  </worldbody>
-  <contact>{pair}</contact>
-</mujoco>"""
-    m = mujoco.MjModel.from_xml_string(xml)
-    d = mujoco.MjData(m)
+    m, d = pressed(pair, normal_force, noslip_iterations="10")
     press = np.array([-normal_force, 0.0, 0.0])
-    d.xfrc_applied[1, :3] = press
-    for _ in range(400):
-        mujoco.mj_step(m, d)
     f = np.array([0.0, 0.0, f_axial])
 
     def load(force: np.ndarray, twist: float) -> None:

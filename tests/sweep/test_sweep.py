@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+from _interrupt import interrupt_after_first
 
 import softgrasp_rs
 from softgrasp_rs import reference
@@ -112,11 +113,7 @@ def test_progress_is_reported_and_monotone() -> None:
 
 def test_progress_raising_keyboard_interrupt_stops_between_chunks() -> None:
     calls: list[int] = []
-
-    def progress(done: int, total: int) -> None:
-        calls.append(done)
-        if done > 0:
-            raise KeyboardInterrupt
+    progress = interrupt_after_first(calls)
 
     theta = np.linspace(0, np.pi / 2, 91)
     mu = np.linspace(0.0, 1.5, 400)

@@ -9,6 +9,7 @@ import threading
 
 import numpy as np
 import pytest
+from _interrupt import interrupt_after_first
 
 import softgrasp_rs
 from softgrasp_rs import _core, reference
@@ -172,11 +173,7 @@ def test_sigint_stops_a_running_theta_max_map() -> None:
 
 def test_progress_raising_stops_the_map() -> None:
     calls: list[int] = []
-
-    def progress(done: int, total: int) -> None:
-        calls.append(done)
-        if done > 0:
-            raise KeyboardInterrupt
+    progress = interrupt_after_first(calls)
 
     with pytest.raises(KeyboardInterrupt):
         softgrasp_rs.theta_max(

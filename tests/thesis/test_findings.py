@@ -6,7 +6,6 @@ import csv
 import json
 import math
 import re
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -28,13 +27,6 @@ THESIS = Path(__file__).resolve().parents[2].parent / "shared" / "thesis.txt"
 @pytest.fixture(scope="module")
 def shipped():
     return findings()
-
-
-@pytest.fixture
-def data_dir(tmp_path: Path) -> Path:
-    target = tmp_path / "lab"
-    shutil.copytree(thesis_data.shipped_data_dir(), target)
-    return target
 
 
 def _by_key(records):

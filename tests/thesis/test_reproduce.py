@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -100,13 +99,6 @@ def test_known_findings(baseline):
     assert all(r["verdict"] == "match" for k, r in baseline.items() if k[0] == "Table 13")
     assert all(r["verdict"] == "convention" for k, r in baseline.items() if k[0] == "Table 16")
     assert "fingers" in baseline[("Section 7.1", "30A centre-point normal force")]["note"]
-
-
-@pytest.fixture
-def data_dir(tmp_path: Path) -> Path:
-    target = tmp_path / "lab"
-    shutil.copytree(thesis_data.shipped_data_dir(), target)
-    return target
 
 
 def _set_cell(path: Path, line: int, column: str, value: str) -> None:

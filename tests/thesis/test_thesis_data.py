@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -43,13 +42,6 @@ def test_spot_values_as_printed_in_the_thesis():
     assert t["scale_centre_15a"]["scale_mass_g"][19] == 23.19  # Table 19 trial 20
     assert t["asymmetric_15a"]["d2_left_cm"][3] == 2.10037  # Table 22 trial 4, as printed
     assert np.mean(t["scale_resultant_30a"]["scale_mass_g"]) == pytest.approx(34.1925)
-
-
-@pytest.fixture
-def data_dir(tmp_path: Path) -> Path:
-    target = tmp_path / "data"
-    shutil.copytree(thesis_data.shipped_data_dir(), target)
-    return target
 
 
 def _edit(path: Path, line: int, old: str, new: str) -> None:
