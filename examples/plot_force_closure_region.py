@@ -16,6 +16,7 @@ import numpy as np
 
 import softgrasp_rs as sg
 from softgrasp_rs import thesis
+from softgrasp_rs.plot import REGION_STYLE
 
 theta = np.radians(np.linspace(0, 80, 161))  # radians in the API
 mu = np.linspace(0.05, 1.5, 146)
@@ -25,16 +26,7 @@ print(res.force_closure.shape, f"{res.force_closure.mean():.1%} of the cells in 
 
 fig, ax = plt.subplots(figsize=(6, 4.2))
 extent = (mu[0], mu[-1], 0, 80)
-ax.imshow(
-    res.force_closure[:, :, 0],
-    origin="lower",
-    aspect="auto",
-    extent=extent,
-    cmap="Greens",
-    vmin=0,
-    vmax=1.6,
-    interpolation="nearest",
-)
+ax.imshow(res.force_closure[:, :, 0], extent=extent, **REGION_STYLE)  # the CLI figure's look
 for model, style in [("bottom", "-."), ("centre", "--")]:
     t = sg.theta_max(mu, s, thesis.RADIUS, model)[:, 0]
     ax.plot(mu, np.degrees(t), ls=style, label=f"θ_max, {model} point")

@@ -64,7 +64,22 @@ def _frozen(a: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 @dataclass(frozen=True)
-class PlanarPatch:
+class _Samples:
+    """What a planar and a spatial patch share: the samples' points, normals and weights."""
+
+    points: NDArray[np.float64]
+    normals: NDArray[np.float64]
+    weights: NDArray[np.float64]
+
+    def __len__(self) -> int:
+        return int(self.points.shape[0])
+
+
+_PatchArrays = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]
+
+
+@dataclass(frozen=True)
+class PlanarPatch(_Samples):
     """A sampled planar contact patch (an arc of the object's boundary).
 
     Attributes:
@@ -74,13 +89,7 @@ class PlanarPatch:
         arc_length: length s of the contact arc.
     """
 
-    points: NDArray[np.float64]
-    normals: NDArray[np.float64]
-    weights: NDArray[np.float64]
     arc_length: float
-
-    def __len__(self) -> int:
-        return int(self.points.shape[0])
 
     def mirrored(self) -> PlanarPatch:
         """The mirror image in the vertical axis (x → −x): the left finger's patch of a
@@ -95,7 +104,7 @@ class PlanarPatch:
 
 
 @dataclass(frozen=True)
-class SpatialPatch:
+class SpatialPatch(_Samples):
     """A sampled spatial contact patch (a piece of the object's surface).
 
     Attributes:
@@ -105,13 +114,7 @@ class SpatialPatch:
         area: the patch's area.
     """
 
-    points: NDArray[np.float64]
-    normals: NDArray[np.float64]
-    weights: NDArray[np.float64]
     area: float
-
-    def __len__(self) -> int:
-        return int(self.points.shape[0])
 
 
 def _number(name: str, value: object) -> float:
@@ -129,12 +132,12 @@ def _profile(profile: object) -> str:
     return profile  # the kernel checks the name
 
 
-def _patch_2d(arrays: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]):
+def _patch_2d(arrays: _PatchArrays) -> PlanarPatch:
     points, normals, weights, arc = arrays
     return PlanarPatch(_frozen(points), _frozen(normals), _frozen(weights), float(arc))
 
 
-def _patch_3d(arrays: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]):
+def _patch_3d(arrays: _PatchArrays) -> SpatialPatch:
     points, normals, weights, area = arrays
     return SpatialPatch(_frozen(points), _frozen(normals), _frozen(weights), float(area))
 

@@ -32,6 +32,11 @@ MODEL_STYLE: dict[str, dict[str, Any]] = {
     "bottom": dict(color="tab:green", ls="-.", lw=1.5, label="bottom point (eq. 22)"),
 }
 
+#: ``imshow`` keywords of a force-closure region (θ rows, μ columns): green where closed
+REGION_STYLE: dict[str, Any] = dict(
+    origin="lower", aspect="auto", cmap="Greens", vmin=0, vmax=1.6, interpolation="nearest"
+)
+
 
 def fingertip_arrays() -> dict[str, NDArray[Any]]:
     """The thesis fingertips (:data:`softgrasp_rs.thesis.FINGERTIPS`) as the arrays of a
@@ -78,6 +83,19 @@ def _npz(path: Path, what: str) -> dict[str, Any]:
         raise ValueError(f"{path}: not a readable {what}: {str(exc).splitlines()[0]}") from None
 
 
+def _require(
+    data: dict[str, Any], path: Path, keys: tuple[str, ...], what: str, hint: str = ""
+) -> None:
+    """A one-line ``ValueError`` unless ``data`` (read from ``path``) has every array of
+    ``keys``: which are missing, which arrays the file has, and ``hint``."""
+    missing = [k for k in keys if k not in data]
+    if missing:
+        raise ValueError(
+            f"{path}: not a {what} (no {', '.join(missing)}); found arrays "
+            f"{', '.join(sorted(data)) or 'none'}{hint}"
+        )
+
+
 def _kind(path: Path) -> str:
     """A few words on what a file is, from its first bytes (for error messages)."""
     with open(path, "rb") as f:
@@ -96,13 +114,10 @@ def _kind(path: Path) -> str:
 def load(path: Path) -> dict[str, Any]:
     """Read a sweep file into a dict of arrays (single-model files are lifted to one model)."""
     data = _npz(path, "sweep file")
-    missing = [k for k in ("force_closure", "theta", "mu", "arc_length", "radius") if k not in data]
-    if missing:
-        raise ValueError(
-            f"{path}: not a sweep file (no {', '.join(missing)}); found arrays "
-            f"{', '.join(sorted(data)) or 'none'}"
-            + ("; it looks like a 'softgrasp grasp' label file" if "valid" in data else "")
-        )
+    hint = "; it looks like a 'softgrasp grasp' label file" if "valid" in data else ""
+    _require(
+        data, path, ("force_closure", "theta", "mu", "arc_length", "radius"), "sweep file", hint
+    )
     if "models" not in data:  # SweepResult.save: one model
         from softgrasp_rs.sweep import theta_max
 
@@ -201,16 +216,7 @@ def plot_region(data: dict[str, Any], path: Path, dpi: int = 150) -> Path:
     extent = (mu.min(), mu.max(), math.degrees(theta[0]), math.degrees(theta[-1]))
     for ax, k in zip(axes[0], panels, strict=True):
         region = data["force_closure"][show][:, order, k]
-        ax.imshow(
-            region,
-            origin="lower",
-            aspect="auto",
-            extent=extent,
-            cmap="Greens",
-            vmin=0,
-            vmax=1.6,
-            interpolation="nearest",
-        )
+        ax.imshow(region, extent=extent, **REGION_STYLE)
         for i, m in enumerate(models):
             if m != models[show]:
                 ax.plot(
@@ -287,12 +293,8 @@ def load_labels(path: Path) -> dict[str, Any]:
     """Read a ``softgrasp grasp`` label file into a dict of arrays (a one-line ``ValueError``
     when it is not one)."""
     data = _npz(path, "label file")
-    missing = [k for k in ("valid", "poses", "epsilon", "mu", "mesh_path") if k not in data]
-    if missing:
-        raise ValueError(
-            f"{path}: not a 'softgrasp grasp' label file (no {', '.join(missing)}); "
-            f"found arrays {', '.join(sorted(data)) or 'none'}"
-        )
+    keys = ("valid", "poses", "epsilon", "mu", "mesh_path")
+    _require(data, path, keys, "'softgrasp grasp' label file")
     return data
 
 

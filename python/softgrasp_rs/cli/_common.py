@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import sys
 import time
 import zipfile
@@ -51,6 +52,14 @@ class Progress:
             self.bar.close()
         elif self.enabled:
             print(file=sys.stderr)
+
+
+def add_max_gib(parser: argparse.ArgumentParser, text: str) -> None:
+    """The option ``--max-gib`` (help ``text``): the memory limit of a command's arrays, by
+    default the library's (:data:`softgrasp_rs.sweep.DEFAULT_MAX_BYTES`)."""
+    from softgrasp_rs.sweep import DEFAULT_MAX_BYTES
+
+    parser.add_argument("--max-gib", type=float, default=DEFAULT_MAX_BYTES / 2**30, help=text)
 
 
 def refuse_overwrite(path: Path, force: bool, flag: str = "--out") -> None:

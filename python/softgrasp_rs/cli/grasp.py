@@ -48,7 +48,7 @@ def _fingertip(spec: str, profile: str) -> Any:
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``softgrasp grasp`` (every default is the Python API's)."""
-    from softgrasp_rs.sweep import DEFAULT_MAX_BYTES
+    from softgrasp_rs.cli._common import add_max_gib
 
     parser.add_argument("mesh", type=Path, help="a mesh file (OBJ, STL, PLY, …; needs trimesh)")
     parser.add_argument("--scale", type=float, default=1.0, help="multiply the mesh's vertices")
@@ -85,12 +85,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threads", type=int, default=None, help="threads (None: all cores)")
     parser.add_argument("--out", type=Path, default=Path("labels.npz"), help="output .npz")
     parser.add_argument("--force", action="store_true", help="overwrite --out if it exists")
-    parser.add_argument(
-        "--max-gib",
-        type=float,
-        default=DEFAULT_MAX_BYTES / 2**30,
-        help="refuse batches whose arrays would exceed this many GiB",
-    )
+    add_max_gib(parser, "refuse batches whose arrays would exceed this many GiB")
     parser.add_argument("--quiet", action="store_true", help="no progress on stderr")
 
 

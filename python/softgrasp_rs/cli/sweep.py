@@ -25,9 +25,9 @@ from typing import Any
 import numpy as np
 
 from softgrasp_rs import thesis
+from softgrasp_rs.cli._common import add_max_gib
 from softgrasp_rs.plot import fingertip_arrays
 from softgrasp_rs.sweep import (
-    DEFAULT_MAX_BYTES,
     DEFAULT_N_POINTS,
     MODELS,
     check_size,
@@ -51,29 +51,24 @@ def _axis_spec(text: str) -> tuple[float, float, int]:
     return lo, hi, n
 
 
+#: the grid's axes: flag, default (START, STOP, NUM) and help (the thesis scenario)
+_AXES = (
+    ("--theta-deg", (0.0, 90.0, 91), "contact angles in degrees (default: '0 90 91')"),
+    ("--mu", (0.05, 1.5, 146), "friction coefficients (default: '0.05 1.5 146')"),
+    (
+        "--arc-length",
+        (0.0, 1.0, 101),
+        "contact arc lengths, unit of --radius (default: '0 1 101', cm)",
+    ),
+)
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``softgrasp sweep`` (defaults: the thesis scenario)."""
-    parser.add_argument(
-        "--theta-deg",
-        type=_axis_spec,
-        default=(0.0, 90.0, 91),
-        metavar="'START STOP NUM'",
-        help="contact angles in degrees (default: '0 90 91')",
-    )
-    parser.add_argument(
-        "--mu",
-        type=_axis_spec,
-        default=(0.05, 1.5, 146),
-        metavar="'START STOP NUM'",
-        help="friction coefficients (default: '0.05 1.5 146')",
-    )
-    parser.add_argument(
-        "--arc-length",
-        type=_axis_spec,
-        default=(0.0, 1.0, 101),
-        metavar="'START STOP NUM'",
-        help="contact arc lengths, unit of --radius (default: '0 1 101', cm)",
-    )
+    for flag, default, text in _AXES:
+        parser.add_argument(
+            flag, type=_axis_spec, default=default, metavar="'START STOP NUM'", help=text
+        )
     parser.add_argument(
         "--radius",
         type=float,
@@ -118,12 +113,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="ADDR",
         help="Dask scheduler address (tcp://host:port): run the sweep on that cluster",
     )
-    parser.add_argument(
-        "--max-gib",
-        type=float,
-        default=DEFAULT_MAX_BYTES / 2**30,
-        help="refuse grids whose arrays exceed this many GiB (default 4)",
-    )
+    add_max_gib(parser, "refuse grids whose arrays exceed this many GiB (default 4)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 

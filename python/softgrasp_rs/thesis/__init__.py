@@ -35,51 +35,23 @@ from softgrasp_rs.patch import (
     contact_patch_sphere,
     cylinder_patch_extent,
 )
-from softgrasp_rs.thesis.presets import (
-    CYLINDER_MASS_KG,
-    FINGER_RADIUS,
-    FINGERTIP_NAMES,
-    FINGERTIPS,
-    GRAVITY,
-    RADIUS,
-    WEIGHT,
-    Fingertip,
-    fingertip,
-)
+from softgrasp_rs.thesis import presets
+from softgrasp_rs.thesis.presets import *  # noqa: F403 (the presets, listed once in presets.__all__)
 from softgrasp_rs.wrench import grasp_wrenches_2d, grasp_wrenches_3d
 
-#: The parametric names that moved here from the top level of :mod:`softgrasp_rs` (which
-#: still answers them, with a DeprecationWarning, for one release).
-MOVED_FROM_TOP_LEVEL: tuple[str, ...] = (
-    "PlanarPatch",
-    "contact_patch_2d",
-    "contact_patch_arc",
-    "contact_patch_cylinder",
-    "contact_patch_sphere",
-    "cylinder_patch_extent",
-    "grasp_wrenches_2d",
-    "grasp_wrenches_3d",
-    "theta_max_closed_form",
-)
-
 __all__ = [
-    "CYLINDER_MASS_KG",
-    "FINGERTIPS",
-    "FINGERTIP_NAMES",
-    "FINGER_RADIUS",
-    "GRAVITY",
     "MOVED_FROM_TOP_LEVEL",
-    "RADIUS",
-    "WEIGHT",
-    "Fingertip",
     "PlanarPatch",
     "contact_patch_2d",
     "contact_patch_arc",
     "contact_patch_cylinder",
     "contact_patch_sphere",
     "cylinder_patch_extent",
-    "fingertip",
     "grasp_wrenches_2d",
     "grasp_wrenches_3d",
     "theta_max_closed_form",
 ]
+#: The parametric names that moved here from the top level of :mod:`softgrasp_rs` (which
+#: still answers them, with a DeprecationWarning, for one release).
+MOVED_FROM_TOP_LEVEL: tuple[str, ...] = tuple(__all__[1:])  # the list above but its name
+__all__ += presets.__all__  # the presets, listed in presets.py
