@@ -7,6 +7,10 @@ from typing import Any, final
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+# float64 arrays (axes, points, wrenches, ...) and the progress callback ``(done, total)``
+_F64 = NDArray[np.float64]
+_Progress = Callable[[int, int], object]
+
 __version__: str
 FC_TOL: float
 MAX_CONE_EDGES: int
@@ -31,83 +35,77 @@ SWEEP_DEFAULT_MAX_BYTES: int
 SET_OF_CONES_MU_MAX: float
 
 def theta_max_closed_form(
-    mu: NDArray[np.float64],
-    arc_length: NDArray[np.float64],
-    radius: float,
-    model: str,
-    asymmetric: bool = False,
-) -> NDArray[np.float64]: ...
+    mu: _F64, arc_length: _F64, radius: float, model: str, asymmetric: bool = False
+) -> _F64: ...
 def sweep_check(
-    theta: NDArray[np.float64],
-    mu: NDArray[np.float64],
-    arc_length: NDArray[np.float64],
+    theta: _F64,
+    mu: _F64,
+    arc_length: _F64,
     radius: float,
     model: str,
     n_points: int,
     n_threads: int | None = None,
-    progress: Callable[[int, int], object] | None = None,
+    progress: _Progress | None = None,
     max_bytes: int | None = None,
     out: NDArray[np.bool_] | None = None,
 ) -> None: ...
 def sweep_into(
     out: NDArray[np.bool_],
-    theta: NDArray[np.float64],
-    mu: NDArray[np.float64],
-    arc_length: NDArray[np.float64],
+    theta: _F64,
+    mu: _F64,
+    arc_length: _F64,
     radius: float,
     model: str,
     n_points: int,
     n_threads: int | None = None,
-    progress: Callable[[int, int], object] | None = None,
+    progress: _Progress | None = None,
     max_bytes: int | None = None,
 ) -> None: ...
 def theta_max_map_check(
-    mu: NDArray[np.float64],
-    arc_length: NDArray[np.float64],
+    mu: _F64,
+    arc_length: _F64,
     radius: float,
     model: str,
     tol: float,
     n_points: int,
     n_threads: int | None = None,
-    progress: Callable[[int, int], object] | None = None,
+    progress: _Progress | None = None,
     max_bytes: int | None = None,
 ) -> None: ...
 def theta_max_map_into(
-    out: NDArray[np.float64],
-    mu: NDArray[np.float64],
-    arc_length: NDArray[np.float64],
+    out: _F64,
+    mu: _F64,
+    arc_length: _F64,
     radius: float,
     model: str,
     tol: float,
     n_points: int,
     n_threads: int | None = None,
-    progress: Callable[[int, int], object] | None = None,
+    progress: _Progress | None = None,
     max_bytes: int | None = None,
 ) -> None: ...
 def check_output_size(shape: list[int], bytes_per_cell: int, max_bytes: int) -> int: ...
 def min_normal_force_array(
-    weight: NDArray[np.float64],
-    mu: NDArray[np.float64],
-    theta: NDArray[np.float64],
-    arc_length: NDArray[np.float64],
+    weight: _F64,
+    mu: _F64,
+    theta: _F64,
+    arc_length: _F64,
     radius: float,
     model: str,
     load_angle: float,
     n_points: int,
-) -> NDArray[np.float64]: ...
-def effective_half_angle_array(
-    mu: NDArray[np.float64], arc_length: NDArray[np.float64], radius: float, model: str
-) -> NDArray[np.float64]: ...
+) -> _F64: ...
+def effective_half_angle_array(mu: _F64, arc_length: _F64, radius: float, model: str) -> _F64: ...
 def slip_angle_array(
-    weight: NDArray[np.float64],
-    mu: NDArray[np.float64],
-    normal_force: NDArray[np.float64],
-    arc_length: NDArray[np.float64],
+    weight: _F64,
+    mu: _F64,
+    normal_force: _F64,
+    arc_length: _F64,
     radius: float,
     model: str,
     load_angle: float,
     n_points: int,
-) -> NDArray[np.float64]: ...
+) -> _F64: ...
 def contact_forces(
     weight: float,
     mu: float,
@@ -120,12 +118,12 @@ def contact_forces(
 ) -> dict[str, Any] | None: ...
 
 # closure (rigorous force closure, Ferrari–Canny ε, Nguyen)
-def force_closure(wrenches: NDArray[np.float64]) -> bool: ...
-def epsilon_quality(wrenches: NDArray[np.float64]) -> float: ...
-def closure_margin(wrenches: NDArray[np.float64]) -> float: ...
-def force_closure_batch(wrenches: NDArray[np.float64]) -> NDArray[np.bool_]: ...
-def epsilon_quality_batch(wrenches: NDArray[np.float64]) -> NDArray[np.float64]: ...
-def closure_margin_batch(wrenches: NDArray[np.float64]) -> NDArray[np.float64]: ...
+def force_closure(wrenches: _F64) -> bool: ...
+def epsilon_quality(wrenches: _F64) -> float: ...
+def closure_margin(wrenches: _F64) -> float: ...
+def force_closure_batch(wrenches: _F64) -> NDArray[np.bool_]: ...
+def epsilon_quality_batch(wrenches: _F64) -> _F64: ...
+def closure_margin_batch(wrenches: _F64) -> _F64: ...
 def closure_tolerance() -> float: ...
 def nguyen_two_contacts(
     p1: tuple[float, float],
@@ -136,7 +134,7 @@ def nguyen_two_contacts(
 ) -> bool: ...
 
 # patch (contact patches with parry): (points, normals, weights, arc length or area)
-_PatchArrays = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]
+_PatchArrays = tuple[_F64, _F64, _F64, float]
 
 def contact_patch_2d(
     object_radius: float,
@@ -174,24 +172,24 @@ def cylinder_patch_extent(
 
 # wrench (cone edges, Table 1 contact models, set-of-cones wrench sets)
 def contact_wrenches_2d(
-    points: NDArray[np.float64],
-    normals: NDArray[np.float64],
+    points: _F64,
+    normals: _F64,
     mu: float,
     model: str,
     centre: tuple[float, float],
     torque_scale: float | None = None,
     torsion: float = 0.0,
-) -> NDArray[np.float64]: ...
+) -> _F64: ...
 def contact_wrenches_3d(
-    points: NDArray[np.float64],
-    normals: NDArray[np.float64],
+    points: _F64,
+    normals: _F64,
     mu: float,
     model: str,
     torsion: float,
     edges: int,
     centre: tuple[float, float, float],
     torque_scale: float | None = None,
-) -> NDArray[np.float64]: ...
+) -> _F64: ...
 def symmetric_grasp_2d(
     object_radius: float,
     theta: float,
@@ -199,7 +197,7 @@ def symmetric_grasp_2d(
     n_points: int,
     mu: float,
     torque_scale: float,
-) -> NDArray[np.float64]: ...
+) -> _F64: ...
 def grasp_wrenches_2d(
     model: str,
     object_radius: float,
@@ -208,11 +206,9 @@ def grasp_wrenches_2d(
     n_points: int,
     mu: float,
     torque_scale: float | None = None,
-) -> NDArray[np.float64]: ...
-def cone_edges_2d(normal: tuple[float, float], mu: float) -> NDArray[np.float64]: ...
-def cone_edges_3d(
-    normal: tuple[float, float, float], mu: float, edges: int
-) -> NDArray[np.float64]: ...
+) -> _F64: ...
+def cone_edges_2d(normal: tuple[float, float], mu: float) -> _F64: ...
+def cone_edges_3d(normal: tuple[float, float, float], mu: float, edges: int) -> _F64: ...
 def tangent_basis(
     normal: tuple[float, float, float],
 ) -> tuple[tuple[float, float, float], tuple[float, float, float]]: ...
@@ -247,13 +243,13 @@ class Object:
     ) -> Object: ...
     def __reduce__(self) -> tuple[Callable[..., Object], tuple[Any, ...]]: ...
     @property
-    def mesh(self) -> tuple[NDArray[np.float64], NDArray[np.int64]] | None: ...
+    def mesh(self) -> tuple[_F64, NDArray[np.int64]] | None: ...
     @property
     def _core(self) -> Object: ...
     @property
     def kind(self) -> str: ...
     @property
-    def centre(self) -> NDArray[np.float64]: ...
+    def centre(self) -> _F64: ...
     @property
     def volume(self) -> float | None: ...
     @property
@@ -285,21 +281,8 @@ class Fingertip:
     def thickness(self) -> float: ...
 
 def contact_patch(
-    obj: Object,
-    tip: Fingertip,
-    pose: ArrayLike,
-    depth: float,
-    rings: int,
-    sectors: int,
-) -> tuple[
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    float,
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-]: ...
+    obj: Object, tip: Fingertip, pose: ArrayLike, depth: float, rings: int, sectors: int
+) -> tuple[_F64, _F64, _F64, float, _F64, _F64, _F64]: ...
 def grasp_wrenches(
     obj: Object,
     tip: Fingertip,
@@ -311,7 +294,7 @@ def grasp_wrenches(
     rings: int,
     sectors: int,
     torque_scale: float | None = None,
-) -> NDArray[np.float64]: ...
+) -> _F64: ...
 def grasp_squeeze(
     obj: Object,
     tip: Fingertip,
@@ -323,23 +306,21 @@ def grasp_squeeze(
     rings: int,
     sectors: int,
     load: list[float],
-) -> tuple[float, NDArray[np.float64]] | None: ...
+) -> tuple[float, _F64] | None: ...
 def patch_layout(max_points: int) -> tuple[int, int]: ...
-def pose_array(
-    poses: ArrayLike, name: str = "poses", batched: bool = False
-) -> NDArray[np.float64]: ...
+def pose_array(poses: ArrayLike, name: str = "poses", batched: bool = False) -> _F64: ...
 def cast_rays(
     obj: Object, origins: ArrayLike, directions: ArrayLike
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_]]: ...
+) -> tuple[_F64, _F64, NDArray[np.bool_]]: ...
 
 # grasp batches (batch.rs)
 def evaluate_grasps_into(
     valid: NDArray[np.bool_],
     force_closure: NDArray[np.bool_],
-    epsilon: NDArray[np.float64],
+    epsilon: _F64,
     obj: Object,
     tip: Fingertip,
-    poses: NDArray[np.float64],
+    poses: _F64,
     depth: float,
     mu: float,
     model: str,
@@ -348,14 +329,14 @@ def evaluate_grasps_into(
     sectors: int,
     with_epsilon: bool,
     n_threads: int | None = None,
-    progress: Callable[[int, int], object] | None = None,
+    progress: _Progress | None = None,
     reason: NDArray[np.uint8] | None = None,
 ) -> None: ...
 def min_friction_into(
-    out: NDArray[np.float64],
+    out: _F64,
     obj: Object,
     tip: Fingertip,
-    poses: NDArray[np.float64],
+    poses: _F64,
     depth: float,
     model: str,
     edges: int,
@@ -364,7 +345,7 @@ def min_friction_into(
     mu_max: float,
     tol: float,
     n_threads: int | None = None,
-    progress: Callable[[int, int], object] | None = None,
+    progress: _Progress | None = None,
 ) -> None: ...
 
 # contact_model: torsion, limit surfaces and MuJoCo coefficients of a spatial patch.
@@ -372,33 +353,14 @@ _Vec3 = tuple[float, float, float]
 _Frame = tuple[_Vec3, _Vec3, _Vec3, _Vec3]
 
 def max_torsion(
-    points: NDArray[np.float64],
-    normals: NDArray[np.float64],
-    weights: NDArray[np.float64],
-    mu: float,
-    normal_force: float,
+    points: _F64, normals: _F64, weights: _F64, mu: float, normal_force: float
 ) -> tuple[float, float, _Vec3, _Frame]: ...
 def limit_surface(
-    points: NDArray[np.float64],
-    normals: NDArray[np.float64],
-    weights: NDArray[np.float64],
-    mu: float,
-    normal_force: float,
-    n_directions: int,
-) -> tuple[NDArray[np.float64], float, float, float, float, _Frame]: ...
+    points: _F64, normals: _F64, weights: _F64, mu: float, normal_force: float, n_directions: int
+) -> tuple[_F64, float, float, float, float, _Frame]: ...
 def limit_curve(
-    points: NDArray[np.float64],
-    normals: NDArray[np.float64],
-    weights: NDArray[np.float64],
-    mu: float,
-    normal_force: float,
-    n_directions: int,
-) -> tuple[
-    NDArray[np.float64], float, float, float, float, tuple[float, float], tuple[float, float]
-]: ...
+    points: _F64, normals: _F64, weights: _F64, mu: float, normal_force: float, n_directions: int
+) -> tuple[_F64, float, float, float, float, tuple[float, float], tuple[float, float]]: ...
 def mujoco_friction(
-    points: NDArray[np.float64],
-    normals: NDArray[np.float64],
-    weights: NDArray[np.float64],
-    mu: float,
+    points: _F64, normals: _F64, weights: _F64, mu: float
 ) -> tuple[float, float, float]: ...

@@ -145,31 +145,18 @@ def evaluate_grasps(
     _check(obj, tip)
     p = _batch_poses(poses)
     rings, sectors = _layout(max_points)
+    args = (depth, mu, model, edges, rings, sectors, epsilon, n_threads)
     if scheduler is not None:
         _progress(progress)  # (the local path's kernel checks it)
         from softgrasp_rs._dask_batch import evaluate_on_cluster
 
-        remote = evaluate_on_cluster(
-            scheduler,
-            _run_block,
-            (obj, tip),
-            p,
-            (depth, mu, model, edges, rings, sectors, epsilon, n_threads),
-            progress,
-        )
+        remote = evaluate_on_cluster(scheduler, _run_block, (obj, tip), p, args, progress)
         valid, fc, eps, codes = remote
         return GraspLabels(valid, fc, eps, cells_done=p.shape[0], reason=_REASONS[codes])
     b = p.shape[0]
     arrays = _empty(b)
     try:
-        _run(
-            obj,
-            tip,
-            p,
-            (depth, mu, model, edges, rings, sectors, epsilon, n_threads),
-            progress,
-            arrays,
-        )
+        _run(obj, tip, p, args, progress, arrays)
     except KeyboardInterrupt as e:
         done = int(getattr(e, "cells_done", 0))
         e.partial = _labels(arrays, complete=False, cells_done=done)  # type: ignore[attr-defined]

@@ -35,35 +35,21 @@ def _aligned(axis: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.array(axis, dtype=np.float64, order="C", copy=True)
 
 
-def _sweep_block(
-    theta: NDArray[np.float64],
-    mu: NDArray[np.float64],
-    arc_length: NDArray[np.float64],
-    radius: float,
-    model: str,
-    n_points: int,
-    n_threads: int | None,
-) -> NDArray[np.bool_]:
-    """One block, run on a worker (the arguments were checked by the caller, and are again by
-    the kernel)."""
-    theta, mu, arc_length = (_aligned(a) for a in (theta, mu, arc_length))
-    out = np.zeros((theta.size, mu.size, arc_length.size), dtype=np.bool_)
-    _core.sweep_into(out, theta, mu, arc_length, radius, model, n_points, n_threads)
-    return out
+#: a block's kernel call (``*_into``: it fills a fresh array in place) and that array's fill
+_INTO: dict[str, tuple[Callable[..., None], Any]] = {
+    "sweep": (_core.sweep_into, False),
+    "theta_max": (_core.theta_max_map_into, np.nan),
+}
 
 
-def _theta_max_block(
-    mu: NDArray[np.float64],
-    arc_length: NDArray[np.float64],
-    radius: float,
-    model: str,
-    tol: float,
-    n_points: int,
-    n_threads: int | None,
-) -> NDArray[np.float64]:
-    mu, arc_length = _aligned(mu), _aligned(arc_length)
-    out = np.full((mu.size, arc_length.size), np.nan)
-    _core.theta_max_map_into(out, mu, arc_length, radius, model, tol, n_points, n_threads)
+def _block(kind: str, axes: tuple[NDArray[np.float64], ...], *rest: Any) -> NDArray[Any]:
+    """One block, run on a worker: the ``kind`` kernel call on the grid ``axes`` (aligned
+    copies) with the other arguments ``rest`` (checked by the caller, and again by the
+    kernel)."""
+    into, fill = _INTO[kind]
+    axes = tuple(_aligned(a) for a in axes)
+    out = np.full(tuple(a.size for a in axes), fill)
+    into(out, *axes, *rest)
     return out
 
 
@@ -204,10 +190,10 @@ def sweep_blocks(
                 progress(done, total)
 
         def args(a: int, b: int) -> tuple[Any, ...]:
-            return (theta[a:b], mu, arc_length, radius, model, n_points, threads)
+            return ("sweep", (theta[a:b], mu, arc_length), radius, model, n_points, threads)
 
         try:
-            _run_blocks(client, _sweep_block, theta.size, per_block, args, on_block)
+            _run_blocks(client, _block, theta.size, per_block, args, on_block)
         except KeyboardInterrupt:
             return prefix()
     return total
@@ -281,7 +267,7 @@ def theta_max_distributed(
                 progress(done, total)
 
         def args(a: int, b: int) -> tuple[Any, ...]:
-            return (mu[a:b], arc_length, radius, model, tol, n_points, threads)
+            return ("theta_max", (mu[a:b], arc_length), radius, model, tol, n_points, threads)
 
-        _run_blocks(client, _theta_max_block, mu.size, per_block, args, on_block)
+        _run_blocks(client, _block, mu.size, per_block, args, on_block)
     return out

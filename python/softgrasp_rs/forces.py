@@ -89,9 +89,12 @@ def _settings(model: object, radius: float, load_angle: float, n_points: object)
     )
 
 
-def _broadcast(*arrays: NDArray[np.float64]) -> tuple[tuple[int, ...], list[NDArray[np.float64]]]:
+def _broadcast(**arrays: ArrayLike) -> tuple[tuple[int, ...], list[NDArray[np.float64]]]:
+    """The named arguments as float64 arrays (TypeError naming a non-number), broadcast
+    together: their shape and each one flattened, in the order given."""
+    as_float = [as_float_array(name, value) for name, value in arrays.items()]
     try:
-        b = np.broadcast_arrays(*arrays)
+        b = np.broadcast_arrays(*as_float)
     except ValueError as exc:
         raise ArgumentError(f"arguments do not broadcast together: {exc}") from None
     return b[0].shape, [np.ascontiguousarray(x.ravel(), dtype=np.float64) for x in b]
@@ -136,12 +139,7 @@ def min_normal_force(
         0.316
     """
     name, n, r, psi = _settings(model, radius, load_angle, n_points)
-    shape, (w, m, t, s) = _broadcast(
-        as_float_array("weight", weight),
-        as_float_array("mu", mu),
-        as_float_array("theta", theta),
-        as_float_array("arc_length", arc_length),
-    )
+    shape, (w, m, t, s) = _broadcast(weight=weight, mu=mu, theta=theta, arc_length=arc_length)
     return _out(shape, _core.min_normal_force_array(w, m, t, s, r, name, psi, n))
 
 
@@ -179,10 +177,7 @@ def slip_angle(
         raise ArgumentError(f"on_fail must be 'raise' or 'nan', got {on_fail!r}")
     name, n, r, psi = _settings(model, radius, load_angle, n_points)
     shape, (w, m, nf, s) = _broadcast(
-        as_float_array("weight", weight),
-        as_float_array("mu", mu),
-        as_float_array("normal_force", normal_force),
-        as_float_array("arc_length", arc_length),
+        weight=weight, mu=mu, normal_force=normal_force, arc_length=arc_length
     )
     out = _core.slip_angle_array(w, m, nf, s, r, name, psi, n)
     if on_fail == "raise" and np.any(np.isnan(out)):
@@ -201,7 +196,7 @@ def effective_half_angle(mu: ArrayLike, arc_length: ArrayLike, radius: float, mo
     (``"set_of_cones_free"``), ω = s/(2R). Prescribed-pressure models have none (ValueError).
     """
     name = _model(model)
-    shape, (m, s) = _broadcast(as_float_array("mu", mu), as_float_array("arc_length", arc_length))
+    shape, (m, s) = _broadcast(mu=mu, arc_length=arc_length)
     r = _scalar("radius", radius, as_float_array)
     return _out(shape, _core.effective_half_angle_array(m, s, r, name))  # the kernel's eq. 28
 

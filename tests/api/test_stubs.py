@@ -16,6 +16,7 @@ import math
 import subprocess
 import sys
 import types
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, Union, get_args, get_origin
 
@@ -144,7 +145,7 @@ def conforms(value: object, tp: Any) -> bool:
 
 
 def stub_namespace() -> dict[str, Any]:
-    ns: dict[str, Any] = {"np": np, "NDArray": NDArray, "Any": Any}
+    ns: dict[str, Any] = {"np": np, "NDArray": NDArray, "Any": Any, "Callable": Callable}
     for node in stub_tree().body:  # module-level aliases such as _PatchArrays
         if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Name):
             ns[node.targets[0].id] = eval(ast.unparse(node.value), ns)
