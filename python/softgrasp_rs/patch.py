@@ -34,6 +34,7 @@ Angles in radians; lengths in any consistent unit (the thesis: cm, R = 3, r = 1)
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -41,7 +42,7 @@ from numpy.typing import NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import real
-from softgrasp_rs.errors import ArgumentTypeError
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 
 __all__ = [
     "PATCH_PROFILES",
@@ -270,6 +271,17 @@ def contact_patch_cylinder(
     return _patch_3d(
         _core.contact_patch_cylinder(r_obj, h, r_tip, th, d, n_angle, n_axial, _profile(profile))
     )
+
+
+def _ball_patch(object_shape: object) -> Callable[..., SpatialPatch]:
+    """The patch function of a ball fingertip on the thesis's ``object_shape``:
+    :func:`contact_patch_cylinder` (``"cylinder"``, its side) or :func:`contact_patch_sphere`
+    (``"sphere"``); a ValueError naming both for anything else."""
+    if object_shape == "cylinder":
+        return contact_patch_cylinder
+    if object_shape == "sphere":
+        return contact_patch_sphere
+    raise ArgumentError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
 
 
 def cylinder_patch_extent(

@@ -326,15 +326,16 @@ def hertz_patch_law(
     big_r, r = float(object_radius), float(finger_radius)
     if not (big_r > 0 and r > 0 and math.isfinite(big_r) and math.isfinite(r)):
         raise ArgumentError("object_radius and finger_radius must be finite and > 0")
+    from softgrasp_rs.patch import _ball_patch
+
+    _ball_patch(object_shape)  # the shape's name: "cylinder" or "sphere"
     e_star = e / (1.0 - nu * nu)
     rx = big_r * r / (big_r + r)
     if object_shape == "sphere":
         a1 = (3.0 * rx / (4.0 * e_star)) ** (1.0 / 3.0)
-    elif object_shape == "cylinder":
+    else:
         re = math.sqrt(rx * r)
         a1 = (3.0 * re / (4.0 * e_star)) ** (1.0 / 3.0) * (rx / r) ** (1.0 / 3.0)
-    else:
-        raise ArgumentError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
     k = 2.0 * a1
     third = 1.0 / 3.0
     return PatchLawFit(k, third, (third, third), (k, k), 1.0, 0, 0, 0.0, 0.0, True)
@@ -378,7 +379,7 @@ def torsion_law(
     δ(N) (:func:`depth_from_arc_length`), the patch at δ its γ. ``γ = γ_1 N^q`` is fitted in
     log space; the patch grows like ``s`` so ``q ≈ p`` and ``τ_max ∝ N^(1+p)`` (the power law
     of Xydas & Kao, 1999). Extra keyword arguments (sample counts) go to the patch."""
-    from softgrasp_rs.patch import contact_patch_cylinder, contact_patch_sphere
+    from softgrasp_rs.patch import _ball_patch
 
     forces = np.atleast_1d(np.asarray(normal_force, dtype=np.float64))
     if forces.ndim != 1 or forces.size < 2 or not np.all(np.isfinite(forces) & (forces > 0)):
@@ -386,20 +387,10 @@ def torsion_law(
     k, p = float(fit.k), float(fit.p)
     arcs = k * forces**p
     depths = depth_from_arc_length(arcs, radius, finger_radius)
+    on_shape = _ball_patch(object_shape)
     gammas = []
     for d in depths:
-        if object_shape == "cylinder":
-            patch = contact_patch_cylinder(
-                radius, finger_radius, 0.0, float(d), profile=profile, **patch_kwargs
-            )
-        elif object_shape == "sphere":
-            patch = contact_patch_sphere(
-                radius, finger_radius, 0.0, float(d), profile=profile, **patch_kwargs
-            )
-        else:
-            raise ArgumentError(
-                f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}"
-            )
+        patch = on_shape(radius, finger_radius, 0.0, float(d), profile=profile, **patch_kwargs)
         gammas.append(torsion(patch, mu, 1.0).gamma)
     g = np.array(gammas)
     q, log_g1 = np.polyfit(np.log(forces), np.log(g), 1)

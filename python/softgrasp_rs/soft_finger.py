@@ -24,7 +24,7 @@ from numpy.typing import NDArray
 
 from softgrasp_rs.closure import epsilon_quality, force_closure
 from softgrasp_rs.errors import ArgumentError
-from softgrasp_rs.patch import SpatialPatch, contact_patch_cylinder, contact_patch_sphere
+from softgrasp_rs.patch import SpatialPatch, _ball_patch
 from softgrasp_rs.soft_contact import torsion
 from softgrasp_rs.wrench import contact_wrenches, set_of_cones_wrenches
 
@@ -96,18 +96,10 @@ def compare_grasp_models(
     """Force closure and ε of the symmetric two-finger grasp (fingers at θ and π − θ, pressed
     ``depth`` into a cylinder's side or a sphere) under the set of cones and under Table 1's
     soft finger with γ from the same patches."""
-    if object_shape == "cylinder":
-        patches = [
-            contact_patch_cylinder(radius, finger_radius, t, depth, profile=profile)
-            for t in (theta, math.pi - theta)
-        ]
-    elif object_shape == "sphere":
-        patches = [
-            contact_patch_sphere(radius, finger_radius, t, depth, profile=profile)
-            for t in (theta, math.pi - theta)
-        ]
-    else:
-        raise ArgumentError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
+    patch = _ball_patch(object_shape)
+    patches = [
+        patch(radius, finger_radius, t, depth, profile=profile) for t in (theta, math.pi - theta)
+    ]
     soc = set_of_cones_wrenches(patches, mu, torque_scale=radius, edges=edges)
     sf, gammas = soft_finger_wrenches(patches, mu, edges=edges, torque_scale=radius)
     return GraspComparison(

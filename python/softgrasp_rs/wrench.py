@@ -35,12 +35,7 @@ from numpy.typing import ArrayLike, NDArray
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, real
 from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
-from softgrasp_rs.patch import (
-    PlanarPatch,
-    SpatialPatch,
-    contact_patch_cylinder,
-    contact_patch_sphere,
-)
+from softgrasp_rs.patch import PlanarPatch, SpatialPatch, _ball_patch
 
 __all__ = [
     "CONTACT_MODELS",
@@ -297,17 +292,11 @@ def grasp_wrenches_3d(
     Returns:
         (M, 6) rows ``(f, τ/L)``, right finger first.
     """
-    if object_shape == "cylinder":
-        patches = [
-            contact_patch_cylinder(radius, finger_radius, t, depth, n_angle, n_axial, profile)
-            for t in (theta, math.pi - real("theta", theta))
-        ]
-    elif object_shape == "sphere":
-        patches = [
-            contact_patch_sphere(radius, finger_radius, t, depth, rings, sectors, profile)
-            for t in (theta, math.pi - real("theta", theta))
-        ]
-    else:
-        raise ArgumentError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
+    patch = _ball_patch(object_shape)
+    counts = (n_angle, n_axial) if object_shape == "cylinder" else (rings, sectors)
+    patches = [
+        patch(radius, finger_radius, t, depth, *counts, profile)
+        for t in (theta, math.pi - real("theta", theta))
+    ]
     scale = real("radius", radius) if torque_scale is None else torque_scale
     return set_of_cones_wrenches(patches, mu, torque_scale=scale, edges=edges, torsion=torsion)

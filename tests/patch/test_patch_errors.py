@@ -9,6 +9,7 @@ import pytest
 
 import softgrasp_rs as sg
 from softgrasp_rs import _core
+from softgrasp_rs.soft_finger import compare_grasp_models
 
 NAN, INF = float("nan"), float("inf")
 
@@ -172,3 +173,24 @@ def test_patch_at_out_of_range_scales_is_finite_or_refused():
     except ValueError:
         return
     assert np.all(np.isfinite(q.points)) and np.all(np.isfinite(q.weights))
+
+
+def _hertz_fit():
+    return sg.soft_contact.hertz_patch_law(1e5, 3.0, 1.0)
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda: sg.thesis.grasp_wrenches_3d(0.1, 0.5, 0.2, 3.0, 1.0, object_shape="cube"),
+        lambda: compare_grasp_models(0.1, 0.5, 0.2, 3.0, 1.0, object_shape="cube"),
+        lambda: sg.soft_contact.hertz_patch_law(1e5, 3.0, 1.0, object_shape="cube"),
+        lambda: sg.soft_contact.torsion_law(_hertz_fit(), 0.5, [0.1, 0.2], 3.0, 1.0, "cube"),
+    ],
+    ids=["grasp_wrenches_3d", "compare_grasp_models", "hertz_patch_law", "torsion_law"],
+)
+def test_every_ball_patch_function_names_the_two_shapes(call):
+    with pytest.raises(
+        sg.SoftgraspError, match=r"^object_shape must be 'cylinder' or 'sphere', got 'cube'$"
+    ):
+        call()
