@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array, scalar
+from softgrasp_rs._validate import broadcast, scalar
 
 CLOSED_FORM_MODELS: tuple[str, ...] = _core.CLOSED_FORM_MODELS
 
@@ -34,10 +34,6 @@ def theta_max_closed_form(
         asymmetric: use the one-finger-fixed grasp of section 8.
     """
     # The model name and every value (μ ≥ 0, 0 ≤ s ≤ 2πR, R > 0) are checked by the kernel.
-    mu_a, s_a = as_float_array("mu", mu), as_float_array("arc_length", arc_length)
+    shape, (m, s) = broadcast(mu=mu, arc_length=arc_length)
     r = scalar("radius", radius)
-    mu_b, s_b = np.broadcast_arrays(mu_a, s_a)
-    out = _core.theta_max_closed_form(
-        np.ascontiguousarray(mu_b.ravel()), np.ascontiguousarray(s_b.ravel()), r, model, asymmetric
-    )
-    return out.reshape(mu_b.shape)
+    return _core.theta_max_closed_form(m, s, r, model, asymmetric).reshape(shape)

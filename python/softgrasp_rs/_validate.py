@@ -64,3 +64,15 @@ def real(name: str, value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise ArgumentTypeError(f"{name} must be a real number, got {type(value).__name__}")
     return float(value)
+
+
+def broadcast(**arrays: ArrayLike) -> tuple[tuple[int, ...], list[NDArray[np.float64]]]:
+    """The named arguments as float64 arrays (TypeError naming a non-number), broadcast
+    together (ValueError if they do not): their shape, and each one flattened C-contiguous,
+    in the order given."""
+    as_float = [as_float_array(name, value) for name, value in arrays.items()]
+    try:
+        b = np.broadcast_arrays(*as_float)
+    except ValueError as exc:
+        raise ArgumentError(f"arguments do not broadcast together: {exc}") from None
+    return b[0].shape, [np.ascontiguousarray(x.ravel(), dtype=np.float64) for x in b]

@@ -41,7 +41,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array, positive
+from softgrasp_rs._validate import as_float_array, broadcast, positive
 from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 
 __all__ = [
@@ -89,17 +89,6 @@ def _settings(model: object, radius: float, load_angle: float, n_points: object)
     )
 
 
-def _broadcast(**arrays: ArrayLike) -> tuple[tuple[int, ...], list[NDArray[np.float64]]]:
-    """The named arguments as float64 arrays (TypeError naming a non-number), broadcast
-    together: their shape and each one flattened, in the order given."""
-    as_float = [as_float_array(name, value) for name, value in arrays.items()]
-    try:
-        b = np.broadcast_arrays(*as_float)
-    except ValueError as exc:
-        raise ArgumentError(f"arguments do not broadcast together: {exc}") from None
-    return b[0].shape, [np.ascontiguousarray(x.ravel(), dtype=np.float64) for x in b]
-
-
 def _out(shape: tuple[int, ...], flat: NDArray[np.float64]) -> float | NDArray[np.float64]:
     return float(flat[0]) if shape == () else flat.reshape(shape)
 
@@ -139,7 +128,7 @@ def min_normal_force(
         0.316
     """
     name, n, r, psi = _settings(model, radius, load_angle, n_points)
-    shape, (w, m, t, s) = _broadcast(weight=weight, mu=mu, theta=theta, arc_length=arc_length)
+    shape, (w, m, t, s) = broadcast(weight=weight, mu=mu, theta=theta, arc_length=arc_length)
     return _out(shape, _core.min_normal_force_array(w, m, t, s, r, name, psi, n))
 
 
@@ -176,7 +165,7 @@ def slip_angle(
     if on_fail not in ("raise", "nan"):
         raise ArgumentError(f"on_fail must be 'raise' or 'nan', got {on_fail!r}")
     name, n, r, psi = _settings(model, radius, load_angle, n_points)
-    shape, (w, m, nf, s) = _broadcast(
+    shape, (w, m, nf, s) = broadcast(
         weight=weight, mu=mu, normal_force=normal_force, arc_length=arc_length
     )
     out = _core.slip_angle_array(w, m, nf, s, r, name, psi, n)
@@ -196,7 +185,7 @@ def effective_half_angle(mu: ArrayLike, arc_length: ArrayLike, radius: float, mo
     (``"set_of_cones_free"``), ω = s/(2R). Prescribed-pressure models have none (ValueError).
     """
     name = _model(model)
-    shape, (m, s) = _broadcast(mu=mu, arc_length=arc_length)
+    shape, (m, s) = broadcast(mu=mu, arc_length=arc_length)
     r = _scalar("radius", radius, as_float_array)
     return _out(shape, _core.effective_half_angle_array(m, s, r, name))  # the kernel's eq. 28
 

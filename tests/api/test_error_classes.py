@@ -37,6 +37,11 @@ BAD_CALLS = {
         ValueError,
     ),
     "closed form model": (lambda: sg.thesis.theta_max_closed_form(0.5, 0.1, 3.0, "x"), ValueError),
+    # μ and s that do not broadcast (was numpy's plain ValueError)
+    "closed form broadcast": (
+        lambda: sg.thesis.theta_max_closed_form([0.1, 0.2], [0.1, 0.2, 0.3], 3.0),
+        ValueError,
+    ),
     "cone edges": (lambda: sg.cone_edges([0.0, 0.0, 0.0], 0.5), ValueError),
     "set of cones empty": (lambda: sg.set_of_cones_wrenches([], 0.5), ValueError),
     "set of cones type": (lambda: sg.set_of_cones_wrenches([1], 0.5), TypeError),
