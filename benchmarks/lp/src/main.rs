@@ -21,12 +21,12 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT,
 };
-use nalgebra::Vector2;
+use softgrasp_core::equilibrium::planar::squeeze_program_parts;
 use softgrasp_core::equilibrium::{
     CylinderGrasp, FingerContact, ForceModel, Load, effective_half_angle, least_squeeze,
     min_normal_force_closed_form,
 };
-use softgrasp_core::lp::{LinearProgram, LpOutcome};
+use softgrasp_core::lp::{LinearProgram, LpOutcome, Relation};
 use softgrasp_core::patch::PressureProfile;
 
 /// `min cᵀx, A_eq x = b_eq, A_le x ≤ b_le, x ≥ 0` with dense rows.
@@ -176,65 +176,28 @@ const SOLVERS: [Solver; 4] = [
 
 // ---------------------------------------------------------------- the problems
 
-/// The planar program exactly as `equilibrium::planar::least_squeeze` builds it (unit load,
-/// unit length); returns it and the load scale (`N* = objective × scale`).
+/// The planar program of `equilibrium::planar::least_squeeze`, from the core itself (unit
+/// load, unit length); returns it and the load scale (`N* = objective × scale`).
 fn planar_program(fingers: &[FingerContact], load: &Load) -> (Program, f64) {
-    let length = fingers
-        .iter()
-        .flat_map(|f| f.points.iter().map(|p| p.x.hypot(p.y)))
-        .fold(0.0, f64::max);
-    let scale = load
-        .force
-        .x
-        .hypot(load.force.y)
-        .max(load.torque.abs() / length);
-    let n_edge: usize = fingers.iter().map(|f| 2 * f.points.len()).sum();
-    let n_press = fingers.iter().filter(|f| f.weights.is_some()).count();
-    let nv = n_edge + n_press + 1;
-    let s_var = nv - 1;
-    let mut c = vec![0.0; nv];
-    c[s_var] = 1.0;
-    let mut rows = [vec![0.0; nv], vec![0.0; nv], vec![0.0; nv]];
+    let (lp, scale) = squeeze_program_parts(fingers, load)
+        .expect("valid thesis grasp")
+        .expect("a non-zero load");
+    let (c, rows) = lp.parts();
     let (mut eq, mut le) = (Vec::new(), Vec::new());
-    let mut pressure = Vec::new();
-    let (mut col, mut pcol) = (0usize, n_edge);
-    for f in fingers {
-        let h = 1.0_f64.hypot(f.mu);
-        let (cc, ss) = (1.0 / h, f.mu / h);
-        let mut sq = vec![0.0; nv];
-        sq[s_var] = -1.0;
-        for (i, (p, nu)) in f.points.iter().zip(&f.normals).enumerate() {
-            let tau = Vector2::new(-nu.y, nu.x);
-            let p = p / length;
-            for (e, sign) in [(col, 1.0), (col + 1, -1.0)] {
-                let edge = nu * cc + tau * (sign * ss);
-                rows[0][e] = edge.x;
-                rows[1][e] = edge.y;
-                rows[2][e] = p.x * edge.y - p.y * edge.x;
-                sq[e] = f.axis.dot(&edge);
-            }
-            if let Some(w) = &f.weights {
-                let mut r = vec![0.0; nv];
-                r[col] = 1.0;
-                r[col + 1] = 1.0;
-                r[pcol] = -w[i];
-                pressure.push((r, 0.0));
-            }
-            col += 2;
+    for (row, rel, rhs) in rows {
+        match rel {
+            Relation::Eq => eq.push((row.clone(), *rhs)),
+            Relation::Le => le.push((row.clone(), *rhs)),
         }
-        if f.weights.is_some() {
-            pcol += 1;
-        }
-        le.push((sq, 0.0));
     }
-    let rhs = [
-        -load.force.x / scale,
-        -load.force.y / scale,
-        -load.torque / (scale * length),
-    ];
-    eq.extend(rows.into_iter().zip(rhs));
-    eq.extend(pressure);
-    (Program { c, eq, le }, scale)
+    (
+        Program {
+            c: c.to_vec(),
+            eq,
+            le,
+        },
+        scale,
+    )
 }
 
 struct Finger3 {
@@ -367,7 +330,7 @@ fn thesis_case(
     let (program, scale) = planar_program(&fingers, &g.load());
     // The formulation above must be the kernel's: compare with `least_squeeze` itself.
     let kernel = least_squeeze(&fingers, &g.load()).unwrap();
-    let exact = if model == ForceModel::SetOfConesFree && g.is_vertical() {
+    let exact = if model == ForceModel::FREE && g.is_vertical() {
         let beta = effective_half_angle(model, mu, s, r).unwrap().unwrap();
         let n = min_normal_force_closed_form(w, beta, theta);
         n.is_finite().then_some(n / scale)
@@ -448,48 +411,36 @@ fn cases() -> Vec<Case> {
     };
     let g3 = [0.0, 0.0, -1.0];
     vec![
-        thesis_case(
-            "2-D thesis, free, 2x8 pts",
-            ForceModel::SetOfConesFree,
-            8,
-            0.3,
-            down,
-        ),
+        thesis_case("2-D thesis, free, 2x8 pts", ForceModel::FREE, 8, 0.3, down),
         thesis_case(
             "2-D thesis, free, 2x33 pts",
-            ForceModel::SetOfConesFree,
+            ForceModel::FREE,
             33,
             0.3,
             down,
         ),
         thesis_case(
             "2-D thesis, free, tilted load",
-            ForceModel::SetOfConesFree,
+            ForceModel::FREE,
             33,
             0.3,
             down + 0.4,
         ),
         thesis_case(
             "2-D thesis, Hertz, 2x33 pts",
-            ForceModel::SetOfCones(PressureProfile::Hertz),
+            ForceModel::elastic(PressureProfile::Hertz),
             33,
             0.3,
             down,
         ),
         thesis_case(
             "2-D thesis, free, slips (infeasible)",
-            ForceModel::SetOfConesFree,
+            ForceModel::FREE,
             33,
             0.8,
             down,
         ),
-        thesis_case(
-            "2-D free, 2x201 pts",
-            ForceModel::SetOfConesFree,
-            201,
-            0.3,
-            down,
-        ),
+        thesis_case("2-D free, 2x201 pts", ForceModel::FREE, 201, 0.3, down),
         spatial_case(
             "3-D 2 patches x 45 pts x 8 edges",
             &pair(45, 0.2, 0.8, 0.3),
