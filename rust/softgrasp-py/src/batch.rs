@@ -2,64 +2,54 @@
 //! filled chunk by chunk into caller-owned numpy arrays (finished chunks survive Ctrl-C).
 //! The driver (chunks, threads) is the core's; this layer converts and reports progress.
 
-use numpy::{PyReadonlyArray4, PyReadwriteArray1, PyUntypedArrayMethods};
-use pyo3::exceptions::PyValueError;
+use numpy::{PyArrayMethods, PyReadwriteArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use softgrasp_core::Error;
-use softgrasp_core::grasp::GraspModel;
 use softgrasp_core::grasp::batch::{self, BatchSpec, poses_from_matrices};
-use softgrasp_core::patch::PatchLayout;
 use softgrasp_core::placement::TipPose;
 use softgrasp_core::reason::Reason;
 use softgrasp_core::sweep::chunk::resolve_threads;
 
-use crate::convert::count;
-use crate::errors::to_py_err;
+use crate::args::GraspArgs;
+use crate::convert::{pose_array, real, threads_arg};
+use crate::errors::{to_py_err, value_error};
 use crate::grasp::{PyFingertip, PyObject3};
 use crate::sweep::{between, progress_arg};
 
-/// The `(B, F)` of a `(B, F, 4, 4)` pose array and its poses, each checked and converted
-/// once (errors name the grasp and fingertip).
-fn batch_poses(a: &PyReadonlyArray4<'_, f64>) -> PyResult<(usize, Vec<TipPose>)> {
-    let s = a.shape();
-    if s[2] != 4 || s[3] != 4 {
-        return Err(PyValueError::new_err(format!(
-            "poses must have shape (B, F, 4, 4) (B grasps of F fingertip transforms), got {s:?}"
-        )));
+/// A batch of grasps, checked and converted: `len` grasps of `fingers` fingertips each, their
+/// poses grasp after grasp.
+struct Batch {
+    spec: BatchSpec,
+    poses: Vec<TipPose>,
+    fingers: usize,
+    len: usize,
+}
+
+impl Batch {
+    /// The grasps of `args` at `poses` `(B, F, 4, 4)` with friction `mu` (and ε if `epsilon`):
+    /// the core sizes the batch before the poses are converted (errors name the grasp and
+    /// fingertip).
+    fn new(
+        args: &GraspArgs<'_>,
+        poses: &Bound<'_, PyAny>,
+        mu: f64,
+        epsilon: bool,
+    ) -> PyResult<Self> {
+        let spec = args.batch_spec(mu, epsilon);
+        let a = pose_array(poses, "poses", true)?;
+        let (b, fingers) = (a.shape()[0], a.shape()[1]);
+        let len = batch::check_batch(b * fingers, fingers, &spec, args.tip).map_err(to_py_err)?;
+        let poses = poses_from_matrices(a.readonly().as_slice()?, fingers).map_err(to_py_err)?;
+        Ok(Self {
+            spec,
+            poses,
+            fingers,
+            len,
+        })
     }
-    let poses = match a.as_slice() {
-        Ok(flat) => poses_from_matrices(flat, s[1]),
-        Err(_) => poses_from_matrices(&a.as_array().iter().copied().collect::<Vec<_>>(), s[1]),
-    };
-    Ok((s[1], poses.map_err(to_py_err)?))
 }
 
-#[allow(clippy::too_many_arguments)]
-fn spec(
-    model: &str,
-    mu: f64,
-    edges: &Bound<'_, PyAny>,
-    depth: f64,
-    rings: &Bound<'_, PyAny>,
-    sectors: &Bound<'_, PyAny>,
-    epsilon: bool,
-) -> PyResult<BatchSpec> {
-    Ok(BatchSpec {
-        model: GraspModel::parse(model).map_err(to_py_err)?,
-        mu,
-        edges: count(edges, "edges", 0)?,
-        depth,
-        layout: PatchLayout::new(count(rings, "rings", 0)?, count(sectors, "sectors", 0)?)
-            .map_err(to_py_err)?,
-        epsilon,
-    })
-}
-
-fn threads(n: Option<&Bound<'_, PyAny>>) -> PyResult<usize> {
-    let n = n.map(|n| count(n, "n_threads", 0)).transpose()?;
-    resolve_threads(n).map_err(to_py_err)
-}
-
+/// A caller's `(B,)` output array as a slice, or the ValueError saying what it must be.
 fn contiguous<'a, T: numpy::Element>(
     a: &'a mut PyReadwriteArray1<'_, T>,
     name: &str,
@@ -67,32 +57,34 @@ fn contiguous<'a, T: numpy::Element>(
 ) -> PyResult<&'a mut [T]> {
     let s = a
         .as_slice_mut()
-        .map_err(|_| PyValueError::new_err(format!("{name} must be contiguous")))?;
+        .map_err(|_| value_error(format!("{name} must be contiguous")))?;
     if s.len() != b {
-        return Err(PyValueError::new_err(format!(
-            "outputs must have shape ({b},)"
-        )));
+        return Err(value_error(format!("{name} must have shape ({b},)")));
     }
     Ok(s)
 }
 
-/// Runs a core batch driver with the GIL released; its `between(done, total)` hook calls
-/// `progress` and checks Ctrl-C with the GIL held, and a Python error raised there stops the
-/// driver (as [`Error::Cancelled`]) and is re-raised here.
+/// Runs a core batch driver on `n_threads` threads (None: all cores) with the GIL released;
+/// its `between(done, total)` hook calls `progress` and checks Ctrl-C with the GIL held, and a
+/// Python error raised there stops the driver (as [`Error::Cancelled`]) and is re-raised here.
 fn run_detached(
     py: Python<'_>,
+    n_threads: Option<&Bound<'_, PyAny>>,
     progress: Option<&Bound<'_, PyAny>>,
     total: usize,
     driver: impl FnOnce(
+        usize,
         &mut dyn FnMut(usize) -> softgrasp_core::Result<()>,
     ) -> softgrasp_core::Result<()>
     + Send,
 ) -> PyResult<()> {
+    let threads = resolve_threads(threads_arg(n_threads)?).map_err(to_py_err)?;
+    let progress = progress_arg(progress)?;
     between(py, progress, 0, total)?;
     let progress = progress.map(|p| p.clone().unbind());
     let (r, failed) = py.detach(|| {
         let mut failed: Option<PyErr> = None;
-        let r = driver(&mut |done| {
+        let r = driver(threads, &mut |done| {
             Python::attach(|py| {
                 let p = progress.as_ref().map(|p| p.bind(py));
                 between(py, p, done, total)
@@ -122,36 +114,33 @@ pub fn evaluate_grasps_into(
     mut epsilon: PyReadwriteArray1<'_, f64>,
     obj: &PyObject3,
     tip: &PyFingertip,
-    poses: PyReadonlyArray4<'_, f64>,
-    depth: f64,
-    mu: f64,
+    poses: &Bound<'_, PyAny>,
+    depth: &Bound<'_, PyAny>,
+    mu: &Bound<'_, PyAny>,
     model: &str,
     edges: &Bound<'_, PyAny>,
     rings: &Bound<'_, PyAny>,
     sectors: &Bound<'_, PyAny>,
     with_epsilon: bool,
-    n_threads: Option<Bound<'_, PyAny>>,
-    progress: Option<Bound<'_, PyAny>>,
+    n_threads: Option<&Bound<'_, PyAny>>,
+    progress: Option<&Bound<'_, PyAny>>,
     reason: Option<PyReadwriteArray1<'_, u8>>,
 ) -> PyResult<()> {
-    let sp = spec(model, mu, edges, depth, rings, sectors, with_epsilon)?;
+    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
+    let mu = real(mu, "mu")?;
     batch::check_batch_mu(mu).map_err(to_py_err)?;
-    let s = poses.shape();
-    let b = batch::check_batch(s[0] * s[1], s[1], &sp, tip.core()).map_err(to_py_err)?;
-    let (fingers, ps) = batch_poses(&poses)?;
-    let v = contiguous(&mut valid, "valid", b)?;
-    let f = contiguous(&mut force_closure, "force_closure", b)?;
-    let e = contiguous(&mut epsilon, "epsilon", b)?;
+    let bt = Batch::new(&a, poses, mu, with_epsilon)?;
+    let v = contiguous(&mut valid, "valid", bt.len)?;
+    let f = contiguous(&mut force_closure, "force_closure", bt.len)?;
+    let e = contiguous(&mut epsilon, "epsilon", bt.len)?;
     let mut reason = reason;
     let mut r = match reason.as_mut() {
-        Some(a) => Some(contiguous(a, "reason", b)?),
+        Some(a) => Some(contiguous(a, "reason", bt.len)?),
         None => None,
     };
-    let n = threads(n_threads.as_ref())?;
-    let progress = progress_arg(progress.as_ref())?;
-    let (o, t) = (obj.core(), tip.core());
-    run_detached(py, progress, b, |between| {
-        batch::evaluate_batch(o, t, &ps, fingers, &sp, n, |range, labels| {
+    let (ps, fingers, sp) = (&bt.poses, bt.fingers, &bt.spec);
+    run_detached(py, n_threads, progress, bt.len, |n, between| {
+        batch::evaluate_batch(a.obj, a.tip, ps, fingers, sp, n, |range, labels| {
             for (k, l) in range.clone().zip(labels) {
                 v[k] = l.valid;
                 f[k] = l.force_closure;
@@ -174,34 +163,34 @@ pub fn min_friction_into(
     mut out: PyReadwriteArray1<'_, f64>,
     obj: &PyObject3,
     tip: &PyFingertip,
-    poses: PyReadonlyArray4<'_, f64>,
-    depth: f64,
+    poses: &Bound<'_, PyAny>,
+    depth: &Bound<'_, PyAny>,
     model: &str,
     edges: &Bound<'_, PyAny>,
     rings: &Bound<'_, PyAny>,
     sectors: &Bound<'_, PyAny>,
     mu_max: f64,
     tol: f64,
-    n_threads: Option<Bound<'_, PyAny>>,
-    progress: Option<Bound<'_, PyAny>>,
+    n_threads: Option<&Bound<'_, PyAny>>,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<()> {
-    let sp = spec(model, 0.0, edges, depth, rings, sectors, false)?;
+    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
     batch::check_friction_search(mu_max, tol).map_err(to_py_err)?;
-    let s = poses.shape();
-    let b = batch::check_batch(s[0] * s[1], s[1], &sp, tip.core()).map_err(to_py_err)?;
-    let (fingers, ps) = batch_poses(&poses)?;
-    let o = out
-        .as_slice_mut()
-        .map_err(|_| PyValueError::new_err("out must be contiguous"))?;
-    if o.len() != b {
-        return Err(PyValueError::new_err(format!("out must have shape ({b},)")));
-    }
-    let n = threads(n_threads.as_ref())?;
-    let progress = progress_arg(progress.as_ref())?;
-    let (ob, t) = (obj.core(), tip.core());
-    run_detached(py, progress, b, |between| {
-        batch::min_friction_into(ob, t, &ps, fingers, &sp, mu_max, tol, n, o, |done, _| {
-            between(done)
-        })
+    let bt = Batch::new(&a, poses, 0.0, false)?;
+    let o = contiguous(&mut out, "out", bt.len)?;
+    let (ps, fingers, sp) = (&bt.poses, bt.fingers, &bt.spec);
+    run_detached(py, n_threads, progress, bt.len, |n, between| {
+        batch::min_friction_into(
+            a.obj,
+            a.tip,
+            ps,
+            fingers,
+            sp,
+            mu_max,
+            tol,
+            n,
+            o,
+            |done, _| between(done),
+        )
     })
 }

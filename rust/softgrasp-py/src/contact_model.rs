@@ -3,14 +3,13 @@
 //! `(points, normals, weights)`.
 //! The GIL is released; Ctrl-C stops a long call (see [`interruptible`]).
 
-use nalgebra::{Vector2, Vector3};
-use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use nalgebra::Vector3;
+use numpy::{PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use softgrasp_core::contact_model::{self, Checkpoint, PatchFrame};
 use softgrasp_core::{Error, PlanarPatch, SpatialPatch};
 
-use crate::convert::{as_rows, as_slice, count, same_len};
+use crate::convert::{count, flat_rows, point_rows};
 use crate::errors::to_py_err;
 
 /// Runs `f` with the GIL released, handing it a [`Checkpoint`] that checks for a pending
@@ -54,26 +53,11 @@ fn patch(
     normals: &PyReadonlyArray2<'_, f64>,
     weights: &PyReadonlyArray1<'_, f64>,
 ) -> PyResult<SpatialPatch> {
-    let p = as_rows("points", points, 3)?;
-    let n = as_rows("normals", normals, 3)?;
-    let w = as_slice("weights", weights)?;
-    same_len(
-        "number of rows",
-        &[
-            ("points", p.len() / 3),
-            ("normals", n.len() / 3),
-            ("weights", w.len()),
-        ],
-    )?;
-    let rows = |s: &[f64]| -> Vec<Vector3<f64>> {
-        s.chunks_exact(3)
-            .map(|c| Vector3::new(c[0], c[1], c[2]))
-            .collect()
-    };
+    let r = point_rows(points, normals, Some(weights))?;
     Ok(SpatialPatch {
-        points: rows(p),
-        normals: rows(n),
-        weights: w.to_vec(),
+        points: r.points,
+        normals: r.normals,
+        weights: r.weights,
         area: 0.0,
     })
 }
@@ -119,12 +103,8 @@ pub fn limit_surface<'py>(
     let ls = interruptible(py, |cp| {
         contact_model::limit_surface_with(&p, mu, normal_force, k, cp)
     })?;
-    let flat: Vec<f64> = ls.samples.iter().flatten().copied().collect();
-    let samples = Array2::from_shape_vec((ls.samples.len(), 3), flat)
-        .expect("K × 3")
-        .into_pyarray(py);
     Ok((
-        samples,
+        flat_rows::<3>(py, ls.samples.as_flattened().to_vec()),
         ls.force_max,
         ls.torque_max,
         ls.fit_error,
@@ -171,37 +151,18 @@ pub fn limit_curve<'py>(
     (f64, f64),
 )> {
     let k = count(n_directions, "n_directions", 0)?;
-    let p = as_rows("points", &points, 2)?;
-    let n = as_rows("normals", &normals, 2)?;
-    let w = as_slice("weights", &weights)?;
-    same_len(
-        "number of rows",
-        &[
-            ("points", p.len() / 2),
-            ("normals", n.len() / 2),
-            ("weights", w.len()),
-        ],
-    )?;
-    let rows = |s: &[f64]| -> Vec<Vector2<f64>> {
-        s.chunks_exact(2)
-            .map(|c| Vector2::new(c[0], c[1]))
-            .collect()
-    };
+    let r = point_rows(&points, &normals, Some(&weights))?;
     let patch = PlanarPatch {
-        points: rows(p),
-        normals: rows(n),
-        weights: w.to_vec(),
+        points: r.points,
+        normals: r.normals,
+        weights: r.weights,
         arc_length: 0.0,
     };
     let c = interruptible(py, |cp| {
         contact_model::limit_curve_with(&patch, mu, normal_force, k, cp)
     })?;
-    let flat: Vec<f64> = c.samples.iter().flatten().copied().collect();
-    let samples = Array2::from_shape_vec((c.samples.len(), 2), flat)
-        .expect("K × 2")
-        .into_pyarray(py);
     Ok((
-        samples,
+        flat_rows::<2>(py, c.samples.as_flattened().to_vec()),
         c.force_max,
         c.torque_max,
         c.fit_error,

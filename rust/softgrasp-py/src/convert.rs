@@ -1,18 +1,21 @@
 //! numpy ↔ Rust conversions and argument parsing, kept in one place.
 
-use nalgebra::Vector3;
-use numpy::ndarray::Dimension;
-use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArray, PyReadonlyArray2, PyUntypedArrayMethods};
+use nalgebra::{SVector, Vector3};
+use numpy::ndarray::{Array2, Dimension};
+use numpy::{
+    Element, IntoPyArray, PyArray2, PyArrayDyn, PyArrayMethods, PyReadonlyArray, PyReadonlyArray1,
+    PyReadonlyArray2, PyReadonlyArrayDyn, PyUntypedArrayMethods,
+};
 use pyo3::exceptions::{PyOverflowError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyString};
+use softgrasp_core::PressureProfile;
 use softgrasp_core::error::py_shape;
-use softgrasp_core::grasp::GraspModel;
 use softgrasp_core::patch::PatchLayout;
 use softgrasp_core::placement::TipPose;
-use softgrasp_core::{ContactModel, PressureProfile};
 
 use crate::errors::{to_py_err, type_error, value_error};
+use crate::models;
 
 /// A count argument (`n_points`, `edges`, `n_threads`, ...) as `usize`: a Python int (or
 /// numpy integer) of at least `min`. An `ArgumentTypeError` if not an int (bool included), an
@@ -24,12 +27,8 @@ pub fn count(ob: &Bound<'_, PyAny>, name: &str, min: usize) -> PyResult<usize> {
     if ob.is_instance_of::<PyBool>() {
         return Err(type_error(format!("{name} must be an integer, got bool")));
     }
-    let shown = || {
-        ob.repr()
-            .map_or_else(|_| "?".to_string(), |r| r.to_string())
-    };
-    let below = || value_error(format!("{name} must be >= {min}, got {}", shown()));
-    let too_large = || value_error(format!("{name} is too large, got {}", shown()));
+    let below = || value_error(format!("{name} must be >= {min}, got {}", shown(ob)));
+    let too_large = || value_error(format!("{name} is too large, got {}", shown(ob)));
     match ob.extract::<i64>() {
         Ok(v) if v < 0 => Err(below()),
         Ok(v) => match usize::try_from(v) {
@@ -42,9 +41,30 @@ pub fn count(ob: &Bound<'_, PyAny>, name: &str, min: usize) -> PyResult<usize> {
         }
         Err(_) => Err(type_error(format!(
             "{name} must be an integer, got {}",
-            ob.get_type().name()?
+            type_name(ob)
         ))),
     }
+}
+
+/// `repr(ob)`, for an error message (`"?"` if it has none).
+pub fn shown(ob: &Bound<'_, PyAny>) -> String {
+    ob.repr()
+        .map_or_else(|_| "?".to_string(), |r| r.to_string())
+}
+
+/// The name of `ob`'s type, for an error message (`"?"` if it has none).
+pub fn type_name(ob: &Bound<'_, PyAny>) -> String {
+    ob.get_type()
+        .name()
+        .map_or_else(|_| "?".to_string(), |n| n.to_string())
+}
+
+/// `n_threads`: None (all cores) or a count (the core checks its range).
+pub fn threads_arg(n_threads: Option<&Bound<'_, PyAny>>) -> PyResult<Option<usize>> {
+    n_threads
+        .filter(|t| !t.is_none())
+        .map(|t| count(t, "n_threads", 0))
+        .transpose()
 }
 
 /// Borrows a float64 array as a contiguous slice, or explains why it cannot.
@@ -93,6 +113,16 @@ pub fn same_len(what: &str, args: &[(&str, usize)]) -> PyResult<()> {
     )))
 }
 
+/// The `(μ, s)` pairs of the per-pair functions: equal-length 1-D `mu` and `arc_length`.
+pub fn mu_arc_pairs<'a>(
+    mu: &'a PyReadonlyArray1<'_, f64>,
+    arc_length: &'a PyReadonlyArray1<'_, f64>,
+) -> PyResult<(&'a [f64], &'a [f64])> {
+    let (m, s) = (as_slice("mu", mu)?, as_slice("arc_length", arc_length)?);
+    same_len("length", &[("mu", m.len()), ("arc_length", s.len())])?;
+    Ok((m, s))
+}
+
 /// `a`, `a and b`, `a, b and c`, …
 fn and_list<S: AsRef<str>>(items: &[S]) -> String {
     match items {
@@ -105,48 +135,19 @@ fn and_list<S: AsRef<str>>(items: &[S]) -> String {
     }
 }
 
-/// Parses a closed-form model name.
-pub fn closed_form_model(name: &str) -> PyResult<ContactModel> {
-    ContactModel::parse(name).ok_or_else(|| {
-        value_error(format!(
-            "unknown model '{name}': expected one of {}",
-            py_tuple(&ContactModel::NAMES)
-        ))
-    })
-}
-
-/// A pressure profile by name (`"uniform"`, `"hertz"`, `"winkler"`), or the ValueError users see.
-pub fn profile(name: &str) -> PyResult<PressureProfile> {
-    PressureProfile::parse(name).ok_or_else(|| {
-        value_error(format!(
-            "unknown profile '{name}': expected one of {}",
-            py_tuple(&PressureProfile::NAMES)
-        ))
-    })
-}
-
-/// Names as a Python tuple literal, `('a', 'b', 'c')`: the allowed values of an error message,
-/// formatted from the core's name list.
-pub fn py_tuple(names: &[&str]) -> String {
-    format!("('{}')", names.join("', '"))
-}
-
 /// A real-number argument as `f64`: an int or float (numpy scalars included, bool not), or an
 /// `ArgumentTypeError` naming it. Ranges, NaN and infinity are checked by the core.
 pub fn real(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
-    if ob.is_instance_of::<PyBool>() || ob.is_instance_of::<PyString>() {
-        return Err(type_error(format!(
+    let wrong = || {
+        type_error(format!(
             "{name} must be a real number, got {}",
-            ob.get_type().name()?
-        )));
+            type_name(ob)
+        ))
+    };
+    if ob.is_instance_of::<PyBool>() || ob.is_instance_of::<PyString>() {
+        return Err(wrong());
     }
-    ob.extract::<f64>().map_err(|_| {
-        let ty = ob
-            .get_type()
-            .name()
-            .map_or_else(|_| "?".to_string(), |n| n.to_string());
-        type_error(format!("{name} must be a real number, got {ty}"))
-    })
+    ob.extract::<f64>().map_err(|_| wrong())
 }
 
 /// `value` as a C-contiguous float64 numpy array (any array-like), or an `ArgumentTypeError`
@@ -188,18 +189,8 @@ pub fn vec3(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>> {
 /// An `(n, 3)` array of points or vectors: the package's one check of that shape.
 pub fn rows3(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<Vector3<f64>>> {
     let a = float_array(ob, name)?;
-    let a = a.readonly();
-    let s = a.shape();
-    if s.len() != 2 || s[1] != 3 {
-        return Err(value_error(format!(
-            "{name} must have shape (n, 3), got {}",
-            py_shape(s)
-        )));
-    }
-    Ok(a.as_slice()?
-        .chunks_exact(3)
-        .map(|r| Vector3::new(r[0], r[1], r[2]))
-        .collect())
+    triples(&a.readonly(), || format!("{name} must have shape (n, 3)"))
+        .map(|r| r.iter().map(|&[x, y, z]| Vector3::new(x, y, z)).collect())
 }
 
 /// An `(F, 3)` array of integer vertex indices (triangles): an `ArgumentTypeError` for a
@@ -221,13 +212,19 @@ pub fn index_rows(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<[i64; 3]>> 
     let a = np
         .call_method1("ascontiguousarray", (a, "int64"))?
         .cast_into::<PyArrayDyn<i64>>()?;
-    let a = a.readonly();
+    triples(&a.readonly(), || {
+        format!("{name} must have shape (F, 3) (triangles)")
+    })
+}
+
+/// The rows of a C-contiguous `(n, 3)` array, or the ValueError "{want()}, got (shape)".
+fn triples<T: Element + Copy>(
+    a: &PyReadonlyArrayDyn<'_, T>,
+    want: impl Fn() -> String,
+) -> PyResult<Vec<[T; 3]>> {
     let s = a.shape();
     if s.len() != 2 || s[1] != 3 {
-        return Err(value_error(format!(
-            "{name} must have shape (F, 3) (triangles), got {}",
-            py_shape(s)
-        )));
+        return Err(value_error(format!("{}, got {}", want(), py_shape(s))));
     }
     Ok(a.as_slice()?
         .chunks_exact(3)
@@ -267,8 +264,10 @@ pub fn pose_array<'py>(
     Ok(a)
 }
 
-/// The rigid transforms of an `(F, 4, 4)` pose array (from [`pose_array`]).
-pub fn tip_poses(a: &Bound<'_, PyArrayDyn<f64>>) -> PyResult<Vec<TipPose>> {
+/// The rigid transforms of `(F, 4, 4)` poses (or one `(4, 4)` pose) given as any array-like:
+/// [`pose_array`]'s shape check, then the core's [`TipPose::from_matrix`].
+pub fn poses(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<TipPose>> {
+    let a = pose_array(ob, name, false)?;
     let a = a.readonly();
     a.as_slice()?
         .chunks_exact(16)
@@ -281,52 +280,67 @@ pub fn patch_layout(rings: &Bound<'_, PyAny>, sectors: &Bound<'_, PyAny>) -> PyR
     PatchLayout::new(count(rings, "rings", 0)?, count(sectors, "sectors", 0)?).map_err(to_py_err)
 }
 
-/// The contact options the grasp bindings share: how contacts push (`model`), the cone edges
-/// per contact point and the patch layout, parsed once with the core's checks and messages.
-///
-/// `grasp_wrenches` and `grasp_squeeze` take them as `(model, edges, rings, sectors)`; the
-/// batch bindings' `BatchSpec` is these plus μ, depth and ε
-/// (`BatchSpec { model: o.model, edges: o.edges, layout: o.layout, mu, depth, epsilon }`).
-#[derive(Debug, Clone, Copy)]
-pub struct ContactOptions {
-    /// How each contact pushes: point, soft finger or set of cones.
-    pub model: GraspModel,
-    /// Friction-cone edges per contact point (m ≥ 3, checked by the core).
-    pub edges: usize,
-    /// The patch sampling.
-    pub layout: PatchLayout,
-}
-
-impl ContactOptions {
-    /// Parses the options from their Python arguments.
-    pub fn parse(
-        model: &str,
-        edges: &Bound<'_, PyAny>,
-        rings: &Bound<'_, PyAny>,
-        sectors: &Bound<'_, PyAny>,
-    ) -> PyResult<Self> {
-        Ok(Self {
-            model: GraspModel::parse(model).map_err(to_py_err)?,
-            edges: count(edges, "edges", 0)?,
-            layout: patch_layout(rings, sectors)?,
-        })
-    }
-}
-
 /// A fingertip's `profile` argument: a name (`"uniform"`, `"hertz"`, `"winkler"`), or None for
 /// `"uniform"`; an `ArgumentTypeError` for a non-string.
 pub fn profile_arg(ob: Option<&Bound<'_, PyAny>>) -> PyResult<PressureProfile> {
     match ob {
         Some(o) if !o.is_none() => {
             let name = o.cast::<PyString>().map_err(|_| {
-                let ty = o
-                    .get_type()
-                    .name()
-                    .map_or_else(|_| "?".to_string(), |n| n.to_string());
-                type_error(format!("profile must be a string, got {ty}"))
+                type_error(format!("profile must be a string, got {}", type_name(o)))
             })?;
-            profile(name.to_str()?)
+            models::profile(name.to_str()?)
         }
         _ => Ok(PressureProfile::Uniform),
     }
+}
+
+/// `(n, D)` float64 array of `n` vectors (points, normals, wrenches).
+pub fn vectors<'py, const D: usize>(
+    py: Python<'py>,
+    v: &[SVector<f64, D>],
+) -> Bound<'py, PyArray2<f64>> {
+    flat_rows::<D>(py, v.iter().flat_map(|x| x.iter().copied()).collect())
+}
+
+/// `(len / D, D)` float64 array of row-major rows.
+pub fn flat_rows<const D: usize>(py: Python<'_>, flat: Vec<f64>) -> Bound<'_, PyArray2<f64>> {
+    let n = flat.len() / D;
+    Array2::from_shape_vec((n, D), flat)
+        .expect("n × D")
+        .into_pyarray(py)
+}
+
+/// Points and normals given as `(n, D)` arrays, with `(n,)` weights for a patch.
+pub struct Rows<const D: usize> {
+    /// The points.
+    pub points: Vec<SVector<f64, D>>,
+    /// The normal at each point.
+    pub normals: Vec<SVector<f64, D>>,
+    /// The weight of each point (empty when not given).
+    pub weights: Vec<f64>,
+}
+
+/// The [`Rows`] of `points`, `normals` and `weights` (if given): ValueErrors naming the array
+/// of the wrong shape, or listing their lengths if they hold different numbers of rows.
+pub fn point_rows<const D: usize>(
+    points: &PyReadonlyArray2<'_, f64>,
+    normals: &PyReadonlyArray2<'_, f64>,
+    weights: Option<&PyReadonlyArray1<'_, f64>>,
+) -> PyResult<Rows<D>> {
+    let p = as_rows("points", points, D)?;
+    let n = as_rows("normals", normals, D)?;
+    let w = weights.map(|w| as_slice("weights", w)).transpose()?;
+    let mut lens = vec![("points", p.len() / D), ("normals", n.len() / D)];
+    lens.extend(w.map(|w| ("weights", w.len())));
+    same_len("number of rows", &lens)?;
+    let vectors = |flat: &[f64]| {
+        flat.chunks_exact(D)
+            .map(SVector::<f64, D>::from_column_slice)
+            .collect()
+    };
+    Ok(Rows {
+        points: vectors(p),
+        normals: vectors(n),
+        weights: w.map_or_else(Vec::new, <[f64]>::to_vec),
+    })
 }

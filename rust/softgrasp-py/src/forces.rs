@@ -8,21 +8,13 @@ use softgrasp_core::equilibrium::{
     slip_angle_batch,
 };
 
-use crate::convert::{as_slice, count, py_tuple, same_len};
+use crate::convert::{as_slice, count, mu_arc_pairs, same_len};
 use crate::errors::{to_py_err, value_error};
-
-fn force_model(name: &str) -> PyResult<ForceModel> {
-    ForceModel::parse(name).ok_or_else(|| {
-        value_error(format!(
-            "unknown model '{name}': expected one of {}",
-            py_tuple(&ForceModel::NAMES)
-        ))
-    })
-}
+use crate::models;
 
 /// The options every force binding takes after its per-cell arrays: the model, the object's
 /// radius, the load's direction ψ (radians) and the patch samples per finger, parsed once
-/// (the grasp bindings' counterpart is [`crate::convert::ContactOptions`]).
+/// (the grasp bindings' counterpart is [`crate::args::GraspArgs`]).
 struct ForceOptions {
     model: ForceModel,
     radius: f64,
@@ -39,10 +31,31 @@ impl ForceOptions {
     ) -> PyResult<Self> {
         Ok(Self {
             n_points: count(n_points, "n_points", 1)?,
-            model: force_model(model)?,
+            model: models::force(model)?,
             radius,
             load_angle,
         })
+    }
+
+    /// One grasp per cell of the array functions' equal-length `weight`, `mu`, `arc_length`.
+    fn grasps(
+        &self,
+        weight: &PyReadonlyArray1<'_, f64>,
+        mu: &PyReadonlyArray1<'_, f64>,
+        arc_length: &PyReadonlyArray1<'_, f64>,
+    ) -> PyResult<Vec<CylinderGrasp>> {
+        let w = as_slice("weight", weight)?;
+        let m = as_slice("mu", mu)?;
+        let s = as_slice("arc_length", arc_length)?;
+        same_len(
+            "length",
+            &[
+                ("weight", w.len()),
+                ("mu", m.len()),
+                ("arc_length", s.len()),
+            ],
+        )?;
+        Ok((0..w.len()).map(|i| self.grasp(w[i], m[i], s[i])).collect())
     }
 
     /// The grasp of one cell (the core checks every value).
@@ -56,34 +69,6 @@ impl ForceOptions {
             n_points: self.n_points,
         }
     }
-}
-
-/// The force model and one grasp per cell of the batch functions' equal-length arrays.
-fn batch(
-    model: &str,
-    weight: &PyReadonlyArray1<'_, f64>,
-    mu: &PyReadonlyArray1<'_, f64>,
-    arc_length: &PyReadonlyArray1<'_, f64>,
-    radius: f64,
-    load_angle: f64,
-    n_points: &Bound<'_, PyAny>,
-) -> PyResult<(ForceModel, Vec<CylinderGrasp>)> {
-    let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
-    let weight = as_slice("weight", weight)?;
-    let mu = as_slice("mu", mu)?;
-    let arc_length = as_slice("arc_length", arc_length)?;
-    same_len(
-        "length",
-        &[
-            ("weight", weight.len()),
-            ("mu", mu.len()),
-            ("arc_length", arc_length.len()),
-        ],
-    )?;
-    let grasps = (0..weight.len())
-        .map(|i| o.grasp(weight[i], mu[i], arc_length[i]))
-        .collect();
-    Ok((o.model, grasps))
 }
 
 /// Least squeeze force per finger (N) for each cell of equal-length 1-D arrays; +inf where
@@ -102,18 +87,13 @@ pub fn min_normal_force_array<'py>(
     load_angle: f64,
     n_points: &Bound<'_, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let (model, g) = batch(
-        model,
-        &weight,
-        &mu,
-        &arc_length,
-        radius,
-        load_angle,
-        n_points,
-    )?;
-    let theta = as_slice("theta", &theta)?;
+    let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
+    let (g, theta) = (
+        o.grasps(&weight, &mu, &arc_length)?,
+        as_slice("theta", &theta)?,
+    );
     let out = py
-        .detach(|| min_normal_force_batch(model, &g, theta))
+        .detach(|| min_normal_force_batch(o.model, &g, theta))
         .map_err(to_py_err)?;
     Ok(out.into_pyarray(py))
 }
@@ -133,18 +113,13 @@ pub fn slip_angle_array<'py>(
     load_angle: f64,
     n_points: &Bound<'_, PyAny>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let (model, g) = batch(
-        model,
-        &weight,
-        &mu,
-        &arc_length,
-        radius,
-        load_angle,
-        n_points,
-    )?;
-    let nf = as_slice("normal_force", &normal_force)?;
+    let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
+    let (g, nf) = (
+        o.grasps(&weight, &mu, &arc_length)?,
+        as_slice("normal_force", &normal_force)?,
+    );
     let out = py
-        .detach(|| slip_angle_batch(model, &g, nf))
+        .detach(|| slip_angle_batch(o.model, &g, nf))
         .map_err(to_py_err)?;
     Ok(out
         .into_iter()
@@ -230,10 +205,8 @@ pub fn effective_half_angle_array<'py>(
     radius: f64,
     model: &str,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let parsed = force_model(model)?;
-    let mu = as_slice("mu", &mu)?;
-    let s = as_slice("arc_length", &arc_length)?;
-    same_len("length", &[("mu", mu.len()), ("arc_length", s.len())])?;
+    let parsed = models::force(model)?;
+    let (mu, s) = mu_arc_pairs(&mu, &arc_length)?;
     let mut out = Vec::with_capacity(mu.len());
     for (&m, &a) in mu.iter().zip(s) {
         let beta = softgrasp_core::equilibrium::effective_half_angle(parsed, m, a, radius)

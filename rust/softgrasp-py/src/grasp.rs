@@ -13,26 +13,16 @@ use pyo3::exceptions::PyImportError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use softgrasp_core::fingertip::{Fingertip as CoreTip, TipShape};
-use softgrasp_core::grasp::{self, Grasp};
+use softgrasp_core::grasp;
 use softgrasp_core::object::{Object as CoreObject, ObjectKind};
 use softgrasp_core::patch::{PatchLayout, object_patch};
-use softgrasp_core::placement::TipPose;
 
-use crate::convert::{self, ContactOptions, count, real};
+use crate::args::GraspArgs;
+use crate::convert::{self, count, real};
 use crate::errors::{to_py_err, type_error, value_error};
 
 fn array3<'py>(py: Python<'py>, v: &[Vector3<f64>]) -> Bound<'py, PyArray2<f64>> {
-    let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
-    Array2::from_shape_vec((v.len(), 3), flat)
-        .expect("n × 3")
-        .into_pyarray(py)
-}
-
-fn wrench_array<'py>(py: Python<'py>, w: &[Vector6<f64>]) -> Bound<'py, PyArray2<f64>> {
-    let flat: Vec<f64> = w.iter().flat_map(|x| x.iter().copied()).collect();
-    Array2::from_shape_vec((w.len(), 6), flat)
-        .expect("m × 6")
-        .into_pyarray(py)
+    convert::vectors(py, v)
 }
 
 fn vector<'py>(py: Python<'py>, v: &Vector3<f64>) -> Bound<'py, PyArray1<f64>> {
@@ -81,6 +71,18 @@ impl PyObject3 {
     /// The core object.
     pub fn core(&self) -> &CoreObject {
         &self.inner
+    }
+
+    /// A primitive of a radius and a half-height (a cylinder or a capsule).
+    fn round(
+        radius: &Bound<'_, PyAny>,
+        half_height: &Bound<'_, PyAny>,
+        build: fn(f64, f64) -> softgrasp_core::Result<CoreObject>,
+        recipe: fn(f64, f64) -> Recipe,
+    ) -> PyResult<Self> {
+        let (r, h) = (real(radius, "radius")?, real(half_height, "half_height")?);
+        let inner = build(r, h).map_err(to_py_err)?;
+        Ok(Self::primitive(inner, recipe(r, h)))
     }
 
     fn primitive(inner: CoreObject, recipe: Recipe) -> Self {
@@ -133,9 +135,7 @@ impl PyObject3 {
     /// A solid cylinder, axis z.
     #[staticmethod]
     fn cylinder(radius: &Bound<'_, PyAny>, half_height: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let (r, h) = (real(radius, "radius")?, real(half_height, "half_height")?);
-        let inner = CoreObject::cylinder(r, h).map_err(to_py_err)?;
-        Ok(Self::primitive(inner, Recipe::Cylinder(r, h)))
+        Self::round(radius, half_height, CoreObject::cylinder, Recipe::Cylinder)
     }
 
     /// A box with half-extents `(a, b, c)`.
@@ -150,9 +150,7 @@ impl PyObject3 {
     /// A capsule around the segment `z ∈ [−half_height, half_height]`.
     #[staticmethod]
     fn capsule(radius: &Bound<'_, PyAny>, half_height: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let (r, h) = (real(radius, "radius")?, real(half_height, "half_height")?);
-        let inner = CoreObject::capsule(r, h).map_err(to_py_err)?;
-        Ok(Self::primitive(inner, Recipe::Capsule(r, h)))
+        Self::round(radius, half_height, CoreObject::capsule, Recipe::Capsule)
     }
 
     /// The convex hull of `(n, 3)` points.
@@ -459,7 +457,7 @@ pub fn contact_patch<'py>(
     sectors: &Bound<'_, PyAny>,
 ) -> PyResult<ObjectPatchArrays<'py>> {
     let l = convert::patch_layout(rings, sectors)?;
-    let ps = convert::tip_poses(&convert::pose_array(pose, "pose", false)?)?;
+    let ps = convert::poses(pose, "pose")?;
     let [p] = ps.as_slice() else {
         return Err(value_error(format!(
             "pose must be one 4 × 4 transform, got {}",
@@ -488,51 +486,6 @@ pub fn contact_patch<'py>(
     ))
 }
 
-/// The grasp of `tip` at `poses` (any array-like, `(F, 4, 4)` or one `(4, 4)`), pressed
-/// `depth` into `obj`, with its contact options; the checked pieces the grasp functions share.
-struct GraspArgs<'a> {
-    obj: &'a PyObject3,
-    tip: &'a PyFingertip,
-    poses: Vec<TipPose>,
-    depth: f64,
-    mu: f64,
-    options: ContactOptions,
-}
-
-impl<'a> GraspArgs<'a> {
-    #[allow(clippy::too_many_arguments)]
-    fn parse(
-        obj: &'a PyObject3,
-        tip: &'a PyFingertip,
-        poses: &Bound<'_, PyAny>,
-        depth: &Bound<'_, PyAny>,
-        mu: &Bound<'_, PyAny>,
-        model: &str,
-        edges: &Bound<'_, PyAny>,
-        rings: &Bound<'_, PyAny>,
-        sectors: &Bound<'_, PyAny>,
-    ) -> PyResult<Self> {
-        Ok(Self {
-            obj,
-            tip,
-            options: ContactOptions::parse(model, edges, rings, sectors)?,
-            poses: convert::tip_poses(&convert::pose_array(poses, "poses", false)?)?,
-            depth: real(depth, "depth")?,
-            mu: real(mu, "mu")?,
-        })
-    }
-
-    fn grasp(&self) -> Grasp<'_> {
-        Grasp {
-            object: &self.obj.inner,
-            tip: &self.tip.inner,
-            poses: &self.poses,
-            depth: self.depth,
-            layout: self.options.layout,
-        }
-    }
-}
-
 /// Primitive wrenches `(M, 6)` of a grasp of `F` fingertips (`poses` `(F, 4, 4)`).
 #[pyfunction]
 #[pyo3(signature = (obj, tip, poses, depth, mu, model, edges, rings, sectors, torque_scale = None))]
@@ -550,16 +503,16 @@ pub fn grasp_wrenches<'py>(
     sectors: &Bound<'_, PyAny>,
     torque_scale: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let a = GraspArgs::parse(obj, tip, poses, depth, mu, model, edges, rings, sectors)?;
+    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
+    let (poses, mu) = (convert::poses(poses, "poses")?, real(mu, "mu")?);
     let scale = torque_scale
         .filter(|s| !s.is_none())
         .map(|s| real(s, "torque_scale"))
         .transpose()?;
-    let (mu, o) = (a.mu, a.options);
     let w = py
-        .detach(|| grasp::grasp_wrenches(&a.grasp(), mu, o.model, o.edges, scale))
+        .detach(|| grasp::grasp_wrenches(&a.grasp(&poses), mu, a.model, a.edges, scale))
         .map_err(to_py_err)?;
-    Ok(wrench_array(py, &w))
+    Ok(convert::vectors(py, &w))
 }
 
 /// The least-squeeze normal forces of a grasp under `load` (force, torque about the centre):
@@ -580,16 +533,17 @@ pub fn grasp_squeeze<'py>(
     sectors: &Bound<'_, PyAny>,
     load: Vec<f64>,
 ) -> PyResult<Option<(f64, Bound<'py, PyArray1<f64>>)>> {
-    let a = GraspArgs::parse(obj, tip, poses, depth, mu, model, edges, rings, sectors)?;
+    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
+    let (poses, mu) = (convert::poses(poses, "poses")?, real(mu, "mu")?);
     let load: [f64; 6] = load.try_into().map_err(|v: Vec<f64>| {
         value_error(format!(
             "load must have 6 components (force, torque), got {}",
             v.len()
         ))
     })?;
-    let (mu, o) = (a.mu, a.options);
+    let load = Vector6::from(load);
     let f = py
-        .detach(|| grasp::squeeze_forces(&a.grasp(), mu, o.model, o.edges, &Vector6::from(load)))
+        .detach(|| grasp::squeeze_forces(&a.grasp(&poses), mu, a.model, a.edges, &load))
         .map_err(to_py_err)?;
     Ok(f.map(|f| (f.total, f.per_finger.into_pyarray(py))))
 }

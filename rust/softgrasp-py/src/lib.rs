@@ -3,6 +3,7 @@
 //! This crate only converts (numpy ↔ slices, strings ↔ enums, core errors ↔ Python
 //! exceptions) and calls the core; all numerics live in `softgrasp-core`.
 
+mod args;
 mod batch;
 mod closure;
 mod contact_model;
@@ -10,6 +11,7 @@ mod convert;
 mod errors;
 mod forces;
 mod grasp;
+mod models;
 mod patch;
 mod sweep;
 mod theta_max;
@@ -66,46 +68,21 @@ mod _core {
     /// The kernel's constants and model names, read by the Python layer (one source).
     fn constants(m: &Bound<'_, PyModule>) -> PyResult<()> {
         use pyo3::types::PyTuple;
-        use softgrasp_core::sweep;
-        let names = |v: &[&str]| PyTuple::new(m.py(), v.iter().copied()).map(Bound::unbind);
+        use softgrasp_core::{equilibrium, grasp, sweep};
         m.add("FC_TOL", softgrasp_core::FC_TOL)?;
         m.add("MAX_CONE_EDGES", softgrasp_core::cone::MAX_CONE_EDGES)?;
         m.add("MAX_WRENCHES", softgrasp_core::cone::MAX_WRENCHES)?;
         m.add("MAX_COORDINATE", softgrasp_core::error::MAX_COORDINATE)?;
         m.add("MIN_LENGTH", softgrasp_core::error::MIN_LENGTH)?;
-        m.add(
-            "MIN_FRICTION_REL_TOL",
-            softgrasp_core::grasp::batch::MIN_FRICTION_REL_TOL,
-        )?;
-        m.add("MAX_FRICTION", softgrasp_core::grasp::batch::MAX_FRICTION)?;
+        m.add("MIN_FRICTION_REL_TOL", grasp::batch::MIN_FRICTION_REL_TOL)?;
+        m.add("MAX_FRICTION", grasp::batch::MAX_FRICTION)?;
         m.add(
             "MAX_PATCH_SAMPLES",
             softgrasp_core::patch::MAX_PATCH_SAMPLES,
         )?;
         m.add(
-            "PATCH_PROFILES",
-            names(&softgrasp_core::PressureProfile::NAMES)?,
-        )?;
-        m.add(
-            "CONTACT_MODELS",
-            names(&softgrasp_core::ContactKind::NAMES)?,
-        )?;
-        m.add(
-            "GRASP_MODELS",
-            names(&softgrasp_core::wrench::GraspModel::NAMES)?,
-        )?;
-        m.add(
-            "CLOSED_FORM_MODELS",
-            names(&softgrasp_core::ContactModel::NAMES)?,
-        )?;
-        m.add(
-            "FORCE_MODELS",
-            names(&softgrasp_core::equilibrium::ForceModel::NAMES)?,
-        )?;
-        m.add("SWEEP_MODELS", names(&sweep::SWEEP_MODELS)?)?;
-        m.add(
             "FORCE_DEFAULT_N_POINTS",
-            softgrasp_core::equilibrium::cylinder::DEFAULT_N_POINTS,
+            equilibrium::cylinder::DEFAULT_N_POINTS,
         )?;
         m.add("SWEEP_DEFAULT_N_POINTS", sweep::DEFAULT_N_POINTS)?;
         m.add("SWEEP_MIN_N_POINTS", sweep::MIN_N_POINTS)?;
@@ -113,15 +90,21 @@ mod _core {
         m.add("SWEEP_DEFAULT_TOL", sweep::DEFAULT_TOL)?;
         m.add("SWEEP_DEFAULT_MAX_BYTES", sweep::DEFAULT_MAX_BYTES)?;
         m.add("SET_OF_CONES_MU_MAX", sweep::MU_MAX)?;
-        m.add(
-            "GRASP_CONTACT_MODELS",
-            names(&softgrasp_core::grasp::GraspModel::NAMES)?,
-        )?;
         m.add("OBJECT_KINDS", super::grasp::object_kind_names())?;
-        m.add(
-            "REASON_CODES",
-            names(&softgrasp_core::grasp::Reason::CODES)?,
-        )?;
+        // Each tuple of names, as the core lists them.
+        let name_lists: [(&str, &[&str]); 8] = [
+            ("PATCH_PROFILES", &softgrasp_core::PressureProfile::NAMES),
+            ("CONTACT_MODELS", &softgrasp_core::ContactKind::NAMES),
+            ("GRASP_MODELS", &softgrasp_core::wrench::GraspModel::NAMES),
+            ("CLOSED_FORM_MODELS", &softgrasp_core::ContactModel::NAMES),
+            ("FORCE_MODELS", &equilibrium::ForceModel::NAMES),
+            ("SWEEP_MODELS", &sweep::SWEEP_MODELS),
+            ("GRASP_CONTACT_MODELS", &grasp::GraspModel::NAMES),
+            ("REASON_CODES", &grasp::Reason::CODES),
+        ];
+        for (name, list) in name_lists {
+            m.add(name, PyTuple::new(m.py(), list.iter().copied())?)?;
+        }
         Ok(())
     }
 }

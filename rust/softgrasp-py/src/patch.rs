@@ -4,18 +4,17 @@
 //! (`(n, 2)`/`(n, 3)`, `(n, 2)`/`(n, 3)`, `(n,)`) and the arc length or area; the Python
 //! front (`softgrasp_rs.patch`) wraps it in a frozen dataclass. The GIL is released.
 
-use nalgebra::{Vector2, Vector3};
-use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
+use softgrasp_core::PressureProfile;
+use softgrasp_core::error::check_angle;
 use softgrasp_core::patch::{
     self, PlanarPatch, SpatialPatch, cylinder_patch_extent as core_extent,
 };
 
-use crate::convert::{self, count};
-use softgrasp_core::error::check_angle;
-
+use crate::convert::{count, vectors};
 use crate::errors::to_py_err;
+use crate::models;
 
 /// `(points, normals, weights, arc length or area)` as numpy arrays.
 type PatchArrays<'py> = (
@@ -25,38 +24,35 @@ type PatchArrays<'py> = (
     f64,
 );
 
-fn rows2<'py>(py: Python<'py>, v: &[Vector2<f64>]) -> Bound<'py, PyArray2<f64>> {
-    let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y]).collect();
-    Array2::from_shape_vec((v.len(), 2), flat)
-        .expect("n × 2")
-        .into_pyarray(py)
+/// A patch of either dimension as [`PatchArrays`].
+trait IntoArrays {
+    fn into_arrays(self, py: Python<'_>) -> PatchArrays<'_>;
 }
 
-fn rows3<'py>(py: Python<'py>, v: &[Vector3<f64>]) -> Bound<'py, PyArray2<f64>> {
-    let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
-    Array2::from_shape_vec((v.len(), 3), flat)
-        .expect("n × 3")
-        .into_pyarray(py)
+impl IntoArrays for PlanarPatch {
+    fn into_arrays(self, py: Python<'_>) -> PatchArrays<'_> {
+        let (p, n) = (vectors(py, &self.points), vectors(py, &self.normals));
+        (p, n, self.weights.into_pyarray(py), self.arc_length)
+    }
 }
 
-fn planar(py: Python<'_>, p: PlanarPatch) -> PatchArrays<'_> {
-    let arc = p.arc_length;
-    (
-        rows2(py, &p.points),
-        rows2(py, &p.normals),
-        p.weights.into_pyarray(py),
-        arc,
-    )
+impl IntoArrays for SpatialPatch {
+    fn into_arrays(self, py: Python<'_>) -> PatchArrays<'_> {
+        let (p, n) = (vectors(py, &self.points), vectors(py, &self.normals));
+        (p, n, self.weights.into_pyarray(py), self.area)
+    }
 }
 
-fn spatial(py: Python<'_>, p: SpatialPatch) -> PatchArrays<'_> {
-    let area = p.area;
-    (
-        rows3(py, &p.points),
-        rows3(py, &p.normals),
-        p.weights.into_pyarray(py),
-        area,
-    )
+/// The patch `make` builds with the pressure profile named `profile`, run with the GIL
+/// released, as numpy arrays.
+fn patch_arrays<'py, P: IntoArrays + Send>(
+    py: Python<'py>,
+    profile: &str,
+    make: impl FnOnce(PressureProfile) -> softgrasp_core::Result<P> + Send,
+) -> PyResult<PatchArrays<'py>> {
+    let profile = models::profile(profile)?;
+    let p = py.detach(|| make(profile)).map_err(to_py_err)?;
+    Ok(p.into_arrays(py))
 }
 
 /// The core's check of an angle in radians (the patch kernels take any finite θ; the API
@@ -79,13 +75,9 @@ pub fn contact_patch_2d<'py>(
 ) -> PyResult<PatchArrays<'py>> {
     angle("theta", theta)?;
     let n_points = count(n_points, "n_points", 1)?;
-    let prof = convert::profile(profile)?;
-    let p = py
-        .detach(|| {
-            patch::disk_patch_from_depth(object_radius, finger_radius, theta, depth, n_points, prof)
-        })
-        .map_err(to_py_err)?;
-    Ok(planar(py, p))
+    patch_arrays(py, profile, |prof| {
+        patch::disk_patch_from_depth(object_radius, finger_radius, theta, depth, n_points, prof)
+    })
 }
 
 /// Planar patch of given arc length on a disk.
@@ -101,11 +93,9 @@ pub fn contact_patch_arc<'py>(
 ) -> PyResult<PatchArrays<'py>> {
     angle("theta", theta)?;
     let n_points = count(n_points, "n_points", 1)?;
-    let prof = convert::profile(profile)?;
-    let p = py
-        .detach(|| patch::disk_patch_from_arc(object_radius, theta, arc_length, n_points, prof))
-        .map_err(to_py_err)?;
-    Ok(planar(py, p))
+    patch_arrays(py, profile, |prof| {
+        patch::disk_patch_from_arc(object_radius, theta, arc_length, n_points, prof)
+    })
 }
 
 /// Spherical-cap patch of a ball fingertip pressed into a sphere.
@@ -125,21 +115,10 @@ pub fn contact_patch_sphere<'py>(
     angle("theta", theta)?;
     let rings = count(rings, "rings", 0)?;
     let sectors = count(sectors, "sectors", 1)?;
-    let prof = convert::profile(profile)?;
-    let p = py
-        .detach(|| {
-            patch::sphere_patch_from_depth(
-                object_radius,
-                finger_radius,
-                theta,
-                depth,
-                rings,
-                sectors,
-                prof,
-            )
-        })
-        .map_err(to_py_err)?;
-    Ok(spatial(py, p))
+    patch_arrays(py, profile, |prof| {
+        let (big_r, r) = (object_radius, finger_radius);
+        patch::sphere_patch_from_depth(big_r, r, theta, depth, rings, sectors, prof)
+    })
 }
 
 /// Patch of a ball fingertip pressed into a cylinder's side (axis z, at mid-height).
@@ -162,22 +141,10 @@ pub fn contact_patch_cylinder<'py>(
     angle("theta", theta)?;
     let n_angle = count(n_angle, "n_angle", 1)?;
     let n_axial = count(n_axial, "n_axial", 1)?;
-    let prof = convert::profile(profile)?;
-    let p = py
-        .detach(|| {
-            patch::cylinder_patch_from_depth(
-                object_radius,
-                half_height,
-                finger_radius,
-                theta,
-                depth,
-                n_angle,
-                n_axial,
-                prof,
-            )
-        })
-        .map_err(to_py_err)?;
-    Ok(spatial(py, p))
+    patch_arrays(py, profile, |prof| {
+        let (big_r, h, r) = (object_radius, half_height, finger_radius);
+        patch::cylinder_patch_from_depth(big_r, h, r, theta, depth, n_angle, n_axial, prof)
+    })
 }
 
 /// Closed-form `(half_angle, half_height)` of a ball fingertip's patch on a cylinder's side.

@@ -13,7 +13,7 @@ use softgrasp_core::sweep::{
     SweepModel, SweepModelKind, ThetaMaxModel, check_map_args, check_sweep_args, thread_pool,
 };
 
-use crate::convert::{as_slice, count};
+use crate::convert::{as_slice, count, shown, threads_arg, type_name};
 use crate::errors::{to_py_err, type_error, value_error};
 
 /// `max_bytes` as `u64`: TypeError unless an int, ValueError outside `[0, 2**64)`.
@@ -21,15 +21,13 @@ fn max_bytes_arg(ob: &Bound<'_, PyAny>) -> PyResult<u64> {
     if ob.is_instance_of::<PyBool>() || !ob.is_instance_of::<PyInt>() {
         return Err(type_error(format!(
             "max_bytes must be an int (bytes), got {}",
-            ob.get_type().name()?
+            type_name(ob)
         )));
     }
     ob.extract::<u64>().map_err(|_| {
-        let shown = ob
-            .repr()
-            .map_or_else(|_| "?".to_string(), |r| r.to_string());
         value_error(format!(
-            "max_bytes must be in [0, 2**64) bytes, got {shown}"
+            "max_bytes must be in [0, 2**64) bytes, got {}",
+            shown(ob)
         ))
     })
 }
@@ -48,11 +46,31 @@ pub(crate) fn progress_arg<'a, 'py>(
     }
 }
 
-/// `n_threads`: None (all cores) or a count (the core checks its range).
-fn threads_arg(n_threads: Option<&Bound<'_, PyAny>>) -> PyResult<Option<usize>> {
-    match n_threads {
-        Some(t) if !t.is_none() => Ok(Some(count(t, "n_threads", 0)?)),
-        _ => Ok(None),
+/// The options a sweep and a θ_max map share, converted (the core checks their ranges):
+/// patch samples per finger, threads (None: all cores) and the output's byte budget.
+struct RunOptions {
+    n_points: usize,
+    n_threads: Option<usize>,
+    max_bytes: u64,
+}
+
+impl RunOptions {
+    /// Converts the options, and checks that `progress` is None or callable.
+    fn parse(
+        n_points: &Bound<'_, PyAny>,
+        n_threads: Option<&Bound<'_, PyAny>>,
+        progress: Option<&Bound<'_, PyAny>>,
+        max_bytes: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let n_points = count(n_points, "n_points", 0)?;
+        let n_threads = threads_arg(n_threads)?;
+        progress_arg(progress)?;
+        let max_bytes = max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?;
+        Ok(Self {
+            n_points,
+            n_threads,
+            max_bytes,
+        })
     }
 }
 
@@ -184,19 +202,16 @@ fn sweep_args<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<SweepArgs> {
-    let n_points = count(n_points, "n_points", 0)?;
-    let n_threads = threads_arg(n_threads)?;
-    progress_arg(progress)?;
-    let max_bytes = max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?;
+    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
     check_sweep_args(
         as_slice("theta", theta)?,
         as_slice("mu", mu)?,
         as_slice("arc_length", arc_length)?,
         radius,
         model,
-        n_points,
-        n_threads,
-        max_bytes,
+        o.n_points,
+        o.n_threads,
+        o.max_bytes,
     )
     .map_err(to_py_err)
 }
@@ -316,19 +331,16 @@ fn map_args<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<MapArgs> {
-    let n_points = count(n_points, "n_points", 0)?;
-    let n_threads = threads_arg(n_threads)?;
-    progress_arg(progress)?;
-    let max_bytes = max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?;
+    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
     check_map_args(
         as_slice("mu", mu)?,
         as_slice("arc_length", arc_length)?,
         radius,
         model,
         tol,
-        n_points,
-        n_threads,
-        max_bytes,
+        o.n_points,
+        o.n_threads,
+        o.max_bytes,
     )
     .map_err(to_py_err)
 }

@@ -4,8 +4,9 @@ use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use softgrasp_core::{theta_max_asymmetric, theta_max_symmetric};
 
-use crate::convert::{as_slice, closed_form_model, same_len};
+use crate::convert::mu_arc_pairs;
 use crate::errors::to_py_err;
+use crate::models;
 
 /// θ_max in radians for each (μ, s) pair (1-D float64 arrays of equal length).
 #[pyfunction]
@@ -18,10 +19,8 @@ pub fn theta_max_closed_form<'py>(
     model: &str,
     asymmetric: bool,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let model = closed_form_model(model)?;
-    let mu = as_slice("mu", &mu)?;
-    let s = as_slice("arc_length", &arc_length)?;
-    same_len("length", &[("mu", mu.len()), ("arc_length", s.len())])?;
+    let model = models::closed_form(model)?;
+    let (mu, s) = mu_arc_pairs(&mu, &arc_length)?;
     let f = if asymmetric {
         theta_max_asymmetric
     } else {
