@@ -21,10 +21,6 @@ use crate::args::GraspArgs;
 use crate::convert::{self, count, real};
 use crate::errors::{to_py_err, type_error, value_error};
 
-fn array3<'py>(py: Python<'py>, v: &[Vector3<f64>]) -> Bound<'py, PyArray2<f64>> {
-    convert::vectors(py, v)
-}
-
 fn vector<'py>(py: Python<'py>, v: &Vector3<f64>) -> Bound<'py, PyArray1<f64>> {
     Array1::from_iter(v.iter().copied()).into_pyarray(py)
 }
@@ -235,12 +231,13 @@ impl PyObject3 {
             Recipe::Cylinder(r, h) => ("cylinder", (r, h).into_pyobject(py)?),
             Recipe::Box(h) => ("box", (vector(py, h),).into_pyobject(py)?),
             Recipe::Capsule(r, h) => ("capsule", (r, h).into_pyobject(py)?),
-            Recipe::ConvexHull(p, centre) => {
-                ("convex_hull", (array3(py, p), c(centre)).into_pyobject(py)?)
-            }
+            Recipe::ConvexHull(p, centre) => (
+                "convex_hull",
+                (convert::vectors(py, p), c(centre)).into_pyobject(py)?,
+            ),
             Recipe::Mesh(v, f, centre) => (
                 "from_mesh",
-                (array3(py, v), index_array(py, f), c(centre)).into_pyobject(py)?,
+                (convert::vectors(py, v), index_array(py, f), c(centre)).into_pyobject(py)?,
             ),
         };
         Ok((cls.getattr(name)?, args))
@@ -250,7 +247,7 @@ impl PyObject3 {
     #[getter(mesh)]
     fn mesh_arrays<'py>(&self, py: Python<'py>) -> Option<MeshArrays<'py>> {
         match &self.recipe {
-            Recipe::Mesh(v, f, _) => Some((array3(py, v), index_array(py, f))),
+            Recipe::Mesh(v, f, _) => Some((convert::vectors(py, v), index_array(py, f))),
             _ => None,
         }
     }
@@ -476,8 +473,8 @@ pub fn contact_patch<'py>(
         m[[i, 3]] = patch.pressed.translation[i];
     }
     Ok((
-        array3(py, &patch.patch.points),
-        array3(py, &patch.patch.normals),
+        convert::vectors(py, &patch.patch.points),
+        convert::vectors(py, &patch.patch.normals),
         patch.patch.weights.clone().into_pyarray(py),
         patch.patch.area,
         vector(py, &patch.touch.point),
@@ -612,7 +609,11 @@ pub fn cast_rays<'py>(
     let pts: Vec<_> = hits.iter().map(|h| h.map_or(nan, |x| x.0)).collect();
     let ns: Vec<_> = hits.iter().map(|h| h.map_or(nan, |x| x.1)).collect();
     let hit: Vec<bool> = hits.iter().map(Option::is_some).collect();
-    Ok((array3(py, &pts), array3(py, &ns), hit.into_pyarray(py)))
+    Ok((
+        convert::vectors(py, &pts),
+        convert::vectors(py, &ns),
+        hit.into_pyarray(py),
+    ))
 }
 
 /// `(rings, sectors)` of the largest layout with at most `max_points` samples.
