@@ -576,13 +576,7 @@ pub fn cast_rays<'py>(
 ) -> PyResult<RayHits<'py>> {
     let o = convert::rows3(origins, "origins")?;
     let d = convert::rows3(directions, "directions")?;
-    if o.len() != d.len() {
-        return Err(value_error(format!(
-            "origins and directions must have the same length, got {} and {}",
-            o.len(),
-            d.len()
-        )));
-    }
+    convert::same_len("length", &[("origins", o.len()), ("directions", d.len())])?;
     if let Some(i) = o
         .iter()
         .chain(&d)
