@@ -72,6 +72,50 @@ impl RunOptions {
             max_bytes,
         })
     }
+
+    /// The core's checked arguments of a sweep over `theta` × `mu` × `arc_length`.
+    fn sweep(
+        &self,
+        theta: &PyReadonlyArray1<'_, f64>,
+        mu: &PyReadonlyArray1<'_, f64>,
+        arc_length: &PyReadonlyArray1<'_, f64>,
+        radius: f64,
+        model: &str,
+    ) -> PyResult<SweepArgs> {
+        check_sweep_args(
+            as_slice("theta", theta)?,
+            as_slice("mu", mu)?,
+            as_slice("arc_length", arc_length)?,
+            radius,
+            model,
+            self.n_points,
+            self.n_threads,
+            self.max_bytes,
+        )
+        .map_err(to_py_err)
+    }
+
+    /// The core's checked arguments of a θ_max map over `mu` × `arc_length`.
+    fn map(
+        &self,
+        mu: &PyReadonlyArray1<'_, f64>,
+        arc_length: &PyReadonlyArray1<'_, f64>,
+        radius: f64,
+        model: &str,
+        tol: f64,
+    ) -> PyResult<MapArgs> {
+        check_map_args(
+            as_slice("mu", mu)?,
+            as_slice("arc_length", arc_length)?,
+            radius,
+            model,
+            tol,
+            self.n_points,
+            self.n_threads,
+            self.max_bytes,
+        )
+        .map_err(to_py_err)
+    }
 }
 
 /// Borrows the caller's `out` array for writing, after checking its dtype and shape.
@@ -172,48 +216,13 @@ pub fn sweep_check<'py>(
     max_bytes: Option<&Bound<'py, PyAny>>,
     out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    let args = sweep_args(
-        &theta,
-        &mu,
-        &arc_length,
-        radius,
-        model,
-        n_points,
-        n_threads,
-        progress,
-        max_bytes,
-    )?;
+    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
+    let args = o.sweep(&theta, &mu, &arc_length, radius, model)?;
     if let Some(out) = out.filter(|o| !o.is_none()) {
         let mut guard = writeable_out::<bool, Ix3>(out, &args.grid.shape(), "bool")?;
         contiguous(&mut guard, "bool")?;
     }
     Ok(())
-}
-
-#[allow(clippy::too_many_arguments)]
-fn sweep_args<'py>(
-    theta: &PyReadonlyArray1<'py, f64>,
-    mu: &PyReadonlyArray1<'py, f64>,
-    arc_length: &PyReadonlyArray1<'py, f64>,
-    radius: f64,
-    model: &str,
-    n_points: &Bound<'py, PyAny>,
-    n_threads: Option<&Bound<'py, PyAny>>,
-    progress: Option<&Bound<'py, PyAny>>,
-    max_bytes: Option<&Bound<'py, PyAny>>,
-) -> PyResult<SweepArgs> {
-    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
-    check_sweep_args(
-        as_slice("theta", theta)?,
-        as_slice("mu", mu)?,
-        as_slice("arc_length", arc_length)?,
-        radius,
-        model,
-        o.n_points,
-        o.n_threads,
-        o.max_bytes,
-    )
-    .map_err(to_py_err)
 }
 
 /// Fills `out` (bool, C-contiguous, shape (len θ, len μ, len s)) with force closure; every
@@ -234,17 +243,8 @@ pub fn sweep_into<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    let args = sweep_args(
-        &theta,
-        &mu,
-        &arc_length,
-        radius,
-        model,
-        n_points,
-        n_threads,
-        progress,
-        max_bytes,
-    )?;
+    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
+    let args = o.sweep(&theta, &mu, &arc_length, radius, model)?;
     let progress = progress_arg(progress)?;
     let grid = &args.grid;
     let mut guard = writeable_out::<bool, Ix3>(out, &grid.shape(), "bool")?;
@@ -305,44 +305,9 @@ pub fn theta_max_map_check<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    map_args(
-        &mu,
-        &arc_length,
-        radius,
-        model,
-        tol,
-        n_points,
-        n_threads,
-        progress,
-        max_bytes,
-    )
-    .map(|_| ())
-}
-
-#[allow(clippy::too_many_arguments)]
-fn map_args<'py>(
-    mu: &PyReadonlyArray1<'py, f64>,
-    arc_length: &PyReadonlyArray1<'py, f64>,
-    radius: f64,
-    model: &str,
-    tol: f64,
-    n_points: &Bound<'py, PyAny>,
-    n_threads: Option<&Bound<'py, PyAny>>,
-    progress: Option<&Bound<'py, PyAny>>,
-    max_bytes: Option<&Bound<'py, PyAny>>,
-) -> PyResult<MapArgs> {
-    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
-    check_map_args(
-        as_slice("mu", mu)?,
-        as_slice("arc_length", arc_length)?,
-        radius,
-        model,
-        tol,
-        o.n_points,
-        o.n_threads,
-        o.max_bytes,
-    )
-    .map_err(to_py_err)
+    RunOptions::parse(n_points, n_threads, progress, max_bytes)?
+        .map(&mu, &arc_length, radius, model, tol)
+        .map(|_| ())
 }
 
 /// Fills `out` (float64, C-contiguous, shape (len μ, len s)) with θ_max in radians; every
@@ -363,17 +328,8 @@ pub fn theta_max_map_into<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    let args = map_args(
-        &mu,
-        &arc_length,
-        radius,
-        model,
-        tol,
-        n_points,
-        n_threads,
-        progress,
-        max_bytes,
-    )?;
+    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
+    let args = o.map(&mu, &arc_length, radius, model, tol)?;
     let progress = progress_arg(progress)?;
     let mu = as_slice("mu", &mu)?;
     let s = as_slice("arc_length", &arc_length)?;
