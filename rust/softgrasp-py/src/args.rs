@@ -5,8 +5,9 @@
 
 use pyo3::prelude::*;
 use softgrasp_core::fingertip::Fingertip;
+use softgrasp_core::grasp::Grasp;
 use softgrasp_core::grasp::batch::BatchSpec;
-use softgrasp_core::grasp::{Grasp, GraspModel};
+use softgrasp_core::model::Contact;
 use softgrasp_core::object::Object;
 use softgrasp_core::patch::PatchLayout;
 use softgrasp_core::placement::TipPose;
@@ -24,7 +25,7 @@ pub struct GraspArgs<'a> {
     /// Every fingertip's indentation into the object (length units).
     pub depth: f64,
     /// How each contact pushes: point, soft finger, set of cones or elastic patch.
-    pub model: GraspModel,
+    pub model: Contact,
     /// Friction-cone edges per contact point.
     pub edges: usize,
     /// The patch sampling (`rings` rings of `sectors` samples).

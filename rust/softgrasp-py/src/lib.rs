@@ -68,7 +68,7 @@ mod _core {
     /// The kernel's constants and model names, read by the Python layer (one source).
     fn constants(m: &Bound<'_, PyModule>) -> PyResult<()> {
         use pyo3::types::PyTuple;
-        use softgrasp_core::{equilibrium, grasp, sweep};
+        use softgrasp_core::{equilibrium, grasp, model, sweep};
         m.add("FC_TOL", softgrasp_core::FC_TOL)?;
         m.add("MAX_CONE_EDGES", softgrasp_core::cone::MAX_CONE_EDGES)?;
         m.add("MAX_WRENCHES", softgrasp_core::cone::MAX_WRENCHES)?;
@@ -91,16 +91,16 @@ mod _core {
         m.add("SWEEP_DEFAULT_MAX_BYTES", sweep::DEFAULT_MAX_BYTES)?;
         m.add("SET_OF_CONES_MU_MAX", sweep::MU_MAX)?;
         m.add("OBJECT_KINDS", super::grasp::object_kind_names())?;
-        // Each tuple of names, as the core lists them.
-        let name_lists: [(&str, &[&str]); 8] = [
-            ("PATCH_PROFILES", &softgrasp_core::PressureProfile::NAMES),
-            ("CONTACT_MODELS", &softgrasp_core::ContactKind::NAMES),
-            ("GRASP_MODELS", &softgrasp_core::wrench::GraspModel::NAMES),
-            ("CLOSED_FORM_MODELS", &softgrasp_core::ContactModel::NAMES),
-            ("FORCE_MODELS", &equilibrium::ForceModel::NAMES),
-            ("SWEEP_MODELS", &sweep::SWEEP_MODELS),
-            ("GRASP_CONTACT_MODELS", &grasp::GraspModel::NAMES),
-            ("REASON_CODES", &grasp::Reason::CODES),
+        // Each tuple of names, from the core's name tables.
+        let name_lists = [
+            ("PATCH_PROFILES", softgrasp_core::profile::PROFILES.names()),
+            ("CONTACT_MODELS", model::POINT_CONTACT.names()),
+            ("GRASP_MODELS", model::PLANAR_GRASP.names()),
+            ("CLOSED_FORM_MODELS", model::CLOSED_FORM.names()),
+            ("FORCE_MODELS", model::FORCE.names()),
+            ("SWEEP_MODELS", model::SWEEP.names()),
+            ("GRASP_CONTACT_MODELS", model::GRASP.names()),
+            ("REASON_CODES", grasp::Reason::CODES.to_vec()),
         ];
         for (name, list) in name_lists {
             m.add(name, PyTuple::new(m.py(), list.iter().copied())?)?;

@@ -5,9 +5,10 @@
 use nalgebra::{SVector, Vector2, Vector3};
 use numpy::{PyArray2, PyReadonlyArray2};
 use pyo3::prelude::*;
+use softgrasp_core::model::Contact;
 use softgrasp_core::wrench::{
-    ContactKind, contact_wrenches_planar, contact_wrenches_spatial, default_torque_scale,
-    grasp_wrenches_planar, symmetric_grasp_planar,
+    contact_wrenches_planar, contact_wrenches_spatial, default_torque_scale, grasp_wrenches_planar,
+    symmetric_grasp_planar,
 };
 
 use crate::convert::{count, point_rows, vectors};
@@ -64,14 +65,11 @@ pub fn contact_wrenches_2d<'py>(
     torque_scale: Option<f64>,
     torsion: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let k = models::contact_kind(model, torsion)?;
-    if !matches!(
-        k,
-        ContactKind::Frictionless | ContactKind::PointWithFriction
-    ) {
+    let k = models::point_contact(model, torsion)?;
+    if !matches!(k.model, Contact::Frictionless | Contact::Point) {
         softgrasp_core::error::check_non_negative("torsion", torsion).map_err(to_py_err)?;
     }
-    let k = models::contact_kind(model, 0.0)?;
+    let k = models::point_contact(model, 0.0)?;
     let contacts = point_rows::<2>(&points, &normals, None)?;
     let (p, n) = (contacts.points, contacts.normals);
     let c = Vector2::new(centre.0, centre.1);
@@ -102,7 +100,7 @@ pub fn contact_wrenches_3d<'py>(
     torque_scale: Option<f64>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let edges = count(edges, "edges", 1)?;
-    let k = models::contact_kind(model, torsion)?;
+    let k = models::point_contact(model, torsion)?;
     let contacts = point_rows::<3>(&points, &normals, None)?;
     let (p, n) = (contacts.points, contacts.normals);
     let c = Vector3::new(centre.0, centre.1, centre.2);
