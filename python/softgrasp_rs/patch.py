@@ -34,6 +34,7 @@ Angles in radians; lengths in any consistent unit (the thesis: cm, R = 3, r = 1)
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -41,7 +42,7 @@ from numpy.typing import NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import real
-from softgrasp_rs.errors import ArgumentTypeError
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 
 __all__ = [
     "PATCH_PROFILES",
@@ -64,7 +65,22 @@ def _frozen(a: NDArray[np.float64]) -> NDArray[np.float64]:
 
 
 @dataclass(frozen=True)
-class PlanarPatch:
+class _Samples:
+    """What a planar and a spatial patch share: the samples' points, normals and weights."""
+
+    points: NDArray[np.float64]
+    normals: NDArray[np.float64]
+    weights: NDArray[np.float64]
+
+    def __len__(self) -> int:
+        return int(self.points.shape[0])
+
+
+_PatchArrays = tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]
+
+
+@dataclass(frozen=True)
+class PlanarPatch(_Samples):
     """A sampled planar contact patch (an arc of the object's boundary).
 
     Attributes:
@@ -74,13 +90,7 @@ class PlanarPatch:
         arc_length: length s of the contact arc.
     """
 
-    points: NDArray[np.float64]
-    normals: NDArray[np.float64]
-    weights: NDArray[np.float64]
     arc_length: float
-
-    def __len__(self) -> int:
-        return int(self.points.shape[0])
 
     def mirrored(self) -> PlanarPatch:
         """The mirror image in the vertical axis (x → −x): the left finger's patch of a
@@ -95,7 +105,7 @@ class PlanarPatch:
 
 
 @dataclass(frozen=True)
-class SpatialPatch:
+class SpatialPatch(_Samples):
     """A sampled spatial contact patch (a piece of the object's surface).
 
     Attributes:
@@ -105,13 +115,7 @@ class SpatialPatch:
         area: the patch's area.
     """
 
-    points: NDArray[np.float64]
-    normals: NDArray[np.float64]
-    weights: NDArray[np.float64]
     area: float
-
-    def __len__(self) -> int:
-        return int(self.points.shape[0])
 
 
 def _number(name: str, value: object) -> float:
@@ -129,12 +133,12 @@ def _profile(profile: object) -> str:
     return profile  # the kernel checks the name
 
 
-def _patch_2d(arrays: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]):
+def _patch_2d(arrays: _PatchArrays) -> PlanarPatch:
     points, normals, weights, arc = arrays
     return PlanarPatch(_frozen(points), _frozen(normals), _frozen(weights), float(arc))
 
 
-def _patch_3d(arrays: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], float]):
+def _patch_3d(arrays: _PatchArrays) -> SpatialPatch:
     points, normals, weights, area = arrays
     return SpatialPatch(_frozen(points), _frozen(normals), _frozen(weights), float(area))
 
@@ -267,6 +271,17 @@ def contact_patch_cylinder(
     return _patch_3d(
         _core.contact_patch_cylinder(r_obj, h, r_tip, th, d, n_angle, n_axial, _profile(profile))
     )
+
+
+def _ball_patch(object_shape: object) -> Callable[..., SpatialPatch]:
+    """The patch function of a ball fingertip on the thesis's ``object_shape``:
+    :func:`contact_patch_cylinder` (``"cylinder"``, its side) or :func:`contact_patch_sphere`
+    (``"sphere"``); a ValueError naming both for anything else."""
+    if object_shape == "cylinder":
+        return contact_patch_cylinder
+    if object_shape == "sphere":
+        return contact_patch_sphere
+    raise ArgumentError(f"object_shape must be 'cylinder' or 'sphere', got {object_shape!r}")
 
 
 def cylinder_patch_extent(
