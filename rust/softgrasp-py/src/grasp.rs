@@ -13,27 +13,13 @@ use pyo3::exceptions::PyImportError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use softgrasp_core::fingertip::{Fingertip as CoreTip, TipShape};
-use softgrasp_core::grasp::{self, Grasp};
+use softgrasp_core::grasp;
 use softgrasp_core::object::{Object as CoreObject, ObjectKind};
 use softgrasp_core::patch::{PatchLayout, object_patch};
-use softgrasp_core::placement::TipPose;
 
-use crate::convert::{self, ContactOptions, count, real};
+use crate::args::GraspArgs;
+use crate::convert::{self, count, real};
 use crate::errors::{to_py_err, type_error, value_error};
-
-fn array3<'py>(py: Python<'py>, v: &[Vector3<f64>]) -> Bound<'py, PyArray2<f64>> {
-    let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
-    Array2::from_shape_vec((v.len(), 3), flat)
-        .expect("n × 3")
-        .into_pyarray(py)
-}
-
-fn wrench_array<'py>(py: Python<'py>, w: &[Vector6<f64>]) -> Bound<'py, PyArray2<f64>> {
-    let flat: Vec<f64> = w.iter().flat_map(|x| x.iter().copied()).collect();
-    Array2::from_shape_vec((w.len(), 6), flat)
-        .expect("m × 6")
-        .into_pyarray(py)
-}
 
 fn vector<'py>(py: Python<'py>, v: &Vector3<f64>) -> Bound<'py, PyArray1<f64>> {
     Array1::from_iter(v.iter().copied()).into_pyarray(py)
@@ -81,6 +67,18 @@ impl PyObject3 {
     /// The core object.
     pub fn core(&self) -> &CoreObject {
         &self.inner
+    }
+
+    /// A primitive of a radius and a half-height (a cylinder or a capsule).
+    fn round(
+        radius: &Bound<'_, PyAny>,
+        half_height: &Bound<'_, PyAny>,
+        build: fn(f64, f64) -> softgrasp_core::Result<CoreObject>,
+        recipe: fn(f64, f64) -> Recipe,
+    ) -> PyResult<Self> {
+        let (r, h) = (real(radius, "radius")?, real(half_height, "half_height")?);
+        let inner = build(r, h).map_err(to_py_err)?;
+        Ok(Self::primitive(inner, recipe(r, h)))
     }
 
     fn primitive(inner: CoreObject, recipe: Recipe) -> Self {
@@ -133,9 +131,7 @@ impl PyObject3 {
     /// A solid cylinder, axis z.
     #[staticmethod]
     fn cylinder(radius: &Bound<'_, PyAny>, half_height: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let (r, h) = (real(radius, "radius")?, real(half_height, "half_height")?);
-        let inner = CoreObject::cylinder(r, h).map_err(to_py_err)?;
-        Ok(Self::primitive(inner, Recipe::Cylinder(r, h)))
+        Self::round(radius, half_height, CoreObject::cylinder, Recipe::Cylinder)
     }
 
     /// A box with half-extents `(a, b, c)`.
@@ -150,9 +146,7 @@ impl PyObject3 {
     /// A capsule around the segment `z ∈ [−half_height, half_height]`.
     #[staticmethod]
     fn capsule(radius: &Bound<'_, PyAny>, half_height: &Bound<'_, PyAny>) -> PyResult<Self> {
-        let (r, h) = (real(radius, "radius")?, real(half_height, "half_height")?);
-        let inner = CoreObject::capsule(r, h).map_err(to_py_err)?;
-        Ok(Self::primitive(inner, Recipe::Capsule(r, h)))
+        Self::round(radius, half_height, CoreObject::capsule, Recipe::Capsule)
     }
 
     /// The convex hull of `(n, 3)` points.
@@ -237,12 +231,13 @@ impl PyObject3 {
             Recipe::Cylinder(r, h) => ("cylinder", (r, h).into_pyobject(py)?),
             Recipe::Box(h) => ("box", (vector(py, h),).into_pyobject(py)?),
             Recipe::Capsule(r, h) => ("capsule", (r, h).into_pyobject(py)?),
-            Recipe::ConvexHull(p, centre) => {
-                ("convex_hull", (array3(py, p), c(centre)).into_pyobject(py)?)
-            }
+            Recipe::ConvexHull(p, centre) => (
+                "convex_hull",
+                (convert::vectors(py, p), c(centre)).into_pyobject(py)?,
+            ),
             Recipe::Mesh(v, f, centre) => (
                 "from_mesh",
-                (array3(py, v), index_array(py, f), c(centre)).into_pyobject(py)?,
+                (convert::vectors(py, v), index_array(py, f), c(centre)).into_pyobject(py)?,
             ),
         };
         Ok((cls.getattr(name)?, args))
@@ -252,7 +247,7 @@ impl PyObject3 {
     #[getter(mesh)]
     fn mesh_arrays<'py>(&self, py: Python<'py>) -> Option<MeshArrays<'py>> {
         match &self.recipe {
-            Recipe::Mesh(v, f, _) => Some((array3(py, v), index_array(py, f))),
+            Recipe::Mesh(v, f, _) => Some((convert::vectors(py, v), index_array(py, f))),
             _ => None,
         }
     }
@@ -459,7 +454,7 @@ pub fn contact_patch<'py>(
     sectors: &Bound<'_, PyAny>,
 ) -> PyResult<ObjectPatchArrays<'py>> {
     let l = convert::patch_layout(rings, sectors)?;
-    let ps = convert::tip_poses(&convert::pose_array(pose, "pose", false)?)?;
+    let ps = convert::poses(pose, "pose")?;
     let [p] = ps.as_slice() else {
         return Err(value_error(format!(
             "pose must be one 4 × 4 transform, got {}",
@@ -478,59 +473,14 @@ pub fn contact_patch<'py>(
         m[[i, 3]] = patch.pressed.translation[i];
     }
     Ok((
-        array3(py, &patch.patch.points),
-        array3(py, &patch.patch.normals),
+        convert::vectors(py, &patch.patch.points),
+        convert::vectors(py, &patch.patch.normals),
         patch.patch.weights.clone().into_pyarray(py),
         patch.patch.area,
         vector(py, &patch.touch.point),
         vector(py, &patch.touch.normal),
         m.into_pyarray(py),
     ))
-}
-
-/// The grasp of `tip` at `poses` (any array-like, `(F, 4, 4)` or one `(4, 4)`), pressed
-/// `depth` into `obj`, with its contact options; the checked pieces the grasp functions share.
-struct GraspArgs<'a> {
-    obj: &'a PyObject3,
-    tip: &'a PyFingertip,
-    poses: Vec<TipPose>,
-    depth: f64,
-    mu: f64,
-    options: ContactOptions,
-}
-
-impl<'a> GraspArgs<'a> {
-    #[allow(clippy::too_many_arguments)]
-    fn parse(
-        obj: &'a PyObject3,
-        tip: &'a PyFingertip,
-        poses: &Bound<'_, PyAny>,
-        depth: &Bound<'_, PyAny>,
-        mu: &Bound<'_, PyAny>,
-        model: &str,
-        edges: &Bound<'_, PyAny>,
-        rings: &Bound<'_, PyAny>,
-        sectors: &Bound<'_, PyAny>,
-    ) -> PyResult<Self> {
-        Ok(Self {
-            obj,
-            tip,
-            options: ContactOptions::parse(model, edges, rings, sectors)?,
-            poses: convert::tip_poses(&convert::pose_array(poses, "poses", false)?)?,
-            depth: real(depth, "depth")?,
-            mu: real(mu, "mu")?,
-        })
-    }
-
-    fn grasp(&self) -> Grasp<'_> {
-        Grasp {
-            object: &self.obj.inner,
-            tip: &self.tip.inner,
-            poses: &self.poses,
-            depth: self.depth,
-            layout: self.options.layout,
-        }
-    }
 }
 
 /// Primitive wrenches `(M, 6)` of a grasp of `F` fingertips (`poses` `(F, 4, 4)`).
@@ -550,16 +500,16 @@ pub fn grasp_wrenches<'py>(
     sectors: &Bound<'_, PyAny>,
     torque_scale: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let a = GraspArgs::parse(obj, tip, poses, depth, mu, model, edges, rings, sectors)?;
+    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
+    let (poses, mu) = (convert::poses(poses, "poses")?, real(mu, "mu")?);
     let scale = torque_scale
         .filter(|s| !s.is_none())
         .map(|s| real(s, "torque_scale"))
         .transpose()?;
-    let (mu, o) = (a.mu, a.options);
     let w = py
-        .detach(|| grasp::grasp_wrenches(&a.grasp(), mu, o.model, o.edges, scale))
+        .detach(|| grasp::grasp_wrenches(&a.grasp(&poses), mu, a.model, a.edges, scale))
         .map_err(to_py_err)?;
-    Ok(wrench_array(py, &w))
+    Ok(convert::vectors(py, &w))
 }
 
 /// The least-squeeze normal forces of a grasp under `load` (force, torque about the centre):
@@ -580,16 +530,17 @@ pub fn grasp_squeeze<'py>(
     sectors: &Bound<'_, PyAny>,
     load: Vec<f64>,
 ) -> PyResult<Option<(f64, Bound<'py, PyArray1<f64>>)>> {
-    let a = GraspArgs::parse(obj, tip, poses, depth, mu, model, edges, rings, sectors)?;
+    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
+    let (poses, mu) = (convert::poses(poses, "poses")?, real(mu, "mu")?);
     let load: [f64; 6] = load.try_into().map_err(|v: Vec<f64>| {
         value_error(format!(
             "load must have 6 components (force, torque), got {}",
             v.len()
         ))
     })?;
-    let (mu, o) = (a.mu, a.options);
+    let load = Vector6::from(load);
     let f = py
-        .detach(|| grasp::squeeze_forces(&a.grasp(), mu, o.model, o.edges, &Vector6::from(load)))
+        .detach(|| grasp::squeeze_forces(&a.grasp(&poses), mu, a.model, a.edges, &load))
         .map_err(to_py_err)?;
     Ok(f.map(|f| (f.total, f.per_finger.into_pyarray(py))))
 }
@@ -625,13 +576,7 @@ pub fn cast_rays<'py>(
 ) -> PyResult<RayHits<'py>> {
     let o = convert::rows3(origins, "origins")?;
     let d = convert::rows3(directions, "directions")?;
-    if o.len() != d.len() {
-        return Err(value_error(format!(
-            "origins and directions must have the same length, got {} and {}",
-            o.len(),
-            d.len()
-        )));
-    }
+    convert::same_len("length", &[("origins", o.len()), ("directions", d.len())])?;
     if let Some(i) = o
         .iter()
         .chain(&d)
@@ -658,7 +603,11 @@ pub fn cast_rays<'py>(
     let pts: Vec<_> = hits.iter().map(|h| h.map_or(nan, |x| x.0)).collect();
     let ns: Vec<_> = hits.iter().map(|h| h.map_or(nan, |x| x.1)).collect();
     let hit: Vec<bool> = hits.iter().map(Option::is_some).collect();
-    Ok((array3(py, &pts), array3(py, &ns), hit.into_pyarray(py)))
+    Ok((
+        convert::vectors(py, &pts),
+        convert::vectors(py, &ns),
+        hit.into_pyarray(py),
+    ))
 }
 
 /// `(rings, sectors)` of the largest layout with at most `max_points` samples.

@@ -3,6 +3,7 @@
 //! This crate only converts (numpy ↔ slices, strings ↔ enums, core errors ↔ Python
 //! exceptions) and calls the core; all numerics live in `softgrasp-core`.
 
+mod args;
 mod batch;
 mod closure;
 mod contact_model;
@@ -10,13 +11,13 @@ mod convert;
 mod errors;
 mod forces;
 mod grasp;
+mod models;
 mod patch;
 mod sweep;
 mod theta_max;
 mod wrench;
 
 use pyo3::prelude::*;
-use softgrasp_core::model;
 
 /// The compiled kernel of softgrasp_rs. Use the public API in `softgrasp_rs` instead.
 #[pymodule(gil_used = false)]
@@ -67,34 +68,21 @@ mod _core {
     /// The kernel's constants and model names, read by the Python layer (one source).
     fn constants(m: &Bound<'_, PyModule>) -> PyResult<()> {
         use pyo3::types::PyTuple;
-        use softgrasp_core::sweep;
-        let names = |v: &[&str]| PyTuple::new(m.py(), v.iter().copied()).map(Bound::unbind);
+        use softgrasp_core::{equilibrium, grasp, model, sweep};
         m.add("FC_TOL", softgrasp_core::FC_TOL)?;
         m.add("MAX_CONE_EDGES", softgrasp_core::cone::MAX_CONE_EDGES)?;
         m.add("MAX_WRENCHES", softgrasp_core::cone::MAX_WRENCHES)?;
         m.add("MAX_COORDINATE", softgrasp_core::error::MAX_COORDINATE)?;
         m.add("MIN_LENGTH", softgrasp_core::error::MIN_LENGTH)?;
-        m.add(
-            "MIN_FRICTION_REL_TOL",
-            softgrasp_core::grasp::batch::MIN_FRICTION_REL_TOL,
-        )?;
-        m.add("MAX_FRICTION", softgrasp_core::grasp::batch::MAX_FRICTION)?;
+        m.add("MIN_FRICTION_REL_TOL", grasp::batch::MIN_FRICTION_REL_TOL)?;
+        m.add("MAX_FRICTION", grasp::batch::MAX_FRICTION)?;
         m.add(
             "MAX_PATCH_SAMPLES",
             softgrasp_core::patch::MAX_PATCH_SAMPLES,
         )?;
         m.add(
-            "PATCH_PROFILES",
-            names(&softgrasp_core::profile::PROFILES.names())?,
-        )?;
-        m.add("CONTACT_MODELS", names(&model::POINT_CONTACT.names())?)?;
-        m.add("GRASP_MODELS", names(&model::PLANAR_GRASP.names())?)?;
-        m.add("CLOSED_FORM_MODELS", names(&model::CLOSED_FORM.names())?)?;
-        m.add("FORCE_MODELS", names(&model::FORCE.names())?)?;
-        m.add("SWEEP_MODELS", names(&model::SWEEP.names())?)?;
-        m.add(
             "FORCE_DEFAULT_N_POINTS",
-            softgrasp_core::equilibrium::cylinder::DEFAULT_N_POINTS,
+            equilibrium::cylinder::DEFAULT_N_POINTS,
         )?;
         m.add("SWEEP_DEFAULT_N_POINTS", sweep::DEFAULT_N_POINTS)?;
         m.add("SWEEP_MIN_N_POINTS", sweep::MIN_N_POINTS)?;
@@ -102,12 +90,21 @@ mod _core {
         m.add("SWEEP_DEFAULT_TOL", sweep::DEFAULT_TOL)?;
         m.add("SWEEP_DEFAULT_MAX_BYTES", sweep::DEFAULT_MAX_BYTES)?;
         m.add("SET_OF_CONES_MU_MAX", sweep::MU_MAX)?;
-        m.add("GRASP_CONTACT_MODELS", names(&model::GRASP.names())?)?;
         m.add("OBJECT_KINDS", super::grasp::object_kind_names())?;
-        m.add(
-            "REASON_CODES",
-            names(&softgrasp_core::grasp::Reason::CODES)?,
-        )?;
+        // Each tuple of names, from the core's name tables.
+        let name_lists = [
+            ("PATCH_PROFILES", softgrasp_core::profile::PROFILES.names()),
+            ("CONTACT_MODELS", model::POINT_CONTACT.names()),
+            ("GRASP_MODELS", model::PLANAR_GRASP.names()),
+            ("CLOSED_FORM_MODELS", model::CLOSED_FORM.names()),
+            ("FORCE_MODELS", model::FORCE.names()),
+            ("SWEEP_MODELS", model::SWEEP.names()),
+            ("GRASP_CONTACT_MODELS", model::GRASP.names()),
+            ("REASON_CODES", grasp::Reason::CODES.to_vec()),
+        ];
+        for (name, list) in name_lists {
+            m.add(name, PyTuple::new(m.py(), list.iter().copied())?)?;
+        }
         Ok(())
     }
 }

@@ -13,7 +13,7 @@ use softgrasp_core::sweep::{
     SweepModel, ThetaMaxModel, check_map_args, check_sweep_args, thread_pool,
 };
 
-use crate::convert::{as_slice, count};
+use crate::convert::{as_slice, count, shown, threads_arg, type_name};
 use crate::errors::{to_py_err, type_error, value_error};
 
 /// `max_bytes` as `u64`: TypeError unless an int, ValueError outside `[0, 2**64)`.
@@ -21,15 +21,13 @@ fn max_bytes_arg(ob: &Bound<'_, PyAny>) -> PyResult<u64> {
     if ob.is_instance_of::<PyBool>() || !ob.is_instance_of::<PyInt>() {
         return Err(type_error(format!(
             "max_bytes must be an int (bytes), got {}",
-            ob.get_type().name()?
+            type_name(ob)
         )));
     }
     ob.extract::<u64>().map_err(|_| {
-        let shown = ob
-            .repr()
-            .map_or_else(|_| "?".to_string(), |r| r.to_string());
         value_error(format!(
-            "max_bytes must be in [0, 2**64) bytes, got {shown}"
+            "max_bytes must be in [0, 2**64) bytes, got {}",
+            shown(ob)
         ))
     })
 }
@@ -48,11 +46,75 @@ pub(crate) fn progress_arg<'a, 'py>(
     }
 }
 
-/// `n_threads`: None (all cores) or a count (the core checks its range).
-fn threads_arg(n_threads: Option<&Bound<'_, PyAny>>) -> PyResult<Option<usize>> {
-    match n_threads {
-        Some(t) if !t.is_none() => Ok(Some(count(t, "n_threads", 0)?)),
-        _ => Ok(None),
+/// The options a sweep and a θ_max map share, converted (the core checks their ranges):
+/// patch samples per finger, threads (None: all cores) and the output's byte budget.
+struct RunOptions {
+    n_points: usize,
+    n_threads: Option<usize>,
+    max_bytes: u64,
+}
+
+impl RunOptions {
+    /// Converts the options, and checks that `progress` is None or callable.
+    fn parse(
+        n_points: &Bound<'_, PyAny>,
+        n_threads: Option<&Bound<'_, PyAny>>,
+        progress: Option<&Bound<'_, PyAny>>,
+        max_bytes: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let n_points = count(n_points, "n_points", 0)?;
+        let n_threads = threads_arg(n_threads)?;
+        progress_arg(progress)?;
+        let max_bytes = max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?;
+        Ok(Self {
+            n_points,
+            n_threads,
+            max_bytes,
+        })
+    }
+
+    /// The core's checked arguments of a sweep over `theta` × `mu` × `arc_length`.
+    fn sweep(
+        &self,
+        theta: &PyReadonlyArray1<'_, f64>,
+        mu: &PyReadonlyArray1<'_, f64>,
+        arc_length: &PyReadonlyArray1<'_, f64>,
+        radius: f64,
+        model: &str,
+    ) -> PyResult<SweepArgs> {
+        check_sweep_args(
+            as_slice("theta", theta)?,
+            as_slice("mu", mu)?,
+            as_slice("arc_length", arc_length)?,
+            radius,
+            model,
+            self.n_points,
+            self.n_threads,
+            self.max_bytes,
+        )
+        .map_err(to_py_err)
+    }
+
+    /// The core's checked arguments of a θ_max map over `mu` × `arc_length`.
+    fn map(
+        &self,
+        mu: &PyReadonlyArray1<'_, f64>,
+        arc_length: &PyReadonlyArray1<'_, f64>,
+        radius: f64,
+        model: &str,
+        tol: f64,
+    ) -> PyResult<MapArgs> {
+        check_map_args(
+            as_slice("mu", mu)?,
+            as_slice("arc_length", arc_length)?,
+            radius,
+            model,
+            tol,
+            self.n_points,
+            self.n_threads,
+            self.max_bytes,
+        )
+        .map_err(to_py_err)
     }
 }
 
@@ -154,51 +216,13 @@ pub fn sweep_check<'py>(
     max_bytes: Option<&Bound<'py, PyAny>>,
     out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    let args = sweep_args(
-        &theta,
-        &mu,
-        &arc_length,
-        radius,
-        model,
-        n_points,
-        n_threads,
-        progress,
-        max_bytes,
-    )?;
+    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
+    let args = o.sweep(&theta, &mu, &arc_length, radius, model)?;
     if let Some(out) = out.filter(|o| !o.is_none()) {
         let mut guard = writeable_out::<bool, Ix3>(out, &args.grid.shape(), "bool")?;
         contiguous(&mut guard, "bool")?;
     }
     Ok(())
-}
-
-#[allow(clippy::too_many_arguments)]
-fn sweep_args<'py>(
-    theta: &PyReadonlyArray1<'py, f64>,
-    mu: &PyReadonlyArray1<'py, f64>,
-    arc_length: &PyReadonlyArray1<'py, f64>,
-    radius: f64,
-    model: &str,
-    n_points: &Bound<'py, PyAny>,
-    n_threads: Option<&Bound<'py, PyAny>>,
-    progress: Option<&Bound<'py, PyAny>>,
-    max_bytes: Option<&Bound<'py, PyAny>>,
-) -> PyResult<SweepArgs> {
-    let n_points = count(n_points, "n_points", 0)?;
-    let n_threads = threads_arg(n_threads)?;
-    progress_arg(progress)?;
-    let max_bytes = max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?;
-    check_sweep_args(
-        as_slice("theta", theta)?,
-        as_slice("mu", mu)?,
-        as_slice("arc_length", arc_length)?,
-        radius,
-        model,
-        n_points,
-        n_threads,
-        max_bytes,
-    )
-    .map_err(to_py_err)
 }
 
 /// Fills `out` (bool, C-contiguous, shape (len θ, len μ, len s)) with force closure; every
@@ -219,17 +243,8 @@ pub fn sweep_into<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    let args = sweep_args(
-        &theta,
-        &mu,
-        &arc_length,
-        radius,
-        model,
-        n_points,
-        n_threads,
-        progress,
-        max_bytes,
-    )?;
+    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
+    let args = o.sweep(&theta, &mu, &arc_length, radius, model)?;
     let progress = progress_arg(progress)?;
     let grid = &args.grid;
     let mut guard = writeable_out::<bool, Ix3>(out, &grid.shape(), "bool")?;
@@ -284,47 +299,9 @@ pub fn theta_max_map_check<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    map_args(
-        &mu,
-        &arc_length,
-        radius,
-        model,
-        tol,
-        n_points,
-        n_threads,
-        progress,
-        max_bytes,
-    )
-    .map(|_| ())
-}
-
-#[allow(clippy::too_many_arguments)]
-fn map_args<'py>(
-    mu: &PyReadonlyArray1<'py, f64>,
-    arc_length: &PyReadonlyArray1<'py, f64>,
-    radius: f64,
-    model: &str,
-    tol: f64,
-    n_points: &Bound<'py, PyAny>,
-    n_threads: Option<&Bound<'py, PyAny>>,
-    progress: Option<&Bound<'py, PyAny>>,
-    max_bytes: Option<&Bound<'py, PyAny>>,
-) -> PyResult<MapArgs> {
-    let n_points = count(n_points, "n_points", 0)?;
-    let n_threads = threads_arg(n_threads)?;
-    progress_arg(progress)?;
-    let max_bytes = max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?;
-    check_map_args(
-        as_slice("mu", mu)?,
-        as_slice("arc_length", arc_length)?,
-        radius,
-        model,
-        tol,
-        n_points,
-        n_threads,
-        max_bytes,
-    )
-    .map_err(to_py_err)
+    RunOptions::parse(n_points, n_threads, progress, max_bytes)?
+        .map(&mu, &arc_length, radius, model, tol)
+        .map(|_| ())
 }
 
 /// Fills `out` (float64, C-contiguous, shape (len μ, len s)) with θ_max in radians; every
@@ -345,17 +322,8 @@ pub fn theta_max_map_into<'py>(
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<()> {
-    let args = map_args(
-        &mu,
-        &arc_length,
-        radius,
-        model,
-        tol,
-        n_points,
-        n_threads,
-        progress,
-        max_bytes,
-    )?;
+    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
+    let args = o.map(&mu, &arc_length, radius, model, tol)?;
     let progress = progress_arg(progress)?;
     let mu = as_slice("mu", &mu)?;
     let s = as_slice("arc_length", &arc_length)?;
