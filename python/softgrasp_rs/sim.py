@@ -50,7 +50,9 @@ relative error reported (:class:`Calibration`), and :func:`simulate_grasp` repor
 of its own last step.
 
 The thesis's symmetric two-finger cylinder test is :func:`slip_angle` (bisection on θ) and
-:func:`squeeze_test` (no gravity: does the object stay between the fingers?).
+:func:`squeeze_test` (no gravity: does the object stay between the fingers?); both also pose
+section 8's asymmetric grasp (``layout="asymmetric"``: one finger fixed on the horizontal, the
+other at θ), and ``slip_angle(..., g=0)`` bisects the squeeze test's limit θ_max.
 """
 
 from __future__ import annotations
@@ -74,6 +76,7 @@ __all__ = [
     "DEFAULT_MODULUS",
     "HOLD_DRIFT",
     "HOLD_SPEED",
+    "LAYOUTS",
     "SLIP_DRIFT",
     "SLIP_SPEED",
     "Calibration",
@@ -793,17 +796,42 @@ def simulate_grasp(
 # ------------------------------------------------------------ the thesis's cylinder test
 
 
+#: the thesis's two-finger layouts on the cylinder (``layout=`` of :func:`slip_angle`,
+#: :func:`squeeze_test`, :func:`cylinder_poses`): ``"symmetric"`` (sections 6–7: the fingers
+#: at ±θ above the horizontal) and ``"asymmetric"`` (section 8: finger 0 fixed on the right
+#: horizontal, finger 1 at θ above the left horizontal; θ > π/2 puts it right of the top)
+LAYOUTS: tuple[str, ...] = ("symmetric", "asymmetric")
+
+
+def _layout(layout: object) -> str:
+    if layout not in LAYOUTS:
+        raise ArgumentError(f"layout must be one of {LAYOUTS}, got {layout!r}")
+    return str(layout)
+
+
+def _arc_centres(theta: float, layout: str) -> tuple[float, float]:
+    """The polar angles of the two arc centres (finger 0 on the right, finger 1 on the left)."""
+    return (theta if layout == "symmetric" else 0.0, math.pi - theta)
+
+
 def cylinder_poses(
-    theta: float, radius: float, finger_radius: float, *, gap: float | None = None
+    theta: float,
+    radius: float,
+    finger_radius: float,
+    *,
+    gap: float | None = None,
+    layout: str = "symmetric",
 ) -> NDArray[np.float64]:
-    """The two fingertip poses of the thesis's symmetric grasp on a cylinder of ``radius``
-    (axis z): arc centres at R(±cos θ, sin θ, 0), approach towards the axis, each ball's
-    centre ``gap`` (default r/2) farther out than touching. Lengths in metres."""
+    """The two fingertip poses of the thesis's grasp on a cylinder of ``radius`` (axis z):
+    ``layout="symmetric"`` (sections 6–7) puts the arc centres at R(±cos θ, sin θ, 0);
+    ``"asymmetric"`` (section 8, figure 41) puts finger 0 at R(1, 0, 0) and finger 1 at
+    R(−cos θ, sin θ, 0). Each approaches towards the axis, its ball's centre ``gap`` (default
+    r/2) farther out than touching. Lengths in metres, θ in radians."""
     r = float(finger_radius)
     gap = 0.5 * r if gap is None else gap
     out = np.zeros((2, 4, 4))
-    for k, sx in enumerate((1.0, -1.0)):
-        n = np.array([sx * math.cos(theta), math.sin(theta), 0.0])
+    for k, phi in enumerate(_arc_centres(float(theta), _layout(layout))):
+        n = np.array([math.cos(phi), math.sin(phi), 0.0])
         z = -n
         x = np.array([0.0, 0.0, 1.0])
         y = np.cross(z, x)
@@ -834,19 +862,24 @@ def slip_angle(
     half_height: float | None = None,
     g: float = 9.81,
     verbose: bool = False,
+    layout: str = "symmetric",
 ) -> float:
     """The simulated slip angle (radians) of the thesis's symmetric two-finger cylinder test:
     two ball fingertips (``finger_radius``, m) at ±θ above the horizontal press a free
     cylinder (``radius``, m; axis horizontal; ``mass`` kg, default the thesis's 25.5 g) with
     ``normal_force`` N each under gravity ``g``; the largest θ at which it is held, by
-    bisection to ``tol`` radians.
+    bisection to ``tol`` radians. With ``g=0`` it is the largest θ at which Nguyen's squeeze
+    test (:func:`squeeze_test`) holds: the simulated θ_max.
 
     Args:
         arc_length: the patch's arc length at that force, m: the hydroelastic modulus is
             calibrated to it once (:func:`calibrate_modulus`); or give ``modulus`` (Pa).
         bracket: (θ_lo, θ_hi), radians: held at θ_lo and slipped at θ_hi (both checked);
-            default (0, atan μ + s/R + 0.1).
+            default (0, k (atan μ + s/R) + 0.1), k = 1 symmetric, 2 asymmetric; θ_hi is
+            capped 0.05 k rad short of where the arcs would meet (k (π/2 − s/2R)).
         duration, time_step: of each simulation (s).
+        layout: ``"symmetric"`` or ``"asymmetric"`` (section 8: finger 0 fixed on the right
+            horizontal, θ the left finger's angle; :func:`cylinder_poses`).
 
     Raises:
         SimulationNotSettledError: a simulation in the bisection did not settle even when
@@ -860,6 +893,7 @@ def slip_angle(
     r = _positive("finger_radius", finger_radius)
     _positive("mass", mass)
     tol = _positive("tol", tol)
+    k = 1.0 if _layout(layout) == "symmetric" else 2.0
     obj = _cylinder(R, half_height)
     tip = Fingertip.ball(r)
     if contact == "hydroelastic" and modulus is None:
@@ -870,10 +904,12 @@ def slip_angle(
                 obj, tip, cylinder_poses(0.0, R, r)[0], f, arc_length=arc_length, mu=mu_
             ).modulus
     s = arc_length or 0.0
-    lo, hi = bracket if bracket is not None else (0.0, math.atan(mu_) + s / R + 0.1)
-    hi = min(hi, 0.5 * math.pi - s / (2 * R) - 0.05)
+    lo, hi = bracket if bracket is not None else (0.0, k * (math.atan(mu_) + s / R) + 0.1)
+    hi = min(hi, k * (0.5 * math.pi - s / (2 * R) - 0.05))
 
-    scene = _SymmetricScene(obj, tip, R, r, mu_, g, mass, duration, time_step, contact, modulus)
+    scene = _CylinderScene(
+        obj, tip, R, r, mu_, g, mass, duration, time_step, contact, modulus, layout
+    )
 
     def held(theta: float) -> bool:
         return scene.held(theta, f, f"theta={math.degrees(theta):.3f} deg", verbose)
@@ -886,9 +922,10 @@ def slip_angle(
 
 
 @dataclass(frozen=True)
-class _SymmetricScene:
-    """The thesis's symmetric grasp of a cylinder under gravity ``g`` (−y), for the
-    bisections: whether it holds at ±θ with a squeeze per finger."""
+class _CylinderScene:
+    """The thesis's grasp of a cylinder (``layout``: symmetric at ±θ, or section 8's
+    asymmetric one) under gravity ``g`` (−y), for the bisections: whether it holds at θ with
+    a squeeze per finger."""
 
     obj: Object
     tip: Fingertip
@@ -901,9 +938,10 @@ class _SymmetricScene:
     time_step: float
     contact: str
     modulus: float | None
+    layout: str = "symmetric"
 
     def held(self, theta: float, force: float, label: str, verbose: bool) -> bool:
-        poses = cylinder_poses(theta, self.radius, self.finger_radius)
+        poses = cylinder_poses(theta, self.radius, self.finger_radius, layout=self.layout)
         return _settled_held(
             lambda k: simulate_grasp(
                 self.obj, self.tip, poses, force, self.mu, gravity=(0.0, -self.g, 0.0),
@@ -961,16 +999,20 @@ def squeeze_test(
     duration: float = 0.6,
     time_step: float = 1e-3,
     half_height: float | None = None,
+    layout: str = "symmetric",
 ) -> SimResult:
     """Nguyen's squeeze test of the thesis's grasp (section 7.3), no gravity: two ball
     fingertips at ±``theta`` (radians) squeeze the cylinder with ``normal_force`` N each; the
     result says whether it stays (held) or squirts out (slipped). SI units; the modulus is
-    calibrated to ``arc_length`` (m) if given."""
+    calibrated to ``arc_length`` (m) if given. ``layout="asymmetric"``: section 8's grasp,
+    finger 0 fixed on the right horizontal and finger 1 at ``theta`` above the left one
+    (:func:`cylinder_poses`)."""
     _drake()
     R = _positive("radius", radius)
     r = _positive("finger_radius", finger_radius)
     return simulate_grasp(
-        _cylinder(R, half_height), Fingertip.ball(r), cylinder_poses(theta, R, r),
+        _cylinder(R, half_height), Fingertip.ball(r),
+        cylinder_poses(theta, R, r, layout=layout),
         normal_force, mu, gravity=(0.0, 0.0, 0.0), mass=mass, duration=duration,
         time_step=time_step, contact=contact, modulus=modulus,
         arc_length=arc_length if modulus is None and contact == "hydroelastic" else None,
@@ -1021,7 +1063,7 @@ def holding_force(
         ).modulus  # fmt: skip
     lo, hi = (_positive("bracket[0]", bracket[0]), _positive("bracket[1]", bracket[1]))
 
-    scene = _SymmetricScene(obj, tip, R, r, mu_, g, mass, duration, time_step, contact, modulus)
+    scene = _CylinderScene(obj, tip, R, r, mu_, g, mass, duration, time_step, contact, modulus)
 
     def held(force: float) -> bool:
         return scene.held(theta, force, f"N={force:.4f} N", verbose)

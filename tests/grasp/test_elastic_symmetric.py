@@ -1,5 +1,6 @@
-"""The elastic patch on the thesis's symmetric cylinder grasp: the closed forms (E1)–(E8) of
-``softgrasp_rs.reference.elastic`` (docs/elastic-patch.md) against
+"""The elastic patch on the thesis's symmetric cylinder grasp, and on section 8's asymmetric
+one: the closed forms (E1)–(E9) of ``softgrasp_rs.reference.elastic`` (docs/elastic-patch.md)
+against
 
 - an independent oracle: HiGHS (``scipy.optimize.linprog``) on the planar limit set, one
   pressure magnitude per finger and per-point friction ``|f_k| ≤ μ P w_k``, written here
@@ -31,14 +32,14 @@ GRASPS = [(0.8310, 0.399), (1.1509, 0.634), (1.1509, 3 * 0.634), (0.3, 0.5)]
 # -- the oracle ---------------------------------------------------------------------------
 
 
-def _fingers(theta, offsets):
-    """Per finger (right, left): points, inward normals, tangents, axis; the left finger is
-    the right one mirrored in x (its arc at polar angles π − θ − φ)."""
+def _fingers(theta, offsets, layout="symmetric"):
+    """Per finger (right, left): points, inward normals, tangents, axis. The right arc is
+    centred at polar angle θ (``layout="symmetric"``) or 0 (``"asymmetric"``, section 8),
+    the left one at π − θ, its offsets mirrored (polar angles π − θ − φ)."""
     out = []
-    for ang, axis in (
-        (theta + offsets, -np.array([math.cos(theta), math.sin(theta)])),
-        (math.pi - theta - offsets, np.array([math.cos(theta), -math.sin(theta)])),
-    ):
+    right = theta if layout == "symmetric" else 0.0
+    for centre, ang in ((right, right + offsets), (math.pi - theta, math.pi - theta - offsets)):
+        axis = -np.array([math.cos(centre), math.sin(centre)])
         p = R * np.stack([np.cos(ang), np.sin(ang)], axis=1)
         n = -p / R
         t = np.stack([-n[:, 1], n[:, 0]], axis=1)
@@ -50,7 +51,7 @@ def _cross(p, f):
     return p[:, 0] * f[:, 1] - p[:, 1] * f[:, 0]
 
 
-def _lp_rows(theta, mu, offsets, weights):
+def _lp_rows(theta, mu, offsets, weights, layout="symmetric"):
     """Variables x = (P1, P2, f1[k], f2[k], t). Returns (A_eq force/torque rows of the
     fingers, per-finger axial rows, A_ub friction rows)."""
     k = offsets.size
@@ -58,7 +59,7 @@ def _lp_rows(theta, mu, offsets, weights):
     eq = np.zeros((3, nv))
     axial = np.zeros((2, nv))
     ub = []
-    for i, (p, n, t, axis) in enumerate(_fingers(theta, offsets)):
+    for i, (p, n, t, axis) in enumerate(_fingers(theta, offsets, layout)):
         # normal part: P_i Σ w n (force), Σ w p × n (torque); friction: f t, p × t
         eq[:2, i] = weights @ n
         eq[2, i] = weights @ _cross(p, n)
@@ -80,12 +81,12 @@ def _bounds(k):
     return [(0, None)] * 2 + [(None, None)] * (2 * k) + [(None, None)]
 
 
-def oracle_closed(theta, mu, offsets, weights) -> bool:
+def oracle_closed(theta, mu, offsets, weights, layout="symmetric") -> bool:
     """Force closure: some zero-load equilibrium strictly inside both contacts' limit sets
     (P_i ≥ s, |f_j| ≤ μ P_i w_j − s w_j, max s > 0), and the contacts' wrenches span the
     plane (rank 3)."""
     k = offsets.size
-    eq, _, ub = _lp_rows(theta, mu, offsets, weights)
+    eq, _, ub = _lp_rows(theta, mu, offsets, weights, layout)
     wj = np.tile(np.repeat(weights, 2), 2)
     ub[:, -1] = wj  # ... + s w_j ≤ 0
     extra = np.zeros((3, eq.shape[1]))
@@ -104,14 +105,15 @@ def oracle_closed(theta, mu, offsets, weights) -> bool:
     return -res.fun > 1e-9 and np.linalg.matrix_rank(eq[:, :-1], tol=1e-9) == 3
 
 
-def oracle_theta_max(mu, offsets, weights, steps=40) -> float:
-    lo, hi = 0.0, 0.5 * math.pi - float(offsets.max()) - 1e-12
-    assert oracle_closed(lo, mu, offsets, weights)
-    if oracle_closed(hi, mu, offsets, weights):
+def oracle_theta_max(mu, offsets, weights, steps=40, layout="symmetric") -> float:
+    k = 1.0 if layout == "symmetric" else 2.0  # where the arcs meet: k (π/2 − β)
+    lo, hi = 0.0, k * (0.5 * math.pi - float(offsets.max())) - 1e-12
+    assert oracle_closed(lo, mu, offsets, weights, layout)
+    if oracle_closed(hi, mu, offsets, weights, layout):
         return hi
     for _ in range(steps):
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if oracle_closed(mid, mu, offsets, weights) else (lo, mid)
+        lo, hi = (mid, hi) if oracle_closed(mid, mu, offsets, weights, layout) else (lo, mid)
     return lo
 
 
@@ -249,6 +251,40 @@ def test_slip_angle_inverts_the_squeeze():
     assert math.isnan(float(el.elastic_slip_angle(10.0, mu, 0.1)))
 
 
+# -- section 8's asymmetric grasp (E9) -------------------------------------------------------
+
+
+@pytest.mark.parametrize("profile", el.ELASTIC_PROFILES)
+@pytest.mark.parametrize(("mu", "s"), GRASPS)
+def test_asymmetric_theta_max_is_twice_atan_mu_by_the_highs_oracle(profile, mu, s):
+    """(E9): one finger fixed on the horizontal, the other at θ: closed just below 2 atan μ
+    (eq. 31; 98° for the 15A fingertip, past the top), open just above it, where eq. 32 adds
+    s/R."""
+    beta = s / (2 * R)
+    offsets, weights = el.arc_profile(profile, beta, 21)
+    theta = float(el.elastic_theta_max_asymmetric(mu, s, R))
+    assert theta == pytest.approx(2 * math.atan(mu), abs=1e-15)
+    assert theta < 2 * math.atan(mu) + s / R  # eq. 32 is strictly wider
+    assert oracle_closed(theta - 1e-6, mu, offsets, weights, "asymmetric")
+    assert not oracle_closed(theta + 1e-6, mu, offsets, weights, "asymmetric")
+
+
+def test_asymmetric_theta_max_bisected_on_the_oracle():
+    for profile, (mu, s) in [("winkler", GRASPS[1]), ("uniform", GRASPS[2])]:
+        offsets, weights = el.arc_profile(profile, s / (2 * R), 15)
+        got = oracle_theta_max(mu, offsets, weights, layout="asymmetric")
+        assert got == pytest.approx(float(el.elastic_theta_max_asymmetric(mu, s, R)), abs=2e-7)
+        assert got > 0.5 * math.pi  # 15A: past the top of the disk
+
+
+def test_asymmetric_theta_max_is_capped_where_the_arcs_meet():
+    mu, s = 6.0, 3.0  # 2 atan μ = 161° > 180° − s/R = 123°
+    offsets, weights = el.arc_profile("hertz", s / (2 * R), 15)
+    cap = math.pi - s / R
+    assert float(el.elastic_theta_max_asymmetric(mu, s, R)) == pytest.approx(cap)
+    assert oracle_closed(cap - 1e-6, mu, offsets, weights, "asymmetric")
+
+
 # -- the kernel ---------------------------------------------------------------------------
 
 
@@ -307,6 +343,28 @@ def test_kernel_squeeze_forces_on_the_cylinder(profile):
         keep = weights > 0
         oracle, _ = oracle_holding(theta, mu, offsets[keep], weights[keep], W, "pressure")
         assert oracle == pytest.approx(want, rel=1e-9)
+
+
+@pytest.mark.parametrize("profile", ["uniform", "hertz"])
+def test_kernel_elastic_patch_asymmetric_theta_max_on_the_cylinder(profile):
+    """The kernel's 3-D elastic patch on section 8's asymmetric grasp (sim.cylinder_poses
+    with layout="asymmetric"): θ_max = 2 atan μ (E9), past 90° for the 15A fingertip."""
+    obj, tip = sg.Object.cylinder(R, 5.0), sg.Fingertip.ball(1.0, profile)
+    for mu in (0.8310, 1.1509):
+
+        def closed(theta: float, mu: float = mu) -> bool:
+            poses = sim.cylinder_poses(theta, R, 1.0, layout="asymmetric")
+            w = sg.grasp_wrenches(obj, tip, poses, 0.1, mu, model="elastic_patch", edges=8)
+            return bool(sg.force_closure(w))
+
+        lo, hi = 0.0, 2.2
+        assert closed(lo) and not closed(hi)
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if closed(mid) else (lo, mid)
+        offsets, _, _ = _patch_profile(obj, tip, 0.0, 0.1)
+        arc = 2 * R * float(offsets.max())
+        assert lo == pytest.approx(float(el.elastic_theta_max_asymmetric(mu, arc, R)), abs=1e-6)
 
 
 @pytest.mark.parametrize("model", ["set_of_cones", "set_of_cones_hertz", "set_of_cones_winkler"])

@@ -46,6 +46,29 @@ def test_cylinder_poses_touch_where_the_thesis_says():
         np.testing.assert_allclose(patch.contact_point, want, atol=1e-9)
 
 
+def test_asymmetric_poses_touch_where_section_8_says():
+    theta = math.radians(95)  # past the top: finger 1 right of the axis
+    poses = sim.cylinder_poses(theta, R, r, layout="asymmetric")
+    for k, want in enumerate(([R, 0.0, 0.0], [-R * math.cos(theta), R * math.sin(theta), 0.0])):
+        patch = sg.contact_patch(OBJ, TIP, poses[k], 1e-4)
+        np.testing.assert_allclose(patch.contact_point, want, atol=1e-9)
+    with pytest.raises(ValueError, match="layout must be one of"):
+        sim.cylinder_poses(theta, R, r, layout="tilted")
+
+
+@needs_drake
+def test_asymmetric_squeeze_holds_past_90_degrees():
+    """Section 8's grasp, 15A fingertip (μ = 1.1509), no gravity: the squeeze holds at 95°
+    (the thesis, line 1106: "impossible" past 90°) and squirts out at 101°, past eq. 31's
+    2 atan μ = 98°, with both fingers pushing (hydroelastic, 0.4 s each)."""
+    mu, f = 1.1509, 0.289
+    kw = {"modulus": 2.4e5, "half_height": 0.05, "duration": 0.4, "layout": "asymmetric"}
+    held = sim.squeeze_test(mu, f, R, r, math.radians(95), **kw)
+    assert held.held is True and held.drift < sim.HOLD_DRIFT
+    np.testing.assert_allclose(held.contact_force, f, rtol=0.05)  # both push
+    assert sim.squeeze_test(mu, f, R, r, math.radians(101), **kw).held is False
+
+
 @needs_drake
 @pytest.mark.parametrize(
     ("kwargs", "match"),

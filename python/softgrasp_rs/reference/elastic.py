@@ -26,6 +26,9 @@ Results (α = atan μ):
   cone — whenever ``sin β (μ cos θ − sin θ) ≤ cos(θ + β)`` (E5–E6), which holds on the
   thesis's grasps; otherwise a smaller N (E7, :func:`elastic_squeeze_force_profile`).
 - the slip angle at squeeze N, ``θ = α − asin(W cos α / (2N))`` (E8), the centre cone's.
+- section 8's asymmetric grasp (finger 1 fixed at polar angle 0, finger 2's arc centred at
+  π − θ): θ_max = min(2 atan μ, π − s/R) (E9), twice the symmetric one — eq. 31 (the centre
+  cone), not eq. 32 (2 atan μ + s/R).
 
 Radians in and out; lengths in any consistent unit (the thesis's cm); forces in newtons.
 """
@@ -50,6 +53,7 @@ __all__ = [
     "elastic_squeeze_force",
     "elastic_squeeze_force_profile",
     "elastic_theta_max",
+    "elastic_theta_max_asymmetric",
     "elastic_theta_max_profile",
     "vertical_capacity",
 ]
@@ -163,6 +167,22 @@ def elastic_theta_max(
     alpha = friction_half_angle(mu)
     beta = _half_angle(arc_length, radius)
     return np.asarray(np.minimum(alpha, 0.5 * np.pi - beta))
+
+
+def elastic_theta_max_asymmetric(
+    mu: ArrayLike, arc_length: ArrayLike, radius: ArrayLike
+) -> NDArray[np.float64]:
+    """θ_max of section 8's asymmetric grasp (finger 1 fixed on the horizontal, finger 2 at θ
+    above the other horizontal) under the elastic patch, any symmetric profile (E9):
+    ``min(2 atan μ, π − s/R)``.
+
+    Without a load, force closure does not change when the disk turns, and the grasp turned by
+    θ/2 is the symmetric one at ±θ/2 (arc centres π − θ apart in both), so this is twice (E3).
+    It equals eq. 31 (2 atan μ, the centre cone) wherever 2 atan μ + s/R ≤ π and answers
+    eq. 32 (2 atan μ + s/R, free pressures on the lowest points): a fixed pressure adds no
+    range. Past π − s/R the two arcs overlap. Broadcasts.
+    """
+    return np.asarray(2.0 * elastic_theta_max(mu, arc_length, radius))
 
 
 def elastic_theta_max_profile(mu: float, offsets: ArrayLike, weights: ArrayLike) -> float:
