@@ -19,11 +19,21 @@ patch grows or shrinks as the material's would.
    a grid of θ and the simulated limit (bisection), for the thesis's patches and patches 3×
    larger (3× the fingertip radius and the arc: the same shape, scaled), against each model's
    θ_max (``softgrasp_rs.theta_max``).
+4. **Asymmetric grasp** (section 8, table 9): finger 0 fixed on the right horizontal,
+   finger 1 at θ above the left horizontal; the squeeze test (no gravity) and its simulated
+   limit θ_max (bisection on θ), the modulus calibrated to table 9's arc, for the thesis's
+   patches and patches 3× larger, against eq. 31 (centre, 2 atan μ), eq. 32 (bottom,
+   2 atan μ + s/R; ``softgrasp_rs.thesis.theta_max_closed_form(..., asymmetric=True)``),
+   the elastic patch (E9, min(2 atan μ, π − s/R), ``reference.elastic``), table 9's printed
+   values and the left finger's measured angle at slipping (tables 21/23: a slip test under
+   the weight at a force the thesis does not state, so not the squeeze test's limit).
 
 Writes ``benchmarks/results/sim_thesis.json`` and ``sim_thesis.md`` (with provenance), and
 the copy ``softgrasp reproduce`` cites (``python/softgrasp_rs/reproduce/evidence/``).
 Run: ``python benchmarks/sim_thesis.py`` (about 4–20 minutes on 2 cores; ``--quick`` for a
-coarse check in a few minutes). ``--models-only`` recomputes only the models' columns from
+coarse check in a few minutes). ``--asymmetric-only`` runs only item 4 and stores it in the
+committed results file (its own provenance under ``provenance.asymmetric``; the other
+sections are kept as they are). ``--models-only`` recomputes only the models' columns from
 the committed results file's inputs (no Drake, seconds): the simulated values and their
 provenance are kept, the models' recomputation gets its own. SI units in the simulation;
 angles printed in degrees.
@@ -52,6 +62,10 @@ import softgrasp_rs as sg
 from softgrasp_rs import sim, thesis
 from softgrasp_rs.forces import FORCE_MODELS
 from softgrasp_rs.reference import elastic
+from softgrasp_rs.reproduce.derive import derive
+from softgrasp_rs.reproduce.thesis_values import PRINTED
+from softgrasp_rs.thesis import theta_max_closed_form
+from softgrasp_rs.thesis_data import load as load_thesis_data
 
 R = thesis.RADIUS / 100.0  # m
 r = thesis.FINGER_RADIUS / 100.0  # m
@@ -65,6 +79,18 @@ SQUEEZE_MODELS = ("centre", "top", "bottom", "set_of_cones", "elastic_patch")
 SQUEEZE_GRID = (-0.5, 0.25, 0.5, 0.75, 1.25)
 #: the slip and holding-force tables' models: the kernel's force models and the elastic patch
 SLIP_MODELS = (*FORCE_MODELS, "elastic_patch")
+#: the asymmetric grasp's θ_max models (section 8): eq. 31, eq. 32 and the elastic patch (E9)
+ASYMMETRIC_MODELS = ("centre", "bottom", "elastic_patch")
+#: the equation each asymmetric model's column is
+ASYMMETRIC_EQ = {"centre": "eq. 31", "bottom": "eq. 32", "elastic_patch": "E9"}
+#: where each asymmetric model's column comes from
+ASYMMETRIC_SOURCES = {
+    "centre": "softgrasp_rs.thesis.theta_max_closed_form(model='centre', asymmetric=True) "
+    "(kernel, eq. 31)",
+    "bottom": "softgrasp_rs.thesis.theta_max_closed_form(model='bottom', asymmetric=True) "
+    "(kernel, eq. 32)",
+    "elastic_patch": "softgrasp_rs.reference.elastic.elastic_theta_max_asymmetric (E9)",
+}
 #: where a model's column comes from when the kernel does not take its name
 REFERENCE_SOURCES = {
     "elastic_patch": {
@@ -136,6 +162,16 @@ def predict_theta_max(mu: float, s: float) -> dict[str, float | None]:
     }
 
 
+def predict_theta_max_asymmetric(mu: float, s: float) -> dict[str, float]:
+    """The asymmetric grasp's θ_max (rad) under each of :data:`ASYMMETRIC_MODELS`."""
+    out = {
+        m: float(np.asarray(theta_max_closed_form(mu, s, R, m, asymmetric=True)).ravel()[0])
+        for m in ("centre", "bottom")
+    }
+    out["elastic_patch"] = float(elastic.elastic_theta_max_asymmetric(mu, s, R))
+    return out
+
+
 def _degrees(d: dict[str, float | None]) -> dict[str, float | None]:
     return {m: (None if v is None else math.degrees(v)) for m, v in d.items()}
 
@@ -175,11 +211,25 @@ def fill_models(out: dict[str, Any]) -> None:
         row["kernel_theta_max_deg"] = _degrees(predict_theta_max(mu, row["arc_m"]))
     t0 = tips[out["squeeze"][0]["tip"]]
     out["model_sources"] = model_sources(t0.mu, t0.arc_length / 100.0)
+    fill_asymmetric_models(out)
+
+
+def fill_asymmetric_models(out: dict[str, Any]) -> None:
+    """(Re)compute the asymmetric rows' model columns (where the study has them)."""
+    if "asymmetric" not in out:
+        return
+    tips = {t.name: t for t in thesis.FINGERTIPS}
+    for row in out["asymmetric"]:
+        mu = tips[row["tip"]].mu
+        row["models_theta_max_deg"] = _degrees(predict_theta_max_asymmetric(mu, row["arc_m"]))
+    out.setdefault("model_sources", {}).update(
+        {f"asymmetric theta_max {m}": v for m, v in ASYMMETRIC_SOURCES.items()}
+    )
 
 
 def write(out: dict[str, Any], directory: str, stem: str) -> str:
-    """The results as ``stem``.json and .md in ``directory`` (and, for the full study, the
-    package's evidence copy); returns the Markdown."""
+    """The results as ``stem``.json and .md in ``directory`` (and, for the full study in
+    ``benchmarks/results``, the package's evidence copy); returns the Markdown."""
     os.makedirs(directory, exist_ok=True)
     path = os.path.join(directory, stem + ".json")
     with open(path, "w", encoding="utf-8") as fh:
@@ -188,7 +238,7 @@ def write(out: dict[str, Any], directory: str, stem: str) -> str:
     md = markdown(out)
     with open(os.path.join(directory, stem + ".md"), "w", encoding="utf-8") as fh:
         fh.write(md)
-    if stem == "sim_thesis":
+    if stem == "sim_thesis" and os.path.abspath(directory) == os.path.join(HERE, "results"):
         os.makedirs(os.path.dirname(EVIDENCE), exist_ok=True)
         shutil.copyfile(path, EVIDENCE)
     return md
@@ -247,6 +297,95 @@ def simulate_into(
         print(f"  {label} {contact}: {shown} ({secs:.0f} s)", flush=True)
 
 
+def thesis_asymmetric() -> dict[str, dict[str, Any]]:
+    """Per soft fingertip, section 8's numbers: table 9 as printed (arc cm, eq. 31 and
+    eq. 32 degrees, with their lines) and the left finger's measured angle at slipping,
+    recomputed from the raw heights of tables 20/22 (mean and standard error of tables
+    21/23's ten trials, degrees)."""
+    d = derive(load_thesis_data())
+    out = {}
+    for tip in ("30A", "15A"):
+        left = np.degrees(d.asymmetric[tip].mid_left)
+        out[tip] = {
+            "table9_arc_cm": float(PRINTED[f"t9.arc.{tip}"][0]),
+            "table9_centre_deg": float(PRINTED[f"t9.centre.{tip}"][0]),
+            "table9_bottom_deg": float(PRINTED[f"t9.bottom.{tip}"][0]),
+            "table9_line": PRINTED[f"t9.arc.{tip}"][1],
+            "measured_left_deg": float(left.mean()),
+            "measured_left_se_deg": float(left.std(ddof=1) / math.sqrt(left.size)),
+            "measured_trials": int(left.size),
+        }
+    return out
+
+
+def run_asymmetric(
+    out: dict[str, Any], *, tol_theta: float, duration: float, quick: bool, verbose: bool
+) -> None:
+    """Section 8's grasp in the squeeze test (no gravity): a grid of θ about eq. 31 and the
+    simulated limit, per soft fingertip and patch scale, into ``out["asymmetric"]``."""
+    obj = sg.Object.cylinder(R, HALF_HEIGHT)
+    measured = thesis_asymmetric()
+    kw = {"duration": duration, "half_height": HALF_HEIGHT, "mass": MASS}
+    out["asymmetric"] = []
+    for tip in (t for t in thesis.FINGERTIPS if t.arc_length > 0):
+        mu, m = tip.mu, measured[tip.name]
+        s9 = m["table9_arc_cm"] / 100.0
+        # the squeeze test's force only sets the patch, which is calibrated to table 9's arc
+        force = float(
+            sg.min_normal_force(W, mu, tip.slip_angle, tip.arc_length / 100, R, "resultant")
+        )
+        for scale in (1.0,) if quick else (1.0, 3.0):
+            rt, st = scale * r, scale * s9
+            cal = sim.calibrate_modulus(
+                obj, sg.Fingertip.ball(rt), sim.cylinder_poses(0.0, R, rt)[0], force,
+                arc_length=st, mu=mu,
+            )  # fmt: skip
+            row: dict[str, Any] = {
+                "tip": tip.name, "scale": scale, "finger_radius_m": rt, "arc_m": st,
+                "force_N": force, "modulus_Pa": cal.modulus, "calibration_error": cal.error,
+                "thesis": m, "grid": [],
+            }  # fmt: skip
+            for k in SQUEEZE_GRID:
+                theta = 2 * math.atan(mu) + k * st / R
+                res = sim.squeeze_test(
+                    mu, force, R, rt, theta, modulus=cal.modulus, layout="asymmetric", **kw
+                )
+                row["grid"].append({
+                    "k": k, "theta_deg": math.degrees(theta), "verdict": res.verdict,
+                    "drift_m": res.drift, "seconds": res.wall_time,
+                    "contact_force_N": res.contact_force.tolist(),
+                })  # fmt: skip
+                print(f"  asymmetric squeeze {tip.name} x{scale:g} at 2 atan mu {k:+.2f} s/R "
+                      f"({math.degrees(theta):.2f} deg): {res.verdict}", flush=True)  # fmt: skip
+            hi = min(2 * math.atan(mu) + 2 * st / R + 0.1, math.pi - st / R - 0.15)
+            simulate_into(
+                row, "theta_max_deg", 180.0 / math.pi,
+                f"asymmetric squeeze limit {tip.name} x{scale:g} (deg)", sim.slip_angle, mu,
+                force, R, rt, tol=tol_theta, g=0.0, modulus=cal.modulus, layout="asymmetric",
+                contacts=sim.CONTACT_MODELS if scale == 1.0 else ("hydroelastic",),
+                verbose=verbose, bracket=(0.0, hi), **kw,
+            )  # fmt: skip
+            out["asymmetric"].append(row)
+    fill_asymmetric_models(out)
+
+
+def asymmetric_only(directory: str, *, quick: bool, verbose: bool) -> None:
+    """``--asymmetric-only``: item 4 simulated into the committed results file."""
+    with open(os.path.join(directory, "sim_thesis.json"), encoding="utf-8") as fh:
+        out = json.load(fh)
+    tol_theta = math.radians(0.5 if quick else 0.05)
+    duration = 0.6
+    t0 = time.perf_counter()
+    prov = provenance(
+        "python benchmarks/sim_thesis.py --asymmetric-only" + (" --quick" if quick else ""),
+        {"tol_theta_deg": math.degrees(tol_theta), "duration_s": duration, "time_step_s": 1e-3},
+    )
+    run_asymmetric(out, tol_theta=tol_theta, duration=duration, quick=quick, verbose=verbose)
+    prov["seconds"] = time.perf_counter() - t0
+    out["provenance"]["asymmetric"] = prov
+    print(write(out, directory, "sim_thesis_quick" if quick else "sim_thesis"))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="coarse tolerances, fewer rows")
@@ -256,9 +395,16 @@ def main() -> None:
         "--models-only", action="store_true",
         help="recompute only the models' columns of the committed results (no Drake)",
     )  # fmt: skip
+    ap.add_argument(
+        "--asymmetric-only", action="store_true",
+        help="simulate only section 8's asymmetric grasp into the committed results",
+    )  # fmt: skip
     args = ap.parse_args()
     if args.models_only:
         models_only(args.out)
+        return
+    if args.asymmetric_only:
+        asymmetric_only(args.out, quick=args.quick, verbose=args.verbose)
         return
     tol_theta = math.radians(0.5 if args.quick else 0.05)
     tol_force = 0.01 if args.quick else 0.001
@@ -367,6 +513,8 @@ def main() -> None:
                 **kw,
             )  # fmt: skip
             out["squeeze"].append(row)
+    run_asymmetric(out, tol_theta=tol_theta, duration=duration, quick=args.quick,
+                   verbose=args.verbose)  # fmt: skip
     out["provenance"]["seconds"] = time.perf_counter() - t_start
     fill_models(out)
     print(write(out, args.out, "sim_thesis_quick" if args.quick else "sim_thesis"))
@@ -393,7 +541,7 @@ def markdown(out: dict[str, Any]) -> str:
         "",
         "`elastic_patch` columns: "
         + "; ".join(
-            f"{k.split()[0]} from {v}"
+            f"{' '.join(k.split()[:-1])} from {v}"
             for k, v in out.get("model_sources", {}).items()
             if k.endswith("elastic_patch")
         )
@@ -463,7 +611,51 @@ def markdown(out: dict[str, Any]) -> str:
             + " | ".join(_f(row["kernel_theta_max_deg"].get(m)) for m in sq)
             + f" | {grid} |"
         )
+    if "asymmetric" in out:
+        lines += asymmetric_markdown(out)
     return "\n".join(lines) + "\n"
+
+
+def asymmetric_markdown(out: dict[str, Any]) -> list[str]:
+    am = list(ASYMMETRIC_MODELS)
+    p = out["provenance"].get("asymmetric", out["provenance"])
+    lines = [
+        "",
+        "## Asymmetric grasp (section 8, table 9), squeeze test (no gravity): θ_max (°)",
+        "",
+        "Finger 0 fixed on the right horizontal, finger 1 at θ above the left one (past 90°: "
+        "right of the top). Modulus calibrated to table 9's arc. Grid: θ = 2 atan μ + k·s/R; "
+        "H = held, S = slipped, U = unsettled. Thesis: table 9 as printed (eq. 31 / eq. 32) and "
+        "the left finger's measured angle at slipping (tables 21/23, mean ± SE of 10 trials: a "
+        "slip test under the weight at an unstated force, not the squeeze limit)."
+        + (
+            f" Simulated by `{p['command']}`; {p['date']}; softgrasp_rs {p['softgrasp_rs']} "
+            f"({p['git_commit']}), Drake {p['drake']}; {p['seconds'] / 60:.1f} min."
+            if "asymmetric" in out["provenance"]
+            else ""
+        ),
+        "",
+        "| tip | patch | sim hydroelastic | sim point | thesis table 9 eq. 31 / eq. 32 | "
+        "thesis measured (slip) | "
+        + " | ".join(f"{m} ({ASYMMETRIC_EQ[m]})" for m in am)
+        + " | grid k: verdict |",
+        "|---|---|---|---|---|---|" + "---|" * len(am) + "---|",
+    ]
+    for row in out["asymmetric"]:
+        t = row["thesis"]
+        grid = ", ".join(f"{g['k']:+g}: {g['verdict'][0].upper()}" for g in row["grid"])
+        secs = row.get("sim_hydroelastic_seconds")
+        lines.append(
+            f"| {row['tip']} | ×{row['scale']:g} (s = {row['arc_m'] * 1e3:.2f} mm) | "
+            f"{_f(row.get('sim_hydroelastic_theta_max_deg'))}"
+            + (f" ({secs:.0f} s)" if secs is not None else "")
+            + f" | {_f(row.get('sim_point_theta_max_deg'))} | "
+            f"{t['table9_centre_deg']:.1f} / {t['table9_bottom_deg']:.1f} | "
+            f"{t['measured_left_deg']:.1f} ± {t['measured_left_se_deg']:.1f} | "
+            + " | ".join(_f(row["models_theta_max_deg"].get(m)) for m in am)
+            + f" | {grid} |"
+        )
+    return lines
 
 
 if __name__ == "__main__":
