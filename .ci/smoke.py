@@ -1,8 +1,9 @@
 """Smoke test of an installed softgrasp_rs (run by .ci/wheels inside a fresh virtualenv).
 
 Checks that the package imports from the virtualenv (not from a source tree), ships its
-type stubs and data files, answers a force-closure question both ways, and solves one
-least-squeeze linear program to the thesis's closed form. Exits non-zero on any failure.
+type stubs, data files and the simulation evidence ``softgrasp reproduce`` cites, answers a
+force-closure question both ways, and solves one least-squeeze linear program to the
+thesis's closed form. Exits non-zero on any failure.
 """
 
 import math
@@ -15,9 +16,22 @@ import softgrasp_rs as sg
 
 pkg = Path(sg.__file__).resolve().parent
 assert Path(sys.prefix).resolve() in pkg.parents, f"imported from {pkg}, not the virtualenv"
-shipped = ("_core.pyi", "py.typed", "data/setup.csv", "data/thesis_printed/table13_30a.csv")
+shipped = (
+    "_core.pyi",
+    "py.typed",
+    "data/setup.csv",
+    "data/thesis_printed/table13_30a.csv",
+    "reproduce/evidence/sim_thesis.json",  # the Drake study `softgrasp reproduce` cites
+)
 for name in shipped:
     assert (pkg / name).is_file(), f"installed package lacks {name}"
+# the evidence is read from the installed copy, with its provenance, without Drake
+from softgrasp_rs.reproduce import simulation  # noqa: E402
+
+evidence = simulation.load_simulation()
+assert evidence is not None, "reproduce finds no simulation evidence"
+assert Path(simulation.evidence_path()).resolve().is_relative_to(pkg), simulation.evidence_path()
+assert evidence.data["provenance"]["command"].startswith("python benchmarks/sim_thesis.py")
 
 # Force closure: the six signed unit wrenches surround the origin; three of them do not.
 assert sg.force_closure(np.vstack([np.eye(3), -np.eye(3)])) is True
