@@ -33,12 +33,17 @@ import os
 os.environ.setdefault("RAYON_NUM_THREADS", "1")
 
 import argparse
+import sys
 import time
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
 import numpy as np
-from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, QhullError
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "closure"))
+
+from test_closure_oracles import lp_maxt_fc
 
 import softgrasp_rs as sg
 
@@ -122,22 +127,8 @@ def facet_loop_eps(w: np.ndarray) -> float:
     return float(best)
 
 
-def highs_fc(w: np.ndarray) -> bool:
-    """lp_maxt of force_closure_baselines.md: max t, Wᵀλ = 0, 1ᵀλ = 1, λ = t·1 + ν, ν ≥ 0."""
-    k, d = w.shape
-    if np.linalg.matrix_rank(w) < d:
-        return False
-    a_eq = np.zeros((d + 1, k + 1))
-    a_eq[:d, :k] = w.T
-    a_eq[:d, k] = w.sum(axis=0)
-    a_eq[d, :k] = 1.0
-    a_eq[d, k] = k
-    b_eq = np.zeros(d + 1)
-    b_eq[d] = 1.0
-    c = np.zeros(k + 1)
-    c[k] = -1.0
-    res = linprog(c, A_eq=a_eq, b_eq=b_eq, bounds=[(0, None)] * k + [(None, None)], method="highs")
-    return bool(res.status == 0 and -res.fun > 1e-9)
+# lp_maxt of force_closure_baselines.md, as the oracle tests run it (on the rows as given).
+highs_fc = lp_maxt_fc
 
 
 def median_time(fn: Callable[[], object], n_calls: int, reps: int) -> float:

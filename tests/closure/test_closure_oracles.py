@@ -14,6 +14,8 @@ The kernel says FC iff margin > FC_TOL. Any disagreement outside the band
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from scipy.optimize import linprog
@@ -48,7 +50,12 @@ def qhull_margin(w: np.ndarray) -> float:
 
 
 def highs_fc(w: np.ndarray) -> bool:
-    u = unit_rows(w)
+    return lp_maxt_fc(unit_rows(w))
+
+
+def lp_maxt_fc(u: np.ndarray) -> bool:
+    """lp_maxt of force_closure_baselines.md on the rows ``u``: FC iff they have full rank and
+    ``max t`` s.t. ``Uᵀλ = 0, 1ᵀλ = 1, λ ≥ t`` is positive (HiGHS)."""
     k, d = u.shape
     if k == 0 or np.linalg.matrix_rank(u) < d:
         return False
@@ -92,6 +99,24 @@ def random_sets(rng: np.random.Generator, d: int, n_sets: int) -> list[np.ndarra
             w = w[:, : d - 1] @ q[:, : d - 1].T
             w = np.vstack([w, 1e-3 * q[:, d - 1], -1e-3 * q[:, d - 1]])
         sets.append(w)
+    return sets
+
+
+def patch_sets(rng: np.random.Generator, d: int, n_sets: int) -> list[np.ndarray]:
+    """Wrench sets of 2–3 contact patches: each patch's wrenches lie on a ``d // 2``-flat up to
+    a thickness of 1e-14..1e-11 (as the generators of one elastic patch do), so a new hull
+    vertex is within rounding of many facets' planes at once."""
+    flat = d // 2
+    sets = []
+    for _ in range(n_sets):
+        rows = []
+        for _ in range(int(rng.integers(2, 4))):
+            per = int(rng.integers(d, 2 * d))
+            q, _ = np.linalg.qr(rng.normal(size=(d, d)))
+            inside = rng.normal(size=(per, flat)) @ q[:, :flat].T
+            thick = 10.0 ** rng.uniform(-14, -11) * rng.normal(size=(per, d - flat))
+            rows.append(0.05 * rng.normal(size=d) + inside + thick @ q[:, flat:].T)
+        sets.append(np.vstack(rows))
     return sets
 
 
@@ -162,6 +187,44 @@ def test_epsilon_agrees_with_qhull_facet_offsets(d: int) -> None:
         else:
             assert eps == 0.0
     assert n_fc > 50
+
+
+def ducks_patch_sets() -> dict[str, np.ndarray]:
+    """The wrench sets of ``patch_sets_duck.txt`` (see its header), by name."""
+    sets: dict[str, list[list[float]]] = {}
+    path = Path(__file__).with_name("patch_sets_duck.txt")
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line.startswith("set "):
+            rows = sets.setdefault(line[4:], [])
+        elif line and not line.startswith("#"):
+            rows.append([float(x) for x in line.split()])
+    return {k: np.array(v) for k, v in sets.items()}
+
+
+def test_epsilon_of_the_ducks_patch_sets_is_qhulls_in_both_frames() -> None:
+    """Two elastic-patch grasps of the duck whose ε was 1.3 % and 15 % low after a change of
+    frame: the expanding polytope's visibility threshold let a new facet cut into the hull."""
+    sets = ducks_patch_sets()
+    assert len(sets) == 4
+    for name, w in sets.items():
+        assert w.shape == (20, 6)
+        assert sg.force_closure(w), name
+        assert sg.epsilon_quality(w) == pytest.approx(qhull_depth(w), rel=1e-12), name
+    for g in (57, 178):
+        base, moved = sets[f"grasp{g}_base"], sets[f"grasp{g}_moved"]
+        assert sg.epsilon_quality(moved) == pytest.approx(sg.epsilon_quality(base), rel=1e-12)
+
+
+@pytest.mark.parametrize("d", [3, 6])
+def test_epsilon_of_near_flat_patch_sets_agrees_with_qhull(d: int) -> None:
+    rng = np.random.default_rng(40 + d)
+    n_fc = 0
+    for w in patch_sets(rng, d, 400):
+        if qhull_margin(w) > 1e-8:  # clearly in force closure
+            n_fc += 1
+            scale = np.max(np.linalg.norm(w, axis=1))
+            assert sg.epsilon_quality(w) == pytest.approx(qhull_depth(w), abs=1e-12 * scale)
+    assert n_fc > 100
 
 
 def exact_planar_epsilon(w: np.ndarray) -> float:

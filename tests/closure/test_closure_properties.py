@@ -71,9 +71,8 @@ def test_positive_scaling(w: np.ndarray, exponent: float, per_row: int) -> None:
         assert sg.force_closure(k * w) == sg.force_closure(w)
 
 
-@settings(max_examples=150, deadline=None)
-@given(w=wrench_sets(3, 1, 25), extra=wrench_sets(3, 1, 10))
-def test_adding_wrenches_never_destroys_closure_planar(w: np.ndarray, extra: np.ndarray) -> None:
+def check_adding_wrenches(w: np.ndarray, extra: np.ndarray) -> None:
+    """Adding ``extra`` to ``w`` keeps force closure and never lowers ε or the margin."""
     v = np.vstack([w, extra])
     if sg.force_closure(w):
         assert sg.force_closure(v)
@@ -81,13 +80,16 @@ def test_adding_wrenches_never_destroys_closure_planar(w: np.ndarray, extra: np.
     assert sg.closure_margin(v) >= sg.closure_margin(w) - 1e-12
 
 
+@settings(max_examples=150, deadline=None)
+@given(w=wrench_sets(3, 1, 25), extra=wrench_sets(3, 1, 10))
+def test_adding_wrenches_never_destroys_closure_planar(w: np.ndarray, extra: np.ndarray) -> None:
+    check_adding_wrenches(w, extra)
+
+
 @settings(max_examples=100, deadline=None)
 @given(w=wrench_sets(6, 1, 20), extra=wrench_sets(6, 1, 8))
 def test_adding_wrenches_never_destroys_closure_spatial(w: np.ndarray, extra: np.ndarray) -> None:
-    v = np.vstack([w, extra])
-    if sg.force_closure(w):
-        assert sg.force_closure(v)
-    assert sg.epsilon_quality(v) >= sg.epsilon_quality(w) - 1e-12
+    check_adding_wrenches(w, extra)
 
 
 @settings(max_examples=100, deadline=None)

@@ -252,20 +252,10 @@ def opposed_poses(obj, n: int, rng: np.random.Generator) -> np.ndarray:
     return out
 
 
-_EPS_BUG = pytest.mark.xfail(
-    strict=True,
-    reason="BUG: the kernel's ε differs from Qhull's by up to 15 % on 2 of the duck's 2 500 "
-    "elastic-patch sets (20 wrenches) after a unit change; force closure agrees (test below)",
-)
-
-
 @pytest.mark.parametrize(
     ("name", "model"),
     [(n, m) for n in ("duck.obj", "bunny.obj") for m in ("point", "soft_finger", "set_of_cones")]
-    + [
-        pytest.param("duck.obj", "elastic_patch", marks=_EPS_BUG),
-        ("bunny.obj", "elastic_patch"),
-    ],
+    + [("duck.obj", "elastic_patch"), ("bunny.obj", "elastic_patch")],
 )
 def test_labels_are_the_same_in_every_frame_and_unit(name, model):
     """Force closure identical and ε to 1e-9 relative under a rigid motion and a unit change

@@ -29,38 +29,38 @@ fn bipyramid<const D: usize>(t: f64) -> Vec<SVector<f64, D>> {
     w
 }
 
+/// The band around FC_TOL on the bipyramids, for the kernel's force closure, margin and ε in
+/// `D` dimensions.
+fn boundary_band<const D: usize>(
+    fc: fn(&[SVector<f64, D>]) -> bool,
+    margin: fn(&[SVector<f64, D>]) -> f64,
+    eps: fn(&[SVector<f64, D>]) -> f64,
+) {
+    assert!(!fc(&bipyramid::<D>(0.0)), "origin on a facet");
+    assert!(!fc(&bipyramid::<D>(-1e-12)));
+    assert!(!fc(&bipyramid::<D>(0.5 * FC_TOL)));
+    assert!(fc(&bipyramid::<D>(1.01 * FC_TOL)));
+    assert!(fc(&bipyramid::<D>(2.0 * FC_TOL)));
+    for t in [1e-8, 1e-6, 1e-3, 0.1] {
+        let m = margin(&bipyramid::<D>(t));
+        assert!((m - t).abs() < 1e-13, "D = {D}, t = {t}: margin {m}");
+        assert!((eps(&bipyramid::<D>(t)) - t).abs() < 1e-13);
+    }
+    assert_eq!(eps(&bipyramid::<D>(0.0)), 0.0);
+}
+
 #[test]
 fn planar_boundary_band() {
-    assert!(
-        !force_closure_planar(&bipyramid::<3>(0.0)),
-        "origin on a facet"
-    );
-    assert!(!force_closure_planar(&bipyramid::<3>(-1e-12)));
-    assert!(!force_closure_planar(&bipyramid::<3>(0.5 * FC_TOL)));
-    assert!(force_closure_planar(&bipyramid::<3>(1.01 * FC_TOL)));
-    assert!(force_closure_planar(&bipyramid::<3>(2.0 * FC_TOL)));
-    for t in [1e-8, 1e-6, 1e-3, 0.1] {
-        let m = closure_margin_planar(&bipyramid::<3>(t));
-        assert!((m - t).abs() < 1e-13, "t = {t}: margin {m}");
-        assert!((epsilon_planar(&bipyramid::<3>(t)) - t).abs() < 1e-13);
-    }
-    assert_eq!(epsilon_planar(&bipyramid::<3>(0.0)), 0.0);
+    boundary_band::<3>(force_closure_planar, closure_margin_planar, epsilon_planar);
 }
 
 #[test]
 fn spatial_boundary_band() {
-    assert!(
-        !force_closure_spatial(&bipyramid::<6>(0.0)),
-        "origin on a facet"
+    boundary_band::<6>(
+        force_closure_spatial,
+        closure_margin_spatial,
+        epsilon_spatial,
     );
-    assert!(!force_closure_spatial(&bipyramid::<6>(-1e-12)));
-    assert!(!force_closure_spatial(&bipyramid::<6>(0.5 * FC_TOL)));
-    assert!(force_closure_spatial(&bipyramid::<6>(1.01 * FC_TOL)));
-    for t in [1e-8, 1e-6, 1e-3, 0.1] {
-        let m = closure_margin_spatial(&bipyramid::<6>(t));
-        assert!((m - t).abs() < 1e-13, "t = {t}: margin {m}");
-        assert!((epsilon_spatial(&bipyramid::<6>(t)) - t).abs() < 1e-13);
-    }
 }
 
 #[test]

@@ -3,9 +3,10 @@
 #[path = "closure_common/mod.rs"]
 mod common;
 
-use common::{brute_depth, directions};
+use common::{brute_depth, directions, orthogonal};
 use nalgebra::{SVector, Vector3, Vector6};
 use proptest::prelude::*;
+use softgrasp_core::closure::closure_and_epsilon_spatial;
 use softgrasp_core::{
     FC_TOL, epsilon_planar, epsilon_spatial, force_closure_planar, force_closure_spatial,
 };
@@ -46,6 +47,58 @@ fn check<const D: usize>(w: &[SVector<f64, D>], fc: bool, eps: f64) -> Result<()
         prop_assert_eq!(eps, 0.0);
     }
     Ok(())
+}
+
+/// A spatial wrench set of two contact patches, as the generators of an elastic patch are:
+/// each patch's rows lie on a random 3-flat (near the origin) up to a thickness `10^t`,
+/// `t ∈ [−14, −11]`, so a new hull vertex is within rounding of many facets' planes at once.
+fn patch_set() -> impl Strategy<Value = Vec<Vector6<f64>>> {
+    let patch = (
+        prop::collection::vec(-1.0..1.0f64, 36),
+        prop::collection::vec(-0.05..0.05f64, 6),
+        prop::collection::vec(prop::collection::vec(-1.0..1.0f64, 6), 8..12),
+        -14.0..-11.0f64,
+    )
+        .prop_map(|(seed, centre, coef, t)| {
+            let q = orthogonal::<6>(&seed);
+            let centre = Vector6::from_column_slice(&centre);
+            coef.iter()
+                .map(|c| {
+                    let thick = if c[5] < 0.0 { -1.0 } else { 1.0 } * 10f64.powf(t);
+                    let mut x = centre;
+                    for j in 0..6 {
+                        let a = if j < 3 { c[j] } else { thick * c[j - 3] };
+                        x += q.column(j) * a;
+                    }
+                    x
+                })
+                .collect::<Vec<_>>()
+        });
+    (patch.clone(), patch).prop_map(|(mut a, b)| {
+        a.extend(b);
+        a
+    })
+}
+
+/// The duck's elastic-patch sets of `tests/closure/patch_sets_duck.txt` (name, rows).
+fn duck_patch_sets() -> Vec<(String, Vec<Vector6<f64>>)> {
+    let mut sets: Vec<(String, Vec<Vector6<f64>>)> = Vec::new();
+    let text = include_str!("../../../tests/closure/patch_sets_duck.txt");
+    for line in text.lines().filter(|l| !l.starts_with('#')) {
+        if let Some(name) = line.strip_prefix("set ") {
+            sets.push((name.to_owned(), Vec::new()));
+        } else {
+            let row: Vec<f64> = line
+                .split_whitespace()
+                .map(|x| x.parse().unwrap())
+                .collect();
+            sets.last_mut()
+                .unwrap()
+                .1
+                .push(Vector6::from_column_slice(&row));
+        }
+    }
+    sets
 }
 
 /// The four cone-edge wrenches (eq. 8) of two planar point contacts.
@@ -102,6 +155,39 @@ proptest! {
     fn spatial_biased_sets_match(w in vecs::<6>(7..11, 0.3)) {
         let fc = force_closure_spatial(&w);
         check(&w, fc, epsilon_spatial(&w))?;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Near-flat patches used to break the expanding polytope (a horizon that is not a
+    /// closed manifold), leaving ε at an unconverged lower bound.
+    #[test]
+    fn spatial_patch_sets_match(w in patch_set()) {
+        let fc = force_closure_spatial(&w);
+        check(&w, fc, epsilon_spatial(&w))?;
+    }
+}
+
+#[test]
+fn the_ducks_patch_sets_have_the_facet_enumeration_epsilon_in_both_frames() {
+    let sets = duck_patch_sets();
+    assert_eq!(sets.len(), 4);
+    for (name, w) in &sets {
+        assert_eq!(w.len(), 20, "{name}");
+        let eps = epsilon_spatial(w);
+        let brute = brute_depth(w).unwrap();
+        assert!(
+            (eps - brute).abs() <= 1e-12 * brute,
+            "{name}: eps {eps} vs brute {brute}"
+        );
+        assert_eq!(closure_and_epsilon_spatial(w), (true, eps), "{name}");
+    }
+    // The two frames of one grasp: the same ε up to rounding.
+    for pair in sets.chunks(2) {
+        let (a, b) = (epsilon_spatial(&pair[0].1), epsilon_spatial(&pair[1].1));
+        assert!((a - b).abs() <= 1e-12 * a, "{}: {a} vs {b}", pair[1].0);
     }
 }
 

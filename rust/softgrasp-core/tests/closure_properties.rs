@@ -24,6 +24,46 @@ fn clear(m: f64) -> bool {
     (m - FC_TOL).abs() > 1e-10 && m > 2e-10 || m == 0.0
 }
 
+/// The kernel's force closure, closure margin and ε in `D` dimensions.
+type Kernel<const D: usize> = (
+    fn(&[SVector<f64, D>]) -> bool,
+    fn(&[SVector<f64, D>]) -> f64,
+    fn(&[SVector<f64, D>]) -> f64,
+);
+
+const PLANAR: Kernel<3> = (force_closure_planar, closure_margin_planar, epsilon_planar);
+const SPATIAL: Kernel<6> = (
+    force_closure_spatial,
+    closure_margin_spatial,
+    epsilon_spatial,
+);
+
+/// Rotating wrench space by the orthogonal matrix from `seed` and scaling by `10^s` keeps
+/// force closure (away from the tolerance) and the margin, and scales ε.
+fn rotation_and_scaling_invariance<const D: usize>(
+    w: &[SVector<f64, D>],
+    seed: &[f64],
+    s: f64,
+    (fc, margin, eps): Kernel<D>,
+) -> Result<(), TestCaseError> {
+    let q = orthogonal::<D>(seed);
+    let scale = 10f64.powf(s);
+    let v: Vec<SVector<f64, D>> = w.iter().map(|x| q * x * scale).collect();
+    let m = margin(w);
+    if clear(m) {
+        prop_assert_eq!(fc(w), fc(&v));
+    }
+    let (e, f) = (eps(w), eps(&v));
+    prop_assert!(
+        (f - e * scale).abs() <= 1e-10 * scale,
+        "{} vs {}",
+        e * scale,
+        f
+    );
+    prop_assert!((margin(&v) - m).abs() <= 1e-11);
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
@@ -31,16 +71,7 @@ proptest! {
     fn planar_rotation_and_scaling_invariance(
         w in rows::<3>(4..40), seed in prop::collection::vec(-1.0..1.0f64, 9), s in -8.0..8.0f64
     ) {
-        let q = orthogonal::<3>(&seed);
-        let scale = 10f64.powf(s);
-        let v: Vec<Vector3<f64>> = w.iter().map(|x| q * x * scale).collect();
-        let m = closure_margin_planar(&w);
-        if clear(m) {
-            prop_assert_eq!(force_closure_planar(&w), force_closure_planar(&v));
-        }
-        let (e, f) = (epsilon_planar(&w), epsilon_planar(&v));
-        prop_assert!((f - e * scale).abs() <= 1e-10 * scale, "{} vs {}", e * scale, f);
-        prop_assert!((closure_margin_planar(&v) - m).abs() <= 1e-11);
+        rotation_and_scaling_invariance(&w, &seed, s, PLANAR)?;
     }
 
     #[test]
@@ -66,15 +97,7 @@ proptest! {
     fn spatial_rotation_and_scaling_invariance(
         w in rows::<6>(7..24), seed in prop::collection::vec(-1.0..1.0f64, 36), s in -8.0..8.0f64
     ) {
-        let q = orthogonal::<6>(&seed);
-        let scale = 10f64.powf(s);
-        let v: Vec<Vector6<f64>> = w.iter().map(|x| q * x * scale).collect();
-        let m = closure_margin_spatial(&w);
-        if clear(m) {
-            prop_assert_eq!(force_closure_spatial(&w), force_closure_spatial(&v));
-        }
-        let (e, f) = (epsilon_spatial(&w), epsilon_spatial(&v));
-        prop_assert!((f - e * scale).abs() <= 1e-10 * scale, "{} vs {}", e * scale, f);
+        rotation_and_scaling_invariance(&w, &seed, s, SPATIAL)?;
     }
 
     #[test]

@@ -40,6 +40,19 @@ pub(crate) struct Stop {
     pub unit: f64,
 }
 
+impl Stop {
+    /// Resolve the depth to `tol` (absolute; `unit` the points' length scale), stopping early
+    /// only once the origin is known not to be inside (`hi ≤ 0`): what ε and the margin need.
+    pub(crate) fn converge(tol: f64, unit: f64) -> Self {
+        Self {
+            above: f64::INFINITY,
+            below: 0.0,
+            tol,
+            unit,
+        }
+    }
+}
+
 /// Scratch space reused across calls (no allocation once warmed up).
 #[derive(Debug, Default)]
 pub(crate) struct Workspace<const D: usize> {

@@ -44,10 +44,8 @@ pub(super) fn closure_epsilon_generic<const D: usize>(
         w,
         &l,
         Stop {
-            above: f64::INFINITY,
             below,
-            tol,
-            unit: l.unit,
+            ..Stop::converge(tol, l.unit)
         },
     );
     // `fc_generic` trusts the raw bracket only on well-scaled sets.
@@ -78,15 +76,7 @@ fn epsilon_wide_range<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D
     if scale == 0.0 {
         return 0.0;
     }
-    let b = depth(
-        ws,
-        Stop {
-            above: f64::INFINITY,
-            below: 0.0,
-            tol: DEPTH_TOL,
-            unit: 1.0,
-        },
-    );
+    let b = depth(ws, Stop::converge(DEPTH_TOL, 1.0));
     // Norms are ≤ 1 here, so a ball of radius `b.lo` lies in the directions' hull too.
     if b.hi > -DEPTH_TOL && (b.lo > FC_TOL || fc_generic(ws, w)) {
         let eps = b.lo.max(0.0) * scale;
@@ -154,17 +144,7 @@ fn epsilon_clipped<const D: usize>(ws: &mut Workspace<D>, w: &[SVector<f64, D>])
             }
         }));
         if let Some(l) = load_raw(ws, &clipped) {
-            let b = depth_loaded(
-                ws,
-                &clipped,
-                &l,
-                Stop {
-                    above: f64::INFINITY,
-                    below: 0.0,
-                    tol: DEPTH_TOL * l.unit,
-                    unit: l.unit,
-                },
-            );
+            let b = depth_loaded(ws, &clipped, &l, Stop::converge(DEPTH_TOL * l.unit, l.unit));
             if b.lo <= UNRESOLVED * l.unit {
                 break; // ε is below this level's resolution: higher levels only get worse
             }

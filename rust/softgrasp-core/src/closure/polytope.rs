@@ -53,8 +53,8 @@ impl<const D: usize> Facet<D> {
 }
 
 /// A new facet on the horizon: made from removed facet `from` by replacing its vertex
-/// `slot` with the new point; `keep` is the kept facet across that ridge. `d_from > vis_eps ≥
-/// d_keep` are the distances of the new point beyond the two.
+/// `slot` with the new point; `keep` is the kept facet across that ridge. `d_from > 0 ≥ d_keep`
+/// are the distances of the new point beyond the two.
 #[derive(Clone, Copy, Debug)]
 struct HorizonRidge {
     from: u32,
@@ -77,6 +77,11 @@ pub(crate) struct Polytope<const D: usize> {
     stack: Vec<(u32, f64)>,
     visible: Vec<u32>,
     horizon: Vec<HorizonRidge>,
+    /// Facets made in this step (freed again if the step is undone).
+    created: Vec<u32>,
+    /// Kept facets to relink to the new ones (facet, neighbour slot, new facet) once the step
+    /// has succeeded.
+    relink: Vec<(u32, usize, u32)>,
     /// Open-addressing table (key of a (D−2)-face of the horizon, new facet, slot, stamp) to
     /// link the new facets; a slot is occupied in this step iff its stamp is `stamp`.
     table: Vec<(u64, u32, u32, u32)>,
@@ -97,6 +102,8 @@ impl<const D: usize> Default for Polytope<D> {
             stack: Vec::new(),
             visible: Vec::new(),
             horizon: Vec::new(),
+            created: Vec::new(),
+            relink: Vec::new(),
             table: Vec::new(),
             wide_links: Vec::new(),
             interior: SVector::zeros(),
@@ -174,6 +181,18 @@ impl<const D: usize> Polytope<D> {
 
     /// Adds point `p`, which must lie beyond facet `start` by more than `vis_eps`: removes the
     /// facets that see it (the connected region around `start`) and cones the horizon to it.
+    ///
+    /// A facet sees `p` when `p` is beyond its plane by more than `δ = DEGENERATE·unit`, a bound
+    /// on the rounding of that distance: facets `p` is on up to rounding (exact coplanarities,
+    /// as in the generators of one contact patch) are all kept, not split by rounding noise
+    /// into a region whose horizon is not a closed manifold. Each new facet's plane is then a
+    /// non-negative combination of those of the removed and the kept facet across its horizon
+    /// ridge (see [`Self::pencil_plane`]), so it supports the old polytope there however close
+    /// `p` is to that ridge. (The threshold used to be `vis_eps`, 1e-13 and more: a kept facet
+    /// `p` was up to that far beyond, next to a removed one `p` was barely beyond, put `p`
+    /// within rounding of their ridge, and the plane through both cut deep into the polytope:
+    /// ε 15 % low on wrench sets with points on a common flat up to ~1e-13.) On `Err` the
+    /// polytope is as it was before the call.
     pub fn add_point(
         &mut self,
         pts: &[SVector<f64, D>],
@@ -182,10 +201,29 @@ impl<const D: usize> Polytope<D> {
         vis_eps: f64,
     ) -> Result<(), Degenerate> {
         let x = pts[p as usize];
-        let d_start = self.facets[start].dist(&x);
-        if !self.facets[start].is_live() || d_start <= vis_eps {
+        if !self.facets[start].is_live() || self.facets[start].dist(&x) <= vis_eps {
             return Err(Degenerate);
         }
+        self.created.clear();
+        self.relink.clear();
+        let r = self.cone(pts, p, start);
+        if r.is_err() {
+            // Undo: free the facets made (nothing else was written).
+            for i in 0..self.created.len() {
+                let f = self.created[i];
+                self.facets[f as usize].offset = REMOVED;
+                self.free.push(f);
+            }
+        }
+        r
+    }
+
+    /// The step of [`Self::add_point`]. Until it succeeds it only writes to the facets it makes
+    /// (listed in `created`); then it relinks the kept facets and removes the visible ones.
+    fn cone(&mut self, pts: &[SVector<f64, D>], p: u32, start: usize) -> Result<(), Degenerate> {
+        let vis = DEGENERATE * self.unit;
+        let x = pts[p as usize];
+        let d_start = self.facets[start].dist(&x);
         self.next_stamp();
         let stamp = self.stamp;
         self.visible.clear();
@@ -201,7 +239,7 @@ impl<const D: usize> Polytope<D> {
                     continue;
                 }
                 let d = self.facets[g as usize].dist(&x);
-                if d > vis_eps {
+                if d > vis {
                     self.mark[g as usize] = stamp;
                     self.stack.push((g, d));
                 } else {
@@ -260,13 +298,14 @@ impl<const D: usize> Polytope<D> {
                 normal,
                 offset,
             });
-            // The kept facet now borders the new one across the same ridge.
+            self.created.push(id);
+            // The kept facet will border the new one across the same ridge.
             let back = self.facets[keep as usize]
                 .neigh
                 .iter()
                 .position(|&n| n == from)
                 .ok_or(Degenerate)?;
-            self.facets[keep as usize].neigh[back] = id;
+            self.relink.push((keep, back, id));
             // Every other ridge of the new facet holds p and a (D−2)-face φ_m of the horizon
             // ridge (the ridge without its m-th vertex), shared with exactly one other new
             // facet: keyed by φ_m's sorted vertex indices, 16 bits each when they fit.
@@ -298,6 +337,9 @@ impl<const D: usize> Polytope<D> {
         } else {
             self.wide_links.sort_unstable_by_key(|l| l.0);
             link_pairs(&mut self.facets, &self.wide_links, |l| l.0)?;
+        }
+        for &(keep, back, id) in &self.relink {
+            self.facets[keep as usize].neigh[back] = id;
         }
         for i in 0..self.visible.len() {
             let f = self.visible[i];
@@ -363,17 +405,25 @@ impl<const D: usize> Polytope<D> {
 
     /// Plane through `verts` (= the ridge between removed facet `f` and kept facet `g`, plus
     /// the new point `x`) from the pencil of `f` and `g`: `(−d_g) f + d_f g` passes through `x`,
-    /// where `d_f > vis_eps ≥ d_g` are the distances of `x` beyond them (`d_g` may be slightly positive: `x` within `vis_eps` of `g`'s
-    /// plane; the plane through the vertices is still this one). Solved from the vertices when
-    /// the combination cancels (and always for `D = 3`, where the cross product is as cheap).
+    /// where `d_f > δ ≥ d_g` are the distances of `x` beyond them (`δ` the visibility threshold
+    /// of [`Self::add_point`]). For `d_g < 0` both weights are positive, so the plane supports
+    /// the old polytope near the ridge; for `0 ≤ d_g ≤ δ` it is `g`'s plane. Solved from the
+    /// vertices when the combination cancels (and always for `D = 3`, where the cross product
+    /// is as cheap).
     fn pencil_plane(
         &self,
         pts: &[SVector<f64, D>],
         verts: &[u32; D],
         r: &HorizonRidge,
     ) -> Result<(SVector<f64, D>, f64), Degenerate> {
+        let (f, g) = (&self.facets[r.from as usize], &self.facets[r.keep as usize]);
+        if r.d_keep >= 0.0 {
+            // `x` on the kept facet's plane, up to the visibility threshold: so is the new facet
+            // (the plane through the vertices could cut into the polytope when `x` is also
+            // that close to the removed facet's plane, i.e. to the ridge).
+            return Ok((g.normal, g.offset));
+        }
         if D > 3 {
-            let (f, g) = (&self.facets[r.from as usize], &self.facets[r.keep as usize]);
             let (a, b) = (-r.d_keep, r.d_from);
             let n = f.normal * a + g.normal * b;
             let len = n.norm();

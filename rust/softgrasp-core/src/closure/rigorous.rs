@@ -119,15 +119,7 @@ pub(super) fn margin_generic<const D: usize>(ws: &mut Workspace<D>, w: &[SVector
     if load_directions(ws, w).is_none() || ws.pts.len() <= D {
         return 0.0;
     }
-    let b = depth(
-        ws,
-        Stop {
-            above: f64::INFINITY,
-            below: 0.0,
-            tol: DEPTH_TOL,
-            unit: 1.0,
-        },
-    );
+    let b = depth(ws, Stop::converge(DEPTH_TOL, 1.0));
     b.lo.max(0.0)
 }
 
