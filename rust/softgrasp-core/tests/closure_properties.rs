@@ -4,7 +4,7 @@
 mod common;
 
 use common::orthogonal;
-use nalgebra::{SVector, Vector3, Vector6};
+use nalgebra::{SVector, Vector3};
 use proptest::prelude::*;
 use softgrasp_core::closure::{closure_margin_planar, closure_margin_spatial};
 use softgrasp_core::{
