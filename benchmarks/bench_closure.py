@@ -43,7 +43,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "closure"))
 
-from test_closure_oracles import lp_maxt_fc
+from test_closure_oracles import arc_wrenches, lp_maxt_fc
 
 import softgrasp_rs as sg
 
@@ -53,21 +53,8 @@ TIP = 0.5
 
 
 def planar_set(theta: float, mu: float, n: int) -> np.ndarray:
-    """P1 (n = 1) or P2 (n samples per finger)."""
-    if n == 1:
-        a = np.array([theta])
-    else:
-        half = ARC / (2 * R)
-        a = np.linspace(theta - half, theta + half, n)
-    rows = []
-    for side in (-1.0, 1.0):
-        p = R * np.stack([side * np.cos(a), np.sin(a)], axis=1)
-        nrm = -p / R
-        t = np.stack([-nrm[:, 1], nrm[:, 0]], axis=1)
-        for sign in (-1.0, 1.0):
-            f = nrm + sign * mu * t
-            rows.append(np.column_stack([f, p[:, 0] * f[:, 1] - p[:, 1] * f[:, 0]]))
-    return np.vstack(rows)
+    """P1 (n = 1) or P2 (n samples per finger, arcs of length ARC)."""
+    return arc_wrenches(theta, mu, ARC, n, R)
 
 
 def spatial_soft_set(theta: float, mu: float, m: int = 8) -> np.ndarray:
