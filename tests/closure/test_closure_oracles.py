@@ -321,6 +321,14 @@ def arc_wrenches(theta: float, mu: float, s: float, n: int, radius: float = 3.0)
     return np.vstack(rows)
 
 
+def test_epsilon_of_a_planar_patch_set_with_a_sliver_is_exact() -> None:
+    """A near-flat planar set (soak seed 707) whose new hull vertex was within rounding of a
+    ridge: the triangle's plane through its vertices cut the hull, and ε came out 0."""
+    w = patch_sets(np.random.default_rng(1707), 3, 20)[10]
+    assert w.shape == (14, 3) and sg.force_closure(w)
+    assert sg.epsilon_quality(w) == pytest.approx(exact_planar_epsilon(w), rel=1e-12)
+
+
 def test_two_point_contacts_match_nguyen_and_qhull() -> None:
     r = 3.0
     for theta in np.linspace(0.02, 1.5, 25):

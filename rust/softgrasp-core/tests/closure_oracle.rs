@@ -170,6 +170,64 @@ proptest! {
     }
 }
 
+/// A planar near-flat patch set (`patch_sets(default_rng(1707), 3, 20)[10]` of
+/// tests/closure/test_closure_oracles.py): a new vertex within rounding of a ridge made a
+/// sliver whose plane through its vertices cut the hull, and ε came out 0.
+const PLANAR_SLIVER: [[f64; 3]; 14] = [
+    [0.507676837862471, -1.8844969023573757, 0.6701618207865234],
+    [-0.3783265292469665, 1.4501051089552233, -0.5439299898510371],
+    [
+        -0.0038512335579946985,
+        0.04071309020421438,
+        -0.030785901849425017,
+    ],
+    [
+        0.12052527175267541,
+        -0.42739590369548613,
+        0.13964741944422293,
+    ],
+    [-1.129849487982739, 0.4982899166539393, 0.6940869925407579],
+    [-1.0223565611676473, 0.44199123165027543, 0.6238262315870727],
+    [-1.044822044394213, 0.4537573747919916, 0.6385103786603709],
+    [-0.9181346717986832, 0.38740573013011576, 0.5557035236837882],
+    [
+        -0.5023612533204417,
+        0.16964724672710105,
+        0.28394092839368673,
+    ],
+    [
+        0.09738020869436646,
+        0.04449854331637608,
+        -0.01124807974203074,
+    ],
+    [
+        -0.2185647511939087,
+        0.20827643018915243,
+        -0.12881983147591805,
+    ],
+    [-1.3145829506090605, 0.7764245808504364, -0.53667814857281],
+    [1.3810571028835616, -0.6209271347044643, 0.466443164848441],
+    [
+        -0.5289627753954969,
+        0.36917892572028044,
+        -0.24432741688352655,
+    ],
+];
+
+#[test]
+fn a_planar_patch_set_with_a_sliver_has_the_facet_enumeration_epsilon() {
+    let w: Vec<Vector3<f64>> = PLANAR_SLIVER.iter().map(|r| Vector3::from(*r)).collect();
+    assert!(force_closure_planar(&w));
+    let (eps, brute) = (epsilon_planar(&w), brute_depth(&w).unwrap());
+    // The oracle's own tolerance, as in `check` (it takes planes with points up to 1e-12 beyond
+    // for facets); tests/closure checks this set against exact rational arithmetic to 1e-12.
+    let scale = w.iter().map(|p| p.norm()).fold(0.0, f64::max);
+    assert!(
+        (eps - brute).abs() <= 1e-11 * scale,
+        "eps {eps} vs brute {brute}"
+    );
+}
+
 #[test]
 fn the_ducks_patch_sets_have_the_facet_enumeration_epsilon_in_both_frames() {
     let sets = duck_patch_sets();

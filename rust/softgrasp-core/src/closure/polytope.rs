@@ -9,9 +9,11 @@
 //! Adding a point removes the facets that see it (found by walking the adjacency from one
 //! that does) and cones the horizon to it. A new facet on the horizon ridge between a removed
 //! facet `F` and a kept facet `G` lies in the pencil of hyperplanes through that ridge, so its
-//! plane is a combination of `F`'s and `G`'s: `O(D)` work instead of a `D × D` solve. When that
-//! combination cancels (normals more than about 150° apart: a very sharp ridge) and in the
-//! plane (`D = 3`, where the cross product is as cheap) the plane is solved from the vertices.
+//! plane is a non-negative combination of `F`'s and `G`'s: `O(D)` work instead of a `D × D`
+//! solve, and a supporting plane of the old polytope even when the new point is within rounding
+//! of the ridge (a sliver, whose plane through its vertices is noise). Only when that
+//! combination cancels (normals more than about 150° apart: a very sharp ridge) is the plane
+//! solved from the vertices.
 //! The new facets are linked to each other through their shared `(D − 2)`-faces, matched in a
 //! small hash table keyed by the faces' sorted vertex indices.
 
@@ -408,8 +410,9 @@ impl<const D: usize> Polytope<D> {
     /// where `d_f > δ ≥ d_g` are the distances of `x` beyond them (`δ` the visibility threshold
     /// of [`Self::add_point`]). For `d_g < 0` both weights are positive, so the plane supports
     /// the old polytope near the ridge; for `0 ≤ d_g ≤ δ` it is `g`'s plane. Solved from the
-    /// vertices when the combination cancels (and always for `D = 3`, where the cross product
-    /// is as cheap).
+    /// vertices only when the combination cancels: also for `D = 3`, where the cross product
+    /// is as cheap, since a new point within rounding of the ridge makes a sliver whose plane
+    /// through the vertices is noise (it cut the planar hull of near-flat patch sets).
     fn pencil_plane(
         &self,
         pts: &[SVector<f64, D>],
@@ -423,17 +426,15 @@ impl<const D: usize> Polytope<D> {
             // that close to the removed facet's plane, i.e. to the ridge).
             return Ok((g.normal, g.offset));
         }
-        if D > 3 {
-            let (a, b) = (-r.d_keep, r.d_from);
-            let n = f.normal * a + g.normal * b;
-            let len = n.norm();
-            if len >= PENCIL_OK * (a.abs() + b) {
-                let normal = n * (1.0 / len);
-                let o = pts[verts[0] as usize];
-                if normal.dot(&(o - self.interior)) > DEGENERATE * self.unit {
-                    // The same pencil for the offsets.
-                    return Ok((normal, (f.offset * a + g.offset * b) / len));
-                }
+        let (a, b) = (-r.d_keep, r.d_from);
+        let n = f.normal * a + g.normal * b;
+        let len = n.norm();
+        if len >= PENCIL_OK * (a + b) {
+            let normal = n * (1.0 / len);
+            let o = pts[verts[0] as usize];
+            if normal.dot(&(o - self.interior)) > DEGENERATE * self.unit {
+                // The same pencil for the offsets.
+                return Ok((normal, (f.offset * a + g.offset * b) / len));
             }
         }
         self.solve_plane(pts, verts)
