@@ -449,34 +449,6 @@ pub fn min_friction(
     hi
 }
 
-/// [`min_friction`] of grasps `range` of a batch into `out`, on `pool`.
-#[allow(clippy::too_many_arguments)]
-pub fn min_friction_batch(
-    object: &Object,
-    tip: &Fingertip,
-    poses: &[TipPose],
-    fingers: usize,
-    range: Range<usize>,
-    spec: &BatchSpec,
-    mu_max: f64,
-    tol: f64,
-    pool: &rayon::ThreadPool,
-    out: &mut [f64],
-) {
-    let start = range.start;
-    fill_par(out, pool, |k| {
-        let i = start + k;
-        min_friction(
-            object,
-            tip,
-            &poses[i * fingers..(i + 1) * fingers],
-            spec,
-            mu_max,
-            tol,
-        )
-    });
-}
-
 /// [`min_friction`] of a whole batch into `out` (`B` entries), on `n_threads` threads in
 /// chunks of [`SEARCHES_PER_THREAD`] grasps per thread; after each chunk
 /// `between(done, total)` may return an error to stop (the finished chunks stay in `out`).

@@ -66,20 +66,30 @@ pub fn sweep_into<M: SweepModel>(
     mut between: impl FnMut(usize, usize) -> Result<()>,
 ) -> Result<()> {
     let n = check_output_size(&grid.shape(), 1, options.max_bytes)?;
-    if out.len() != n {
-        return Err(Error::invalid(
-            "out",
-            format!("must hold {n} cells, got {}", out.len()),
-        ));
-    }
-    let threads = resolve_threads(options.n_threads)?;
-    let pool = thread_pool(threads)?;
+    let (threads, pool) = output_and_pool(n, out.len(), options)?;
     let plan = Plan::new(grid, model.cell_cost_ns(), threads);
     for c in plan.chunks() {
         plan.run_chunk(model, grid, &c, &pool, &mut out[c.cells.clone()]);
         between(c.cells.end, n)?;
     }
     Ok(())
+}
+
+/// Checks that an output of `len` cells holds the `n` cells of the request, and builds the
+/// thread pool of `options`.
+fn output_and_pool(
+    n: usize,
+    len: usize,
+    options: &SweepOptions,
+) -> Result<(usize, rayon::ThreadPool)> {
+    if len != n {
+        return Err(Error::invalid(
+            "out",
+            format!("must hold {n} cells, got {len}"),
+        ));
+    }
+    let threads = resolve_threads(options.n_threads)?;
+    Ok((threads, thread_pool(threads)?))
 }
 
 /// Allocates and fills a sweep's output; see [`sweep_into`].
@@ -117,14 +127,7 @@ pub fn theta_max_map_into<M: ThetaMaxModel>(
 ) -> Result<()> {
     theta_max_map::check_map_axes(mu, arc_length, radius, 1.0)?;
     let n = check_output_size(&[mu.len(), arc_length.len()], 8, options.max_bytes)?;
-    if out.len() != n {
-        return Err(Error::invalid(
-            "out",
-            format!("must hold {n} cells, got {}", out.len()),
-        ));
-    }
-    let threads = resolve_threads(options.n_threads)?;
-    let pool = thread_pool(threads)?;
+    let (threads, pool) = output_and_pool(n, out.len(), options)?;
     let per_chunk = theta_max_map::map_chunk_cells(model.cell_cost_ns(), threads);
     for cells in chunk::flat_chunks(n, per_chunk) {
         let piece = &mut out[cells.clone()];

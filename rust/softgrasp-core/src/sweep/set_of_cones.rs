@@ -145,7 +145,8 @@ impl SetOfCones {
         radius: f64,
         buf: &mut Vec<Vector3<f64>>,
     ) -> bool {
-        self.cell_wrenches(theta, mu, arc_length, radius, buf) && force_closure_planar(buf)
+        // `force_closure_planar` is the test with the margin FC_TOL.
+        self.in_closure_margin(theta, mu, arc_length, radius, FC_TOL, buf)
     }
 
     /// [`Self::in_closure`] with closure decided by `m̂ > min_margin` (see
