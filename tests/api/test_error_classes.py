@@ -87,6 +87,24 @@ BAD_CALLS = {
         ValueError,
     ),
     "patch pose": (lambda: sg.contact_patch(_SPHERE, _BALL, np.zeros((2, 4, 4)), 0.2), ValueError),
+    # a batch's depth goes through the same conversion as a single grasp's (was a plain
+    # TypeError from PyO3, and True was taken for 1.0)
+    "batch depth type": (
+        lambda: sg.evaluate_grasps(_SPHERE, _BALL, _DOWN[None, None], "x", 0.5),
+        TypeError,
+    ),
+    "batch depth bool": (
+        lambda: sg.evaluate_grasps(_SPHERE, _BALL, _DOWN[None, None], True, 0.5),
+        TypeError,
+    ),
+    "batch model": (
+        lambda: sg.evaluate_grasps(_SPHERE, _BALL, _DOWN[None, None], 0.2, 0.5, model="x"),
+        ValueError,
+    ),
+    "sweep elastic size": (
+        lambda: sg.sweep([0.1], [0.5], [0.1], 3.0, "elastic_patch", n_points=100),
+        ValueError,
+    ),
     "squeeze gravity": (
         lambda: sg.squeeze_forces(_SPHERE, _BALL, _DOWN, 0.2, 0.5, gravity=(0, 0, 0)),
         ValueError,
