@@ -42,8 +42,8 @@ __all__ = [
 GRASP_CONTACT_MODELS: tuple[str, ...] = tuple(_core.GRASP_CONTACT_MODELS)
 
 #: Default upper bound on a patch's samples: the centre and 4 rings of 8 (the layout
-#: ``PatchLayout::from_max_points`` picks).
-DEFAULT_MAX_POINTS = 33
+#: ``PatchLayout::from_max_points`` picks; read from the kernel).
+DEFAULT_MAX_POINTS: int = _core.DEFAULT_MAX_POINTS
 
 
 @dataclass(frozen=True)

@@ -124,6 +124,9 @@ impl ForceModel {
     }
 }
 
+/// The one alias of the centre models.
+const CENTER: (&str, &str) = ("center", "centre");
+
 /// The general grasp API's models (`grasp_wrenches`, `evaluate_grasps`, `min_friction`,
 /// `squeeze_forces`): how each fingertip's contact pushes.
 pub const GRASP: Names<Contact> = Names {
@@ -176,7 +179,7 @@ pub const CLOSED_FORM: Names<Cones> = Names {
         ("top", Cones::Top),
         ("bottom", Cones::Bottom),
     ],
-    aliases: &[("center", "centre")],
+    aliases: &[CENTER],
 };
 
 /// The models of the force-closure sweeps and θ_max maps: the closed forms and the rigorous
@@ -191,7 +194,7 @@ pub const SWEEP: Names<(Cones, Contact)> = Names {
         ("set_of_cones", (Cones::Patch, Contact::Point)),
         ("elastic_patch", (Cones::Patch, Contact::ElasticPatch)),
     ],
-    aliases: &[("center", "centre")],
+    aliases: &[CENTER],
 };
 
 /// The models of grasp-force analysis (`min_normal_force`, `slip_angle`, `contact_forces`).
@@ -219,7 +222,7 @@ pub const FORCE: Names<ForceModel> = Names {
         ("set_of_cones_free", ForceModel::FREE),
     ],
     aliases: &[
-        ("center", "centre"),
+        CENTER,
         ("set_of_cones_uniform", "set_of_cones"),
         ("elastic_patch", "set_of_cones"),
         ("elastic_patch_uniform", "set_of_cones"),

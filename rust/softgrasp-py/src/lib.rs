@@ -84,6 +84,10 @@ mod _core {
             "FORCE_DEFAULT_N_POINTS",
             equilibrium::cylinder::DEFAULT_N_POINTS,
         )?;
+        m.add(
+            "DEFAULT_MAX_POINTS",
+            softgrasp_core::patch::PatchLayout::DEFAULT_MAX_POINTS,
+        )?;
         m.add("SWEEP_DEFAULT_N_POINTS", sweep::DEFAULT_N_POINTS)?;
         m.add("SWEEP_MIN_N_POINTS", sweep::MIN_N_POINTS)?;
         m.add("SWEEP_MAX_N_POINTS", sweep::MAX_N_POINTS)?;

@@ -107,6 +107,10 @@ impl PatchLayout {
         Ok(Self { rings, sectors })
     }
 
+    /// The default bound on a patch's samples of the grasp API: the centre and 4 rings of 8
+    /// ([`PatchLayout::from_max_points`]).
+    pub const DEFAULT_MAX_POINTS: usize = 33;
+
     /// The layout with the most samples, at most `max_points` (≥ 1), whose cells are closest
     /// to square (`sectors ≈ π·rings`, 3 ≤ `sectors` ≤ 64). `max_points < 4`: the centre only.
     ///
