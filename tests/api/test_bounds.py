@@ -402,3 +402,41 @@ except KeyboardInterrupt:
     finally:
         child.kill()
     assert "interrupted" in out, err[-2000:]
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGINT to a child process")
+def test_ctrl_c_stops_a_long_cast_rays():
+    import signal
+    import time
+
+    # 4·10⁶ rays into an 81 920-face icosphere: ≈ 10 s of work (2.5 µs a ray here), stopped
+    # within a chunk of 16 384 rays of the signal.
+    code = """
+import numpy as np, softgrasp_rs as sg, trimesh
+m = trimesh.creation.icosphere(6)
+obj = sg.Object.from_mesh(np.asarray(m.vertices), np.asarray(m.faces))
+rng = np.random.default_rng(0)
+o = rng.normal(size=(4_000_000, 3)) * 5
+d = -o
+print("ready", flush=True)
+try:
+    sg.cast_rays(obj, o, d)
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+"""
+    child = subprocess.Popen(
+        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        assert child.stdout is not None
+        assert child.stdout.readline().strip() == "ready"
+        time.sleep(0.5)
+        child.send_signal(signal.SIGINT)
+        sent = time.perf_counter()
+        out, err = child.communicate(timeout=120)
+        waited = time.perf_counter() - sent
+    finally:
+        child.kill()
+    assert "interrupted" in out, err[-2000:]
+    assert waited < 5.0, f"{waited:.1f} s from Ctrl-C to the end"

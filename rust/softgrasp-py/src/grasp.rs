@@ -588,17 +588,23 @@ pub fn cast_rays<'py>(
         )));
     }
     let reach = |p: &Vector3<f64>| (p - obj.inner.centre()).norm() + 2.0 * obj.inner.length();
-    let hits: Vec<Option<(Vector3<f64>, Vector3<f64>)>> = py.detach(|| {
-        o.iter()
-            .zip(&d)
-            .map(|(p, v)| {
-                let n = v.norm();
-                (n > 0.0)
-                    .then(|| obj.inner.cast_ray(p, &(v / n), reach(p)))
-                    .flatten()
-            })
-            .collect()
-    });
+    // In chunks, Ctrl-C checked between them: a huge batch of rays stays interruptible.
+    const RAYS_PER_CHUNK: usize = 1 << 14;
+    let mut hits: Vec<Option<(Vector3<f64>, Vector3<f64>)>> = Vec::with_capacity(o.len());
+    for (os, ds) in o.chunks(RAYS_PER_CHUNK).zip(d.chunks(RAYS_PER_CHUNK)) {
+        hits.extend(py.detach(|| {
+            os.iter()
+                .zip(ds)
+                .map(|(p, v)| {
+                    let n = v.norm();
+                    (n > 0.0)
+                        .then(|| obj.inner.cast_ray(p, &(v / n), reach(p)))
+                        .flatten()
+                })
+                .collect::<Vec<_>>()
+        }));
+        py.check_signals()?;
+    }
     let nan = Vector3::repeat(f64::NAN);
     let pts: Vec<_> = hits.iter().map(|h| h.map_or(nan, |x| x.0)).collect();
     let ns: Vec<_> = hits.iter().map(|h| h.map_or(nan, |x| x.1)).collect();
