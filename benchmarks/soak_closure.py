@@ -35,7 +35,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seeds", type=int, default=100)
     ap.add_argument("--sets", type=int, default=80, help="random sets per seed and dimension")
     args = ap.parse_args(argv)
-    bad = bad_eps = 0
+    bad = bad_eps = no_hull = 0
     for d in (3, 6):
         for kind, make in (("random", random_sets), ("patch", patch_sets)):
             worst, n, n_fc = 0.0, 0, 0
@@ -48,8 +48,12 @@ def main(argv: list[str] | None = None) -> int:
                         bad += 1
                         print(f"d = {d}: force closure disagrees (Qhull margin {m:.3e})")
                     if m > 1e-8:
+                        q = qhull_depth(w)
+                        if not np.isfinite(q):
+                            no_hull += 1  # Qhull refused the raw set (precision): no oracle
+                            continue
                         n_fc += 1
-                        err = abs(sg.epsilon_quality(w) - qhull_depth(w))
+                        err = abs(sg.epsilon_quality(w) - q)
                         err /= float(np.max(np.linalg.norm(w, axis=1)))
                         worst = max(worst, err)
                         bad_eps += err > EPS_OFF
@@ -59,6 +63,7 @@ def main(argv: list[str] | None = None) -> int:
             )
     print(f"force-closure disagreements outside the band: {bad}")
     print(f"eps off Qhull's by more than {EPS_OFF:.0e} max|w|: {bad_eps}")
+    print(f"sets in force closure whose raw hull Qhull could not build (not compared): {no_hull}")
     return 1 if bad or bad_eps else 0
 
 
