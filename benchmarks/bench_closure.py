@@ -43,7 +43,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "closure"))
 
-from test_closure_oracles import arc_wrenches, lp_maxt_fc
+from test_closure_oracles import arc_wrenches, lp_maxt_fc, p3_wrenches
 
 import softgrasp_rs as sg
 
@@ -58,21 +58,8 @@ def planar_set(theta: float, mu: float, n: int) -> np.ndarray:
 
 
 def spatial_soft_set(theta: float, mu: float, m: int = 8) -> np.ndarray:
-    """P3 soft: 2 × (8 pyramid edges + ±γn) = 20 × 6."""
-    rows = []
-    z = np.array([0.0, 0.0, 1.0])
-    for side in (-1.0, 1.0):
-        p = np.array([side * R * np.cos(theta), R * np.sin(theta), 0.0])
-        n = -p / R
-        b = np.cross(n, z)
-        for j in range(m):
-            phi = 2 * np.pi * j / m
-            f = n + mu * (np.cos(phi) * z + np.sin(phi) * b)
-            rows.append(np.concatenate([f, np.cross(p, f)]))
-        gamma = np.pi * TIP**2 * mu
-        for s in (-1.0, 1.0):
-            rows.append(np.concatenate([np.zeros(3), s * gamma * n]))
-    return np.array(rows)
+    """P3 soft: 2 × (8 pyramid edges) + 2 × ±γn = 20 × 6."""
+    return p3_wrenches(theta, mu, R, TIP, m, soft=True)
 
 
 def qhull_fc(w: np.ndarray) -> bool:

@@ -357,25 +357,33 @@ def test_set_of_cones_matches_the_bottom_point_closed_form() -> None:
     assert disagreements == 0
 
 
+def p3_wrenches(
+    theta: float, mu: float, radius: float = 3.0, tip: float = 0.5, edges: int = 8, *, soft: bool
+) -> np.ndarray:
+    """P3 of force_closure_baselines.md: two contacts at ±θ in the z = 0 section of a cylinder
+    of radius R, friction pyramids of ``edges`` edges (rows ``(f, p × f)``); ``soft`` adds the
+    torsion wrenches ``±γn``, γ = π tip² μ, after them."""
+    hard, torsion = [], []
+    z = np.array([0.0, 0.0, 1.0])
+    for side in (-1.0, 1.0):
+        p = np.array([side * radius * np.cos(theta), radius * np.sin(theta), 0.0])
+        n = -p / radius
+        b = np.cross(n, z)
+        for j in range(edges):
+            phi = 2 * np.pi * j / edges
+            f = n + mu * (np.cos(phi) * z + np.sin(phi) * b)
+            hard.append(np.concatenate([f, np.cross(p, f)]))
+        gamma = np.pi * tip**2 * mu
+        torsion += [np.concatenate([np.zeros(3), s * gamma * n]) for s in (-1.0, 1.0)]
+    return np.array(hard + torsion if soft else hard)
+
+
 def test_spatial_soft_contacts_p3() -> None:
     """Hard point contacts in 3-D are never FC (rank 5); soft ones are iff θ < atan μ."""
-    r, m_edges, tip = 3.0, 8, 0.5
     for theta in np.linspace(0.05, 1.4, 12):
         for mu in np.linspace(0.1, 1.4, 8):
-            hard, soft = [], []
-            for side in (-1.0, 1.0):
-                p = np.array([side * r * np.cos(theta), r * np.sin(theta), 0.0])
-                n = -p / r
-                z = np.array([0.0, 0.0, 1.0])
-                b = np.cross(n, z)
-                for j in range(m_edges):
-                    phi = 2 * np.pi * j / m_edges
-                    f = n + mu * (np.cos(phi) * z + np.sin(phi) * b)
-                    hard.append(np.concatenate([f, np.cross(p, f)]))
-                gamma = np.pi * tip**2 * mu
-                soft += [np.concatenate([np.zeros(3), s * gamma * n]) for s in (-1.0, 1.0)]
-            hard_w = np.array(hard)
-            soft_w = np.vstack([hard_w, np.array(soft)])
+            hard_w = p3_wrenches(theta, mu, soft=False)
+            soft_w = p3_wrenches(theta, mu, soft=True)
             assert not sg.force_closure(hard_w)
             if abs(theta - np.arctan(mu)) > 1e-6:
                 assert sg.force_closure(soft_w) == (theta < np.arctan(mu))
