@@ -33,12 +33,17 @@ import os
 os.environ.setdefault("RAYON_NUM_THREADS", "1")
 
 import argparse
+import sys
 import time
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
 import numpy as np
-from scipy.optimize import linprog
 from scipy.spatial import ConvexHull, QhullError
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "closure"))
+
+from test_closure_oracles import arc_wrenches, lp_maxt_fc, p3_wrenches
 
 import softgrasp_rs as sg
 
@@ -48,39 +53,13 @@ TIP = 0.5
 
 
 def planar_set(theta: float, mu: float, n: int) -> np.ndarray:
-    """P1 (n = 1) or P2 (n samples per finger)."""
-    if n == 1:
-        a = np.array([theta])
-    else:
-        half = ARC / (2 * R)
-        a = np.linspace(theta - half, theta + half, n)
-    rows = []
-    for side in (-1.0, 1.0):
-        p = R * np.stack([side * np.cos(a), np.sin(a)], axis=1)
-        nrm = -p / R
-        t = np.stack([-nrm[:, 1], nrm[:, 0]], axis=1)
-        for sign in (-1.0, 1.0):
-            f = nrm + sign * mu * t
-            rows.append(np.column_stack([f, p[:, 0] * f[:, 1] - p[:, 1] * f[:, 0]]))
-    return np.vstack(rows)
+    """P1 (n = 1) or P2 (n samples per finger, arcs of length ARC)."""
+    return arc_wrenches(theta, mu, ARC, n, R)
 
 
 def spatial_soft_set(theta: float, mu: float, m: int = 8) -> np.ndarray:
-    """P3 soft: 2 × (8 pyramid edges + ±γn) = 20 × 6."""
-    rows = []
-    z = np.array([0.0, 0.0, 1.0])
-    for side in (-1.0, 1.0):
-        p = np.array([side * R * np.cos(theta), R * np.sin(theta), 0.0])
-        n = -p / R
-        b = np.cross(n, z)
-        for j in range(m):
-            phi = 2 * np.pi * j / m
-            f = n + mu * (np.cos(phi) * z + np.sin(phi) * b)
-            rows.append(np.concatenate([f, np.cross(p, f)]))
-        gamma = np.pi * TIP**2 * mu
-        for s in (-1.0, 1.0):
-            rows.append(np.concatenate([np.zeros(3), s * gamma * n]))
-    return np.array(rows)
+    """P3 soft: 2 × (8 pyramid edges) + 2 × ±γn = 20 × 6."""
+    return p3_wrenches(theta, mu, R, TIP, m, soft=True)
 
 
 def qhull_fc(w: np.ndarray) -> bool:
@@ -122,22 +101,8 @@ def facet_loop_eps(w: np.ndarray) -> float:
     return float(best)
 
 
-def highs_fc(w: np.ndarray) -> bool:
-    """lp_maxt of force_closure_baselines.md: max t, Wᵀλ = 0, 1ᵀλ = 1, λ = t·1 + ν, ν ≥ 0."""
-    k, d = w.shape
-    if np.linalg.matrix_rank(w) < d:
-        return False
-    a_eq = np.zeros((d + 1, k + 1))
-    a_eq[:d, :k] = w.T
-    a_eq[:d, k] = w.sum(axis=0)
-    a_eq[d, :k] = 1.0
-    a_eq[d, k] = k
-    b_eq = np.zeros(d + 1)
-    b_eq[d] = 1.0
-    c = np.zeros(k + 1)
-    c[k] = -1.0
-    res = linprog(c, A_eq=a_eq, b_eq=b_eq, bounds=[(0, None)] * k + [(None, None)], method="highs")
-    return bool(res.status == 0 and -res.fun > 1e-9)
+# lp_maxt of force_closure_baselines.md, as the oracle tests run it (on the rows as given).
+highs_fc = lp_maxt_fc
 
 
 def median_time(fn: Callable[[], object], n_calls: int, reps: int) -> float:
