@@ -65,8 +65,23 @@ def test_claims_cite_the_simulated_numbers_without_running_drake(monkeypatch):
         assert f"simulated limit {row['sim_hydroelastic_theta_max_deg']:.2f}°" in widens.simulation
         assert f"{tip}, patch ×{scale:g}" in widens.simulation
     assert "issue 17" in widens.caveat and "slip just above" in widens.caveat
+    # section 8's asymmetric squeeze test: eq. 31's limit, and 15A held past 90° pushing
+    asym = {r["tip"]: r for r in results["asymmetric"] if r["scale"] == 1.0}
+    over = [c for c in got if c.line in (1106, 1110)]
+    assert len(over) == 3
+    for c in over:
+        for tip, row in asym.items():
+            assert f"{tip}: simulated limit {row['sim_hydroelastic_theta_max_deg']:.2f}°" in (
+                c.simulation
+            )
+            k = row["models_theta_max_deg"]
+            assert row["sim_hydroelastic_theta_max_deg"] == pytest.approx(k["centre"], abs=0.05)
+            assert row["sim_hydroelastic_theta_max_deg"] < k["bottom"] - 5.0
+        held = [g["theta_deg"] for g in asym["15A"]["grid"] if g["verdict"] == "held"]
+        assert max(held) > 90.0 and f"held at {max(held):.1f}°" in c.simulation
+        assert "--asymmetric-only" in c.simulation
     # only the claims the study bears on cite it
-    assert {c.line for c in got if c.simulation} == {971, 973, 1053}
+    assert {c.line for c in got if c.simulation} == {971, 973, 1053, 1106, 1110}
 
 
 def test_every_record_has_the_simulation_key():
@@ -78,9 +93,9 @@ def test_every_record_has_the_simulation_key():
 def test_findings_show_the_simulation(tmp_path):
     records, got = reproduce.findings()
     text = report.write(tmp_path, records, got, figures=False).read_text("utf-8")
-    assert text.count("  - simulation: Drake") == 3
+    assert text.count("  - simulation: Drake") == 6
     committed = (ROOT / "docs" / "findings" / "findings.md").read_text(encoding="utf-8")
-    assert committed.count("  - simulation: Drake") == 3
+    assert committed.count("  - simulation: Drake") == 6
 
 
 def test_without_a_shipped_file_the_claims_say_so(monkeypatch, tmp_path):

@@ -896,6 +896,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
     )
 
     # line 1106: both models predict > 90° for the soft fingertips
+    sim_asym = _simulated_asymmetric(simulated)
     preds = []
     for tip in SOFT:
         s = asymmetric_arc(d, tip)
@@ -909,6 +910,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
             all(v > math.pi / 2 for *_, v in preds),
             "Table 9 recomputed: " + "; ".join(f"{t} {m} {deg(v):.1f}°" for t, m, v in preds),
             test="every Table 9 soft-fingertip limit (eq. 31, eq. 32) above 90°",
+            simulation=sim_asym,
         )
     )
 
@@ -962,6 +964,7 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
                 value=deg(theta),
                 unit="°",
                 contact_model="point contacts with Coulomb friction",
+                simulation=sim_asym,
             )
         )
     return sorted(out, key=lambda c: c.line)  # thesis order
@@ -987,6 +990,36 @@ def _simulated_holding(sim: Simulation | None) -> str:
         "at every point) hold the cylinder with the centre cone's least force, not more: "
         + "; ".join(parts)
         + f" ({sim.provenance})"
+    )
+
+
+def _simulated_asymmetric(sim: Simulation | None) -> str:
+    """The Drake squeeze test of section 8's asymmetric grasp against eq. 31 and eq. 32, and
+    the largest angle held with both fingers pushing (the evidence for lines 1106 and 1110),
+    or "" without a shipped results file (or one without that study)."""
+    if sim is None or sim.asymmetric(SOFT[0]) is None:
+        return ""
+    parts = []
+    for tip in SOFT:
+        q = sim.asymmetric(tip)
+        assert q is not None
+        k = q["models_theta_max_deg"]
+        held = [g for g in q["grid"] if g["verdict"] == "held"]
+        best = max(held, key=lambda g: g["theta_deg"]) if held else None
+        parts.append(
+            f"{tip}: simulated limit {q['sim_hydroelastic_theta_max_deg']:.2f}° vs eq. 31 "
+            f"{k['centre']:.2f}° and eq. 32 {k['bottom']:.2f}°"
+            + (
+                f", held at {best['theta_deg']:.1f}° with both fingers pushing "
+                f"({best['contact_force_N'][0]:.3f}, {best['contact_force_N'][1]:.3f} N)"
+                if best is not None
+                else ""
+            )
+        )
+    return (
+        "Drake squeeze test of section 8's grasp (no gravity; compliant fingertips): "
+        + "; ".join(parts)
+        + f" ({sim.asymmetric_provenance})"
     )
 
 

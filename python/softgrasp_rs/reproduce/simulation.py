@@ -52,6 +52,16 @@ class Simulation:
             )
         )
 
+    @property
+    def asymmetric_provenance(self) -> str:
+        """One line for section 8's asymmetric study, which has its own run."""
+        p = self.data["provenance"]["asymmetric"]
+        return (
+            f"`{p['command']}`, {p['date'][:10]}, Drake {p['drake']}, softgrasp_rs "
+            f"{p['softgrasp_rs']} ({p['git_commit']}), results file "
+            "benchmarks/results/sim_thesis.json"
+        )
+
     def holding(self, tip: str) -> dict[str, Any]:
         """The least-holding-force row of fingertip ``tip`` ("30A" or "15A")."""
         return _row(self.data["holding_force"], tip=tip)
@@ -59,6 +69,11 @@ class Simulation:
     def squeeze(self, tip: str, scale: float = 1.0) -> dict[str, Any]:
         """The squeeze-test row of ``tip`` with patches ``scale`` × the thesis's."""
         return _row(self.data["squeeze"], tip=tip, scale=scale)
+
+    def asymmetric(self, tip: str, scale: float = 1.0) -> dict[str, Any] | None:
+        """Section 8's asymmetric squeeze-test row of ``tip`` (None in older results files)."""
+        rows = self.data.get("asymmetric")
+        return None if rows is None else _row(rows, tip=tip, scale=scale)
 
 
 def _row(rows: list[dict[str, Any]], **match: object) -> dict[str, Any]:
