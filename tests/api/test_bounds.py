@@ -361,6 +361,27 @@ def test_hostile_batch_arguments(x, which):
 # --- Ctrl-C stops long contact-model calls ------------------------------------------------
 
 
+def _interrupt_child(code: str, after: float, timeout: float) -> tuple[str, str, float]:
+    """Runs ``code`` in a child Python, sends it SIGINT ``after`` seconds after it prints
+    "ready", and returns its stdout, stderr and the seconds from the signal to its end."""
+    import signal
+    import time
+
+    child = subprocess.Popen(
+        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
+    try:
+        assert child.stdout is not None
+        assert child.stdout.readline().strip() == "ready"
+        time.sleep(after)
+        child.send_signal(signal.SIGINT)
+        sent = time.perf_counter()
+        out, err = child.communicate(timeout=timeout)
+        return out, err, time.perf_counter() - sent
+    finally:
+        child.kill()
+
+
 @pytest.mark.skipif(sys.platform == "win32", reason="SIGINT to a child process")
 @pytest.mark.parametrize(
     "call",
@@ -370,9 +391,6 @@ def test_hostile_batch_arguments(x, which):
     ],
 )
 def test_ctrl_c_stops_long_contact_model_calls(call):
-    import signal
-    import time
-
     # ~2²⁰ samples × 2²⁰ directions: hours of work unless Ctrl-C stops it (the child would
     # outlive the timeout below). The torsion solver's checkpoint is tested in the core.
     code = f"""
@@ -390,25 +408,12 @@ try:
 except KeyboardInterrupt:
     print("interrupted", flush=True)
 """
-    child = subprocess.Popen(
-        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-    )
-    try:
-        assert child.stdout is not None
-        assert child.stdout.readline().strip() == "ready"
-        time.sleep(1.0)
-        child.send_signal(signal.SIGINT)
-        out, err = child.communicate(timeout=60)
-    finally:
-        child.kill()
+    out, err, _ = _interrupt_child(code, after=1.0, timeout=60)
     assert "interrupted" in out, err[-2000:]
 
 
 @pytest.mark.skipif(sys.platform == "win32", reason="SIGINT to a child process")
 def test_ctrl_c_stops_a_long_cast_rays():
-    import signal
-    import time
-
     # 4·10⁶ rays into an 81 920-face icosphere: ≈ 10 s of work (2.5 µs a ray here), stopped
     # within a chunk of 16 384 rays of the signal.
     code = """
@@ -425,18 +430,6 @@ try:
 except KeyboardInterrupt:
     print("interrupted", flush=True)
 """
-    child = subprocess.Popen(
-        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-    )
-    try:
-        assert child.stdout is not None
-        assert child.stdout.readline().strip() == "ready"
-        time.sleep(0.5)
-        child.send_signal(signal.SIGINT)
-        sent = time.perf_counter()
-        out, err = child.communicate(timeout=120)
-        waited = time.perf_counter() - sent
-    finally:
-        child.kill()
+    out, err, waited = _interrupt_child(code, after=0.5, timeout=120)
     assert "interrupted" in out, err[-2000:]
     assert waited < 5.0, f"{waited:.1f} s from Ctrl-C to the end"

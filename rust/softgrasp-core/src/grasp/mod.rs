@@ -384,6 +384,9 @@ mod tests {
             depth: 0.2,
             layout: PatchLayout::new(3, 8).unwrap(),
         };
+        // A contact model outside the grasp API's is refused, not built.
+        let e = grasp_wrenches(&g, 0.5, Contact::Resultant, 8, None).unwrap_err();
+        assert!(e.to_string().contains("not a grasp model"), "{e}");
         // Two point contacts never resist torsion about the grasp axis; patches do.
         let point = grasp_wrenches(&g, 0.5, Contact::Point, 8, None).unwrap();
         assert_eq!(point.len(), 16);
@@ -423,7 +426,7 @@ mod tests {
     }
 
     #[test]
-    fn models_parse_print_and_refuse_the_others() {
+    fn models_parse_and_print() {
         for &(name, m) in GRASP.entries {
             assert_eq!(GRASP.parse(name).unwrap(), m);
             assert_eq!(m.name(), name, "the grasp API spells models canonically");
@@ -433,17 +436,5 @@ mod tests {
             "unknown grasp model 'hard': expected one of ('point', 'soft_finger', \
              'set_of_cones', 'elastic_patch')"
         );
-        let obj = Object::sphere(3.0).unwrap();
-        let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
-        let poses = [side(10.0), side(-10.0)];
-        let g = Grasp {
-            object: &obj,
-            tip: &tip,
-            poses: &poses,
-            depth: 0.2,
-            layout: PatchLayout::new(3, 8).unwrap(),
-        };
-        let e = grasp_wrenches(&g, 0.5, Contact::Resultant, 8, None).unwrap_err();
-        assert!(e.to_string().contains("not a grasp model"), "{e}");
     }
 }
