@@ -191,8 +191,13 @@ def test_epsilon_agrees_with_qhull_facet_offsets(d: int) -> None:
 
 def ducks_patch_sets() -> dict[str, np.ndarray]:
     """The wrench sets of ``patch_sets_duck.txt`` (see its header), by name."""
+    return read_sets("patch_sets_duck.txt")
+
+
+def read_sets(name: str) -> dict[str, np.ndarray]:
+    """Named wrench sets of a fixture file next to this one (format: see its header)."""
     sets: dict[str, list[list[float]]] = {}
-    path = Path(__file__).with_name("patch_sets_duck.txt")
+    path = Path(__file__).with_name(name)
     for line in path.read_text(encoding="utf-8").splitlines():
         if line.startswith("set "):
             rows = sets.setdefault(line[4:], [])
@@ -213,6 +218,19 @@ def test_epsilon_of_the_ducks_patch_sets_is_qhulls_in_both_frames() -> None:
     for g in (57, 178):
         base, moved = sets[f"grasp{g}_base"], sets[f"grasp{g}_moved"]
         assert sg.epsilon_quality(moved) == pytest.approx(sg.epsilon_quality(base), rel=1e-12)
+
+
+def test_epsilon_of_patch_sets_with_a_degenerate_first_hull_step_is_qhulls() -> None:
+    """Two near-flat patch sets (soak seeds 1711 and 1891) in force closure whose ε was 0: the
+    support point of an early hull step's closest facet could not be coned to its horizon."""
+    sets = read_sets("patch_sets_degenerate.txt")
+    assert sorted(sets) == ["rng1711_2", "rng1891_15"]
+    for name, w in sets.items():
+        assert qhull_margin(w) > 1e-3, name
+        assert sg.force_closure(w), name
+        q = qhull_depth(w)
+        assert q > 1e-3, name
+        assert sg.epsilon_quality(w) == pytest.approx(q, rel=1e-12), name
 
 
 @pytest.mark.parametrize("d", [3, 6])

@@ -82,8 +82,12 @@ fn patch_set() -> impl Strategy<Value = Vec<Vector6<f64>>> {
 
 /// The duck's elastic-patch sets of `tests/closure/patch_sets_duck.txt` (name, rows).
 fn duck_patch_sets() -> Vec<(String, Vec<Vector6<f64>>)> {
+    read_sets(include_str!("../../../tests/closure/patch_sets_duck.txt"))
+}
+
+/// Named 6-D wrench sets in the format of `tests/closure/patch_sets_duck.txt`.
+fn read_sets(text: &str) -> Vec<(String, Vec<Vector6<f64>>)> {
     let mut sets: Vec<(String, Vec<Vector6<f64>>)> = Vec::new();
-    let text = include_str!("../../../tests/closure/patch_sets_duck.txt");
     for line in text.lines().filter(|l| !l.starts_with('#')) {
         if let Some(name) = line.strip_prefix("set ") {
             sets.push((name.to_owned(), Vec::new()));
@@ -246,6 +250,25 @@ fn the_ducks_patch_sets_have_the_facet_enumeration_epsilon_in_both_frames() {
     for pair in sets.chunks(2) {
         let (a, b) = (epsilon_spatial(&pair[0].1), epsilon_spatial(&pair[1].1));
         assert!((a - b).abs() <= 1e-12 * a, "{}: {a} vs {b}", pair[1].0);
+    }
+}
+
+#[test]
+fn patch_sets_whose_first_hull_step_is_degenerate_have_the_facet_enumeration_epsilon() {
+    let sets = read_sets(include_str!(
+        "../../../tests/closure/patch_sets_degenerate.txt"
+    ));
+    assert_eq!(sets.len(), 2);
+    for (name, w) in &sets {
+        let brute = brute_depth(w).unwrap();
+        assert!(brute > 1e-3, "{name}: brute {brute}");
+        let eps = epsilon_spatial(w);
+        assert!(
+            (eps - brute).abs() <= 1e-12 * brute,
+            "{name}: eps {eps} vs brute {brute}"
+        );
+        assert_eq!(closure_and_epsilon_spatial(w), (true, eps), "{name}");
+        assert!(force_closure_spatial(w), "{name}");
     }
 }
 

@@ -203,6 +203,44 @@ fn initial_simplex<const D: usize>(
     Ok(())
 }
 
+/// Fallback of a hull step whose support point `skip` could not be added beyond facet `start`
+/// (a numerically degenerate cone): adds instead another point beyond that facet by more
+/// than `vis_eps`, trying them farthest first. Any such point keeps the polytope inside the
+/// hull and removes `start`, so the bounds stay rigorous and the step makes progress. Returns
+/// whether one was added (the polytope is unchanged otherwise).
+#[cold]
+#[inline(never)]
+fn add_other_point<const D: usize>(
+    poly: &mut Polytope<D>,
+    pts: &[SVector<f64, D>],
+    start: usize,
+    skip: u32,
+    vis_eps: f64,
+) -> bool {
+    let f = poly.facets[start];
+    // Points beyond the facet by decreasing distance, ties by index: each tried once.
+    let mut last: Option<(f64, u32)> = None;
+    for _ in 0..pts.len() {
+        let mut best: Option<(f64, u32)> = None;
+        for (i, q) in pts.iter().enumerate() {
+            let key = (f.normal.dot(q) - f.offset, i as u32);
+            let after_last = last.is_none_or(|l| key.0 < l.0 || (key.0 == l.0 && key.1 > l.1));
+            let before_best = best.is_none_or(|b| key.0 > b.0);
+            if key.1 != skip && key.0 > vis_eps && after_last && before_best {
+                best = Some(key);
+            }
+        }
+        let Some(key) = best else {
+            return false;
+        };
+        if poly.add_point(pts, key.1, start, vis_eps).is_ok() {
+            return true;
+        }
+        last = Some(key);
+    }
+    false
+}
+
 /// Brackets the depth of the origin in `conv(ws.pts)`, stopping as `stop` allows.
 ///
 /// The points must be finite and non-empty; every threshold in `stop` is absolute, and
@@ -265,7 +303,9 @@ pub(crate) fn depth_on<const D: usize>(
         if hi <= stop.below || h - f.offset <= stop.tol {
             return Bracket { lo, hi };
         }
-        if poly.add_point(pts, p, closest, 0.5 * stop.tol).is_err() {
+        if poly.add_point(pts, p, closest, 0.5 * stop.tol).is_err()
+            && !add_other_point(poly, pts, closest, p, 0.5 * stop.tol)
+        {
             return Bracket { lo, hi };
         }
     }
