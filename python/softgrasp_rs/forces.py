@@ -46,6 +46,7 @@ from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 
 __all__ = [
     "FORCE_MODELS",
+    "FORCE_MODEL_ALIASES",
     "ContactForces",
     "contact_forces",
     "effective_half_angle",
@@ -58,6 +59,9 @@ __all__ = [
 #: every model name accepted by the functions of this module (the kernel also takes its
 #: aliases, e.g. "center" for "centre")
 FORCE_MODELS: tuple[str, ...] = _core.FORCE_MODELS
+#: the other names they accept, alias → model: ``"center"``, and ``"elastic_patch[_profile]"``
+#: for section 7.1's prescribed-pressure set of cones, which is the elastic patch
+FORCE_MODEL_ALIASES: dict[str, str] = dict(_core.FORCE_MODEL_ALIASES)
 #: patch points per finger of the set-of-cones models by default (the kernel's): enough to
 #: resolve the pressure along the arc; force closure needs only the ends (sweeps default to 8)
 DEFAULT_N_POINTS: int = _core.FORCE_DEFAULT_N_POINTS

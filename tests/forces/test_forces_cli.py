@@ -46,3 +46,15 @@ def test_cannot_hold_is_reported(capsys):
 def test_bad_input_exits_2(extra, capsys):
     assert main([*ARGS, *extra]) == 2
     assert "error" in capsys.readouterr().err
+
+
+def test_elastic_patch_names_are_accepted(capsys):
+    """``--model elastic_patch`` (an alias of section 7.1's prescribed-pressure set of cones,
+    which is the elastic patch) gives that model's numbers."""
+    assert forces.FORCE_MODEL_ALIASES["elastic_patch"] == "set_of_cones"
+    args = [*ARGS, "--theta", "10", "--format", "json"]
+    assert main([*args, "--model", "elastic_patch_hertz"]) == 0
+    (row,) = json.loads(capsys.readouterr().out)["models"]
+    hertz = "set_of_cones_hertz"
+    want = forces.min_normal_force(0.2502, 0.831, math.radians(10), 0.399, 3.0, hertz)
+    assert row["squeeze_force_N"] == pytest.approx(want, rel=1e-12)

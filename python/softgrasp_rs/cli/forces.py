@@ -56,7 +56,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--model",
         action="append",
-        choices=forces.FORCE_MODELS,
+        choices=(*forces.FORCE_MODELS, *forces.FORCE_MODEL_ALIASES),
         help=f"model(s) to print (repeatable; default all: {_HELP_MODELS})",
     )
     parser.add_argument(

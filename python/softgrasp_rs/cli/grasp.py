@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from softgrasp_rs._tipspec import DEFAULT_SPEC, FORMS, parse_fingertip
-from softgrasp_rs.grasp import DEFAULT_MAX_POINTS
+from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, GRASP_CONTACT_MODELS
 
 #: bytes per requested candidate while ``--sample`` draws them (``sample_antipodal`` casts 4
 #: rays per candidate per try; about ten (4, 3) float64 scratch rows, the pose list and the
@@ -71,7 +71,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--mu", type=float, nargs="+", default=[0.5], help="friction coefficients")
     parser.add_argument(
-        "--model", default="set_of_cones", help="point | soft_finger | set_of_cones"
+        "--model",
+        default="set_of_cones",
+        help=f"one of {' | '.join(GRASP_CONTACT_MODELS)} (default: set_of_cones)",
     )
     parser.add_argument(
         "--max-points",

@@ -109,6 +109,12 @@ mod _core {
         for (name, list) in name_lists {
             m.add(name, PyTuple::new(m.py(), list.iter().copied())?)?;
         }
+        // The force models' other spellings (`"center"`, `"elastic_patch[_profile]"`, ...).
+        let aliases = pyo3::types::PyDict::new(m.py());
+        for (alias, canonical) in model::FORCE.aliases {
+            aliases.set_item(alias, canonical)?;
+        }
+        m.add("FORCE_MODEL_ALIASES", aliases)?;
         Ok(())
     }
 }
