@@ -57,16 +57,6 @@ impl Contact {
             Self::ElasticPatch => "elastic_patch",
         }
     }
-
-    /// Whether the model needs the contact's whole patch (not only its centre).
-    pub fn uses_patch(self) -> bool {
-        matches!(self, Self::SetOfCones | Self::ElasticPatch)
-    }
-
-    /// Whether the model has friction (every model but the frictionless point).
-    pub fn has_friction(self) -> bool {
-        self != Self::Frictionless
-    }
 }
 
 /// Which points of a contact arc carry cones in the thesis's two-finger disk grasp.

@@ -107,11 +107,6 @@ impl SetOfCones {
         })
     }
 
-    /// Whether this is the elastic patch.
-    pub fn is_elastic(&self) -> bool {
-        self.elastic
-    }
-
     /// Fills `buf` with the cell's wrenches (torque scale `R`); false if they cannot be built
     /// (unreachable on a validated grid).
     fn cell_wrenches(
