@@ -39,7 +39,8 @@ SET_OF_CONES_MU_MAX: float
 def theta_max_closed_form(
     mu: _F64, arc_length: _F64, radius: float, model: str, asymmetric: bool = False
 ) -> _F64: ...
-def sweep_check(
+def sweep(
+    out: NDArray[np.bool_] | None,
     theta: _F64,
     mu: _F64,
     arc_length: _F64,
@@ -49,21 +50,10 @@ def sweep_check(
     n_threads: int | None = None,
     progress: _Progress | None = None,
     max_bytes: int | None = None,
-    out: NDArray[np.bool_] | None = None,
+    check_only: bool = False,
 ) -> None: ...
-def sweep_into(
-    out: NDArray[np.bool_],
-    theta: _F64,
-    mu: _F64,
-    arc_length: _F64,
-    radius: float,
-    model: str,
-    n_points: int,
-    n_threads: int | None = None,
-    progress: _Progress | None = None,
-    max_bytes: int | None = None,
-) -> None: ...
-def theta_max_map_check(
+def theta_max_map(
+    out: _F64 | None,
     mu: _F64,
     arc_length: _F64,
     radius: float,
@@ -73,18 +63,7 @@ def theta_max_map_check(
     n_threads: int | None = None,
     progress: _Progress | None = None,
     max_bytes: int | None = None,
-) -> None: ...
-def theta_max_map_into(
-    out: _F64,
-    mu: _F64,
-    arc_length: _F64,
-    radius: float,
-    model: str,
-    tol: float,
-    n_points: int,
-    n_threads: int | None = None,
-    progress: _Progress | None = None,
-    max_bytes: int | None = None,
+    check_only: bool = False,
 ) -> None: ...
 def check_output_size(shape: list[int], bytes_per_cell: int, max_bytes: int) -> int: ...
 def min_normal_force_array(

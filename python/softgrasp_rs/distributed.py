@@ -35,10 +35,10 @@ def _aligned(axis: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.array(axis, dtype=np.float64, order="C", copy=True)
 
 
-#: a block's kernel call (``*_into``: it fills a fresh array in place) and that array's fill
+#: a block's kernel call (it fills a fresh array in place) and that array's fill
 _INTO: dict[str, tuple[Callable[..., None], Any]] = {
-    "sweep": (_core.sweep_into, False),
-    "theta_max": (_core.theta_max_map_into, np.nan),
+    "sweep": (_core.sweep, False),
+    "theta_max": (_core.theta_max_map, np.nan),
 }
 
 
@@ -167,7 +167,7 @@ def sweep_blocks(
                     if progress is not None:
                         progress(a * row + done, total)
 
-                _core.sweep_into(
+                _core.sweep(
                     out[a:b], theta[a:b], mu, arc_length, radius, model, n_points, n_threads, sub
                 )
                 store(a, b, None)  # the kernel filled out[a:b] in place

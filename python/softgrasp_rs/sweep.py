@@ -234,7 +234,8 @@ def sweep(
     th, m, s = _axis("theta", theta), _axis("mu", mu), _axis("arc_length", arc_length)
     r = scalar("radius", radius)
     # Every argument (and ``out``) is checked by the kernel, before anything is allocated.
-    _core.sweep_check(th, m, s, r, model, n_points, n_threads, progress, max_bytes, out)
+    kernel_args = (th, m, s, r, model, n_points, n_threads, progress, max_bytes)
+    _core.sweep(out, *kernel_args, check_only=True)
     if scheduler is not None:
         from softgrasp_rs.distributed import sweep_distributed
 
@@ -244,7 +245,7 @@ def sweep(
         return SweepResult(fc, th, m, s, r, model, int(n_points))
     if out is None:
         out = np.zeros((th.size, m.size, s.size), dtype=np.bool_)
-    _core.sweep_into(out, th, m, s, r, model, n_points, n_threads, progress, max_bytes)
+    _core.sweep(out, *kernel_args)
     return SweepResult(out, th, m, s, r, model, int(n_points))
 
 
@@ -268,7 +269,7 @@ def sweep_partial(
     """
     th, m, s = _axis("theta", theta), _axis("mu", mu), _axis("arc_length", arc_length)
     r = scalar("radius", radius)
-    _core.sweep_check(th, m, s, r, model, n_points, n_threads, progress, max_bytes)
+    _core.sweep(None, th, m, s, r, model, n_points, n_threads, progress, max_bytes, True)
     out = np.zeros((th.size, m.size, s.size), dtype=np.bool_)
     counter = _Counter(progress)
     try:
@@ -326,7 +327,8 @@ def theta_max(
     """
     m, s = _axis("mu", mu), _axis("arc_length", arc_length)
     r, tol_f = scalar("radius", radius), scalar("tol", tol)
-    _core.theta_max_map_check(m, s, r, model, tol_f, n_points, n_threads, progress, max_bytes)
+    kernel_args = (m, s, r, model, tol_f, n_points, n_threads, progress, max_bytes)
+    _core.theta_max_map(None, *kernel_args, check_only=True)
     if scheduler is not None:
         from softgrasp_rs.distributed import theta_max_distributed
 
@@ -334,5 +336,5 @@ def theta_max(
             scheduler, m, s, r, model, tol_f, n_points, n_threads=n_threads, progress=progress
         )
     out = np.full((m.size, s.size), np.nan)
-    _core.theta_max_map_into(out, m, s, r, model, tol_f, n_points, n_threads, progress, max_bytes)
+    _core.theta_max_map(out, *kernel_args)
     return out

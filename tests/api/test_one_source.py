@@ -86,9 +86,9 @@ def test_sweep_n_points_rule_is_one_rule(model, n_points):
     th, mu, s = np.array([0.1]), np.array([0.5]), np.array([0.1])
     message = r"n_points must be in \[2, 4096\]"
     with pytest.raises(ValueError, match=message):
-        _core.sweep_into(np.zeros((1, 1, 1), bool), th, mu, s, 3.0, model, n_points)
+        _core.sweep(np.zeros((1, 1, 1), bool), th, mu, s, 3.0, model, n_points)
     with pytest.raises(ValueError, match=message):
-        _core.theta_max_map_into(np.zeros((1, 1)), mu, s, 3.0, model, 1e-6, n_points)
+        _core.theta_max_map(np.zeros((1, 1)), mu, s, 3.0, model, 1e-6, n_points)
     with pytest.raises(ValueError, match=message):
         sg.sweep(th, mu, s, 3.0, model, n_points)
     with pytest.raises(ValueError, match=message):
@@ -106,19 +106,19 @@ def test_sweep_messages_come_from_the_kernel():
     ]
     for args, message in cases:
         with pytest.raises(ValueError, match=message):
-            _core.sweep_into(*args, 3.0, "bottom", 8)
+            _core.sweep(*args, 3.0, "bottom", 8)
         with pytest.raises(ValueError, match=message):
             sg.sweep(*args[1:], 3.0, "bottom")
     with pytest.raises(ValueError, match=r"unknown model 'x'"):
-        _core.sweep_into(out, th, mu, s, 3.0, "x", 8)
+        _core.sweep(out, th, mu, s, 3.0, "x", 8)
     with pytest.raises(TypeError, match="progress"):
-        _core.sweep_into(out, th, mu, s, 3.0, "bottom", 8, None, 3)
+        _core.sweep(out, th, mu, s, 3.0, "bottom", 8, None, 3)
     with pytest.raises(ValueError, match="max_bytes"):
-        _core.sweep_into(out, th, mu, s, 3.0, "bottom", 8, None, None, 2**70)
+        _core.sweep(out, th, mu, s, 3.0, "bottom", 8, None, None, 2**70)
     with pytest.raises(ValueError, match=r"out must be a C-contiguous bool array of shape"):
-        _core.sweep_into(np.zeros((1, 1, 1)), th, mu, s, 3.0, "bottom", 8)
+        _core.sweep(np.zeros((1, 1, 1)), th, mu, s, 3.0, "bottom", 8)
     with pytest.raises(ValueError, match=r"tol must be finite and > 0"):
-        _core.theta_max_map_into(np.zeros((1, 1)), mu, s, 3.0, "bottom", 0.0, 8)
+        _core.theta_max_map(np.zeros((1, 1)), mu, s, 3.0, "bottom", 0.0, 8)
 
 
 def test_grid_too_large_error_is_too_large_error():

@@ -166,16 +166,13 @@ DOWN4 = np.array([[[1.0, 0, 0, 0], [0, -1.0, 0, 0], [0, 0, -1.0, 10.0], [0, 0, 0
 # name -> valid calls (each returns what the stub promises)
 SAMPLES = {
     "theta_max_closed_form": [lambda: _core.theta_max_closed_form(f64(0.5), f64(0.1), 3.0, "top")],
-    "sweep_into": [
-        lambda: _core.sweep_into(
+    "sweep": [
+        lambda: _core.sweep(
             np.zeros((2, 1, 1), bool), f64(0.1, 0.2), f64(0.5), f64(0.1), 3.0, "set_of_cones", 4
-        )
-    ],
-    "sweep_check": [
-        lambda: _core.sweep_check(f64(0.1, 0.2), f64(0.5), f64(0.1), 3.0, "set_of_cones", 4)
-    ],
-    "theta_max_map_check": [
-        lambda: _core.theta_max_map_check(f64(0.5), f64(0.1), 3.0, "set_of_cones", 1e-3, 4)
+        ),
+        lambda: _core.sweep(
+            None, f64(0.1, 0.2), f64(0.5), f64(0.1), 3.0, "set_of_cones", 4, check_only=True
+        ),
     ],
     "grasp_wrenches_2d": [lambda: _core.grasp_wrenches_2d("top", 3.0, 0.2, 0.5, 1, 0.5)],
     "cone_edges_2d": [lambda: _core.cone_edges_2d((0.0, -1.0), 0.5)],
@@ -183,10 +180,13 @@ SAMPLES = {
         lambda: _core.effective_half_angle_array(f64(0.5), f64(0.1), 3.0, "resultant")
     ],
     "check_output_size": [lambda: _core.check_output_size([2, 3], 8, 1 << 20)],
-    "theta_max_map_into": [
-        lambda: _core.theta_max_map_into(
+    "theta_max_map": [
+        lambda: _core.theta_max_map(
             np.zeros((1, 1)), f64(0.5), f64(0.1), 3.0, "set_of_cones", 1e-3, 4
-        )
+        ),
+        lambda: _core.theta_max_map(
+            None, f64(0.5), f64(0.1), 3.0, "set_of_cones", 1e-3, 4, check_only=True
+        ),
     ],
     "min_normal_force_array": [
         lambda: _core.min_normal_force_array(

@@ -222,9 +222,9 @@ def test_kernel_refuses_oversize_too() -> None:
 
     out = np.zeros((91, 59, 21), dtype=bool)
     with pytest.raises(MemoryError, match="max_bytes"):
-        _core.sweep_into(out, THETA, MU, S, R, "centre", 8, None, None, 1000)
+        _core.sweep(out, THETA, MU, S, R, "centre", 8, None, None, 1000)
     with pytest.raises(ValueError, match="shape"):
-        _core.sweep_into(np.zeros((2, 2, 2), dtype=bool), THETA, MU, S, R, "centre", 8)
+        _core.sweep(np.zeros((2, 2, 2), dtype=bool), THETA, MU, S, R, "centre", 8)
 
 
 @pytest.mark.parametrize(

@@ -242,7 +242,7 @@ def test_set_of_cones_refuses_mu_above_its_range() -> None:
         softgrasp_rs.theta_max([big], [0.1], n_points=4, radius=3.0)
     # The compiled layer refuses too (for callers that skip the Python checks).
     with pytest.raises(ValueError, match="mu"):
-        _core.theta_max_map_into(
+        _core.theta_max_map(
             np.zeros((1, 1)), np.array([big]), np.zeros(1), R, "set_of_cones", 1e-3, 4
         )
     # Closed forms have no such limit: eq. 19 at μ = 1e308 is π/2 to rounding.

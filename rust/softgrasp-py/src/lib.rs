@@ -46,9 +46,7 @@ mod _core {
         cylinder_patch_extent,
     };
     #[pymodule_export]
-    use super::sweep::{
-        check_output_size, sweep_check, sweep_into, theta_max_map_check, theta_max_map_into,
-    };
+    use super::sweep::{check_output_size, sweep_fill, theta_max_map};
     #[pymodule_export]
     use super::theta_max::theta_max_closed_form;
     #[pymodule_export]

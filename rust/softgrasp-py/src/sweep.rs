@@ -2,10 +2,10 @@
 //! into a caller's NumPy array (so a memory-mapped file keeps finished chunks), release the GIL
 //! for each chunk, and between chunks check Ctrl-C and call the progress callback.
 
+use std::ops::Range;
+
 use numpy::ndarray::{Dimension, Ix2, Ix3};
-use numpy::{
-    Element, PyArray, PyArrayMethods, PyReadonlyArray1, PyReadwriteArray, PyUntypedArrayMethods,
-};
+use numpy::{Element, PyArray, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyInt};
 use softgrasp_core::sweep::{
@@ -47,29 +47,28 @@ pub(crate) fn progress_arg<'a, 'py>(
 }
 
 /// The options a sweep and a θ_max map share, converted (the core checks their ranges):
-/// patch samples per finger, threads (None: all cores) and the output's byte budget.
-struct RunOptions {
+/// patch samples per finger, threads (None: all cores), the progress callback and the
+/// output's byte budget.
+struct RunOptions<'a, 'py> {
     n_points: usize,
     n_threads: Option<usize>,
+    progress: Option<&'a Bound<'py, PyAny>>,
     max_bytes: u64,
 }
 
-impl RunOptions {
+impl<'a, 'py> RunOptions<'a, 'py> {
     /// Converts the options, and checks that `progress` is None or callable.
     fn parse(
-        n_points: &Bound<'_, PyAny>,
-        n_threads: Option<&Bound<'_, PyAny>>,
-        progress: Option<&Bound<'_, PyAny>>,
-        max_bytes: Option<&Bound<'_, PyAny>>,
+        n_points: &Bound<'py, PyAny>,
+        n_threads: Option<&Bound<'py, PyAny>>,
+        progress: Option<&'a Bound<'py, PyAny>>,
+        max_bytes: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Self> {
-        let n_points = count(n_points, "n_points", 0)?;
-        let n_threads = threads_arg(n_threads)?;
-        progress_arg(progress)?;
-        let max_bytes = max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?;
         Ok(Self {
-            n_points,
-            n_threads,
-            max_bytes,
+            n_points: count(n_points, "n_points", 0)?,
+            n_threads: threads_arg(n_threads)?,
+            progress: progress_arg(progress)?,
+            max_bytes: max_bytes.map_or(Ok(sweep::DEFAULT_MAX_BYTES), max_bytes_arg)?,
         })
     }
 
@@ -98,15 +97,15 @@ impl RunOptions {
     /// The core's checked arguments of a θ_max map over `mu` × `arc_length`.
     fn map(
         &self,
-        mu: &PyReadonlyArray1<'_, f64>,
-        arc_length: &PyReadonlyArray1<'_, f64>,
+        mu: &[f64],
+        arc_length: &[f64],
         radius: f64,
         model: &str,
         tol: f64,
     ) -> PyResult<MapArgs> {
         check_map_args(
-            as_slice("mu", mu)?,
-            as_slice("arc_length", arc_length)?,
+            mu,
+            arc_length,
             radius,
             model,
             tol,
@@ -118,12 +117,19 @@ impl RunOptions {
     }
 }
 
-/// Borrows the caller's `out` array for writing, after checking its dtype and shape.
-fn writeable_out<'py, T: Element, D: Dimension>(
-    out: &Bound<'py, PyAny>,
+/// Borrows the caller's `out` array (`shape`, `dtype`, C-contiguous, writeable, not shared
+/// with the inputs) and hands it to `run` as one flat slice; with `check_only`, `out` is only
+/// checked (if not None) and `run` is not called.
+fn fill<T: Element, D: Dimension>(
+    out: &Bound<'_, PyAny>,
     shape: &[usize],
     dtype: &str,
-) -> PyResult<PyReadwriteArray<'py, T, D>> {
+    check_only: bool,
+    run: impl FnOnce(&mut [T]) -> PyResult<()>,
+) -> PyResult<()> {
+    if check_only && out.is_none() {
+        return Ok(());
+    }
     let want = || {
         format!(
             "out must be a C-contiguous {dtype} array of shape {}",
@@ -140,23 +146,17 @@ fn writeable_out<'py, T: Element, D: Dimension>(
             softgrasp_core::error::py_shape(out.shape())
         )));
     }
-    out.try_readwrite().map_err(|e| {
+    let mut guard = out.try_readwrite().map_err(|e| {
         value_error(format!(
             "out must be a writeable array not shared with the inputs: {e}"
         ))
-    })
-}
-
-/// The borrowed `out` as one flat slice (it must be C-contiguous).
-fn contiguous<'a, T: Element, D: Dimension>(
-    guard: &'a mut PyReadwriteArray<'_, T, D>,
-    dtype: &str,
-) -> PyResult<&'a mut [T]> {
-    guard.as_slice_mut().map_err(|_| {
+    })?;
+    let slice = guard.as_slice_mut().map_err(|_| {
         value_error(format!(
             "out must be a C-contiguous writeable {dtype} array"
         ))
-    })
+    })?;
+    if check_only { Ok(()) } else { run(slice) }
 }
 
 /// Reports `progress(done, total)` (if given), then checks for a pending Ctrl-C; in this order
@@ -178,6 +178,26 @@ pub(crate) fn between(
     py.check_signals().map_err(tag)
 }
 
+/// Fills `out` chunk by chunk: `run(chunk, piece)` with the GIL released on the chunk's
+/// `cells` of `out`, and [`between`] chunks the progress report and the Ctrl-C check.
+fn run_chunks<T: Send, C: Sync>(
+    py: Python<'_>,
+    progress: Option<&Bound<'_, PyAny>>,
+    out: &mut [T],
+    chunks: impl IntoIterator<Item = (Range<usize>, C)>,
+    run: impl Fn(&C, &mut [T]) + Sync,
+) -> PyResult<()> {
+    let total = out.len();
+    between(py, progress, 0, total)?;
+    for (cells, chunk) in chunks {
+        let end = cells.end;
+        let piece = &mut out[cells];
+        py.detach(|| run(&chunk, piece));
+        between(py, progress, end, total)?;
+    }
+    Ok(())
+}
+
 fn run_sweep<M: SweepModel>(
     py: Python<'_>,
     model: &M,
@@ -188,49 +208,20 @@ fn run_sweep<M: SweepModel>(
 ) -> PyResult<()> {
     let pool = thread_pool(threads).map_err(to_py_err)?;
     let plan = Plan::new(grid, model.cell_cost_ns(), threads);
-    let total = plan.n_cells();
-    between(py, progress, 0, total)?;
-    for c in plan.chunks() {
-        let piece = &mut out[c.cells.clone()];
-        py.detach(|| plan.run_chunk(model, grid, &c, &pool, piece));
-        between(py, progress, c.cells.end, total)?;
-    }
-    Ok(())
-}
-
-/// Checks every argument of a sweep exactly as [`sweep_into`] does (for callers that split
-/// the grid, e.g. across a Dask cluster, or allocate the output, before running it), and
-/// `out` if given.
-#[pyfunction]
-#[pyo3(signature = (theta, mu, arc_length, radius, model, n_points, n_threads = None, progress = None, max_bytes = None, out = None))]
-#[allow(clippy::too_many_arguments)]
-pub fn sweep_check<'py>(
-    theta: PyReadonlyArray1<'py, f64>,
-    mu: PyReadonlyArray1<'py, f64>,
-    arc_length: PyReadonlyArray1<'py, f64>,
-    radius: f64,
-    model: &str,
-    n_points: &Bound<'py, PyAny>,
-    n_threads: Option<&Bound<'py, PyAny>>,
-    progress: Option<&Bound<'py, PyAny>>,
-    max_bytes: Option<&Bound<'py, PyAny>>,
-    out: Option<&Bound<'py, PyAny>>,
-) -> PyResult<()> {
-    let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
-    let args = o.sweep(&theta, &mu, &arc_length, radius, model)?;
-    if let Some(out) = out.filter(|o| !o.is_none()) {
-        let mut guard = writeable_out::<bool, Ix3>(out, &args.grid.shape(), "bool")?;
-        contiguous(&mut guard, "bool")?;
-    }
-    Ok(())
+    let chunks = plan.chunks().map(|c| (c.cells.clone(), c));
+    run_chunks(py, progress, out, chunks, |c, piece| {
+        plan.run_chunk(model, grid, c, &pool, piece)
+    })
 }
 
 /// Fills `out` (bool, C-contiguous, shape (len θ, len μ, len s)) with force closure; every
-/// argument is checked by the core ([`check_sweep_args`]).
-#[pyfunction]
-#[pyo3(signature = (out, theta, mu, arc_length, radius, model, n_points, n_threads = None, progress = None, max_bytes = None))]
+/// argument is checked by the core ([`check_sweep_args`]). With `check_only` nothing is run:
+/// the arguments (and `out` unless None) are checked, for callers that split the grid (e.g.
+/// across a Dask cluster) or allocate the output before running it.
+#[pyfunction(name = "sweep")]
+#[pyo3(signature = (out, theta, mu, arc_length, radius, model, n_points, n_threads = None, progress = None, max_bytes = None, check_only = false))]
 #[allow(clippy::too_many_arguments)]
-pub fn sweep_into<'py>(
+pub fn sweep_fill<'py>(
     py: Python<'py>,
     out: &Bound<'py, PyAny>,
     theta: PyReadonlyArray1<'py, f64>,
@@ -242,20 +233,20 @@ pub fn sweep_into<'py>(
     n_threads: Option<&Bound<'py, PyAny>>,
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
+    check_only: bool,
 ) -> PyResult<()> {
     let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
     let args = o.sweep(&theta, &mu, &arc_length, radius, model)?;
-    let progress = progress_arg(progress)?;
     let grid = &args.grid;
-    let mut guard = writeable_out::<bool, Ix3>(out, &grid.shape(), "bool")?;
-    let slice = contiguous(&mut guard, "bool")?;
-    let cones = args.model.patch;
-    if args.model.is_rigorous() {
-        run_sweep(py, &cones, grid, args.threads, slice, progress)
-    } else {
-        let closed = ClosedFormSweep::new(args.model.cones, grid);
-        run_sweep(py, &closed, grid, args.threads, slice, progress)
-    }
+    fill::<bool, Ix3>(out, &grid.shape(), "bool", check_only, |slice| {
+        let (threads, progress) = (args.threads, o.progress);
+        if args.model.is_rigorous() {
+            run_sweep(py, &args.model.patch, grid, threads, slice, progress)
+        } else {
+            let closed = ClosedFormSweep::new(args.model.cones, grid);
+            run_sweep(py, &closed, grid, threads, slice, progress)
+        }
+    })
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -270,46 +261,20 @@ fn run_map<M: ThetaMaxModel>(
     progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<()> {
     let pool = thread_pool(threads).map_err(to_py_err)?;
-    let total = out.len();
     let per_chunk = sweep::theta_max_map::map_chunk_cells(model.cell_cost_ns(), threads);
-    between(py, progress, 0, total)?;
-    for cells in sweep::chunk::flat_chunks(total, per_chunk) {
-        let piece = &mut out[cells.clone()];
+    let chunks = sweep::chunk::flat_chunks(out.len(), per_chunk).map(|c| (c.clone(), c));
+    run_chunks(py, progress, out, chunks, |cells, piece| {
         let c = cells.clone();
-        py.detach(|| {
-            sweep::theta_max_map::run_map_chunk(model, mu, arc_length, radius, c, &pool, piece)
-        });
-        between(py, progress, cells.end, total)?;
-    }
-    Ok(())
-}
-
-/// Checks every argument of a θ_max map exactly as [`theta_max_map_into`] does.
-#[pyfunction]
-#[pyo3(signature = (mu, arc_length, radius, model, tol, n_points, n_threads = None, progress = None, max_bytes = None))]
-#[allow(clippy::too_many_arguments)]
-pub fn theta_max_map_check<'py>(
-    mu: PyReadonlyArray1<'py, f64>,
-    arc_length: PyReadonlyArray1<'py, f64>,
-    radius: f64,
-    model: &str,
-    tol: f64,
-    n_points: &Bound<'py, PyAny>,
-    n_threads: Option<&Bound<'py, PyAny>>,
-    progress: Option<&Bound<'py, PyAny>>,
-    max_bytes: Option<&Bound<'py, PyAny>>,
-) -> PyResult<()> {
-    RunOptions::parse(n_points, n_threads, progress, max_bytes)?
-        .map(&mu, &arc_length, radius, model, tol)
-        .map(|_| ())
+        sweep::theta_max_map::run_map_chunk(model, mu, arc_length, radius, c, &pool, piece)
+    })
 }
 
 /// Fills `out` (float64, C-contiguous, shape (len μ, len s)) with θ_max in radians; every
-/// argument is checked by the core ([`check_map_args`]).
+/// argument is checked by the core ([`check_map_args`]); `check_only` as in [`sweep_fill`].
 #[pyfunction]
-#[pyo3(signature = (out, mu, arc_length, radius, model, tol, n_points, n_threads = None, progress = None, max_bytes = None))]
+#[pyo3(signature = (out, mu, arc_length, radius, model, tol, n_points, n_threads = None, progress = None, max_bytes = None, check_only = false))]
 #[allow(clippy::too_many_arguments)]
-pub fn theta_max_map_into<'py>(
+pub fn theta_max_map<'py>(
     py: Python<'py>,
     out: &Bound<'py, PyAny>,
     mu: PyReadonlyArray1<'py, f64>,
@@ -321,24 +286,24 @@ pub fn theta_max_map_into<'py>(
     n_threads: Option<&Bound<'py, PyAny>>,
     progress: Option<&Bound<'py, PyAny>>,
     max_bytes: Option<&Bound<'py, PyAny>>,
+    check_only: bool,
 ) -> PyResult<()> {
     let o = RunOptions::parse(n_points, n_threads, progress, max_bytes)?;
-    let args = o.map(&mu, &arc_length, radius, model, tol)?;
-    let progress = progress_arg(progress)?;
-    let mu = as_slice("mu", &mu)?;
-    let s = as_slice("arc_length", &arc_length)?;
-    let mut guard = writeable_out::<f64, Ix2>(out, &[mu.len(), s.len()], "float64")?;
-    let slice = contiguous(&mut guard, "float64")?;
-    if args.model.is_rigorous() {
-        let model = SetOfConesThetaMax {
-            model: args.model.patch,
-            tol,
-        };
-        run_map(py, &model, mu, s, radius, args.threads, slice, progress)
-    } else {
-        let model = ClosedFormThetaMax(args.model.cones);
-        run_map(py, &model, mu, s, radius, args.threads, slice, progress)
-    }
+    let (mu, s) = (as_slice("mu", &mu)?, as_slice("arc_length", &arc_length)?);
+    let args = o.map(mu, s, radius, model, tol)?;
+    fill::<f64, Ix2>(out, &[mu.len(), s.len()], "float64", check_only, |slice| {
+        let (threads, progress) = (args.threads, o.progress);
+        if args.model.is_rigorous() {
+            let model = SetOfConesThetaMax {
+                model: args.model.patch,
+                tol,
+            };
+            run_map(py, &model, mu, s, radius, threads, slice, progress)
+        } else {
+            let model = ClosedFormThetaMax(args.model.cones);
+            run_map(py, &model, mu, s, radius, threads, slice, progress)
+        }
+    })
 }
 
 /// Refuses (TooLargeError naming `max_bytes`) an output of `shape` cells of `bytes_per_cell`
