@@ -264,29 +264,15 @@ class Fingertip:
 def contact_patch(
     obj: Object, tip: Fingertip, pose: ArrayLike, depth: float, rings: int, sectors: int
 ) -> tuple[_F64, _F64, _F64, float, _F64, _F64, _F64]: ...
+
+# the grasp bindings' argument group: (obj, tip, depth, model, edges, rings, sectors)
+_Grasp = tuple["Object", "Fingertip", float, str, int, int, int]
+
 def grasp_wrenches(
-    obj: Object,
-    tip: Fingertip,
-    poses: ArrayLike,
-    depth: float,
-    mu: float,
-    model: str,
-    edges: int,
-    rings: int,
-    sectors: int,
-    torque_scale: float | None = None,
+    grasp: _Grasp, poses: ArrayLike, mu: float, torque_scale: float | None = None
 ) -> _F64: ...
 def grasp_squeeze(
-    obj: Object,
-    tip: Fingertip,
-    poses: ArrayLike,
-    depth: float,
-    mu: float,
-    model: str,
-    edges: int,
-    rings: int,
-    sectors: int,
-    load: list[float],
+    grasp: _Grasp, poses: ArrayLike, mu: float, load: list[float]
 ) -> tuple[float, _F64] | None: ...
 def patch_layout(max_points: int) -> tuple[int, int]: ...
 def pose_array(poses: ArrayLike, name: str = "poses", batched: bool = False) -> _F64: ...
@@ -299,15 +285,9 @@ def evaluate_grasps_into(
     valid: NDArray[np.bool_],
     force_closure: NDArray[np.bool_],
     epsilon: _F64,
-    obj: Object,
-    tip: Fingertip,
+    grasp: _Grasp,
     poses: _F64,
-    depth: float,
     mu: float,
-    model: str,
-    edges: int,
-    rings: int,
-    sectors: int,
     with_epsilon: bool,
     n_threads: int | None = None,
     progress: _Progress | None = None,
@@ -315,14 +295,8 @@ def evaluate_grasps_into(
 ) -> None: ...
 def min_friction_into(
     out: _F64,
-    obj: Object,
-    tip: Fingertip,
+    grasp: _Grasp,
     poses: _F64,
-    depth: float,
-    model: str,
-    edges: int,
-    rings: int,
-    sectors: int,
     mu_max: float,
     tol: float,
     n_threads: int | None = None,
@@ -333,15 +307,16 @@ def min_friction_into(
 _Vec3 = tuple[float, float, float]
 _Frame = tuple[_Vec3, _Vec3, _Vec3, _Vec3]
 
+# a patch's (points, normals, weights)
+_PatchRows = tuple[_F64, _F64, _F64]
+
 def max_torsion(
-    points: _F64, normals: _F64, weights: _F64, mu: float, normal_force: float
+    patch: _PatchRows, mu: float, normal_force: float
 ) -> tuple[float, float, _Vec3, _Frame]: ...
 def limit_surface(
-    points: _F64, normals: _F64, weights: _F64, mu: float, normal_force: float, n_directions: int
+    patch: _PatchRows, mu: float, normal_force: float, n_directions: int
 ) -> tuple[_F64, float, float, float, float, _Frame]: ...
 def limit_curve(
-    points: _F64, normals: _F64, weights: _F64, mu: float, normal_force: float, n_directions: int
+    patch: _PatchRows, mu: float, normal_force: float, n_directions: int
 ) -> tuple[_F64, float, float, float, float, tuple[float, float], tuple[float, float]]: ...
-def mujoco_friction(
-    points: _F64, normals: _F64, weights: _F64, mu: float
-) -> tuple[float, float, float]: ...
+def mujoco_friction(patch: _PatchRows, mu: float) -> tuple[float, float, float]: ...

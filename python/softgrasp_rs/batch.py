@@ -193,24 +193,8 @@ def _run(
     sectors, epsilon, n_threads)."""
     depth, mu, model, edges, rings, sectors, epsilon, n_threads = args
     valid, fc, eps, codes = arrays
-    _core.evaluate_grasps_into(
-        valid,
-        fc,
-        eps,
-        obj._core,
-        tip._core,
-        p,
-        depth,
-        mu,
-        model,
-        edges,
-        rings,
-        sectors,
-        epsilon,
-        n_threads,
-        progress,
-        codes,
-    )
+    grasp = (obj._core, tip._core, depth, model, edges, rings, sectors)
+    _core.evaluate_grasps_into(valid, fc, eps, grasp, p, mu, epsilon, n_threads, progress, codes)
 
 
 def _run_block(
@@ -255,21 +239,8 @@ def min_friction(
     rings, sectors = _layout(max_points)
     out = np.full(p.shape[0], np.nan)
     try:
-        _core.min_friction_into(
-            out,
-            obj._core,
-            tip._core,
-            p,
-            depth,
-            model,
-            edges,
-            rings,
-            sectors,
-            mu_max,
-            tol,
-            n_threads,
-            progress,
-        )
+        grasp = (obj._core, tip._core, depth, model, edges, rings, sectors)
+        _core.min_friction_into(out, grasp, p, mu_max, tol, n_threads, progress)
     except KeyboardInterrupt as e:
         e.partial = out  # type: ignore[attr-defined]
         raise

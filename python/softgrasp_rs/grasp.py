@@ -150,9 +150,8 @@ def grasp_wrenches(
     """
     _check(obj, tip)
     rings, sectors = _layout(max_points)
-    return _core.grasp_wrenches(
-        obj, tip, poses, depth, mu, model, edges, rings, sectors, torque_scale
-    )
+    grasp = (obj, tip, depth, model, edges, rings, sectors)
+    return _core.grasp_wrenches(grasp, poses, mu, torque_scale)
 
 
 def squeeze_forces(
@@ -192,7 +191,8 @@ def squeeze_forces(
     else:
         ext = [float(x) for x in np.asarray(load, dtype=np.float64).ravel()]
     rings, sectors = _layout(max_points)
-    out = _core.grasp_squeeze(obj, tip, poses, depth, mu, model, edges, rings, sectors, ext)
+    grasp = (obj, tip, depth, model, edges, rings, sectors)
+    out = _core.grasp_squeeze(grasp, poses, mu, ext)
     if out is None:
         return None
     total, per = out

@@ -155,7 +155,7 @@ def torsion(patch: object, mu: float, normal_force: float = 1.0) -> Torsion:
     """The torsion a spatial patch resists (see :func:`max_torsion`), with γ and the frame."""
     p, n, w = _arrays(patch)
     tau, gamma, cor, frame = _core.max_torsion(
-        p, n, w, _real("mu", mu), _real("normal_force", normal_force)
+        (p, n, w), _real("mu", mu), _real("normal_force", normal_force)
     )
     return Torsion(float(tau), float(gamma), np.array(cor), _frame(frame))
 
@@ -190,7 +190,7 @@ def limit_surface(
     relative radial error (errors as for :func:`max_torsion`)."""
     p, n, w = _arrays(patch)
     samples, f, t, err, tau, frame = _core.limit_surface(
-        p, n, w, _real("mu", mu), _real("normal_force", normal_force), n_directions
+        (p, n, w), _real("mu", mu), _real("normal_force", normal_force), n_directions
     )
     samples.flags.writeable = False
     return LimitSurface(samples, float(f), float(t), float(err), float(tau), _frame(frame))
@@ -239,7 +239,7 @@ def limit_curve(
             "limit_surface for a spatial one"
         )
     samples, f, t, err, tau, c, nn = _core.limit_curve(
-        p, n, w, _real("mu", mu), _real("normal_force", normal_force), n_directions
+        (p, n, w), _real("mu", mu), _real("normal_force", normal_force), n_directions
     )
     samples.flags.writeable = False
     return LimitCurve(
@@ -256,7 +256,7 @@ def mujoco_friction(patch: object, mu: float) -> tuple[float, float, float]:
     cones carries no rolling moment beyond its fixed normal loads' (MuJoCo clamps it to 1e-5).
     """
     p, n, w = _arrays(patch)
-    s, t, r = _core.mujoco_friction(p, n, w, _real("mu", mu))
+    s, t, r = _core.mujoco_friction((p, n, w), _real("mu", mu))
     return float(s), float(t), float(r)
 
 

@@ -214,18 +214,18 @@ SAMPLES = {
     ],
     "contact_patch_2d": [lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, 5)],
     "max_torsion": [
-        lambda: _core.max_torsion(*_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5, 1.0)
+        lambda: _core.max_torsion(_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5, 1.0)
     ],
     "limit_surface": [
         lambda: _core.limit_surface(
-            *_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5, 1.0, 8
+            _core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5, 1.0, 8
         )
     ],
     "limit_curve": [
-        lambda: _core.limit_curve(*_core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, 5)[:3], 0.5, 1.0, 8)
+        lambda: _core.limit_curve(_core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, 5)[:3], 0.5, 1.0, 8)
     ],
     "mujoco_friction": [
-        lambda: _core.mujoco_friction(*_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5)
+        lambda: _core.mujoco_friction(_core.contact_patch_sphere(3.0, 1.0, 0, 0.3, 2, 4)[:3], 0.5)
     ],
     "contact_patch_arc": [lambda: _core.contact_patch_arc(3.0, 0.2, 0.5, 5, "hertz")],
     "contact_patch_sphere": [lambda: _core.contact_patch_sphere(3.0, 1.0, 0.2, 0.3, 2, 4)],
@@ -251,20 +251,16 @@ SAMPLES = {
     ],
     "grasp_wrenches": [
         lambda: _core.grasp_wrenches(
-            _core.Object.sphere(3.0), _core.Fingertip.ball(1.0), DOWN4, 0.2, 0.5, "point", 4, 1, 4
+            (_core.Object.sphere(3.0), _core.Fingertip.ball(1.0), 0.2, "point", 4, 1, 4),
+            DOWN4,
+            0.5,
         )
     ],
     "grasp_squeeze": [
         lambda: _core.grasp_squeeze(
-            _core.Object.sphere(3.0),
-            _core.Fingertip.ball(1.0),
+            (_core.Object.sphere(3.0), _core.Fingertip.ball(1.0), 0.2, "point", 4, 1, 4),
             DOWN4,
-            0.2,
             0.5,
-            "point",
-            4,
-            1,
-            4,
             [0.0, 0.0, -1.0, 0.0, 0.0, 0.0],
         )  # None: one finger from above cannot hold a weight
     ],
@@ -283,29 +279,17 @@ SAMPLES = {
             np.zeros(1, bool),
             np.zeros(1, bool),
             np.zeros(1),
-            _core.Object.sphere(3.0),
-            _core.Fingertip.ball(1.0),
+            (_core.Object.sphere(3.0), _core.Fingertip.ball(1.0), 0.2, "point", 4, 1, 4),
             DOWN4[None],
-            0.2,
             0.5,
-            "point",
-            4,
-            1,
-            4,
             True,
         )
     ],
     "min_friction_into": [
         lambda: _core.min_friction_into(
             np.zeros(1),
-            _core.Object.sphere(3.0),
-            _core.Fingertip.ball(1.0),
+            (_core.Object.sphere(3.0), _core.Fingertip.ball(1.0), 0.2, "point", 4, 1, 4),
             DOWN4[None],
-            0.2,
-            "point",
-            4,
-            1,
-            4,
             2.0,
             1e-3,
         )

@@ -1,6 +1,7 @@
 //! The argument group the grasp bindings share (`grasp_wrenches`, `grasp_squeeze`,
-//! `evaluate_grasps_into`, `min_friction_into`): the object, the fingertip pressed `depth`
-//! into it, how its contacts push and how its patches are sampled, converted once. The core
+//! `evaluate_grasps_into`, `min_friction_into`), passed as one tuple: the object, the
+//! fingertip pressed `depth` into it, how its contacts push and how its patches are sampled,
+//! converted once. The core
 //! checks every value; the poses, μ and each function's own options are converted beside it.
 
 use pyo3::prelude::*;
@@ -32,20 +33,25 @@ pub struct GraspArgs<'a> {
     pub layout: PatchLayout,
 }
 
+/// The group as the Python layer passes it, one tuple:
+/// `(obj, tip, depth, model, edges, rings, sectors)`.
+pub type GraspGroup<'py> = (
+    Bound<'py, PyObject3>,
+    Bound<'py, PyFingertip>,
+    Bound<'py, PyAny>,
+    String,
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+    Bound<'py, PyAny>,
+);
+
 impl<'a> GraspArgs<'a> {
-    /// Converts the group from its Python arguments, in the order of the signatures.
-    pub fn parse(
-        obj: &'a PyObject3,
-        tip: &'a PyFingertip,
-        depth: &Bound<'_, PyAny>,
-        model: &str,
-        edges: &Bound<'_, PyAny>,
-        rings: &Bound<'_, PyAny>,
-        sectors: &Bound<'_, PyAny>,
-    ) -> PyResult<Self> {
+    /// Converts the group from its Python tuple.
+    pub fn parse(group: &'a GraspGroup<'_>) -> PyResult<Self> {
+        let (obj, tip, depth, model, edges, rings, sectors) = group;
         Ok(Self {
-            obj: obj.core(),
-            tip: tip.core(),
+            obj: obj.get().core(),
+            tip: tip.get().core(),
             model: models::grasp(model)?,
             edges: count(edges, "edges", 0)?,
             layout: patch_layout(rings, sectors)?,

@@ -10,10 +10,9 @@ use softgrasp_core::placement::TipPose;
 use softgrasp_core::reason::Reason;
 use softgrasp_core::sweep::chunk::resolve_threads;
 
-use crate::args::GraspArgs;
+use crate::args::{GraspArgs, GraspGroup};
 use crate::convert::{pose_array, real, threads_arg};
 use crate::errors::{to_py_err, value_error};
-use crate::grasp::{PyFingertip, PyObject3};
 use crate::sweep::{between, progress_arg};
 
 /// A batch of grasps, checked and converted: `len` grasps of `fingers` fingertips each, their
@@ -105,28 +104,22 @@ fn run_detached(
 /// Fills `valid`, `force_closure`, `epsilon` (each `(B,)`) and, if given, `reason` (`(B,)`
 /// `uint8` codes, indices into `REASON_CODES`) with the labels of `poses`.
 #[pyfunction]
-#[pyo3(signature = (valid, force_closure, epsilon, obj, tip, poses, depth, mu, model, edges, rings, sectors, with_epsilon, n_threads = None, progress = None, reason = None))]
+#[pyo3(signature = (valid, force_closure, epsilon, grasp, poses, mu, with_epsilon, n_threads = None, progress = None, reason = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn evaluate_grasps_into(
     py: Python<'_>,
     mut valid: PyReadwriteArray1<'_, bool>,
     mut force_closure: PyReadwriteArray1<'_, bool>,
     mut epsilon: PyReadwriteArray1<'_, f64>,
-    obj: &PyObject3,
-    tip: &PyFingertip,
+    grasp: GraspGroup<'_>,
     poses: &Bound<'_, PyAny>,
-    depth: &Bound<'_, PyAny>,
     mu: &Bound<'_, PyAny>,
-    model: &str,
-    edges: &Bound<'_, PyAny>,
-    rings: &Bound<'_, PyAny>,
-    sectors: &Bound<'_, PyAny>,
     with_epsilon: bool,
     n_threads: Option<&Bound<'_, PyAny>>,
     progress: Option<&Bound<'_, PyAny>>,
     reason: Option<PyReadwriteArray1<'_, u8>>,
 ) -> PyResult<()> {
-    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
+    let a = GraspArgs::parse(&grasp)?;
     let mu = real(mu, "mu")?;
     batch::check_batch_mu(mu).map_err(to_py_err)?;
     let bt = Batch::new(&a, poses, mu, with_epsilon)?;
@@ -156,25 +149,19 @@ pub fn evaluate_grasps_into(
 
 /// Fills `out` `(B,)` with the least friction coefficient for force closure of each grasp.
 #[pyfunction]
-#[pyo3(signature = (out, obj, tip, poses, depth, model, edges, rings, sectors, mu_max, tol, n_threads = None, progress = None))]
+#[pyo3(signature = (out, grasp, poses, mu_max, tol, n_threads = None, progress = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn min_friction_into(
     py: Python<'_>,
     mut out: PyReadwriteArray1<'_, f64>,
-    obj: &PyObject3,
-    tip: &PyFingertip,
+    grasp: GraspGroup<'_>,
     poses: &Bound<'_, PyAny>,
-    depth: &Bound<'_, PyAny>,
-    model: &str,
-    edges: &Bound<'_, PyAny>,
-    rings: &Bound<'_, PyAny>,
-    sectors: &Bound<'_, PyAny>,
     mu_max: f64,
     tol: f64,
     n_threads: Option<&Bound<'_, PyAny>>,
     progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<()> {
-    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
+    let a = GraspArgs::parse(&grasp)?;
     batch::check_friction_search(mu_max, tol).map_err(to_py_err)?;
     let bt = Batch::new(&a, poses, 0.0, false)?;
     let o = contiguous(&mut out, "out", bt.len)?;

@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 use softgrasp_core::contact_model::{self, Checkpoint, PatchFrame};
 use softgrasp_core::{Error, PlanarPatch, SpatialPatch};
 
-use crate::convert::{count, flat_rows, point_rows};
+use crate::convert::{Rows, count, flat_rows, point_rows};
 use crate::errors::to_py_err;
 
 /// Runs `f` with the GIL released, handing it a [`Checkpoint`] that checks for a pending
@@ -48,12 +48,20 @@ fn frame(f: &PatchFrame) -> Frame {
     (vec3(&f.centre), vec3(&f.normal), vec3(&f.e1), vec3(&f.e2))
 }
 
-fn patch(
-    points: &PyReadonlyArray2<'_, f64>,
-    normals: &PyReadonlyArray2<'_, f64>,
-    weights: &PyReadonlyArray1<'_, f64>,
-) -> PyResult<SpatialPatch> {
-    let r = point_rows(points, normals, Some(weights))?;
+/// A patch's `(points, normals, weights)` arrays, as the Python layer passes them.
+type PatchRows<'py> = (
+    PyReadonlyArray2<'py, f64>,
+    PyReadonlyArray2<'py, f64>,
+    PyReadonlyArray1<'py, f64>,
+);
+
+/// The checked rows of a patch's arrays.
+fn rows<const D: usize>((points, normals, weights): &PatchRows<'_>) -> PyResult<Rows<D>> {
+    point_rows(points, normals, Some(weights))
+}
+
+fn spatial(patch: &PatchRows<'_>) -> PyResult<SpatialPatch> {
+    let r = rows(patch)?;
     Ok(SpatialPatch {
         points: r.points,
         normals: r.normals,
@@ -64,16 +72,13 @@ fn patch(
 
 /// `(tau_max, gamma, centre_of_rotation, (centre, normal, e1, e2))` of a patch.
 #[pyfunction]
-#[pyo3(signature = (points, normals, weights, mu, normal_force))]
 pub fn max_torsion(
     py: Python<'_>,
-    points: PyReadonlyArray2<'_, f64>,
-    normals: PyReadonlyArray2<'_, f64>,
-    weights: PyReadonlyArray1<'_, f64>,
+    patch: PatchRows<'_>,
     mu: f64,
     normal_force: f64,
 ) -> PyResult<(f64, f64, Vec3, Frame)> {
-    let p = patch(&points, &normals, &weights)?;
+    let p = spatial(&patch)?;
     let t = interruptible(py, |cp| {
         contact_model::max_torsion_with(&p, mu, normal_force, cp)
     })?;
@@ -87,19 +92,16 @@ pub fn max_torsion(
 
 /// `(samples (K, 3), force_max, torque_max, fit_error, tau_max, frame)` of a patch.
 #[pyfunction]
-#[pyo3(signature = (points, normals, weights, mu, normal_force, n_directions))]
 #[allow(clippy::type_complexity)]
 pub fn limit_surface<'py>(
     py: Python<'py>,
-    points: PyReadonlyArray2<'py, f64>,
-    normals: PyReadonlyArray2<'py, f64>,
-    weights: PyReadonlyArray1<'py, f64>,
+    patch: PatchRows<'py>,
     mu: f64,
     normal_force: f64,
     n_directions: &Bound<'_, PyAny>,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, f64, f64, Frame)> {
     let k = count(n_directions, "n_directions", 0)?;
-    let p = patch(&points, &normals, &weights)?;
+    let p = spatial(&patch)?;
     let ls = interruptible(py, |cp| {
         contact_model::limit_surface_with(&p, mu, normal_force, k, cp)
     })?;
@@ -115,15 +117,8 @@ pub fn limit_surface<'py>(
 
 /// MuJoCo `(sliding, torsional, rolling)` friction of a patch.
 #[pyfunction]
-#[pyo3(signature = (points, normals, weights, mu))]
-pub fn mujoco_friction(
-    py: Python<'_>,
-    points: PyReadonlyArray2<'_, f64>,
-    normals: PyReadonlyArray2<'_, f64>,
-    weights: PyReadonlyArray1<'_, f64>,
-    mu: f64,
-) -> PyResult<(f64, f64, f64)> {
-    let p = patch(&points, &normals, &weights)?;
+pub fn mujoco_friction(py: Python<'_>, patch: PatchRows<'_>, mu: f64) -> PyResult<(f64, f64, f64)> {
+    let p = spatial(&patch)?;
     let m = interruptible(py, |cp| contact_model::mujoco_friction_with(&p, mu, cp))?;
     Ok((m.sliding, m.torsional, m.rolling))
 }
@@ -131,13 +126,10 @@ pub fn mujoco_friction(
 /// `(samples (K, 2), force_max, torque_max, fit_error, tau_max, centre, normal)` of a planar
 /// patch's limit curve.
 #[pyfunction]
-#[pyo3(signature = (points, normals, weights, mu, normal_force, n_directions))]
 #[allow(clippy::type_complexity)]
 pub fn limit_curve<'py>(
     py: Python<'py>,
-    points: PyReadonlyArray2<'py, f64>,
-    normals: PyReadonlyArray2<'py, f64>,
-    weights: PyReadonlyArray1<'py, f64>,
+    patch: PatchRows<'py>,
     mu: f64,
     normal_force: f64,
     n_directions: &Bound<'_, PyAny>,
@@ -151,7 +143,7 @@ pub fn limit_curve<'py>(
     (f64, f64),
 )> {
     let k = count(n_directions, "n_directions", 0)?;
-    let r = point_rows(&points, &normals, Some(&weights))?;
+    let r = rows(&patch)?;
     let patch = PlanarPatch {
         points: r.points,
         normals: r.normals,

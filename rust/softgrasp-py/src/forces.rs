@@ -71,62 +71,45 @@ impl ForceOptions {
     }
 }
 
-/// Least squeeze force per finger (N) for each cell of equal-length 1-D arrays; +inf where
-/// nothing holds.
-#[pyfunction]
-#[pyo3(signature = (weight, mu, theta, arc_length, radius, model, load_angle, n_points))]
-#[allow(clippy::too_many_arguments)]
-pub fn min_normal_force_array<'py>(
-    py: Python<'py>,
-    weight: PyReadonlyArray1<'py, f64>,
-    mu: PyReadonlyArray1<'py, f64>,
-    theta: PyReadonlyArray1<'py, f64>,
-    arc_length: PyReadonlyArray1<'py, f64>,
-    radius: f64,
-    model: &str,
-    load_angle: f64,
-    n_points: &Bound<'_, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
-    let (g, theta) = (
-        o.grasps(&weight, &mu, &arc_length)?,
-        as_slice("theta", &theta)?,
-    );
-    let out = py
-        .detach(|| min_normal_force_batch(o.model, &g, theta))
-        .map_err(to_py_err)?;
-    Ok(out.into_pyarray(py))
+/// Declares a binding over equal-length 1-D per-cell arrays `weight`, `mu`, `$x`,
+/// `arc_length` (then the [`ForceOptions`]): the core's `$kernel(model, grasps, $x)` with the
+/// GIL released, its per-cell answers mapped by `$cell` into a float64 array.
+macro_rules! per_cell_array {
+    ($(#[$doc:meta])* $name:ident($x:ident) => $kernel:path, $cell:expr) => {
+        $(#[$doc])*
+        #[pyfunction]
+        #[pyo3(signature = (weight, mu, $x, arc_length, radius, model, load_angle, n_points))]
+        #[allow(clippy::too_many_arguments)]
+        pub fn $name<'py>(
+            py: Python<'py>,
+            weight: PyReadonlyArray1<'py, f64>,
+            mu: PyReadonlyArray1<'py, f64>,
+            $x: PyReadonlyArray1<'py, f64>,
+            arc_length: PyReadonlyArray1<'py, f64>,
+            radius: f64,
+            model: &str,
+            load_angle: f64,
+            n_points: &Bound<'_, PyAny>,
+        ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+            let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
+            let g = o.grasps(&weight, &mu, &arc_length)?;
+            let x = as_slice(stringify!($x), &$x)?;
+            let out = py.detach(|| $kernel(o.model, &g, x)).map_err(to_py_err)?;
+            Ok(out.into_iter().map($cell).collect::<Vec<f64>>().into_pyarray(py))
+        }
+    };
 }
 
-/// Slip angle (radians) for each cell; NaN where the squeeze holds at no admissible angle.
-#[pyfunction]
-#[pyo3(signature = (weight, mu, normal_force, arc_length, radius, model, load_angle, n_points))]
-#[allow(clippy::too_many_arguments)]
-pub fn slip_angle_array<'py>(
-    py: Python<'py>,
-    weight: PyReadonlyArray1<'py, f64>,
-    mu: PyReadonlyArray1<'py, f64>,
-    normal_force: PyReadonlyArray1<'py, f64>,
-    arc_length: PyReadonlyArray1<'py, f64>,
-    radius: f64,
-    model: &str,
-    load_angle: f64,
-    n_points: &Bound<'_, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let o = ForceOptions::parse(model, radius, load_angle, n_points)?;
-    let (g, nf) = (
-        o.grasps(&weight, &mu, &arc_length)?,
-        as_slice("normal_force", &normal_force)?,
-    );
-    let out = py
-        .detach(|| slip_angle_batch(o.model, &g, nf))
-        .map_err(to_py_err)?;
-    Ok(out
-        .into_iter()
-        .map(|t| t.unwrap_or(f64::NAN))
-        .collect::<Vec<_>>()
-        .into_pyarray(py))
-}
+per_cell_array!(
+    /// Least squeeze force per finger (N) for each cell of equal-length 1-D arrays; +inf
+    /// where nothing holds.
+    min_normal_force_array(theta) => min_normal_force_batch, |f| f
+);
+
+per_cell_array!(
+    /// Slip angle (radians) for each cell; NaN where the squeeze holds at no admissible angle.
+    slip_angle_array(normal_force) => slip_angle_batch, |t| t.unwrap_or(f64::NAN)
+);
 
 /// Contact forces of the least-squeeze equilibrium as a dict of arrays, or None if nothing
 /// holds. Keys: min_squeeze, squeeze (2,), pressure (2,), points/normals/forces (2, n, 2),

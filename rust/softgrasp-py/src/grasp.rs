@@ -17,7 +17,7 @@ use softgrasp_core::grasp;
 use softgrasp_core::object::{Object as CoreObject, ObjectKind};
 use softgrasp_core::patch::{PatchLayout, object_patch};
 
-use crate::args::GraspArgs;
+use crate::args::{GraspArgs, GraspGroup};
 use crate::convert::{self, count, real};
 use crate::errors::{to_py_err, type_error, value_error};
 
@@ -485,22 +485,15 @@ pub fn contact_patch<'py>(
 
 /// Primitive wrenches `(M, 6)` of a grasp of `F` fingertips (`poses` `(F, 4, 4)`).
 #[pyfunction]
-#[pyo3(signature = (obj, tip, poses, depth, mu, model, edges, rings, sectors, torque_scale = None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (grasp, poses, mu, torque_scale = None))]
 pub fn grasp_wrenches<'py>(
     py: Python<'py>,
-    obj: &PyObject3,
-    tip: &PyFingertip,
+    grasp: GraspGroup<'py>,
     poses: &Bound<'py, PyAny>,
-    depth: &Bound<'_, PyAny>,
     mu: &Bound<'_, PyAny>,
-    model: &str,
-    edges: &Bound<'_, PyAny>,
-    rings: &Bound<'_, PyAny>,
-    sectors: &Bound<'_, PyAny>,
     torque_scale: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
+    let a = GraspArgs::parse(&grasp)?;
     let (poses, mu) = (convert::poses(poses, "poses")?, real(mu, "mu")?);
     let scale = torque_scale
         .filter(|s| !s.is_none())
@@ -515,22 +508,14 @@ pub fn grasp_wrenches<'py>(
 /// The least-squeeze normal forces of a grasp under `load` (force, torque about the centre):
 /// `(total, per_finger)`, or None when nothing balances it.
 #[pyfunction]
-#[pyo3(signature = (obj, tip, poses, depth, mu, model, edges, rings, sectors, load))]
-#[allow(clippy::too_many_arguments)]
 pub fn grasp_squeeze<'py>(
     py: Python<'py>,
-    obj: &PyObject3,
-    tip: &PyFingertip,
+    grasp: GraspGroup<'py>,
     poses: &Bound<'py, PyAny>,
-    depth: &Bound<'_, PyAny>,
     mu: &Bound<'_, PyAny>,
-    model: &str,
-    edges: &Bound<'_, PyAny>,
-    rings: &Bound<'_, PyAny>,
-    sectors: &Bound<'_, PyAny>,
     load: Vec<f64>,
 ) -> PyResult<Option<(f64, Bound<'py, PyArray1<f64>>)>> {
-    let a = GraspArgs::parse(obj, tip, depth, model, edges, rings, sectors)?;
+    let a = GraspArgs::parse(&grasp)?;
     let (poses, mu) = (convert::poses(poses, "poses")?, real(mu, "mu")?);
     let load: [f64; 6] = load.try_into().map_err(|v: Vec<f64>| {
         value_error(format!(
