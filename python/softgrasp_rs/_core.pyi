@@ -153,8 +153,7 @@ def cylinder_patch_extent(
 
 # wrench (cone edges, Table 1 contact models, set-of-cones wrench sets)
 def contact_wrenches_2d(
-    points: _F64,
-    normals: _F64,
+    contacts: tuple[_F64, _F64],
     mu: float,
     model: str,
     centre: tuple[float, float],
@@ -162,8 +161,7 @@ def contact_wrenches_2d(
     torsion: float = 0.0,
 ) -> _F64: ...
 def contact_wrenches_3d(
-    points: _F64,
-    normals: _F64,
+    contacts: tuple[_F64, _F64],
     mu: float,
     model: str,
     torsion: float,

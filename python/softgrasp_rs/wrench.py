@@ -160,8 +160,8 @@ def contact_wrenches(
     m, g, scale = real("mu", mu), real("torsion", torsion), _scale(torque_scale)
     c = _centre(centre, p.shape[1])
     if p.shape[1] == 2:
-        return _core.contact_wrenches_2d(p, n, m, model, (c[0], c[1]), scale, g)
-    return _core.contact_wrenches_3d(p, n, m, model, g, edges, (c[0], c[1], c[2]), scale)
+        return _core.contact_wrenches_2d((p, n), m, model, (c[0], c[1]), scale, g)
+    return _core.contact_wrenches_3d((p, n), m, model, g, edges, (c[0], c[1], c[2]), scale)
 
 
 def set_of_cones_wrenches(

@@ -234,8 +234,7 @@ def test_compiled_negative_or_huge_count_is_a_value_error(n):
     with pytest.raises(ValueError, match=r"edges (must be >= \d|is too large)"):
         call(
             lambda: _core.contact_wrenches_3d(
-                np.zeros((1, 3)),
-                np.array([[1.0, 0, 0]]),
+                (np.zeros((1, 3)), np.array([[1.0, 0, 0]])),
                 0.5,
                 "point",
                 0.0,

@@ -200,7 +200,7 @@ def test_planar_cone_edges_and_default_torque_scale_are_the_kernels():
     scaled = sg.contact_wrenches(pts, nrm, 0.5, centre=[0.0, 1.0], torque_scale=4.0)
     np.testing.assert_array_equal(w, scaled)  # max |p − c| = 4
     np.testing.assert_array_equal(
-        _core.contact_wrenches_2d(pts, nrm, 0.5, "point_with_friction", (0.0, 1.0)), w
+        _core.contact_wrenches_2d((pts, nrm), 0.5, "point_with_friction", (0.0, 1.0)), w
     )
 
 
@@ -208,11 +208,11 @@ def test_contact_model_aliases_the_api_refused_are_refused_by_the_kernel_too():
     for name in ("hard", "soft"):
         with pytest.raises(ValueError, match="unknown contact model"):
             _core.contact_wrenches_2d(
-                np.array([[1.0, 0.0]]), np.array([[-1.0, 0.0]]), 0.5, name, (0.0, 0.0)
+                (np.array([[1.0, 0.0]]), np.array([[-1.0, 0.0]])), 0.5, name, (0.0, 0.0)
             )
     with pytest.raises(ValueError, match="torsion"):
         _core.contact_wrenches_2d(
-            np.array([[1.0, 0.0]]), np.array([[-1.0, 0.0]]), 0.5, "frictionless", (0, 0), None, -1
+            (np.array([[1.0, 0.0]]), np.array([[-1.0, 0.0]])), 0.5, "frictionless", (0, 0), None, -1
         )
     assert _core.CONTACT_MODELS == sg.wrench.CONTACT_MODELS
 

@@ -233,12 +233,12 @@ SAMPLES = {
     "cylinder_patch_extent": [lambda: _core.cylinder_patch_extent(3.0, 1.0, 0.3)],
     "contact_wrenches_2d": [
         lambda: _core.contact_wrenches_2d(
-            PTS2, -PTS2 / 3, 0.5, "point_with_friction", (0.0, 0.0), 3.0
+            (PTS2, -PTS2 / 3), 0.5, "point_with_friction", (0.0, 0.0), 3.0
         )
     ],
     "contact_wrenches_3d": [
         lambda: _core.contact_wrenches_3d(
-            PTS3, -PTS3 / 3, 0.5, "soft_finger", 0.1, 4, (0.0, 0.0, 0.0), 3.0
+            (PTS3, -PTS3 / 3), 0.5, "soft_finger", 0.1, 4, (0.0, 0.0, 0.0), 3.0
         )
     ],
     "symmetric_grasp_2d": [lambda: _core.symmetric_grasp_2d(3.0, 0.2, 0.5, 4, 0.5, 3.0)],

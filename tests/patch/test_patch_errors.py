@@ -61,11 +61,11 @@ def test_compiled_functions_validate_too():
     pts = np.array([[3.0, 0.0]])
     with pytest.raises(ValueError, match="unit"):
         _core.contact_wrenches_2d(
-            pts, np.array([[-2.0, 0.0]]), 0.5, "point_with_friction", (0, 0), 1.0
+            (pts, np.array([[-2.0, 0.0]])), 0.5, "point_with_friction", (0, 0), 1.0
         )
     with pytest.raises(ValueError, match="points"):
         _core.contact_wrenches_2d(
-            np.array([[NAN, 0.0]]), -pts / 3, 0.5, "frictionless", (0, 0), 1.0
+            (np.array([[NAN, 0.0]]), -pts / 3), 0.5, "frictionless", (0, 0), 1.0
         )
 
 

@@ -60,54 +60,47 @@ fn batch(py: Python<'_>, w: &Bound<'_, PyAny>, q: ClosureQuery) -> PyResult<Vec<
     })
 }
 
-/// Rigorous force-closure test of one wrench set, shape (M, 3) or (M, 6).
-#[pyfunction]
-pub fn force_closure(py: Python<'_>, wrenches: &Bound<'_, PyAny>) -> PyResult<bool> {
-    Ok(one(py, wrenches, ClosureQuery::ForceClosure)? != 0.0)
+/// Declares the two bindings of a closure query `$query`: `$one` of one wrench set, shape
+/// (M, 3) or (M, 6), and `$batch` of each of B sets, shape (B, M, 3) or (B, M, 6); `$cast`
+/// turns the core's answer into the Python value.
+macro_rules! closure_query {
+    ($one_doc:literal $one:ident, $batch_doc:literal $batch:ident: $query:ident -> $t:ty = $cast:expr) => {
+        #[doc = $one_doc]
+        #[pyfunction]
+        pub fn $one(py: Python<'_>, wrenches: &Bound<'_, PyAny>) -> PyResult<$t> {
+            Ok(($cast)(one(py, wrenches, ClosureQuery::$query)?))
+        }
+
+        #[doc = $batch_doc]
+        #[pyfunction]
+        pub fn $batch<'py>(
+            py: Python<'py>,
+            wrenches: &Bound<'py, PyAny>,
+        ) -> PyResult<Bound<'py, PyArray1<$t>>> {
+            let v = batch(py, wrenches, ClosureQuery::$query)?;
+            Ok(v.into_iter()
+                .map($cast)
+                .collect::<Vec<$t>>()
+                .into_pyarray(py))
+        }
+    };
 }
 
-/// Ferrari–Canny ε of one wrench set (0 when not in force closure).
-#[pyfunction]
-pub fn epsilon_quality(py: Python<'_>, wrenches: &Bound<'_, PyAny>) -> PyResult<f64> {
-    one(py, wrenches, ClosureQuery::Epsilon)
-}
-
-/// Scale-free closure margin of one wrench set (force closure iff margin > FC_TOL).
-#[pyfunction]
-pub fn closure_margin(py: Python<'_>, wrenches: &Bound<'_, PyAny>) -> PyResult<f64> {
-    one(py, wrenches, ClosureQuery::Margin)
-}
-
-/// Force closure of each of B wrench sets, shape (B, M, 3) or (B, M, 6).
-#[pyfunction]
-pub fn force_closure_batch<'py>(
-    py: Python<'py>,
-    wrenches: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<bool>>> {
-    let v = batch(py, wrenches, ClosureQuery::ForceClosure)?;
-    Ok(v.into_iter()
-        .map(|x| x != 0.0)
-        .collect::<Vec<bool>>()
-        .into_pyarray(py))
-}
-
-/// Ferrari–Canny ε of each of B wrench sets, shape (B, M, 3) or (B, M, 6).
-#[pyfunction]
-pub fn epsilon_quality_batch<'py>(
-    py: Python<'py>,
-    wrenches: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    Ok(batch(py, wrenches, ClosureQuery::Epsilon)?.into_pyarray(py))
-}
-
-/// Closure margin of each of B wrench sets.
-#[pyfunction]
-pub fn closure_margin_batch<'py>(
-    py: Python<'py>,
-    wrenches: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    Ok(batch(py, wrenches, ClosureQuery::Margin)?.into_pyarray(py))
-}
+closure_query!(
+    "Rigorous force-closure test of one wrench set, shape (M, 3) or (M, 6)." force_closure,
+    "Force closure of each of B wrench sets, shape (B, M, 3) or (B, M, 6)." force_closure_batch:
+    ForceClosure -> bool = |x: f64| x != 0.0
+);
+closure_query!(
+    "Ferrari–Canny ε of one wrench set (0 when not in force closure)." epsilon_quality,
+    "Ferrari–Canny ε of each of B wrench sets, shape (B, M, 3) or (B, M, 6)." epsilon_quality_batch:
+    Epsilon -> f64 = |x: f64| x
+);
+closure_query!(
+    "Scale-free closure margin of one wrench set (force closure iff margin > FC_TOL)." closure_margin,
+    "Closure margin of each of B wrench sets." closure_margin_batch:
+    Margin -> f64 = |x: f64| x
+);
 
 /// The tolerance `FC_TOL` of the rigorous test (see the core crate's docs).
 #[pyfunction]

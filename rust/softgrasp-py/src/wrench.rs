@@ -49,16 +49,25 @@ fn torque_scale_or_default<const D: usize>(
     }
 }
 
-/// Planar primitive wrenches `(f_x, f_y, τ/L)` of contacts at `points` with inward unit
-/// `normals` (both `(n, 2)`) under contact model `model` (`torque_scale` None: the largest
+/// Contacts `(points, normals)` as the Python layer passes them: two `(n, D)` arrays.
+type Contacts<'py> = (PyReadonlyArray2<'py, f64>, PyReadonlyArray2<'py, f64>);
+
+/// The checked points and normals of `contacts`.
+fn rows<const D: usize>(
+    (points, normals): &Contacts<'_>,
+) -> PyResult<(Vec<SVector<f64, D>>, Vec<SVector<f64, D>>)> {
+    let r = point_rows::<D>(points, normals, None)?;
+    Ok((r.points, r.normals))
+}
+
+/// Planar primitive wrenches `(f_x, f_y, τ/L)` of `contacts` `(points, normals)` with
+/// inward unit normals (both `(n, 2)`) under contact model `model` (`torque_scale` None: the largest
 /// `|p − c|`; `torsion` γ is checked, and does not enter planar wrenches).
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, model, centre, torque_scale = None, torsion = 0.0))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (contacts, mu, model, centre, torque_scale = None, torsion = 0.0))]
 pub fn contact_wrenches_2d<'py>(
     py: Python<'py>,
-    points: PyReadonlyArray2<'py, f64>,
-    normals: PyReadonlyArray2<'py, f64>,
+    contacts: Contacts<'py>,
     mu: f64,
     model: &str,
     centre: (f64, f64),
@@ -70,8 +79,7 @@ pub fn contact_wrenches_2d<'py>(
         softgrasp_core::error::check_non_negative("torsion", torsion).map_err(to_py_err)?;
     }
     let k = models::point_contact(model, 0.0)?;
-    let contacts = point_rows::<2>(&points, &normals, None)?;
-    let (p, n) = (contacts.points, contacts.normals);
+    let (p, n) = rows::<2>(&contacts)?;
     let c = Vector2::new(centre.0, centre.1);
     let torque_scale = torque_scale_or_default(torque_scale, &p, &c)?;
     wrench_array(py, mu, |out| {
@@ -86,12 +94,10 @@ pub fn contact_wrenches_2d<'py>(
 /// Spatial primitive wrenches `(f, τ/L)` of contacts at `points` with inward unit `normals`
 /// (both `(n, 3)`) under contact model `model` (`edges` cone edges, torsion coefficient γ).
 #[pyfunction]
-#[pyo3(signature = (points, normals, mu, model, torsion, edges, centre, torque_scale = None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (contacts, mu, model, torsion, edges, centre, torque_scale = None))]
 pub fn contact_wrenches_3d<'py>(
     py: Python<'py>,
-    points: PyReadonlyArray2<'py, f64>,
-    normals: PyReadonlyArray2<'py, f64>,
+    contacts: Contacts<'py>,
     mu: f64,
     model: &str,
     torsion: f64,
@@ -101,8 +107,7 @@ pub fn contact_wrenches_3d<'py>(
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let edges = count(edges, "edges", 1)?;
     let k = models::point_contact(model, torsion)?;
-    let contacts = point_rows::<3>(&points, &normals, None)?;
-    let (p, n) = (contacts.points, contacts.normals);
+    let (p, n) = rows::<3>(&contacts)?;
     let c = Vector3::new(centre.0, centre.1, centre.2);
     let torque_scale = torque_scale_or_default(torque_scale, &p, &c)?;
     // Sized before anything is allocated (edges × points could exceed memory).
