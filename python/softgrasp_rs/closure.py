@@ -119,4 +119,4 @@ def nguyen_two_contacts(
             the kernel). TypeError: non-numeric input.
     """
     a1, b1, a2, b2 = (_point(k, v) for k, v in (("p1", p1), ("n1", n1), ("p2", p2), ("n2", n2)))
-    return bool(_core.nguyen_two_contacts(a1, b1, a2, b2, scalar("mu", mu)))
+    return bool(_core.nguyen_two_contacts(((a1, b1), (a2, b2)), scalar("mu", mu)))

@@ -216,8 +216,8 @@ def test_kernel_messages_stay_short_for_extreme_values():
     [
         lambda: _core.tangent_basis((NAN, 0.0, 0.0)),
         lambda: _core.tangent_basis((0.0, 0.0, 0.0)),
-        lambda: _core.nguyen_two_contacts((0, 0), (0, 0), (1, 0), (-1, 0), 0.5),
-        lambda: _core.nguyen_two_contacts((0, 0), (NAN, 0), (1, 0), (-1, 0), 0.5),
+        lambda: _core.nguyen_two_contacts((((0, 0), (0, 0)), ((1, 0), (-1, 0))), 0.5),
+        lambda: _core.nguyen_two_contacts((((0, 0), (NAN, 0)), ((1, 0), (-1, 0))), 0.5),
     ],
     ids=["tangent NaN", "tangent zero", "nguyen zero normal", "nguyen NaN normal"],
 )

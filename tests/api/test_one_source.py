@@ -62,9 +62,11 @@ def test_compiled_closure_reads_any_layout_in_row_order():
 )
 def test_nguyen_refuses_bad_input_in_the_kernel(args, message):
     # The kernel used to answer False here, while the Python layer raised.
-    for f in (sg.nguyen_two_contacts, _core.nguyen_two_contacts):
-        with pytest.raises(ValueError, match=message):
-            f(*args)
+    p1, n1, p2, n2, mu = args
+    with pytest.raises(ValueError, match=message):
+        sg.nguyen_two_contacts(*args)
+    with pytest.raises(ValueError, match=message):
+        _core.nguyen_two_contacts(((p1, n1), (p2, n2)), mu)
     assert not sg.nguyen_two_contacts((0, 0), (1, 0), (1, 0), (-1, 0), 0.0)
     assert sg.nguyen_two_contacts((0, 0), (1, 0), (1, 0), (-1, 0), 0.1)
 

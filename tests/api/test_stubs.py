@@ -210,7 +210,9 @@ SAMPLES = {
     "closure_margin_batch": [lambda: _core.closure_margin_batch(np.stack([W2, W2]))],
     "closure_tolerance": [_core.closure_tolerance],
     "nguyen_two_contacts": [
-        lambda: _core.nguyen_two_contacts((0.0, 0.0), (1.0, 0.0), (1.0, 0.0), (-1.0, 0.0), 0.5)
+        lambda: _core.nguyen_two_contacts(
+            (((0.0, 0.0), (1.0, 0.0)), ((1.0, 0.0), (-1.0, 0.0))), 0.5
+        )
     ],
     "contact_patch_2d": [lambda: _core.contact_patch_2d(3.0, 1.0, 0.2, 0.3, 5)],
     "max_torsion": [

@@ -108,17 +108,16 @@ pub fn closure_tolerance() -> f64 {
     softgrasp_core::FC_TOL
 }
 
-/// Nguyen's planar two-contact test: points and inward normals as (x, y) pairs, μ ≥ 0.
+/// A planar contact as Python passes it: `((x, y) point, (x, y) inward normal)`.
+type Contact2 = ([f64; 2], [f64; 2]);
+
+/// Nguyen's planar two-contact test of `((p1, n1), (p2, n2))`: points and inward normals as
+/// (x, y) pairs, μ ≥ 0.
 ///
 /// Raises ValueError (from the core) for non-finite input, a zero normal, μ < 0 or equal
 /// points.
 #[pyfunction]
-pub fn nguyen_two_contacts(
-    p1: [f64; 2],
-    n1: [f64; 2],
-    p2: [f64; 2],
-    n2: [f64; 2],
-    mu: f64,
-) -> PyResult<bool> {
+pub fn nguyen_two_contacts(contacts: (Contact2, Contact2), mu: f64) -> PyResult<bool> {
+    let ((p1, n1), (p2, n2)) = contacts;
     softgrasp_core::closure::nguyen_two_contacts_xy(p1, n1, p2, n2, mu).map_err(to_py_err)
 }

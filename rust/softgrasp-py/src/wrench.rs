@@ -11,7 +11,7 @@ use softgrasp_core::wrench::{
     symmetric_grasp_planar,
 };
 
-use crate::convert::{count, point_rows, vectors};
+use crate::convert::{Rows, count, point_rows, vectors};
 use crate::errors::to_py_err;
 use crate::models;
 
@@ -53,11 +53,8 @@ fn torque_scale_or_default<const D: usize>(
 type Contacts<'py> = (PyReadonlyArray2<'py, f64>, PyReadonlyArray2<'py, f64>);
 
 /// The checked points and normals of `contacts`.
-fn rows<const D: usize>(
-    (points, normals): &Contacts<'_>,
-) -> PyResult<(Vec<SVector<f64, D>>, Vec<SVector<f64, D>>)> {
-    let r = point_rows::<D>(points, normals, None)?;
-    Ok((r.points, r.normals))
+fn rows<const D: usize>((points, normals): &Contacts<'_>) -> PyResult<Rows<D>> {
+    point_rows(points, normals, None)
 }
 
 /// Planar primitive wrenches `(f_x, f_y, τ/L)` of `contacts` `(points, normals)` with
@@ -79,7 +76,11 @@ pub fn contact_wrenches_2d<'py>(
         softgrasp_core::error::check_non_negative("torsion", torsion).map_err(to_py_err)?;
     }
     let k = models::point_contact(model, 0.0)?;
-    let (p, n) = rows::<2>(&contacts)?;
+    let Rows {
+        points: p,
+        normals: n,
+        ..
+    } = rows::<2>(&contacts)?;
     let c = Vector2::new(centre.0, centre.1);
     let torque_scale = torque_scale_or_default(torque_scale, &p, &c)?;
     wrench_array(py, mu, |out| {
@@ -95,6 +96,7 @@ pub fn contact_wrenches_2d<'py>(
 /// (both `(n, 3)`) under contact model `model` (`edges` cone edges, torsion coefficient γ).
 #[pyfunction]
 #[pyo3(signature = (contacts, mu, model, torsion, edges, centre, torque_scale = None))]
+#[allow(clippy::too_many_arguments)]
 pub fn contact_wrenches_3d<'py>(
     py: Python<'py>,
     contacts: Contacts<'py>,
@@ -107,7 +109,11 @@ pub fn contact_wrenches_3d<'py>(
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let edges = count(edges, "edges", 1)?;
     let k = models::point_contact(model, torsion)?;
-    let (p, n) = rows::<3>(&contacts)?;
+    let Rows {
+        points: p,
+        normals: n,
+        ..
+    } = rows::<3>(&contacts)?;
     let c = Vector3::new(centre.0, centre.1, centre.2);
     let torque_scale = torque_scale_or_default(torque_scale, &p, &c)?;
     // Sized before anything is allocated (edges × points could exceed memory).
