@@ -32,6 +32,7 @@ import math
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, replace
 from decimal import ROUND_DOWN, ROUND_HALF_UP, Decimal
+from typing import Any
 
 import numpy as np
 
@@ -457,89 +458,105 @@ def _fmt(x: float, text: str) -> str:
 # ----------------------------------------------------------------------------- the columns
 
 
+#: a knob's table of formulas: option value → (label, formula); the first is the stated one
+Formulas = dict[str, tuple[str, Callable[..., Any]]]
+
+
+def _options(formulas: Formulas) -> list[Option]:
+    """The options of a knob whose values name the formulas of its table, in table order."""
+    return [Option(label, how) for how, (label, _) in formulas.items()]
+
+
+def _formula(formulas: Formulas, how: object) -> Callable[..., Any]:
+    """The formula option ``how`` names (ValueError if the table has none)."""
+    if not isinstance(how, str) or how not in formulas:
+        raise ValueError(how)
+    return formulas[how][1]
+
+
+#: the spread of a trial mean from the sample x
+_SPREADS: Formulas = {
+    "se": ("", lambda x: np.std(x, ddof=1) / math.sqrt(x.size)),
+    "sd": ("SD instead of SE", lambda x: np.std(x, ddof=1)),
+    "se_pop": (
+        "SE with the population SD (n, not n − 1)",
+        lambda x: np.std(x, ddof=0) / math.sqrt(x.size),
+    ),
+    "sd_pop": ("population SD instead of SE", lambda x: np.std(x, ddof=0)),
+    "se_n": ("SD/n instead of SD/√n", lambda x: np.std(x, ddof=1) / x.size),
+}
+SPREAD = _options(_SPREADS)
+_AVERAGES: Formulas = {"mean": ("", np.mean), "median": ("median instead of mean", np.median)}
+AVERAGE = _options(_AVERAGES)
+
+
 def _se(x: np.ndarray, how: object) -> float:
-    x = np.asarray(x, dtype=float)
-    n = x.size
-    if how == "se":
-        return float(np.std(x, ddof=1) / math.sqrt(n))
-    if how == "sd":
-        return float(np.std(x, ddof=1))
-    if how == "se_pop":
-        return float(np.std(x, ddof=0) / math.sqrt(n))
-    if how == "sd_pop":
-        return float(np.std(x, ddof=0))
-    if how == "se_n":  # SD / n
-        return float(np.std(x, ddof=1) / n)
-    raise ValueError(how)
-
-
-SPREAD = [
-    Option("", "se"),
-    Option("SD instead of SE", "sd"),
-    Option("SE with the population SD (n, not n − 1)", "se_pop"),
-    Option("population SD instead of SE", "sd_pop"),
-    Option("SD/n instead of SD/√n", "se_n"),
-]
-AVERAGE = [
-    Option("", "mean"),
-    Option("median instead of mean", "median"),
-]
+    return float(_formula(_SPREADS, how)(np.asarray(x, dtype=float)))
 
 
 def _avg(x: np.ndarray, how: object) -> float:
-    return float(np.median(x) if how == "median" else np.mean(x))
+    return float(_formula(_AVERAGES, how)(x))
+
+
+#: a finger's contact angle from its heights d1 ≥ d2 on a cylinder of radius r: the stated
+#: mid-angle (eq. 27) or a related formula
+_ANGLES: Formulas = {
+    "mid": ("", lambda d1, d2, r: np.asarray(ex.mid_angle(d1, d2, r))),
+    "top": ("θ_top (eq. 25) for the mid angle", lambda d1, d2, r: np.arcsin(d1 / r)),
+    "bottom": ("θ_bottom (eq. 26) for the mid angle", lambda d1, d2, r: np.arcsin(d2 / r)),
+    # asin of the mean height (ratio of means)
+    "mid_height": (
+        "asin of the mean height for the mid angle",
+        lambda d1, d2, r: np.arcsin(0.5 * (d1 + d2) / r),
+    ),
+}
 
 
 def _angles(d1: np.ndarray, d2: np.ndarray, radius: float, how: object) -> np.ndarray:
-    """A finger's contact angle from its heights: the stated mid-angle (eq. 27) or a related
-    formula."""
-    if how == "mid":
-        return np.asarray(ex.mid_angle(d1, d2, radius))
-    if how == "top":
-        return np.arcsin(d1 / radius)
-    if how == "bottom":
-        return np.arcsin(d2 / radius)
-    if how == "mid_height":  # asin of the mean height (ratio of means)
-        return np.arcsin(0.5 * (d1 + d2) / radius)
-    raise ValueError(how)
+    """A finger's contact angle from its heights (a formula of :data:`_ANGLES`)."""
+    return _formula(_ANGLES, how)(d1, d2, radius)
+
+
+def _asin_gap(d1: np.ndarray, d2: np.ndarray, r: float) -> np.ndarray:
+    """asin(d1/r) − asin(d2/r): the angle the arc spans (eq. 24 over R)."""
+    return np.arcsin(d1 / r) - np.arcsin(d2 / r)
+
+
+#: an arc length from two heights d1, d2 on radius r: eq. 24 or a related formula
+_ARCS: Formulas = {
+    "eq24": ("", lambda d1, d2, r: r * _asin_gap(d1, d2, r)),
+    "straight": ("straight distance d1 − d2 instead of eq. 24", lambda d1, d2, r: d1 - d2),
+    "chord": (
+        "chord 2R sin(Δθ/2) instead of the arc",
+        lambda d1, d2, r: 2 * r * np.sin(0.5 * _asin_gap(d1, d2, r)),
+    ),
+    # the asin difference taken in degrees, times R, /100 (a unit slip)
+    "deg": (
+        "angle difference in degrees (×R/100)",
+        lambda d1, d2, r: r * np.degrees(_asin_gap(d1, d2, r)) / 100,
+    ),
+    # R (atan(d1/R) − atan(d2/R)): heights read as tangent offsets
+    "tan": ("atan for asin", lambda d1, d2, r: r * (np.arctan(d1 / r) - np.arctan(d2 / r))),
+    # horizontal distances read as x: R (acos(d2/R) − acos(d1/R)) by sin→cos
+    "cos": (
+        "acos for asin",
+        lambda d1, d2, r: r * (np.arccos(np.clip(d2 / r, -1, 1)) - np.arccos(d1 / r)),
+    ),
+    # d1, d2 exchanged and the magnitude taken
+    "swapped": ("d1, d2 exchanged", lambda d1, d2, r: np.abs(r * _asin_gap(d2, d1, r))),
+    # R asin((d1 − d2)/R): one asin of the difference
+    "asin_of_difference": (
+        "R asin((d1 − d2)/R): the asin of the difference, not the difference of the asins",
+        lambda d1, d2, r: r * np.arcsin((d1 - d2) / r),
+    ),
+}
+ARC_FORMULA = _options(_ARCS)
 
 
 def _arc(d1: np.ndarray, d2: np.ndarray, radius: float, how: object) -> np.ndarray:
-    """An arc length from two heights: eq. 24 or a related formula."""
-    d1 = np.asarray(d1, dtype=float)
-    d2 = np.asarray(d2, dtype=float)
-    if how == "eq24":
-        return radius * (np.arcsin(d1 / radius) - np.arcsin(d2 / radius))
-    if how == "straight":
-        return d1 - d2
-    if how == "chord":
-        return 2 * radius * np.sin(0.5 * (np.arcsin(d1 / radius) - np.arcsin(d2 / radius)))
-    if how == "deg":  # the asin difference taken in degrees, times R, /100 (a unit slip)
-        return radius * np.degrees(np.arcsin(d1 / radius) - np.arcsin(d2 / radius)) / 100
-    if how == "tan":  # R (atan(d1/R) − atan(d2/R)): heights read as tangent offsets
-        return radius * (np.arctan(d1 / radius) - np.arctan(d2 / radius))
-    if how == "cos":  # horizontal distances read as x: R (acos(d2/R) − acos(d1/R)) by sin→cos
-        return radius * (np.arccos(np.clip(d2 / radius, -1, 1)) - np.arccos(d1 / radius))
-    if how == "asin_of_difference":  # R asin((d1 − d2)/R): one asin of the difference
-        return radius * np.arcsin((d1 - d2) / radius)
-    if how == "swapped":  # d1, d2 exchanged and the magnitude taken
-        return np.abs(radius * (np.arcsin(d2 / radius) - np.arcsin(d1 / radius)))
-    raise ValueError(how)
-
-
-ARC_FORMULA = [
-    Option("", "eq24"),
-    Option("straight distance d1 − d2 instead of eq. 24", "straight"),
-    Option("chord 2R sin(Δθ/2) instead of the arc", "chord"),
-    Option("angle difference in degrees (×R/100)", "deg"),
-    Option("atan for asin", "tan"),
-    Option("acos for asin", "cos"),
-    Option("d1, d2 exchanged", "swapped"),
-    Option(
-        "R asin((d1 − d2)/R): the asin of the difference, not the difference of the asins",
-        "asin_of_difference",
-    ),
-]
+    """An arc length from two heights (a formula of :data:`_ARCS`)."""
+    formula = _formula(_ARCS, how)
+    return formula(np.asarray(d1, dtype=float), np.asarray(d2, dtype=float), radius)
 
 
 def _radius_options(radius: float) -> list[Option]:
@@ -565,12 +582,7 @@ def _table4_columns(d: Derived, data: ThesisData) -> list[Column]:
         return _angles(t[f"d1_{side}_cm"], t[f"d2_{side}_cm"], r, how)
 
     angle_knobs = {
-        "angle": [
-            Option("", "mid"),
-            Option("θ_top (eq. 25) for the mid angle", "top"),
-            Option("θ_bottom (eq. 26) for the mid angle", "bottom"),
-            Option("asin of the mean height for the mid angle", "mid_height"),
-        ],
+        "angle": _options(_ANGLES),
         "average": AVERAGE,
         "render": RENDER,
     }
