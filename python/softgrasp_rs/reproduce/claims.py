@@ -16,7 +16,9 @@ and the shipped simulation results (:mod:`.simulation`, read, never run).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -189,6 +191,18 @@ def new_claim(
         contact_model,
         simulation,
     )
+
+
+def _claims_at(
+    quotes: Sequence[tuple[int, str]],
+    quantity: str,
+    verdict: bool | str | None,
+    note: str,
+    **fields: Any,
+) -> list[Claim]:
+    """The one claim the thesis makes at several places: a :func:`new_claim` for each
+    ``(line, quote)``, the same verdict and evidence."""
+    return [new_claim(quantity, quote, line, verdict, note, **fields) for line, quote in quotes]
 
 
 def _pearson(x: np.ndarray, y: np.ndarray) -> tuple[float, float, float]:
@@ -685,25 +699,21 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
 
     # lines 963 and 1122: a heavier object gives a bigger difference between the models
     heavier = _heavier(d)
-    for line, quote in (
-        (963, "in heavier weight scenarios would mean a more significant difference"),
-        (1122, "This would result in there being a larger difference in the predicted normal"),
-    ):
-        out.append(
-            new_claim(
-                "a heavier object separates the two models' forces more",
-                quote,
-                line,
-                "not supported",
-                heavier[0],
-                test="the two models' forces at the measured angle for W and 10 W: does their "
-                "relative difference (what the arc calibration compares) grow with W?",
-                evidence=heavier[1],
-                caveat="the absolute gap grows ∝ W; whether that helps depends on how the force "
-                "measurement's error grows with force, which the thesis does not give",
-                contact_model="eq. 28–30 (the thesis's models)",
-            )
-        )
+    out += _claims_at(
+        (
+            (963, "in heavier weight scenarios would mean a more significant difference"),
+            (1122, "This would result in there being a larger difference in the predicted normal"),
+        ),
+        "a heavier object separates the two models' forces more",
+        "not supported",
+        heavier[0],
+        test="the two models' forces at the measured angle for W and 10 W: does their "
+        "relative difference (what the arc calibration compares) grow with W?",
+        evidence=heavier[1],
+        caveat="the absolute gap grows ∝ W; whether that helps depends on how the force "
+        "measurement's error grows with force, which the thesis does not give",
+        contact_model="eq. 28–30 (the thesis's models)",
+    )
 
     # line 965: arc fluctuations correspond to the scale fluctuations
     parts, stats = [], []
@@ -763,31 +773,27 @@ def claims(d: Derived, data: ThesisData) -> list[Claim]:
     )
     simulated = load_simulation()
     sim_force = _simulated_holding(simulated)
-    for line, quote in (
-        (971, "a slightly higher net normal force has to be applied"),
-        (973, "a higher net normal force would have to be applied for a soft finger contact"),
-    ):
-        out.append(
-            new_claim(
-                "the set of cones needs more squeeze than the centre cone",
-                quote,
-                line,
-                "supported" if more else "refuted",
-                "; ".join(tension),
-                test="per-point Coulomb cones over the arc, symmetric (uniform, Hertz) or free "
-                "pressure: is their least squeeze above the centre cone's (eq. 30)?",
-                evidence="; ".join(tension_long),
-                caveat="more only if all the pressure sits at the limiting edge (= eq. 29); yet "
-                "the measured angles sit nearer eq. 28–29 (line 1051); "
-                + (
-                    "simulated elastic fingertips need the centre cone's force, not more"
-                    if sim_force
-                    else NO_SIMULATION
-                ),
-                contact_model="per-point cones, rigid pressure shape (symmetric) or free",
-                simulation=sim_force,
-            )
-        )
+    out += _claims_at(
+        (
+            (971, "a slightly higher net normal force has to be applied"),
+            (973, "a higher net normal force would have to be applied for a soft finger contact"),
+        ),
+        "the set of cones needs more squeeze than the centre cone",
+        "supported" if more else "refuted",
+        "; ".join(tension),
+        test="per-point Coulomb cones over the arc, symmetric (uniform, Hertz) or free "
+        "pressure: is their least squeeze above the centre cone's (eq. 30)?",
+        evidence="; ".join(tension_long),
+        caveat="more only if all the pressure sits at the limiting edge (= eq. 29); yet "
+        "the measured angles sit nearer eq. 28–29 (line 1051); "
+        + (
+            "simulated elastic fingertips need the centre cone's force, not more"
+            if sim_force
+            else NO_SIMULATION
+        ),
+        contact_model="per-point cones, rigid pressure shape (symmetric) or free",
+        simulation=sim_force,
+    )
 
     # line 1051: lowest arc-point θ_max larger than the measured slip angles
     limits = [(tip, theta_max_symmetric(d, tip, "bottom"), d.theta_exp[tip]) for tip in SOFT]
