@@ -62,6 +62,12 @@ def add_max_gib(parser: argparse.ArgumentParser, text: str) -> None:
     parser.add_argument("--max-gib", type=float, default=DEFAULT_MAX_BYTES / 2**30, help=text)
 
 
+def add_n_points(parser: argparse.ArgumentParser, default: int, text: str) -> None:
+    """The option ``--n-points`` (help ``text``, then the default): patch points per finger
+    of the set-of-cones models, by default the command's library default ``default``."""
+    parser.add_argument("--n-points", type=int, default=default, help=f"{text} (default {default})")
+
+
 def refuse_overwrite(path: Path, force: bool, flag: str = "--out") -> None:
     """``ValueError`` if ``path`` (or ``path.npz``, which NumPy writes for a name without the
     suffix) exists and ``force`` is not set: no silent overwrite."""

@@ -16,6 +16,7 @@ import json
 import math
 
 from softgrasp_rs import forces
+from softgrasp_rs.cli._common import add_n_points
 
 _HELP_MODELS = ", ".join(forces.FORCE_MODELS)
 
@@ -47,12 +48,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=-90.0,
         help="direction of the weight, degrees from +x (default -90: straight down)",
     )
-    parser.add_argument(
-        "--n-points",
-        type=int,
-        default=forces.DEFAULT_N_POINTS,
-        help=f"patch points per finger (set of cones; default {forces.DEFAULT_N_POINTS})",
-    )
+    add_n_points(parser, forces.DEFAULT_N_POINTS, "patch points per finger, set of cones")
     parser.add_argument(
         "--model",
         action="append",

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from softgrasp_rs import thesis
-from softgrasp_rs.cli._common import add_max_gib
+from softgrasp_rs.cli._common import add_max_gib, add_n_points
 from softgrasp_rs.plot import fingertip_arrays
 from softgrasp_rs.sweep import (
     DEFAULT_N_POINTS,
@@ -85,12 +85,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help=f"comma-separated models, some of {','.join(MODELS)} "
         f"(default: {','.join(DEFAULT_MODELS)})",
     )
-    parser.add_argument(
-        "--n-points",
-        type=int,
-        default=DEFAULT_N_POINTS,
-        help=f"set-of-cones points per finger, arc ends included (default {DEFAULT_N_POINTS})",
-    )
+    add_n_points(parser, DEFAULT_N_POINTS, "set-of-cones points per finger, arc ends included")
     parser.add_argument(
         "--tol-deg",
         type=float,
