@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, ObjectPatch, contact_patch
 from softgrasp_rs.objects import Fingertip, Object
 from softgrasp_rs.wrench import cone_edges
@@ -28,7 +29,7 @@ def _pyplot() -> Any:
     try:
         import matplotlib
     except ModuleNotFoundError:
-        raise ValueError(
+        raise ArgumentError(
             "grasp figures need matplotlib: pip install 'softgrasp_rs[plot]'"
         ) from None
     matplotlib.use("Agg")
@@ -152,9 +153,9 @@ def grasp_figure(
     if g.ndim == 3:
         g = g[np.newaxis]
     if g.ndim != 4 or g.shape[2:] != (4, 4) or g.shape[0] < 1:
-        raise ValueError(f"grasps must have shape (G, F, 4, 4), got {np.shape(grasps)}")
+        raise ArgumentError(f"grasps must have shape (G, F, 4, 4), got {np.shape(grasps)}")
     if titles is not None and len(titles) != g.shape[0]:
-        raise ValueError(f"titles: expected {g.shape[0]} (one per grasp), got {len(titles)}")
+        raise ArgumentError(f"titles: expected {g.shape[0]} (one per grasp), got {len(titles)}")
     fig = plt.figure(figsize=(4.6 * g.shape[0], 4.8))
     for k, poses in enumerate(g):
         ax: Any = fig.add_subplot(1, g.shape[0], k + 1, projection="3d")

@@ -4,6 +4,7 @@ rebuilds the fingertip a label file names)."""
 
 from __future__ import annotations
 
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.objects import Fingertip
 
 #: the fingertip ``softgrasp grasp`` uses when ``--fingertip`` is not given (the mesh's units)
@@ -19,11 +20,11 @@ def parse_fingertip(spec: str, profile: str) -> Fingertip:
     try:
         values = [float(x) for x in rest.split(":")] if rest else []
     except ValueError:
-        raise ValueError(f"--fingertip {spec!r}: sizes must be numbers ({FORMS})") from None
+        raise ArgumentError(f"--fingertip {spec!r}: sizes must be numbers ({FORMS})") from None
     if kind == "ball" and len(values) == 1:
         return Fingertip.ball(values[0], profile)
     if kind == "capsule" and len(values) == 2:
         return Fingertip.capsule(values[0], values[1], profile)
     if kind == "box" and len(values) == 3:
         return Fingertip.box(values, profile)
-    raise ValueError(f"--fingertip {spec!r}: expected {FORMS}, in the mesh's units")
+    raise ArgumentError(f"--fingertip {spec!r}: expected {FORMS}, in the mesh's units")

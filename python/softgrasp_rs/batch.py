@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _layout, _poses
 from softgrasp_rs.objects import Fingertip, Object
 
@@ -97,7 +98,7 @@ def _batch_poses(poses: ArrayLike) -> NDArray[np.float64]:
 
 def _progress(progress: object) -> Callable[[int, int], object] | None:
     if progress is not None and not callable(progress):
-        raise TypeError(
+        raise ArgumentTypeError(
             "progress must be None or a callable progress(done, total), got "
             f"{type(progress).__name__}"
         )
@@ -287,7 +288,9 @@ def graspnet_labels(
     m = np.asarray(min_mu, dtype=np.float64)
     mus = np.sort(np.asarray(mu_list, dtype=np.float64))
     if mus.ndim != 1 or mus.size == 0 or not np.all(mus > 0):
-        raise ValueError(f"mu_list must be a non-empty list of positive numbers, got {mu_list!r}")
+        raise ArgumentError(
+            f"mu_list must be a non-empty list of positive numbers, got {mu_list!r}"
+        )
     idx = np.searchsorted(mus, m, side="left")
     out = np.where(idx < mus.size, mus[np.minimum(idx, mus.size - 1)], -1.0)
     return np.where(np.isnan(m), np.nan, out)
@@ -338,11 +341,11 @@ def poses_from_graspnet(
     """
     r = np.asarray(rows, dtype=np.float64)
     if r.ndim != 2 or r.shape[1] != 17:
-        raise ValueError(f"rows must have shape (B, 17) (graspnetAPI GraspGroup), got {r.shape}")
+        raise ArgumentError(f"rows must have shape (B, 17) (graspnetAPI GraspGroup), got {r.shape}")
     if not np.all(np.isfinite(r[:, 1:16])):
-        raise ValueError("rows must be finite (width, height, depth, rotation, translation)")
+        raise ArgumentError("rows must be finite (width, height, depth, rotation, translation)")
     if np.any(r[:, 1] < 0):
-        raise ValueError("rows: gripper widths (column 1) must be >= 0")
+        raise ArgumentError("rows: gripper widths (column 1) must be >= 0")
     width, depth = r[:, 1], r[:, 3]
     rot = r[:, 4:13].reshape(-1, 3, 3)
     t = r[:, 13:16]
@@ -366,7 +369,7 @@ def cast_rays(
     ``directions`` of shape (n, 3); normals point into the object as seen from the ray; rows
     that miss are NaN with ``hit`` False."""
     if not isinstance(obj, Object):
-        raise TypeError(f"obj must be a softgrasp_rs.Object, got {type(obj).__name__}")
+        raise ArgumentTypeError(f"obj must be a softgrasp_rs.Object, got {type(obj).__name__}")
     # (one ray may be given as a (3,) pair; the kernel checks the shapes)
     o = np.atleast_2d(as_float_array("origins", origins))
     d = np.atleast_2d(as_float_array("directions", directions))
@@ -393,9 +396,9 @@ def sample_antipodal(
         it along the grasp line (its +z), with a random roll about it.
     """
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ValueError(f"n must be an integer >= 1, got {n!r}")
+        raise ArgumentError(f"n must be an integer >= 1, got {n!r}")
     if not (isinstance(mu, (int, float)) and mu > 0 and np.isfinite(mu)):
-        raise ValueError(f"mu must be a finite number > 0, got {mu!r}")
+        raise ArgumentError(f"mu must be a finite number > 0, got {mu!r}")
     rng = np.random.default_rng(seed)
     length = obj.length
     far = 3.0 * length

@@ -23,6 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from softgrasp_rs import thesis
+from softgrasp_rs.errors import ArgumentError
 
 MODEL_STYLE: dict[str, dict[str, Any]] = {
     # the rigorous curve first, wide and pale, so the closed forms stay visible on top of it
@@ -54,7 +55,7 @@ def _pyplot() -> Any:
     try:
         import matplotlib
     except ModuleNotFoundError:
-        raise ValueError(
+        raise ArgumentError(
             "softgrasp plot needs matplotlib: pip install 'softgrasp_rs[plot]'"
         ) from None
     matplotlib.use("Agg")
@@ -68,11 +69,11 @@ def _npz(path: Path, what: str) -> dict[str, Any]:
     cannot be read as the ``what`` expected."""
     path = Path(path)
     if not path.is_file():
-        raise ValueError(f"no such {what}: {path}")
+        raise ArgumentError(f"no such {what}: {path}")
     import zipfile
 
     if not zipfile.is_zipfile(path):
-        raise ValueError(
+        raise ArgumentError(
             f"{path}: not a {what} (expected a .npz written by 'softgrasp sweep' or "
             f"'softgrasp grasp'; this file is {_kind(path)})"
         )
@@ -80,7 +81,7 @@ def _npz(path: Path, what: str) -> dict[str, Any]:
         with np.load(path, allow_pickle=False) as f:
             return {k: f[k] for k in f.files}
     except (ValueError, OSError, zipfile.BadZipFile) as exc:
-        raise ValueError(f"{path}: not a readable {what}: {str(exc).splitlines()[0]}") from None
+        raise ArgumentError(f"{path}: not a readable {what}: {str(exc).splitlines()[0]}") from None
 
 
 def _require(
@@ -90,7 +91,7 @@ def _require(
     ``keys``: which are missing, which arrays the file has, and ``hint``."""
     missing = [k for k in keys if k not in data]
     if missing:
-        raise ValueError(
+        raise ArgumentError(
             f"{path}: not a {what} (no {', '.join(missing)}); found arrays "
             f"{', '.join(sorted(data)) or 'none'}{hint}"
         )

@@ -109,6 +109,29 @@ BAD_CALLS = {
         lambda: sg.squeeze_forces(_SPHERE, _BALL, _DOWN, 0.2, 0.5, gravity=(0, 0, 0)),
         ValueError,
     ),
+    # raised by the Python layer itself (were plain ValueError / TypeError)
+    "graspnet rows shape": (lambda: sg.poses_from_graspnet(np.zeros((2, 16))), ValueError),
+    "graspnet rows width": (
+        lambda: sg.poses_from_graspnet(np.r_[0.0, -1.0, np.zeros(15)][None]),
+        ValueError,
+    ),
+    "graspnet mu_list": (lambda: sg.graspnet_labels([0.5], mu_list=[]), ValueError),
+    "antipodal n": (lambda: sg.sample_antipodal(_SPHERE, 0), ValueError),
+    "cast_rays obj type": (lambda: sg.cast_rays("sphere", np.zeros(3), np.ones(3)), TypeError),
+    "batch progress type": (
+        lambda: sg.evaluate_grasps(_SPHERE, _BALL, _DOWN[None, None], 0.2, 0.5, progress=3),
+        TypeError,
+    ),
+    "reference cone edges type": (
+        lambda: sg.reference.cone_edges_3d((0, 0, 1), 0.5, 3.0),
+        TypeError,
+    ),
+    "reference unit vectors": (lambda: sg.reference.cone_edges_3d((0, 0, 0), 0.5, 4), ValueError),
+    "reference nguyen points": (
+        lambda: sg.reference.nguyen_angles((0,), (1,), (1,), (1,)),
+        ValueError,
+    ),
+    "reference wrench model": (lambda: sg.reference.in_contact_cone("x", (0, 1), 0.5), ValueError),
 }
 
 
@@ -160,3 +183,40 @@ def test_angles_up_to_two_pi_are_accepted():
     p = sg.thesis.contact_patch_2d(3.0, 1.0, 2 * math.pi - 0.1, 0.2, 5)
     q = sg.thesis.contact_patch_2d(3.0, 1.0, -0.1, 0.2, 5)
     np.testing.assert_allclose(p.points, q.points, atol=1e-12)
+
+
+# Built-in exceptions the package may still raise by name, each for a reason: the module
+# protocol (``__getattr__`` must raise AttributeError), internal invariants of the findings
+# report (never an argument of a public call) and a missing optional dependency (ImportError,
+# as Python raises it for a missing module).
+_BUILTIN_RAISES_ALLOWED = {
+    ("__init__.py", "AttributeError"),
+    ("reproduce/records.py", "KeyError"),
+    ("reproduce/simulation.py", "KeyError"),
+    ("reproduce/conventions.py", "AssertionError"),
+    ("_dask_batch.py", "ImportError"),
+}
+
+
+def test_the_package_raises_no_bare_builtin_exception():
+    """An AST scan of every module: ``raise ValueError(...)`` and the like are
+    SoftgraspError subclasses instead (the issue 18 contract), bar the listed reasons."""
+    import ast
+    import builtins
+    from pathlib import Path
+
+    root = Path(sg.__file__).parent
+    found = []
+    for path in sorted(root.rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if not isinstance(node, ast.Raise) or node.exc is None:
+                continue
+            exc = node.exc.func if isinstance(node.exc, ast.Call) else node.exc
+            name = exc.id if isinstance(exc, ast.Name) else None
+            cls = getattr(builtins, name, None) if name else None
+            if not (isinstance(cls, type) and issubclass(cls, BaseException)):
+                continue
+            rel = path.relative_to(root).as_posix()
+            if (rel, name) not in _BUILTIN_RAISES_ALLOWED:
+                found.append(f"{rel}:{node.lineno} raise {name}")
+    assert not found, found

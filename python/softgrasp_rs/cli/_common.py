@@ -9,6 +9,8 @@ import zipfile
 from pathlib import Path
 from typing import Any
 
+from softgrasp_rs.errors import ArgumentError
+
 
 class Progress:
     """A progress bar with rate and ETA on stderr: tqdm's when the ``progress`` extra is
@@ -73,7 +75,9 @@ def refuse_overwrite(path: Path, force: bool, flag: str = "--out") -> None:
     suffix) exists and ``force`` is not set: no silent overwrite."""
     written = path if path.suffix == ".npz" else path.with_name(path.name + ".npz")
     if (path.exists() or written.exists()) and not force:
-        raise ValueError(f"{flag} {path} exists: pass --force to overwrite it, or another {flag}")
+        raise ArgumentError(
+            f"{flag} {path} exists: pass --force to overwrite it, or another {flag}"
+        )
 
 
 def npz_members(path: Path, what: str) -> dict[str, tuple[tuple[int, ...], str]]:
@@ -82,9 +86,9 @@ def npz_members(path: Path, what: str) -> dict[str, tuple[tuple[int, ...], str]]
     import numpy as np
 
     if not path.is_file():
-        raise ValueError(f"no such {what}: {path}")
+        raise ArgumentError(f"no such {what}: {path}")
     if not zipfile.is_zipfile(path):
-        raise ValueError(f"{path}: not a {what} (expected a .npz NumPy archive)")
+        raise ArgumentError(f"{path}: not a {what} (expected a .npz NumPy archive)")
     out: dict[str, tuple[tuple[int, ...], str]] = {}
     with zipfile.ZipFile(path) as z:
         for name in z.namelist():
@@ -100,7 +104,7 @@ def npz_members(path: Path, what: str) -> dict[str, tuple[tuple[int, ...], str]]
                     )
                     header = read(f)
                 except ValueError as exc:
-                    raise ValueError(f"{path}: {name} is not a NumPy array: {exc}") from None
+                    raise ArgumentError(f"{path}: {name} is not a NumPy array: {exc}") from None
             shape, _, dtype = header
             out[name[: -len(".npy")]] = (tuple(shape), str(dtype))
     return out

@@ -17,6 +17,7 @@ import math
 
 from softgrasp_rs import forces
 from softgrasp_rs.cli._common import add_n_points
+from softgrasp_rs.errors import ArgumentError
 
 _HELP_MODELS = ", ".join(forces.FORCE_MODELS)
 
@@ -87,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
             )
         )
         if not math.isfinite(n) or n <= 0:
-            raise ValueError(
+            raise ArgumentError(
                 "the resultant cone cannot hold the object at this --theta; "
                 "give --normal-force for the slip angles"
             )

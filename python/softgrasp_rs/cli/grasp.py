@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from softgrasp_rs._tipspec import DEFAULT_SPEC, FORMS, parse_fingertip
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, GRASP_CONTACT_MODELS
 
 #: bytes per requested candidate while ``--sample`` draws them (``sample_antipodal`` casts 4
@@ -97,25 +98,25 @@ def _load_mesh(args: argparse.Namespace) -> Any:
 
     path: Path = args.mesh
     if not path.is_file():
-        raise ValueError(f"no such mesh file: {path}")
+        raise ArgumentError(f"no such mesh file: {path}")
     try:
         import trimesh
     except ModuleNotFoundError:
-        raise ValueError(
+        raise ArgumentError(
             "softgrasp grasp needs trimesh: pip install 'softgrasp_rs[mesh]'"
         ) from None
     formats = {f.lower() for f in trimesh.available_formats()}
     suffix = path.suffix.lower().lstrip(".")
     if suffix not in formats:
         shown = ", ".join(f for f in ("obj", "stl", "ply", "off", "glb", "gltf") if f in formats)
-        raise ValueError(f"{path}: not a mesh file trimesh reads (.{suffix}); use {shown}, …")
+        raise ArgumentError(f"{path}: not a mesh file trimesh reads (.{suffix}); use {shown}, …")
     try:
         return sg.Object.from_file(str(path), scale=args.scale, centre=args.centre)
     except (ValueError, TypeError):
         raise
     except Exception as exc:  # trimesh's own errors, one line
         first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-        raise ValueError(f"{path}: cannot load as a mesh: {first}") from None
+        raise ArgumentError(f"{path}: cannot load as a mesh: {first}") from None
 
 
 def _load_grasps(path: Path, max_bytes: int, n_mu: int) -> Any:
@@ -128,15 +129,17 @@ def _load_grasps(path: Path, max_bytes: int, n_mu: int) -> Any:
     if "poses" in members:
         shape = members["poses"][0]
         if len(shape) != 4 or shape[2:] != (4, 4):
-            raise ValueError(f"{path}: 'poses' must have shape (B, F, 4, 4), got {shape}")
+            raise ArgumentError(f"{path}: 'poses' must have shape (B, F, 4, 4), got {shape}")
         per = shape[1] * LABEL_BYTES_PER_FINGER + n_mu * LABEL_BYTES_PER_MU + 24
     elif "grasps" in members:
         shape = members["grasps"][0]
         if len(shape) != 2 or shape[1] != 17:
-            raise ValueError(f"{path}: graspnetAPI 'grasps' must have shape (B, 17), got {shape}")
+            raise ArgumentError(
+                f"{path}: graspnetAPI 'grasps' must have shape (B, 17), got {shape}"
+            )
         per = 17 * 8 + 2 * LABEL_BYTES_PER_FINGER + n_mu * LABEL_BYTES_PER_MU + 24
     else:
-        raise ValueError(
+        raise ArgumentError(
             f"{path}: expected an array 'poses' (B, F, 4, 4) or 'grasps' (B, 17), found "
             f"{', '.join(sorted(members)) or 'none'}"
         )
@@ -165,7 +168,7 @@ def _sample(obj: Any, args: argparse.Namespace, max_bytes: int) -> Any:
 
     n = args.sample
     if n < 1:
-        raise ValueError(f"--sample must be >= 1, got {n}")
+        raise ArgumentError(f"--sample must be >= 1, got {n}")
     labels = 2 * LABEL_BYTES_PER_FINGER + len(args.mu) * LABEL_BYTES_PER_MU + 24
     _check(lambda: check_size((n,), labels, max_bytes), f"--sample {n}")
     chunk = min(n, SAMPLE_CHUNK)
@@ -193,7 +196,7 @@ def run(args: argparse.Namespace) -> int:
 
     refuse_overwrite(args.out, args.force)
     if not args.max_gib > 0:
-        raise ValueError(f"--max-gib must be > 0, got {args.max_gib}")
+        raise ArgumentError(f"--max-gib must be > 0, got {args.max_gib}")
     max_bytes = int(args.max_gib * 2**30)
     tip = parse_fingertip(args.fingertip, args.profile)
     obj = _load_mesh(args)
@@ -216,7 +219,7 @@ def run(args: argparse.Namespace) -> int:
             )
         except ValueError as exc:
             if "depth" in str(exc) and args.fingertip == DEFAULT_SPEC:
-                raise ValueError(
+                raise ArgumentError(
                     f"{exc} (the fingertip is the default --fingertip {DEFAULT_SPEC}: give one "
                     "sized for the mesh's units)"
                 ) from None

@@ -9,6 +9,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from softgrasp_rs.errors import ArgumentError
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``softgrasp plot``."""
@@ -29,7 +31,7 @@ def run(args: argparse.Namespace) -> int:
     from softgrasp_rs.plot import _npz, plot_labels, write_figures
 
     if args.best < 1:
-        raise ValueError(f"--best must be >= 1, got {args.best}")
+        raise ArgumentError(f"--best must be >= 1, got {args.best}")
     data = _npz(args.file, "sweep or label file")
     if "valid" in data and "poses" in data:
         paths = plot_labels(args.file, args.out_dir, args.dpi, n_best=args.best)

@@ -26,6 +26,7 @@ import numpy as np
 
 from softgrasp_rs import thesis
 from softgrasp_rs.cli._common import add_max_gib, add_n_points
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.plot import fingertip_arrays
 from softgrasp_rs.sweep import (
     DEFAULT_N_POINTS,
@@ -170,7 +171,7 @@ def run(args: argparse.Namespace) -> int:
     models = [m.strip() for m in args.models.split(",") if m.strip()]
     for m in models:
         if m not in MODELS:
-            raise ValueError(f"unknown model {m!r}: expected some of {MODELS}")
+            raise ArgumentError(f"unknown model {m!r}: expected some of {MODELS}")
     theta = _linspace(args.theta_deg, math.pi / 180)
     mu = _linspace(args.mu)
     s = _linspace(args.arc_length)
@@ -271,7 +272,7 @@ def _open_zarr(path: Path, models: list[str], shape: tuple[int, int, int]) -> An
     try:
         import zarr
     except ModuleNotFoundError:
-        raise ValueError(
+        raise ArgumentError(
             "--zarr needs the zarr package: pip install 'softgrasp_rs[zarr]'"
         ) from None
     group = zarr.open_group(str(path), mode="w")

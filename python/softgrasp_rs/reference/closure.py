@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import as_float_array, finite, non_negative
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference.cones import cone_edges_2d, friction_half_angle, unit_vectors
 from softgrasp_rs.reference.wrench import planar_wrench
 
@@ -35,7 +36,9 @@ __all__ = [
 def _wrench_rows(wrenches: ArrayLike) -> NDArray[np.float64]:
     w = finite("wrenches", as_float_array("wrenches", wrenches))
     if w.ndim != 2 or w.shape[1] < 1:
-        raise ValueError(f"wrenches must be a 2-D array (k wrenches, d components), got {w.shape}")
+        raise ArgumentError(
+            f"wrenches must be a 2-D array (k wrenches, d components), got {w.shape}"
+        )
     return w
 
 
@@ -139,7 +142,7 @@ def planar_primitive_wrenches(
     p = finite("points", as_float_array("points", points))
     n = unit_vectors("normals", normals, 2)
     if p.ndim != 2 or p.shape != n.shape:
-        raise ValueError(f"points and normals must both be (k, 2), got {p.shape}, {n.shape}")
+        raise ArgumentError(f"points and normals must both be (k, 2), got {p.shape}, {n.shape}")
     edges = cone_edges_2d(n, mu)  # (k, 2, 2)
     at = np.repeat(p[:, np.newaxis, :], 2, axis=1)
     return planar_wrench(edges, at, reference, torque_scale).reshape(-1, 3)
@@ -159,7 +162,7 @@ def eq8_wrench_matrix(
     """
     angles = finite("theta", as_float_array("theta", [theta1, theta2, theta3, theta4]))
     if angles.shape != (4,):
-        raise ValueError(f"theta1..theta4 must be four scalars, got shape {angles.shape}")
+        raise ArgumentError(f"theta1..theta4 must be four scalars, got shape {angles.shape}")
     s, c = np.sin(angles), np.cos(angles)
     return np.array(
         [
@@ -182,13 +185,13 @@ def nguyen_angles(
     b = finite("p2", as_float_array("p2", p2))
     d = a.shape[-1] if a.ndim else 0
     if d not in (2, 3):
-        raise ValueError(f"p1 must have shape (..., 2) or (..., 3), got {a.shape}")
+        raise ArgumentError(f"p1 must have shape (..., 2) or (..., 3), got {a.shape}")
     m1 = unit_vectors("n1", n1, d)
     m2 = unit_vectors("n2", n2, d)
     line = b - a
     length = np.linalg.norm(line, axis=-1, keepdims=True)
     if np.any(length == 0):
-        raise ValueError("p1 and p2 must be distinct contact points")
+        raise ArgumentError("p1 and p2 must be distinct contact points")
     u = line / length
 
     def angle(x: NDArray[np.float64], y: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -238,7 +241,7 @@ def nguyen_set_of_cones(
     ):
         arr = finite(name, as_float_array(name, value))
         if arr.ndim != 2 or arr.shape[1] not in (2, 3):
-            raise ValueError(f"{name} must have shape (k, 2) or (k, 3), got {arr.shape}")
+            raise ArgumentError(f"{name} must have shape (k, 2) or (k, 3), got {arr.shape}")
         arrays[name] = arr
     p1 = arrays["points1"][:, np.newaxis]
     q1 = arrays["normals1"][:, np.newaxis]
@@ -277,7 +280,7 @@ def planar_force_balance(
     b = finite("f2", as_float_array("f2", f2))
     for name, arr in (("f1", a), ("f2", b)):
         if arr.ndim == 0 or arr.shape[-1] != 2:
-            raise ValueError(
+            raise ArgumentError(
                 f"{name} must have shape (..., 2) (normal, tangential), got {arr.shape}"
             )
     mg = finite("weight", as_float_array("weight", weight))

@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import as_float_array, finite
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 
 __all__ = [
     "CONTACT_MODELS",
@@ -42,7 +43,7 @@ def check_mu(mu: ArrayLike, name: str = "mu") -> NDArray[np.float64]:
     """μ (or γ) as a float array: finite and ≥ 0, else ValueError/TypeError."""
     arr = finite(name, as_float_array(name, mu))
     if np.any(arr < 0):
-        raise ValueError(f"{name} (a friction coefficient) must be >= 0, got min {arr.min()}")
+        raise ArgumentError(f"{name} (a friction coefficient) must be >= 0, got min {arr.min()}")
     return arr
 
 
@@ -50,10 +51,10 @@ def unit_vectors(name: str, vectors: ArrayLike, dim: int) -> NDArray[np.float64]
     """``vectors`` (..., dim) scaled to unit length; rejects zero vectors and wrong shapes."""
     v = finite(name, as_float_array(name, vectors))
     if v.ndim == 0 or v.shape[-1] != dim:
-        raise ValueError(f"{name} must have shape (..., {dim}), got {v.shape}")
+        raise ArgumentError(f"{name} must have shape (..., {dim}), got {v.shape}")
     norm = np.linalg.norm(v, axis=-1, keepdims=True)
     if np.any(norm == 0):
-        raise ValueError(f"{name} must be non-zero vectors (a direction is needed)")
+        raise ArgumentError(f"{name} must be non-zero vectors (a direction is needed)")
     return v / norm
 
 
@@ -82,7 +83,7 @@ def coulomb_condition(tangential: ArrayLike, normal: ArrayLike, mu: ArrayLike) -
 def _contact_forces(name: str, f: ArrayLike, width: int) -> NDArray[np.float64]:
     arr = finite(name, as_float_array(name, f))
     if arr.ndim == 0 or arr.shape[-1] != width:
-        raise ValueError(f"{name} must have shape (..., {width}), got {arr.shape}")
+        raise ArgumentError(f"{name} must have shape (..., {width}), got {arr.shape}")
     return arr
 
 
@@ -143,7 +144,7 @@ def in_contact_cone(
         return in_point_contact_cone(f, mu)
     if model == "soft_finger":
         return in_soft_finger_cone(f, mu, gamma)
-    raise ValueError(f"unknown contact model {model!r}: expected one of {CONTACT_MODELS}")
+    raise ArgumentError(f"unknown contact model {model!r}: expected one of {CONTACT_MODELS}")
 
 
 def cone_edges_2d(normal: ArrayLike, mu: ArrayLike) -> NDArray[np.float64]:
@@ -194,9 +195,11 @@ def cone_edges_3d(normal: ArrayLike, mu: ArrayLike, m: int) -> NDArray[np.float6
         Array (..., m, 3).
     """
     if isinstance(m, bool) or not isinstance(m, (int, np.integer)):
-        raise TypeError(f"m (number of cone edges) must be an integer, got {type(m).__name__}")
+        raise ArgumentTypeError(
+            f"m (number of cone edges) must be an integer, got {type(m).__name__}"
+        )
     if m < 3:
-        raise ValueError(f"m (number of cone edges) must be >= 3, got {m}")
+        raise ArgumentError(f"m (number of cone edges) must be >= 3, got {m}")
     n = unit_vectors("normal", normal, 3)
     t1, t2 = tangent_basis(n)
     mu_a = check_mu(mu)[..., np.newaxis, np.newaxis]

@@ -11,6 +11,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs.errors import ArgumentError
 
 __all__ = [
     "effective_modulus",
@@ -56,7 +57,7 @@ def effective_modulus(
     for name, nu in (("poisson_1", poisson_1), ("poisson_2", poisson_2)):
         v = non_negative(name, nu)
         if np.any(v > 0.5):
-            raise ValueError(f"{name} (Poisson's ratio) must lie in [0, 0.5], got max {v.max()}")
+            raise ArgumentError(f"{name} (Poisson's ratio) must lie in [0, 0.5], got max {v.max()}")
         nus.append(v)
     return 1.0 / ((1.0 - nus[0] ** 2) / e1 + (1.0 - nus[1] ** 2) / e2)
 

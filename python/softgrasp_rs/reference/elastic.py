@@ -41,6 +41,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference.cones import friction_half_angle
 
 __all__ = [
@@ -72,7 +73,7 @@ def _half_angle(arc_length: ArrayLike, radius: ArrayLike) -> NDArray[np.float64]
     r = positive("radius", radius)
     beta = s / (2.0 * r)
     if np.any(beta >= 0.5 * np.pi):
-        raise ValueError(
+        raise ArgumentError(
             f"arc_length must be < pi*radius (half-angle s/2R < pi/2), got s/2R = {beta.max():.6g}"
         )
     return np.asarray(beta, dtype=np.float64)
@@ -82,14 +83,14 @@ def _profile(offsets: ArrayLike, weights: ArrayLike) -> tuple[NDArray[np.float64
     phi = finite("offsets", as_float_array("offsets", offsets)).ravel()
     w = non_negative("weights", weights).ravel()
     if phi.shape != w.shape or phi.size == 0:
-        raise ValueError(
+        raise ArgumentError(
             f"offsets and weights must be non-empty and of one length, got {phi.size} and {w.size}"
         )
     if np.any(np.abs(phi) >= 0.5 * np.pi):
-        raise ValueError("offsets must lie in (-pi/2, pi/2) (radians from the arc's centre)")
+        raise ArgumentError("offsets must lie in (-pi/2, pi/2) (radians from the arc's centre)")
     total = w.sum()
     if not total > 0.0:
-        raise ValueError("weights must not all be zero")
+        raise ArgumentError("weights must not all be zero")
     return phi, w / total
 
 
@@ -100,9 +101,9 @@ def arc_profile(
     [−β, β], ends included (weights sum to 1). ``"uniform"``: 1; ``"hertz"``: √(1 − u²);
     ``"winkler"``: 1 − u², u = φ/β (:data:`ELASTIC_PROFILES`)."""
     if profile not in ELASTIC_PROFILES:
-        raise ValueError(f"unknown profile {profile!r}: expected one of {ELASTIC_PROFILES}")
+        raise ArgumentError(f"unknown profile {profile!r}: expected one of {ELASTIC_PROFILES}")
     if isinstance(n_points, bool) or not isinstance(n_points, (int, np.integer)) or n_points < 3:
-        raise ValueError(f"n_points must be an integer >= 3, got {n_points!r}")
+        raise ArgumentError(f"n_points must be an integer >= 3, got {n_points!r}")
     beta = float(_half_angle(2.0 * float(half_angle), 1.0))
     u = np.linspace(-1.0, 1.0, int(n_points))
     raw = {"uniform": np.ones_like(u), "hertz": np.sqrt(np.clip(1 - u**2, 0, None))}.get(
@@ -121,7 +122,7 @@ def cos_moment(profile: str, half_angle: ArrayLike) -> NDArray[np.float64]:
     c1 → 1 as β → 0 (a point contact). Broadcasts over ``half_angle``.
     """
     if profile not in ELASTIC_PROFILES:
-        raise ValueError(f"unknown profile {profile!r}: expected one of {ELASTIC_PROFILES}")
+        raise ArgumentError(f"unknown profile {profile!r}: expected one of {ELASTIC_PROFILES}")
     beta = _half_angle(2.0 * non_negative("half_angle", half_angle), 1.0)
     b = np.where(beta > 0, beta, 1.0)
     if profile == "uniform":
@@ -238,7 +239,7 @@ def elastic_squeeze_force(
     """
     ok = elastic_closed_form_holds(mu, theta, arc_length, radius)
     if not np.all(ok):
-        raise ValueError(
+        raise ArgumentError(
             "the closed form (E5) needs sin(s/2R)(mu cos(theta) - sin(theta)) <= "
             "cos(theta + s/2R), which fails here; use elastic_squeeze_force_profile"
         )
@@ -266,7 +267,7 @@ def elastic_squeeze_force_profile(
     t = float(finite("theta", as_float_array("theta", theta)))
     a = t + phi
     if not float(w @ (np.cos(phi) - m * np.abs(np.sin(phi)))) > 0.0:
-        raise ValueError(
+        raise ArgumentError(
             "the patch's edge friction can pull the finger outwards "
             "(sum of w (cos(phi) - mu |sin(phi)|) <= 0): the least squeeze is unbounded"
         )

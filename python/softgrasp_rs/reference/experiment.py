@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs.errors import ArgumentError
 
 __all__ = [
     "arc_length_from_heights",
@@ -42,7 +43,7 @@ def mu_from_incline(angle: ArrayLike) -> NDArray[np.float64]:
     """
     theta = non_negative("angle", angle)
     if np.any(theta >= np.pi / 2):
-        raise ValueError(f"angle must be < pi/2 rad (90°), got max {theta.max()}")
+        raise ArgumentError(f"angle must be < pi/2 rad (90°), got max {theta.max()}")
     return np.tan(theta)
 
 
@@ -52,7 +53,7 @@ def _heights(name: str, d: ArrayLike, radius: ArrayLike) -> NDArray[np.float64]:
     r = positive("radius", radius)
     ratio = h / r
     if np.any(np.abs(ratio) > 1.0):
-        raise ValueError(f"{name} must satisfy |d| <= radius (a point on the cylinder)")
+        raise ArgumentError(f"{name} must satisfy |d| <= radius (a point on the cylinder)")
     return ratio
 
 
@@ -92,7 +93,7 @@ def arc_length_from_heights(d1: ArrayLike, d2: ArrayLike, radius: ArrayLike) -> 
     top = contact_angle(d1, radius)
     bottom = contact_angle(d2, radius)
     if np.any(top < bottom):
-        raise ValueError("d1 (top of the arc) must be >= d2 (bottom of the arc)")
+        raise ArgumentError("d1 (top of the arc) must be >= d2 (bottom of the arc)")
     return np.asarray(radius, dtype=np.float64) * (top - bottom)
 
 
@@ -108,7 +109,7 @@ def standard_error(values: ArrayLike, axis: int = -1) -> NDArray[np.float64]:
     x = finite("values", as_float_array("values", values))
     n = x.shape[axis] if x.ndim else 1
     if n < 2:
-        raise ValueError(f"standard_error needs at least 2 values along axis {axis}, got {n}")
+        raise ArgumentError(f"standard_error needs at least 2 values along axis {axis}, got {n}")
     return np.std(x, axis=axis, ddof=1) / np.sqrt(n)
 
 

@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference.cones import friction_half_angle
 from softgrasp_rs.reference.theta_max import theta_max_top
 
@@ -37,7 +38,7 @@ __all__ = [
 
 def _fingers(fingers: int) -> int:
     if isinstance(fingers, bool) or not isinstance(fingers, (int, np.integer)) or fingers < 1:
-        raise ValueError(f"fingers must be a positive integer, got {fingers!r}")
+        raise ArgumentError(f"fingers must be a positive integer, got {fingers!r}")
     return int(fingers)
 
 
@@ -70,7 +71,7 @@ def resultant_force(
     theta = finite("theta_max", as_float_array("theta_max", theta_max))
     edge = theta_max_top(mu, arc_length, radius) - theta  # α − ω − θ_max
     if np.any(edge <= 0):
-        raise ValueError(
+        raise ArgumentError(
             "theta_max must be below atan(mu) - arc_length/(2*radius): the resultant cone "
             "cannot hold the weight there (eq. 28 has no finite force)"
         )
@@ -110,7 +111,7 @@ def centre_point_normal_force(
     theta = finite("theta_max", as_float_array("theta_max", theta_max))
     alpha = friction_half_angle(mu)
     if np.any(theta >= alpha):
-        raise ValueError("theta_max must be below atan(mu): beyond it no normal force holds W")
+        raise ArgumentError("theta_max must be below atan(mu): beyond it no normal force holds W")
     mu_a = np.tan(alpha)
     return w / (_fingers(fingers) * (mu_a * np.cos(theta) - np.sin(theta)))
 
@@ -133,5 +134,5 @@ def centre_point_slip_angle(
     mu_a = np.tan(alpha)
     ratio = w / (_fingers(fingers) * n * np.sqrt(1.0 + mu_a**2))
     if np.any(ratio > np.sin(alpha)):
-        raise ValueError("normal_force too small: it cannot hold the weight even at theta = 0")
+        raise ArgumentError("normal_force too small: it cannot hold the weight even at theta = 0")
     return np.arccos(ratio) - (0.5 * np.pi - alpha)

@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import as_float_array, finite, positive
+from softgrasp_rs.errors import ArgumentError
 
 __all__ = [
     "TEXTBOOK_TORSION",
@@ -65,7 +66,7 @@ def torsion_flat_disc(profile: str, radius: float, mu: float, normal_force: floa
     · μ N a`` (``"uniform"``, ``"hertz"`` for ``√(1 − ρ²/a²)``, ``"paraboloidal"`` for
     ``1 − ρ²/a²``, Winkler's foundation under a sphere)."""
     if profile not in TEXTBOOK_TORSION:
-        raise ValueError(f"profile must be one of {tuple(TEXTBOOK_TORSION)}, got {profile!r}")
+        raise ArgumentError(f"profile must be one of {tuple(TEXTBOOK_TORSION)}, got {profile!r}")
     return TEXTBOOK_TORSION[profile] * mu * normal_force * radius
 
 

@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 from softgrasp_rs.reference.cones import tangent_basis
 
 __all__ = [
@@ -51,7 +52,7 @@ def _geometry(
     big_r, small_r, delta = np.broadcast_arrays(big_r, small_r, delta)
     limit = 2.0 * np.minimum(big_r, small_r)
     if np.any(delta >= limit):
-        raise ValueError(
+        raise ArgumentError(
             "depth must be < 2*min(object_radius, finger_radius) (beyond that one disk "
             f"swallows the other), got depth {delta.max():.6g} with limit {limit.min():.6g}"
         )
@@ -108,9 +109,9 @@ class ContactPatch2D:
 
 def _count(n_points: int, minimum: int) -> int:
     if isinstance(n_points, bool) or not isinstance(n_points, (int, np.integer)):
-        raise TypeError(f"n_points must be an integer, got {type(n_points).__name__}")
+        raise ArgumentTypeError(f"n_points must be an integer, got {type(n_points).__name__}")
     if n_points < minimum:
-        raise ValueError(f"n_points must be >= {minimum}, got {n_points}")
+        raise ArgumentError(f"n_points must be >= {minimum}, got {n_points}")
     return int(n_points)
 
 
@@ -147,7 +148,7 @@ def contact_patch_2d(
         profile: one of :data:`PATCH_PROFILES`.
     """
     if profile not in PATCH_PROFILES:
-        raise ValueError(f"unknown profile {profile!r}: expected one of {PATCH_PROFILES}")
+        raise ArgumentError(f"unknown profile {profile!r}: expected one of {PATCH_PROFILES}")
     n = _count(n_points, 1)
     th = float(finite("theta", as_float_array("theta", theta)))
     big_r, small_r, delta = (float(x) for x in _geometry(object_radius, finger_radius, depth))
@@ -167,7 +168,7 @@ def contact_patch_2d(
         raw = np.clip(small_r - gap, 0.0, None)
     total = raw.sum()
     if total <= 0.0:
-        raise ValueError(
+        raise ArgumentError(
             f"profile {profile!r} is zero at both arc ends: use n_points >= 3, got {n}"
         )
     return ContactPatch2D(
@@ -230,7 +231,7 @@ def contact_patch_sphere(
       lower branch back, without repeating the ends (2n − 2 points).
     """
     if object_shape not in ("sphere", "cylinder"):
-        raise ValueError(f"object_shape must be 'sphere' or 'cylinder', got {object_shape!r}")
+        raise ArgumentError(f"object_shape must be 'sphere' or 'cylinder', got {object_shape!r}")
     n = _count(n_points, 3 if object_shape == "sphere" else 2)
     th = float(finite("theta", as_float_array("theta", theta)))
     big_r, small_r, delta = (float(x) for x in _geometry(object_radius, finger_radius, depth))

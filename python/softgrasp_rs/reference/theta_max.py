@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import non_negative, positive
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference.cones import friction_half_angle
 
 __all__ = [
@@ -39,7 +40,7 @@ def _arc_over_radius(arc_length: ArrayLike, radius: ArrayLike) -> NDArray[np.flo
     if np.any(too_long):
         worst = s[too_long].flat[0]
         circ = (2.0 * np.pi * r[too_long]).flat[0]
-        raise ValueError(
+        raise ArgumentError(
             f"arc_length must not exceed the circumference 2*pi*R = {circ:.6g} "
             f"(same unit as radius), got {worst:.6g}"
         )

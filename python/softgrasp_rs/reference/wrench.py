@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs._validate import as_float_array, finite, positive
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference.cones import CONTACT_MODELS, unit_vectors
 
 __all__ = [
@@ -43,20 +44,20 @@ __all__ = [
 def _vectors(name: str, value: ArrayLike, dim: int) -> NDArray[np.float64]:
     arr = finite(name, as_float_array(name, value))
     if arr.ndim == 0 or arr.shape[-1] != dim:
-        raise ValueError(f"{name} must have shape (..., {dim}), got {arr.shape}")
+        raise ArgumentError(f"{name} must have shape (..., {dim}), got {arr.shape}")
     return arr
 
 
 def _matrices(name: str, value: ArrayLike, dim: int) -> NDArray[np.float64]:
     arr = finite(name, as_float_array(name, value))
     if arr.ndim < 2 or arr.shape[-2:] != (dim, dim):
-        raise ValueError(f"{name} must have shape (..., {dim}, {dim}), got {arr.shape}")
+        raise ArgumentError(f"{name} must have shape (..., {dim}, {dim}), got {arr.shape}")
     return arr
 
 
 def _model(model: str) -> str:
     if model not in CONTACT_MODELS:
-        raise ValueError(f"unknown contact model {model!r}: expected one of {CONTACT_MODELS}")
+        raise ArgumentError(f"unknown contact model {model!r}: expected one of {CONTACT_MODELS}")
     return model
 
 
@@ -138,7 +139,7 @@ def grasp_map(rotations: ArrayLike, positions: ArrayLike, model: str) -> NDArray
     r = _matrices("rotations", rotations, 3)
     p = _vectors("positions", positions, 3)
     if r.ndim != 3 or p.ndim != 2 or r.shape[0] != p.shape[0]:
-        raise ValueError(
+        raise ArgumentError(
             f"rotations (k, 3, 3) and positions (k, 3) must list the same k contacts, "
             f"got {r.shape} and {p.shape}"
         )
@@ -179,7 +180,7 @@ def planar_grasp_map(
     n = unit_vectors("normals", normals, 2)
     p = _vectors("positions", positions, 2)
     if n.ndim != 2 or n.shape != p.shape:
-        raise ValueError(f"normals and positions must both be (k, 2), got {n.shape}, {p.shape}")
+        raise ArgumentError(f"normals and positions must both be (k, 2), got {n.shape}, {p.shape}")
     length = float(positive("torque_scale", torque_scale))
     t = np.stack([-n[:, 1], n[:, 0]], axis=-1)
     frames = np.stack([n, t], axis=-1)

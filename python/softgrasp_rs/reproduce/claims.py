@@ -24,6 +24,7 @@ import numpy as np
 
 import softgrasp_rs as sg
 from softgrasp_rs import patch_law
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference import theta_max as tm
 from softgrasp_rs.reproduce.build import printed
 from softgrasp_rs.reproduce.derive import SOFT, Derived, asymmetric_arc, theta_max_symmetric
@@ -171,9 +172,9 @@ def new_claim(
     elif isinstance(verdict, bool):
         verdict = agreement(verdict)
     if verdict not in CLAIM_VERDICTS:
-        raise ValueError(f"claim verdict {verdict!r}; expected one of {CLAIM_VERDICTS}")
+        raise ArgumentError(f"claim verdict {verdict!r}; expected one of {CLAIM_VERDICTS}")
     if len(note) > NOTE_LIMIT:
-        raise ValueError(f"claim note of line {line} has {len(note)} > {NOTE_LIMIT} characters")
+        raise ArgumentError(f"claim note of line {line} has {len(note)} > {NOTE_LIMIT} characters")
     if simulation:
         evidence = f"{evidence}; simulation: {simulation}" if evidence else simulation
     return Claim(

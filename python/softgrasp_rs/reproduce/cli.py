@@ -24,6 +24,7 @@ import os
 import sys
 from collections import Counter
 
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reproduce import (
     CLAIM_TABLES,
     CLAIM_VERDICTS,
@@ -82,7 +83,7 @@ def _wanted(tables: list[str] | None) -> set[str]:
         key = name.strip().lower()
         hits = [t for t in _GROUPS if t.lower() in (key, f"table {key}", f"section {key}")]
         if not hits:
-            raise ValueError(f"unknown table {name!r}; expected one of: {', '.join(_GROUPS)}")
+            raise ArgumentError(f"unknown table {name!r}; expected one of: {', '.join(_GROUPS)}")
         wanted.update(hits)
     return wanted
 

@@ -36,6 +36,7 @@ from typing import Any
 
 import numpy as np
 
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference import experiment as ex
 from softgrasp_rs.reproduce.build import printed, printed_table
 from softgrasp_rs.reproduce.derive import SOFT, Derived
@@ -172,7 +173,7 @@ def renders_to(text: str, value: float, how: object) -> bool:
         return abs(cut - float(text)) <= 1e-9 * max(1.0, abs(float(text)))
     if how == "transpose":
         return any(within_half_unit(t, value) for t in transpositions(text))
-    raise ValueError(f"unknown rendering {how!r}")
+    raise ArgumentError(f"unknown rendering {how!r}")
 
 
 # ----------------------------------------------------------------------------- the engine
@@ -470,7 +471,7 @@ def _options(formulas: Formulas) -> list[Option]:
 def _formula(formulas: Formulas, how: object) -> Callable[..., Any]:
     """The formula option ``how`` names (ValueError if the table has none)."""
     if not isinstance(how, str) or how not in formulas:
-        raise ValueError(how)
+        raise ArgumentError(how)
     return formulas[how][1]
 
 
