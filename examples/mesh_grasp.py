@@ -19,16 +19,7 @@ import trimesh
 import softgrasp_rs as sg
 from softgrasp_rs.plot import plot_grasp
 
-
-def aimed(centre: np.ndarray, direction: np.ndarray, distance: float) -> np.ndarray:
-    """A fingertip pose ``distance`` from ``centre`` along ``direction``, approaching it (+z)."""
-    z = -direction / np.linalg.norm(direction)
-    x = np.cross([0.0, 0.0, 1.0], z)
-    x /= np.linalg.norm(x)
-    pose = np.eye(4)
-    pose[:3, 0], pose[:3, 1], pose[:3, 2] = x, np.cross(z, x), z
-    pose[:3, 3] = centre - distance * z
-    return pose
+UP = (0.0, 0.0, 1.0)
 
 
 def main() -> None:
@@ -37,8 +28,12 @@ def main() -> None:
     print(f"duck: {duck.n_faces} faces, volume {duck.volume:.4f}, length {duck.length:.4f}")
     tip = sg.Fingertip.ball(0.1, profile="hertz")  # the file's units
     angles = np.radians([0.0, 120.0, 240.0])
+    # each fingertip 2 from the centre, approaching it horizontally (y up)
     poses = np.array(
-        [aimed(duck.centre, np.array([math.cos(a), math.sin(a), 0.0]), 2.0) for a in angles]
+        [
+            sg.approach_pose(duck.centre, [-math.cos(a), -math.sin(a), 0.0], standoff=2.0, up=UP)
+            for a in angles
+        ]
     )
     depth, mu = 0.03, 0.5
     patch = sg.contact_patch(duck, tip, poses[0], depth)

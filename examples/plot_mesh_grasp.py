@@ -23,20 +23,13 @@ obj = sg.Object.from_trimesh(mesh)  # closed: volume and centre of mass computed
 print(obj)
 
 
-def aimed(centre, direction, distance):
-    """A fingertip pose ``distance`` from ``centre`` along ``direction``, approaching it (+z)."""
-    z = -np.asarray(direction, float) / np.linalg.norm(direction)
-    x = np.cross([0.0, 0.0, 1.0], z)
-    x /= np.linalg.norm(x)
-    pose = np.eye(4)
-    pose[:3, 0], pose[:3, 1], pose[:3, 2] = x, np.cross(z, x), z
-    pose[:3, 3] = centre - distance * z
-    return pose
-
-
 tip = sg.Fingertip.ball(0.2, profile="hertz")
+# three fingertips 120° apart, each 3 from the centre and approaching it (y up)
 poses = np.array(
-    [aimed(obj.centre, [np.cos(a), np.sin(a), 0.0], 3.0) for a in np.radians([0, 120, 240])]
+    [
+        sg.approach_pose(obj.centre, [-np.cos(a), -np.sin(a), 0.0], standoff=3.0, up=(0, 0, 1))
+        for a in np.radians([0, 120, 240])
+    ]
 )
 depth, mu = 0.05, 0.5
 for model in ("point", "soft_finger", "set_of_cones"):

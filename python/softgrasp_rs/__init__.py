@@ -29,6 +29,7 @@ from softgrasp_rs import errors, reference, thesis
 from softgrasp_rs._core import __version__
 from softgrasp_rs.batch import (
     GraspLabels,
+    approach_pose,
     cast_rays,
     evaluate_grasps,
     graspnet_fingertip,
@@ -81,6 +82,7 @@ __all__ = [
     "SweepResult",
     "TooLargeError",
     "__version__",
+    "approach_pose",
     "cast_rays",
     "closure_margin",
     "closure_margin_batch",

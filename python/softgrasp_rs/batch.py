@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array
+from softgrasp_rs._validate import as_float_array, finite, real
 from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _layout, _poses
 from softgrasp_rs.objects import Fingertip, Object
@@ -32,6 +32,7 @@ __all__ = [
     "GRASPNET_MU",
     "REASON_CODES",
     "GraspLabels",
+    "approach_pose",
     "cast_rays",
     "evaluate_grasps",
     "graspnet_fingertip",
@@ -428,21 +429,56 @@ def sample_antipodal(
         for q1, q2, u in zip(p1[good], p2[good], line[good], strict=True):
             roll = rng.uniform(0, 2 * np.pi)
             out.append(
-                np.stack([_approach(q1 - dist * u, u, roll), _approach(q2 + dist * u, -u, roll)])
+                np.stack(
+                    [
+                        approach_pose(q1, u, standoff=dist, roll=roll),
+                        approach_pose(q2, -u, standoff=dist, roll=roll),
+                    ]
+                )
             )
             if len(out) == n:
                 return np.array(out)
     return np.array(out).reshape(-1, 2, 4, 4)
 
 
-def _approach(
-    position: NDArray[np.float64], z: NDArray[np.float64], roll: float
+def approach_pose(
+    point: ArrayLike,
+    approach: ArrayLike,
+    *,
+    standoff: float = 0.0,
+    up: ArrayLike | None = None,
+    roll: float = 0.0,
 ) -> NDArray[np.float64]:
-    a = np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0])
+    """A fingertip pose (4 × 4) whose approach axis (+z) is ``approach``, placed ``standoff``
+    behind ``point`` along it: the fingertip starts there and moves along +z to reach
+    ``point``.
+
+    The pose's y axis is ``up`` made perpendicular to the approach (default world x, or world
+    y when the approach lies within 25.8° of world x), x = y × z; ``roll`` (radians) then turns
+    x and y about the approach. Lengths in the object's unit. Linearised cones are attached
+    to the pose's x axis, so fix ``up`` (or ``roll``) to compare grasps edge for edge.
+    """
+    z = finite("approach", as_float_array("approach", approach))
+    p = finite("point", as_float_array("point", point))
+    if z.shape != (3,) or p.shape != (3,):
+        raise ArgumentError(f"point and approach must be 3-vectors, got {p.shape} and {z.shape}")
+    norm = float(np.linalg.norm(z))
+    if not norm > 0.0:
+        raise ArgumentError("approach must be a non-zero direction")
+    z = z / norm
+    if up is None:
+        a = np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0])
+    else:
+        a = finite("up", as_float_array("up", up))
+        if a.shape != (3,):
+            raise ArgumentError(f"up must be a 3-vector, got {a.shape}")
     x = np.cross(a, z)
+    if not np.linalg.norm(x) > 1e-9 * np.linalg.norm(a):
+        raise ArgumentError("up must not be parallel to approach")
     x /= np.linalg.norm(x)
     y = np.cross(z, x)
-    c, s = np.cos(roll), np.sin(roll)
+    c, s = np.cos(real("roll", roll)), np.sin(real("roll", roll))
     pose = np.eye(4)
-    pose[:3, 0], pose[:3, 1], pose[:3, 2], pose[:3, 3] = c * x + s * y, -s * x + c * y, z, position
+    pose[:3, 0], pose[:3, 1], pose[:3, 2] = c * x + s * y, -s * x + c * y, z
+    pose[:3, 3] = p - real("standoff", standoff) * z
     return pose

@@ -594,6 +594,7 @@ CASES = [
                 "mu_list",
             ),
             ("batch graspnet", lambda: sg.poses_from_graspnet(np.zeros((1, 9))), ValueError, "17"),
+            ("batch approach", lambda: sg.approach_pose([0, 0, 0], [0, 0, 0]), ValueError, "zero"),
             ("batch pad", lambda: sg.graspnet_fingertip(height=-0.02), ValueError, "half_extents"),
             (
                 "batch rays",
@@ -678,6 +679,7 @@ def test_every_public_callable_is_covered():
         "min_friction": "batch minmu",
         "graspnet_labels": "batch labels",
         "poses_from_graspnet": "batch graspnet",
+        "approach_pose": "batch approach",
         "graspnet_fingertip": "batch pad",
         "cast_rays": "batch rays",
         "sample_antipodal": "batch antipodal",

@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 
 import softgrasp_rs as sg
-from softgrasp_rs.batch import _approach
 
 trimesh = pytest.importorskip("trimesh")
 pybullet_data = pytest.importorskip("pybullet_data")
@@ -23,8 +22,7 @@ pybullet_data = pytest.importorskip("pybullet_data")
 def aimed(centre, direction, distance: float, roll: float = 0.0) -> np.ndarray:
     """A pose ``distance`` from ``centre`` along ``direction``, approaching the centre (the
     library's own approach frame, as :func:`softgrasp_rs.sample_antipodal` builds it)."""
-    z = -np.asarray(direction, float) / np.linalg.norm(direction)
-    return _approach(np.asarray(centre) - distance * z, z, roll)
+    return sg.approach_pose(centre, -np.asarray(direction, float), standoff=distance, roll=roll)
 
 
 @pytest.fixture(scope="module")

@@ -345,7 +345,9 @@ def test_the_docs_mesh_example_prints_the_kernels_numbers():
     tip = sg.Fingertip.ball(0.1, profile="hertz")
     poses = np.array(
         [
-            example.aimed(duck.centre, np.array([math.cos(a), math.sin(a), 0.0]), 2.0)
+            sg.approach_pose(
+                duck.centre, [-math.cos(a), -math.sin(a), 0.0], standoff=2.0, up=example.UP
+            )
             for a in np.radians([0, 120, 240])
         ]
     )
