@@ -16,6 +16,8 @@ import json
 import math
 
 from softgrasp_rs import forces
+from softgrasp_rs.cli._common import add_n_points
+from softgrasp_rs.errors import ArgumentError
 
 _HELP_MODELS = ", ".join(forces.FORCE_MODELS)
 
@@ -47,12 +49,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=-90.0,
         help="direction of the weight, degrees from +x (default -90: straight down)",
     )
-    parser.add_argument(
-        "--n-points",
-        type=int,
-        default=forces.DEFAULT_N_POINTS,
-        help=f"patch points per finger (set of cones; default {forces.DEFAULT_N_POINTS})",
-    )
+    add_n_points(parser, forces.DEFAULT_N_POINTS, "patch points per finger, set of cones")
     parser.add_argument(
         "--model",
         action="append",
@@ -91,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
             )
         )
         if not math.isfinite(n) or n <= 0:
-            raise ValueError(
+            raise ArgumentError(
                 "the resultant cone cannot hold the object at this --theta; "
                 "give --normal-force for the slip angles"
             )
