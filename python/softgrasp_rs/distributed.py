@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from softgrasp_rs import _core
+from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 
 __all__ = ["sweep_blocks", "sweep_distributed", "theta_max_distributed"]
 
@@ -59,7 +60,7 @@ def _client(scheduler: Any) -> Iterator[Any]:
     try:
         from dask.distributed import Client
     except ModuleNotFoundError:
-        raise ValueError(
+        raise ArgumentError(
             "scheduler= needs dask.distributed: pip install 'softgrasp_rs[dask]'"
         ) from None
     if isinstance(scheduler, str):
@@ -71,7 +72,7 @@ def _client(scheduler: Any) -> Iterator[Any]:
     elif isinstance(scheduler, Client):
         yield scheduler
     else:
-        raise TypeError(
+        raise ArgumentTypeError(
             "scheduler must be an address like 'tcp://host:port' or a dask.distributed.Client, "
             f"got {type(scheduler).__name__}"
         )
