@@ -18,9 +18,7 @@ import numpy as np
 import softgrasp_rs as sg
 
 obj = sg.Object.cylinder(3.0, 10.0)  # radius 3 cm, axis z
-pose = np.eye(4)
-pose[:3, :3] = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]  # approach (+z of the tip) along +x
-pose[:3, 3] = [-5.0, 0.0, 0.0]
+pose = sg.approach_pose([0, 0, 0], [1, 0, 0], standoff=5.0, up=[0, 1, 0])  # along +x from x = -5
 patch = sg.contact_patch(obj, sg.Fingertip.ball(1.0, "hertz"), pose, 0.2)
 ls = sg.limit_surface(patch, 0.8, normal_force=2.0, n_directions=256)
 print(

@@ -11,14 +11,11 @@ Extras: ``plot``.
 """
 
 import matplotlib.pyplot as plt
-import numpy as np
 
 import softgrasp_rs as sg
 
 obj = sg.Object.cylinder(3.0, 10.0)
-pose = np.eye(4)
-pose[:3, :3] = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]  # approach along +x
-pose[:3, 3] = [-5.0, 0.0, 0.0]
+pose = sg.approach_pose([0, 0, 0], [1, 0, 0], standoff=5.0, up=[0, 1, 0])  # along +x from x = -5
 fig, axes = plt.subplots(1, 3, figsize=(10, 3.6), sharey=True)
 for ax, profile in zip(axes, ("uniform", "hertz", "winkler"), strict=True):
     p = sg.contact_patch(obj, sg.Fingertip.ball(1.0, profile), pose, 0.2, max_points=129)
