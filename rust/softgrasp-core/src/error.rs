@@ -155,28 +155,30 @@ pub fn fmt_num(x: f64) -> String {
     }
 }
 
+/// `Ok` if `ok`, else an [`Error::Argument`] naming `name` with the message `message()`
+/// (built only on failure): the one shape of the `check_*` functions below.
+fn ensure(name: &'static str, ok: bool, message: impl FnOnce() -> String) -> Result<()> {
+    if ok {
+        Ok(())
+    } else {
+        Err(Error::argument(name, message()))
+    }
+}
+
 /// Checks that `value` is finite and `>= 0`.
 pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
     check_finite(name, value)?;
-    if value < 0.0 {
-        return Err(Error::argument(
-            name,
-            format!("{name} must be >= 0, got {}", fmt_num(value)),
-        ));
-    }
-    Ok(())
+    ensure(name, value >= 0.0, || {
+        format!("{name} must be >= 0, got {}", fmt_num(value))
+    })
 }
 
 /// Checks that `value` is finite and `> 0`.
 pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
     check_finite(name, value)?;
-    if value <= 0.0 {
-        return Err(Error::argument(
-            name,
-            format!("{name} must be > 0, got {}", fmt_num(value)),
-        ));
-    }
-    Ok(())
+    ensure(name, value > 0.0, || {
+        format!("{name} must be > 0, got {}", fmt_num(value))
+    })
 }
 
 /// Largest magnitude of an angle the radian API takes: 2π. A larger one is almost surely in
@@ -188,29 +190,21 @@ pub const MAX_ANGLE: f64 = std::f64::consts::TAU;
 /// check of every angle argument (θ, ψ, ...) where it enters the API.
 pub fn check_angle(name: &'static str, value: f64) -> Result<()> {
     check_finite(name, value)?;
-    if value.abs() > MAX_ANGLE {
-        return Err(Error::argument(
-            name,
-            format!(
-                "{name} must be an angle in radians, |{name}| <= 2*pi, got {} (if meant in \
-                 degrees, that is {} radians)",
-                fmt_num(value),
-                fmt_num(value.to_radians())
-            ),
-        ));
-    }
-    Ok(())
+    ensure(name, value.abs() <= MAX_ANGLE, || {
+        format!(
+            "{name} must be an angle in radians, |{name}| <= 2*pi, got {} (if meant in \
+             degrees, that is {} radians)",
+            fmt_num(value),
+            fmt_num(value.to_radians())
+        )
+    })
 }
 
 /// Checks that `value` is finite.
 pub fn check_finite(name: &'static str, value: f64) -> Result<()> {
-    if !value.is_finite() {
-        return Err(Error::argument(
-            name,
-            format!("{name} must be finite, got {}", fmt_num(value)),
-        ));
-    }
-    Ok(())
+    ensure(name, value.is_finite(), || {
+        format!("{name} must be finite, got {}", fmt_num(value))
+    })
 }
 
 /// Largest magnitude of any coordinate or size the crate accepts (object vertices and sizes,
@@ -226,17 +220,13 @@ pub const MIN_LENGTH: f64 = 1e-50;
 /// Checks that `value` is finite and `|value| ≤` [`MAX_COORDINATE`].
 pub fn check_coordinate(name: &'static str, value: f64) -> Result<()> {
     check_finite(name, value)?;
-    if value.abs() > MAX_COORDINATE {
-        return Err(Error::argument(
-            name,
-            format!(
-                "{name} must have |coordinates| <= {} (MAX_COORDINATE), got {}",
-                fmt_num(MAX_COORDINATE),
-                fmt_num(value)
-            ),
-        ));
-    }
-    Ok(())
+    ensure(name, value.abs() <= MAX_COORDINATE, || {
+        format!(
+            "{name} must have |coordinates| <= {} (MAX_COORDINATE), got {}",
+            fmt_num(MAX_COORDINATE),
+            fmt_num(value)
+        )
+    })
 }
 
 /// Checks every component of every row of `rows` with [`check_coordinate`]; the message
@@ -267,18 +257,14 @@ where
 /// Checks that a size is finite and in `[`[`MIN_LENGTH`]`, `[`MAX_COORDINATE`]`]`.
 pub fn check_length(name: &'static str, value: f64) -> Result<()> {
     check_positive(name, value)?;
-    if !(MIN_LENGTH..=MAX_COORDINATE).contains(&value) {
-        return Err(Error::argument(
-            name,
-            format!(
-                "{name} must be in [{}, {}] (MIN_LENGTH, MAX_COORDINATE), got {}",
-                fmt_num(MIN_LENGTH),
-                fmt_num(MAX_COORDINATE),
-                fmt_num(value)
-            ),
-        ));
-    }
-    Ok(())
+    ensure(name, (MIN_LENGTH..=MAX_COORDINATE).contains(&value), || {
+        format!(
+            "{name} must be in [{}, {}] (MIN_LENGTH, MAX_COORDINATE), got {}",
+            fmt_num(MIN_LENGTH),
+            fmt_num(MAX_COORDINATE),
+            fmt_num(value)
+        )
+    })
 }
 
 #[cfg(test)]

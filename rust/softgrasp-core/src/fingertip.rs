@@ -16,7 +16,7 @@ use parry3d_f64::math::Vector as PVector;
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Shape, SharedShape};
 
 use crate::convert::vector3_to_parry;
-use crate::error::{Error, Result, check_finite, check_positive};
+use crate::error::{Result, check_non_negative, check_positive};
 use crate::profile::PressureProfile;
 
 /// The undeformed shape of a fingertip (see the module docs for its frame).
@@ -69,13 +69,7 @@ impl Fingertip {
     /// `half_length` ≥ 0.
     pub fn capsule(radius: f64, half_length: f64, profile: PressureProfile) -> Result<Self> {
         check_positive("radius", radius)?;
-        check_finite("half_length", half_length)?;
-        if half_length < 0.0 {
-            return Err(Error::invalid(
-                "half_length",
-                format!("must be >= 0, got {half_length}"),
-            ));
-        }
+        check_non_negative("half_length", half_length)?;
         Ok(Self::new(
             TipShape::Capsule {
                 radius,
@@ -157,14 +151,11 @@ impl Fingertip {
     /// Largest distance of a fingertip point from its origin.
     pub fn size(&self) -> f64 {
         match self.shape {
-            TipShape::Ball { radius } => radius,
-            TipShape::Capsule {
-                radius,
-                half_length,
-            } => radius + half_length,
             TipShape::Box {
                 half_extents: [a, b, c],
             } => (a * a + b * b + c * c).sqrt(),
+            // A ball's or capsule's farthest points lie on its footprint's rim.
+            _ => self.footprint_radius(),
         }
     }
 

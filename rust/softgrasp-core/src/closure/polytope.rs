@@ -700,12 +700,8 @@ mod tests {
 
     #[test]
     fn simplex_facets_are_outward_and_at_the_right_distance() {
-        let pts = vec![
-            Vector3::new(1.0, 0.0, 0.0),
-            Vector3::new(0.0, 1.0, 0.0),
-            Vector3::new(0.0, 0.0, 1.0),
-            Vector3::new(-1.0, -1.0, -1.0),
-        ];
+        let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
+        let pts = vec![x, y, z, -(x + y + z)];
         let mut p = Polytope::<3>::default();
         p.reset_simplex(&pts, &[0, 1, 2, 3], 1.0).unwrap();
         assert_eq!(p.facets.len(), 4);
@@ -725,14 +721,8 @@ mod tests {
     #[test]
     fn adding_points_keeps_a_closed_convex_hull() {
         // Octahedron built from a simplex plus two points.
-        let pts = vec![
-            Vector3::new(1.0, 0.0, 0.0),
-            Vector3::new(0.0, 1.0, 0.0),
-            Vector3::new(0.0, 0.0, 1.0),
-            Vector3::new(-1.0, 0.0, 0.0),
-            Vector3::new(0.0, -1.0, 0.0),
-            Vector3::new(0.0, 0.0, -1.0),
-        ];
+        let (x, y, z) = (Vector3::x(), Vector3::y(), Vector3::z());
+        let pts = vec![x, y, z, -x, -y, -z];
         let mut p = Polytope::<3>::default();
         p.reset_simplex(&pts, &[0, 1, 2, 3], 1.0).unwrap();
         add(&mut p, &pts, 4);

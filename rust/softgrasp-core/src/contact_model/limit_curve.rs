@@ -17,9 +17,11 @@
 
 use nalgebra::Vector2;
 
-use super::limit_surface::{MAX_DIRECTIONS, MIN_DIRECTIONS, fit_ellipsoid};
-use super::{Checkpoint, check_load, check_patch_points, check_scale};
-use crate::error::{Error, Result, fmt_num};
+use super::limit_surface::{check_directions, fit_ellipsoid};
+use super::{
+    Checkpoint, check_load, check_patch_points, check_scale, check_weights, pressure_centre,
+};
+use crate::error::{Error, Result};
 use crate::patch::PlanarPatch;
 
 /// A planar patch's friction limit curve (see the module docs).
@@ -77,12 +79,7 @@ pub fn limit_curve_with(
     checkpoint: &mut Checkpoint<'_>,
 ) -> Result<LimitCurve> {
     check_load(mu, normal_force)?;
-    if !(MIN_DIRECTIONS..=MAX_DIRECTIONS).contains(&n_directions) {
-        return Err(Error::invalid(
-            "n_directions",
-            format!("must be in [{MIN_DIRECTIONS}, {MAX_DIRECTIONS}], got {n_directions}"),
-        ));
-    }
+    check_directions(n_directions)?;
     let n = patch.points.len();
     if n == 0 {
         return Err(Error::invalid("patch", "has no sample point"));
@@ -98,34 +95,11 @@ pub fn limit_curve_with(
         return Err(Error::invalid("patch", "points and normals must be finite"));
     }
     check_patch_points(patch.points.iter().map(|p| p.as_slice()))?;
-    if let Some(w) = patch
-        .weights
-        .iter()
-        .find(|w| !(w.is_finite() && **w >= 0.0))
-    {
-        return Err(Error::invalid(
-            "patch",
-            format!("weights must be finite and >= 0, got {}", fmt_num(*w)),
-        ));
-    }
+    check_weights(&patch.weights)?;
     if patch.normals.iter().any(|v| (v.norm() - 1.0).abs() > 1e-6) {
         return Err(Error::invalid("patch", "normals must be unit vectors"));
     }
-    let total: f64 = patch.weights.iter().sum();
-    if !(total > 0.0 && total.is_finite()) {
-        return Err(Error::invalid("patch", "weights must not all be zero"));
-    }
-    let w: Vec<f64> = patch.weights.iter().map(|x| x / total).collect();
-    let centre = patch
-        .points
-        .iter()
-        .zip(&w)
-        .fold(Vector2::zeros(), |acc, (x, w)| acc + x * *w);
-    let mean = patch
-        .normals
-        .iter()
-        .zip(&w)
-        .fold(Vector2::zeros(), |acc, (v, w)| acc + v * *w);
+    let (w, centre, mean) = pressure_centre(&patch.points, &patch.normals, &patch.weights)?;
     if mean.norm() < 1e-9 {
         return Err(Error::invalid("patch", "its normals cancel"));
     }

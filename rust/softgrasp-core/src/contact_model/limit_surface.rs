@@ -28,6 +28,18 @@ pub const MIN_DIRECTIONS: usize = 4;
 /// Most directions of a limit surface.
 pub const MAX_DIRECTIONS: usize = 1 << 20;
 
+/// Checks a limit surface's (or curve's) `n_directions` ∈ [[`MIN_DIRECTIONS`],
+/// [`MAX_DIRECTIONS`]].
+pub(crate) fn check_directions(n_directions: usize) -> Result<()> {
+    if !(MIN_DIRECTIONS..=MAX_DIRECTIONS).contains(&n_directions) {
+        return Err(Error::invalid(
+            "n_directions",
+            format!("must be in [{MIN_DIRECTIONS}, {MAX_DIRECTIONS}], got {n_directions}"),
+        ));
+    }
+    Ok(())
+}
+
 /// A patch's limit surface (see the module docs).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LimitSurface {
@@ -87,12 +99,7 @@ pub fn limit_surface_with(
     checkpoint: &mut Checkpoint<'_>,
 ) -> Result<LimitSurface> {
     check_load(mu, normal_force)?;
-    if !(MIN_DIRECTIONS..=MAX_DIRECTIONS).contains(&n_directions) {
-        return Err(Error::invalid(
-            "n_directions",
-            format!("must be in [{MIN_DIRECTIONS}, {MAX_DIRECTIONS}], got {n_directions}"),
-        ));
-    }
+    check_directions(n_directions)?;
     let discs = Discs::new(patch)?;
     check_scale(discs.scale, mu, normal_force)?;
     let k = mu * normal_force;

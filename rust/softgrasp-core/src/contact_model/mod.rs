@@ -33,7 +33,7 @@ pub use limit_surface::{LimitSurface, limit_surface, limit_surface_with};
 pub use simulator::{MujocoFriction, mujoco_friction, mujoco_friction_with};
 pub use torsion::{Torsion, max_torsion, max_torsion_with};
 
-use nalgebra::Vector3;
+use nalgebra::{SVector, Vector3};
 
 use crate::cone::tangent_basis;
 use crate::error::{
@@ -140,6 +140,42 @@ pub(crate) fn check_scale(scale: f64, mu: f64, normal_force: f64) -> Result<()> 
     Ok(())
 }
 
+/// Checks that a patch's weights are finite and ≥ 0, with the offending value.
+pub(crate) fn check_weights(weights: &[f64]) -> Result<()> {
+    match weights.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
+        Some(w) => Err(Error::invalid(
+            "patch",
+            format!("weights must be finite and >= 0, got {}", fmt_num(*w)),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A checked patch's weights normalised to `Σ w = 1`, its centre of pressure `c = Σ w_i x_i`
+/// and its weighted normal `Σ w_i n_i` (not normalised: its length is the normal share), in
+/// the plane (`D = 2`) or in space (`D = 3`).
+///
+/// # Errors
+/// Weights that are all zero or whose sum overflows.
+pub(crate) fn pressure_centre<const D: usize>(
+    points: &[SVector<f64, D>],
+    normals: &[SVector<f64, D>],
+    weights: &[f64],
+) -> Result<(Vec<f64>, SVector<f64, D>, SVector<f64, D>)> {
+    let total: f64 = weights.iter().sum();
+    if !(total > 0.0 && total.is_finite()) {
+        return Err(Error::invalid("patch", "weights must not all be zero"));
+    }
+    let weights: Vec<f64> = weights.iter().map(|w| w / total).collect();
+    let weighted = |xs: &[SVector<f64, D>]| {
+        xs.iter()
+            .zip(&weights)
+            .fold(SVector::zeros(), |acc, (x, w)| acc + x * *w)
+    };
+    let (centre, mean) = (weighted(points), weighted(normals));
+    Ok((weights, centre, mean))
+}
+
 /// The frame in which a patch's friction loads are measured (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PatchFrame {
@@ -192,16 +228,7 @@ impl Discs {
         if !patch.normals.iter().all(finite) {
             return Err(Error::invalid("patch", "normals must be finite"));
         }
-        if let Some(w) = patch
-            .weights
-            .iter()
-            .find(|w| !(w.is_finite() && **w >= 0.0))
-        {
-            return Err(Error::invalid(
-                "patch",
-                format!("weights must be finite and >= 0, got {}", fmt_num(*w)),
-            ));
-        }
+        check_weights(&patch.weights)?;
         if let Some(m) = patch
             .normals
             .iter()
@@ -216,21 +243,8 @@ impl Discs {
                 ),
             ));
         }
-        let total: f64 = patch.weights.iter().sum();
-        if !(total > 0.0 && total.is_finite()) {
-            return Err(Error::invalid("patch", "weights must not all be zero"));
-        }
-        let weights: Vec<f64> = patch.weights.iter().map(|w| w / total).collect();
-        let centre = patch
-            .points
-            .iter()
-            .zip(&weights)
-            .fold(Vector3::zeros(), |acc, (x, w)| acc + x * *w);
-        let mean = patch
-            .normals
-            .iter()
-            .zip(&weights)
-            .fold(Vector3::zeros(), |acc, (v, w)| acc + v * *w);
+        let (weights, centre, mean) =
+            pressure_centre(&patch.points, &patch.normals, &patch.weights)?;
         let normal_share = mean.norm();
         if normal_share < 1e-9 {
             return Err(Error::invalid(

@@ -8,18 +8,29 @@ use rayon::prelude::*;
 use super::cylinder::{CylinderGrasp, ForceModel, min_normal_force, slip_angle};
 use crate::error::{Error, Result};
 
+/// Refuses `values` values of the argument `name` (`what` they are, plural) that are not one
+/// per grasp of `grasps`.
+fn check_one_per_grasp(
+    (name, what): (&'static str, &str),
+    values: usize,
+    grasps: usize,
+) -> Result<()> {
+    if values != grasps {
+        return Err(Error::invalid(
+            name,
+            format!("{values} {what} for {grasps} grasps"),
+        ));
+    }
+    Ok(())
+}
+
 /// [`min_normal_force`] for each `(grasps[i], thetas[i])` (equal lengths), newtons.
 pub fn min_normal_force_batch(
     model: ForceModel,
     grasps: &[CylinderGrasp],
     thetas: &[f64],
 ) -> Result<Vec<f64>> {
-    if grasps.len() != thetas.len() {
-        return Err(Error::invalid(
-            "theta",
-            format!("{} angles for {} grasps", thetas.len(), grasps.len()),
-        ));
-    }
+    check_one_per_grasp(("theta", "angles"), thetas.len(), grasps.len())?;
     grasps
         .par_iter()
         .zip(thetas.par_iter())
@@ -34,12 +45,11 @@ pub fn slip_angle_batch(
     grasps: &[CylinderGrasp],
     normal_forces: &[f64],
 ) -> Result<Vec<Option<f64>>> {
-    if grasps.len() != normal_forces.len() {
-        return Err(Error::invalid(
-            "normal_force",
-            format!("{} forces for {} grasps", normal_forces.len(), grasps.len()),
-        ));
-    }
+    check_one_per_grasp(
+        ("normal_force", "forces"),
+        normal_forces.len(),
+        grasps.len(),
+    )?;
     grasps
         .par_iter()
         .zip(normal_forces.par_iter())

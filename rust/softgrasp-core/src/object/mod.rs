@@ -27,7 +27,7 @@ use parry3d_f64::shape::{
 use crate::convert::{vector3_from_parry, vector3_to_parry};
 use crate::error::{
     Error, MAX_COORDINATE, MIN_LENGTH, Result, check_coordinate, check_coordinate_rows,
-    check_length, fmt_num,
+    check_length, check_non_negative, fmt_num,
 };
 
 use std::f64::consts::FRAC_PI_2;
@@ -157,12 +157,7 @@ impl Object {
     pub fn capsule(radius: f64, half_height: f64) -> Result<Self> {
         check_length("radius", radius)?;
         check_coordinate("half_height", half_height)?;
-        if half_height < 0.0 {
-            return Err(Error::invalid(
-                "half_height",
-                format!("must be >= 0, got {half_height}"),
-            ));
-        }
+        check_non_negative("half_height", half_height)?;
         let pi = std::f64::consts::PI;
         let volume = pi * radius * radius * (2.0 * half_height + 4.0 / 3.0 * radius);
         let a = PVector::new(0.0, 0.0, -half_height);

@@ -28,6 +28,15 @@ pub const TIE_TOL: f64 = 1e-9;
 /// Most faces a hit gathers (a vertex of higher valence keeps the first ones found).
 pub(crate) const MAX_FACES: usize = 32;
 
+/// The cost of a BVH node in a best-first ray search: the `t ≤ max_t` at which `ray` enters
+/// the node's box loosened by `margin` (solid: 0 from inside it), `f64::MAX` if it misses.
+pub(crate) fn loosened_entry(node: &BvhNode, margin: f64, ray: &Ray, max_t: f64) -> f64 {
+    node.aabb()
+        .loosened(margin)
+        .cast_local_ray(ray, max_t, true)
+        .unwrap_or(f64::MAX)
+}
+
 /// Where a ray first meets an object's surface.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RayHit {
@@ -126,12 +135,7 @@ impl MeshRays<'_> {
         let ray = Ray::new(vector3_to_parry(origin), vector3_to_parry(dir));
         // Boxes loosened by the tie tolerance, so a ray along a box's face still enters it.
         let loose = self.tie();
-        let node_cost = |node: &BvhNode, best: f64| -> f64 {
-            node.aabb()
-                .loosened(loose)
-                .cast_local_ray(&ray, best, true)
-                .unwrap_or(f64::MAX)
-        };
+        let node_cost = |node: &BvhNode, best: f64| loosened_entry(node, loose, &ray, best);
         let leaf_cost = |tri: u32, best: f64| -> Option<f64> {
             crossing(origin, dir, &self.triangle(tri)?, best)
         };

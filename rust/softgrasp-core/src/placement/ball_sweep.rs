@@ -8,12 +8,12 @@
 //! general shape cast does the same by iteration and is several times slower on meshes.)
 
 use nalgebra::Vector3;
-use parry3d_f64::bounding_volume::BoundingVolume;
 use parry3d_f64::partitioning::BvhNode;
-use parry3d_f64::query::{Ray, RayCast};
+use parry3d_f64::query::Ray;
 use parry3d_f64::shape::TriMesh;
 
 use crate::convert::{vector3_from_parry, vector3_to_parry};
+use crate::object::ray::loosened_entry;
 
 /// The earliest touch `(t, point on the mesh)` with `0 ≤ t ≤ max_t`, if any; `t = 0` if the
 /// ball starts overlapping a triangle. A best-first BVH search: a node's cost is the time the
@@ -29,13 +29,8 @@ pub(super) fn ball_sweep(
     let origin = vector3_to_parry(c0);
     let ray = Ray::new(origin, vector3_to_parry(d));
     let verts = mesh.vertices();
-    let node_cost = |node: &BvhNode, best: f64| -> f64 {
-        // Solid: a box the centre starts in is entered at t = 0.
-        node.aabb()
-            .loosened(r)
-            .cast_local_ray(&ray, best, true)
-            .unwrap_or(f64::MAX)
-    };
+    // Solid: a box the centre starts in is entered at t = 0.
+    let node_cost = |node: &BvhNode, best: f64| loosened_entry(node, r, &ray, best);
     let leaf_cost = |tri: u32, best: f64| -> Option<(f64, Vector3<f64>)> {
         let idx = mesh.indices().get(tri as usize)?;
         let v = idx.map(|k| vector3_from_parry(verts[k as usize]));

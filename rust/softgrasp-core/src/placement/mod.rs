@@ -333,25 +333,13 @@ mod tests {
 
     #[test]
     fn non_rigid_poses_are_refused() {
-        let mut m = looking_down(1.0);
-        m[0] = 2.0;
-        assert!(
-            TipPose::from_matrix(&m)
-                .unwrap_err()
-                .to_string()
-                .contains("rigid")
-        );
-        let mut m = looking_down(1.0);
-        m[0] = -1.0; // a mirror
-        assert!(TipPose::from_matrix(&m).is_err());
-        let mut m = looking_down(1.0);
-        m[14] = 1.0;
-        assert!(
-            TipPose::from_matrix(&m)
-                .unwrap_err()
-                .to_string()
-                .contains("last row")
-        );
+        // (entry of the matrix, its new value, what the refusal says); -1 at [0] is a mirror.
+        for (i, x, says) in [(0, 2.0, "rigid"), (0, -1.0, ""), (14, 1.0, "last row")] {
+            let mut m = looking_down(1.0);
+            m[i] = x;
+            let e = TipPose::from_matrix(&m).unwrap_err().to_string();
+            assert!(e.contains(says), "{e}");
+        }
         let p = TipPose::from_matrix(&looking_down(1.0)).unwrap();
         let q = Vector3::new(0.3, -0.2, 0.7);
         assert!((p.to_tip(&p.to_object(&q)) - q).norm() < 1e-15);
