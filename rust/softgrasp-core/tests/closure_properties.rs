@@ -67,11 +67,16 @@ fn rotation_and_scaling_invariance<const D: usize>(
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 
+    /// One rotation seed serves both spaces: the planar matrix takes its first 9 entries.
     #[test]
-    fn planar_rotation_and_scaling_invariance(
-        w in rows::<3>(4..40), seed in prop::collection::vec(-1.0..1.0f64, 9), s in -8.0..8.0f64
+    fn rotation_and_scaling_invariance_in_the_plane_and_in_space(
+        w in rows::<3>(4..40),
+        w6 in rows::<6>(7..24),
+        seed in prop::collection::vec(-1.0..1.0f64, 36),
+        s in -8.0..8.0f64,
     ) {
-        rotation_and_scaling_invariance(&w, &seed, s, PLANAR)?;
+        rotation_and_scaling_invariance(&w, &seed[..9], s, PLANAR)?;
+        rotation_and_scaling_invariance(&w6, &seed, s, SPATIAL)?;
     }
 
     #[test]
@@ -91,13 +96,6 @@ proptest! {
         prop_assert!((e - f).abs() <= 1e-14, "{} vs {}", e, f);
         let (e, f) = (epsilon_spatial(&w6), epsilon_spatial(&v6));
         prop_assert!((e - f).abs() <= 1e-14, "{} vs {}", e, f);
-    }
-
-    #[test]
-    fn spatial_rotation_and_scaling_invariance(
-        w in rows::<6>(7..24), seed in prop::collection::vec(-1.0..1.0f64, 36), s in -8.0..8.0f64
-    ) {
-        rotation_and_scaling_invariance(&w, &seed, s, SPATIAL)?;
     }
 
     #[test]

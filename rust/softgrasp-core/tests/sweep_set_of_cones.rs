@@ -19,6 +19,13 @@ fn axis(n: usize, lo: f64, hi: f64) -> Vec<f64> {
         .collect()
 }
 
+/// A grid on a disk of radius 3: `n_theta` angles over `[0, π/2]`, `n_mu` friction
+/// coefficients over `[0, mu_max]`, `n_s` arc lengths over `[0, s_max]`.
+fn grid(n_theta: usize, (n_mu, mu_max): (usize, f64), (n_s, s_max): (usize, f64)) -> Grid {
+    let theta = axis(n_theta, 0.0, FRAC_PI_2);
+    Grid::new(theta, axis(n_mu, 0.0, mu_max), axis(n_s, 0.0, s_max), 3.0).unwrap()
+}
+
 fn threads(n: usize) -> SweepOptions {
     SweepOptions {
         n_threads: Some(n),
@@ -48,13 +55,7 @@ fn reused_patches_give_the_kernels_wrenches_bit_for_bit() {
 
 #[test]
 fn sweep_equals_per_cell_kernel_calls() {
-    let g = Grid::new(
-        axis(31, 0.0, FRAC_PI_2),
-        axis(17, 0.0, 1.5),
-        axis(7, 0.0, 1.0),
-        3.0,
-    )
-    .unwrap();
+    let g = grid(31, (17, 1.5), (7, 1.0));
     let [nt, nm, ns] = g.shape();
     for n in [2, 8] {
         let fc = sweep(&SetOfCones::new(n).unwrap(), &g, &SweepOptions::default()).unwrap();
@@ -72,13 +73,7 @@ fn sweep_equals_per_cell_kernel_calls() {
 
 #[test]
 fn sweep_is_identical_for_one_two_and_four_threads() {
-    let g = Grid::new(
-        axis(46, 0.0, FRAC_PI_2),
-        axis(40, 0.0, 1.5),
-        axis(11, 0.0, 1.0),
-        3.0,
-    )
-    .unwrap();
+    let g = grid(46, (40, 1.5), (11, 1.0));
     let m = SetOfCones::new(8).unwrap();
     let one = sweep(&m, &g, &threads(1)).unwrap();
     assert_eq!(sweep(&m, &g, &threads(2)).unwrap(), one);
@@ -88,13 +83,7 @@ fn sweep_is_identical_for_one_two_and_four_threads() {
 #[test]
 fn force_closure_in_theta_is_an_interval_from_zero() {
     // The bisection's assumption, on a coarse scan of the thesis's range (and beyond).
-    let g = Grid::new(
-        axis(181, 0.0, FRAC_PI_2),
-        axis(31, 0.0, 2.0),
-        axis(11, 0.0, 2.0),
-        3.0,
-    )
-    .unwrap();
+    let g = grid(181, (31, 2.0), (11, 2.0));
     let fc = sweep(&SetOfCones::new(8).unwrap(), &g, &SweepOptions::default()).unwrap();
     let [nt, nm, ns] = g.shape();
     for j in 0..nm {

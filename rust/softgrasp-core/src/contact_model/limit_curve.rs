@@ -19,7 +19,8 @@ use nalgebra::Vector2;
 
 use super::limit_surface::{check_directions, fit_ellipsoid};
 use super::{
-    Checkpoint, check_load, check_patch_points, check_scale, check_weights, pressure_centre,
+    Checkpoint, check_load, check_patch_lengths, check_patch_points, check_scale, check_weights,
+    pressure_centre,
 };
 use crate::error::{Error, Result};
 use crate::patch::PlanarPatch;
@@ -81,15 +82,7 @@ pub fn limit_curve_with(
     check_load(mu, normal_force)?;
     check_directions(n_directions)?;
     let n = patch.points.len();
-    if n == 0 {
-        return Err(Error::invalid("patch", "has no sample point"));
-    }
-    if patch.normals.len() != n || patch.weights.len() != n {
-        return Err(Error::invalid(
-            "patch",
-            "points, normals and weights differ in length",
-        ));
-    }
+    check_patch_lengths(n, patch.normals.len(), patch.weights.len())?;
     let finite = |v: &Vector2<f64>| v.x.is_finite() && v.y.is_finite();
     if !(patch.points.iter().all(finite) && patch.normals.iter().all(finite)) {
         return Err(Error::invalid("patch", "points and normals must be finite"));

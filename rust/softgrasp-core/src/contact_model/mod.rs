@@ -140,6 +140,22 @@ pub(crate) fn check_scale(scale: f64, mu: f64, normal_force: f64) -> Result<()> 
     Ok(())
 }
 
+/// Checks that a patch has a sample point and as many normals and weights as points.
+pub(crate) fn check_patch_lengths(points: usize, normals: usize, weights: usize) -> Result<()> {
+    if points == 0 {
+        return Err(Error::invalid("patch", "has no sample point"));
+    }
+    if normals != points || weights != points {
+        return Err(Error::invalid(
+            "patch",
+            format!(
+                "points, normals and weights differ in length ({points}, {normals}, {weights})"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Checks that a patch's weights are finite and ≥ 0, with the offending value.
 pub(crate) fn check_weights(weights: &[f64]) -> Result<()> {
     match weights.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
@@ -209,20 +225,7 @@ impl Discs {
     /// mismatched lengths, non-finite values, negative or all-zero weights, non-unit
     /// normals, or normals that cancel.
     pub(crate) fn new(patch: &SpatialPatch) -> Result<Self> {
-        let n = patch.points.len();
-        if n == 0 {
-            return Err(Error::invalid("patch", "has no sample point"));
-        }
-        if patch.normals.len() != n || patch.weights.len() != n {
-            return Err(Error::invalid(
-                "patch",
-                format!(
-                    "points, normals and weights differ in length ({n}, {}, {})",
-                    patch.normals.len(),
-                    patch.weights.len()
-                ),
-            ));
-        }
+        check_patch_lengths(patch.points.len(), patch.normals.len(), patch.weights.len())?;
         let finite = |v: &Vector3<f64>| v.iter().all(|c| c.is_finite());
         check_patch_points(patch.points.iter().map(|p| p.as_slice()))?;
         if !patch.normals.iter().all(finite) {
