@@ -314,6 +314,18 @@ struct Case {
     exact: Option<f64>,
 }
 
+impl Case {
+    /// The case `name` of `program`, its size appended to the name.
+    fn new(name: &str, program: Program, exact: Option<f64>) -> Self {
+        let (vars, rows) = (program.n(), program.eq.len() + program.le.len());
+        Self {
+            name: format!("{name} ({vars} var, {rows} row)"),
+            program,
+            exact,
+        }
+    }
+}
+
 fn thesis_case(
     name: &str,
     model: ForceModel,
@@ -343,45 +355,7 @@ fn thesis_case(
             "{name}: benchmark program differs from least_squeeze"
         );
     }
-    Case {
-        name: format!(
-            "{name} ({} var, {} row)",
-            program.n(),
-            program.eq.len() + program.le.len()
-        ),
-        program,
-        exact,
-    }
-}
-
-fn spatial_case(
-    name: &str,
-    fingers: &[Finger3],
-    k: usize,
-    force: [f64; 3],
-    torque: [f64; 3],
-) -> Case {
-    spatial_case_with(name, fingers, k, force, torque, true)
-}
-
-fn spatial_case_with(
-    name: &str,
-    fingers: &[Finger3],
-    k: usize,
-    force: [f64; 3],
-    torque: [f64; 3],
-    squeeze: bool,
-) -> Case {
-    let program = spatial_program(fingers, k, force, torque, squeeze);
-    Case {
-        name: format!(
-            "{name} ({} var, {} row)",
-            program.n(),
-            program.eq.len() + program.le.len()
-        ),
-        program,
-        exact: None,
-    }
+    Case::new(name, program, exact)
 }
 
 fn cases() -> Vec<Case> {
@@ -409,7 +383,19 @@ fn cases() -> Vec<Case> {
             })
             .collect()
     };
-    let g3 = [0.0, 0.0, -1.0];
+    // A spatial case: `k` edges per cone, the load `(force, torque)`, least squeeze (or,
+    // with `squeeze` false, least total normal force).
+    let spatial = |name: &str, fingers: &[Finger3], k, (force, torque), squeeze| {
+        Case::new(
+            name,
+            spatial_program(fingers, k, force, torque, squeeze),
+            None,
+        )
+    };
+    let (two, five) = (pair(45, 0.2, 0.8, 0.3), five(64));
+    let weight = ([0.0, 0.0, -1.0], [0.0; 3]);
+    let two_load = ([0.2, 0.1, -1.0], [0.02, 0.03, 0.01]);
+    let five_load = ([0.3, -0.2, -1.0], [0.05, 0.02, 0.1]);
     vec![
         thesis_case("2-D thesis, free, 2x8 pts", ForceModel::FREE, 8, 0.3, down),
         thesis_case(
@@ -441,49 +427,29 @@ fn cases() -> Vec<Case> {
             down,
         ),
         thesis_case("2-D free, 2x201 pts", ForceModel::FREE, 201, 0.3, down),
-        spatial_case(
-            "3-D 2 patches x 45 pts x 8 edges",
-            &pair(45, 0.2, 0.8, 0.3),
-            8,
-            g3,
-            [0.0; 3],
-        ),
-        spatial_case(
-            "3-D 2 x 45 x 8, load + torque",
-            &pair(45, 0.2, 0.8, 0.3),
-            8,
-            [0.2, 0.1, -1.0],
-            [0.02, 0.03, 0.01],
-        ),
-        spatial_case(
-            "3-D 2 x 45 x 16 edges",
-            &pair(45, 0.2, 0.8, 0.3),
-            16,
-            g3,
-            [0.0; 3],
-        ),
-        spatial_case(
+        spatial("3-D 2 patches x 45 pts x 8 edges", &two, 8, weight, true),
+        spatial("3-D 2 x 45 x 8, load + torque", &two, 8, two_load, true),
+        spatial("3-D 2 x 45 x 16 edges", &two, 16, weight, true),
+        spatial(
             "3-D 5 fingers x 64 pts x 8 edges",
-            &five(64),
+            &five,
             8,
-            [0.3, -0.2, -1.0],
-            [0.05, 0.02, 0.1],
+            five_load,
+            true,
         ),
-        spatial_case("3-D 5 x 64 x 8, weight only", &five(64), 8, g3, [0.0; 3]),
-        spatial_case_with(
+        spatial("3-D 5 x 64 x 8, weight only", &five, 8, weight, true),
+        spatial(
             "3-D total normal force, 2 x 45 x 8",
-            &pair(45, 0.2, 0.8, 0.3),
+            &two,
             8,
-            [0.2, 0.1, -1.0],
-            [0.02, 0.03, 0.01],
+            two_load,
             false,
         ),
-        spatial_case_with(
+        spatial(
             "3-D total normal force, 5 x 64 x 8",
-            &five(64),
+            &five,
             8,
-            [0.3, -0.2, -1.0],
-            [0.05, 0.02, 0.1],
+            five_load,
             false,
         ),
     ]

@@ -53,6 +53,24 @@ pub struct BatchSpec {
     pub epsilon: bool,
 }
 
+impl BatchSpec {
+    /// The grasp of `object` by `tip` at `poses` under this spec's depth and layout.
+    fn grasp<'a>(&self, object: &'a Object, tip: &'a Fingertip, poses: &'a [TipPose]) -> Grasp<'a> {
+        Grasp {
+            object,
+            tip,
+            poses,
+            depth: self.depth,
+            layout: self.layout,
+        }
+    }
+}
+
+/// The poses of grasp `i` of a batch of `fingers`-finger grasps (`poses`: grasp by grasp).
+fn grasp_poses(poses: &[TipPose], fingers: usize, i: usize) -> &[TipPose] {
+    &poses[i * fingers..(i + 1) * fingers]
+}
+
 /// The label of one grasp.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GraspLabel {
@@ -185,13 +203,7 @@ pub fn poses_from_matrices(flat: &[f64], fingers: usize) -> Result<Vec<TipPose>>
 /// The label of one grasp (`poses` its `F` fingertip poses) under `spec`; the batch's
 /// arguments are assumed checked ([`check_batch`]).
 pub fn label(object: &Object, tip: &Fingertip, poses: &[TipPose], spec: &BatchSpec) -> GraspLabel {
-    let g = Grasp {
-        object,
-        tip,
-        poses,
-        depth: spec.depth,
-        layout: spec.layout,
-    };
+    let g = spec.grasp(object, tip, poses);
     let wrenches = contacts_checked(&g, spec.model, spec.mu).and_then(|contacts| {
         contact_set_wrenches(object, &contacts, spec.mu, spec.edges, None).map(|(w, _)| w)
     });
@@ -231,7 +243,7 @@ pub fn evaluate(
     let start = range.start;
     fill_par(out, pool, |k| {
         let i = start + k;
-        label(object, tip, &poses[i * fingers..(i + 1) * fingers], spec)
+        label(object, tip, grasp_poses(poses, fingers, i), spec)
     });
 }
 
@@ -410,13 +422,7 @@ pub fn min_friction(
     mu_max: f64,
     tol: f64,
 ) -> f64 {
-    let g = Grasp {
-        object,
-        tip,
-        poses,
-        depth: spec.depth,
-        layout: spec.layout,
-    };
+    let g = spec.grasp(object, tip, poses);
     let Ok(mut c) = levered(&g, spec.model) else {
         return f64::NAN;
     };
@@ -483,7 +489,7 @@ pub fn min_friction_into(
             min_friction(
                 object,
                 tip,
-                &poses[i * fingers..(i + 1) * fingers],
+                grasp_poses(poses, fingers, i),
                 spec,
                 mu_max,
                 tol,
@@ -508,10 +514,29 @@ mod tests {
         }
     }
 
+    /// The tests' object and fingertip: a sphere of radius 3, a Hertz ball of radius 1.
+    fn sphere_and_ball() -> (Object, Fingertip) {
+        let obj = Object::sphere(3.0).unwrap();
+        (obj, Fingertip::ball(1.0, PressureProfile::Hertz).unwrap())
+    }
+
+    /// A spec of indentation 0.2, μ = 0 and no ε, with `edges` cone edges and patches of
+    /// `rings` rings of `sectors` points.
+    fn spec(model: Contact, edges: usize, (rings, sectors): (usize, usize)) -> BatchSpec {
+        let layout = PatchLayout::new(rings, sectors).unwrap();
+        BatchSpec {
+            model,
+            mu: 0.0,
+            edges,
+            depth: 0.2,
+            layout,
+            epsilon: false,
+        }
+    }
+
     #[test]
     fn batch_labels_are_the_single_grasp_labels_for_any_thread_count() {
-        let obj = Object::sphere(3.0).unwrap();
-        let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
+        let (obj, tip) = sphere_and_ball();
         let poses: Vec<TipPose> = (0..40)
             .flat_map(|i| {
                 let y = -4.5 + 0.25 * i as f64; // some miss (|y| > 4)
@@ -519,12 +544,9 @@ mod tests {
             })
             .collect();
         let spec = BatchSpec {
-            model: Contact::SetOfCones,
             mu: 0.3,
-            edges: 6,
-            depth: 0.2,
-            layout: PatchLayout::new(2, 6).unwrap(),
             epsilon: true,
+            ..spec(Contact::SetOfCones, 6, (2, 6))
         };
         assert_eq!(check_batch(poses.len(), 2, &spec, &tip).unwrap(), 40);
         let mut outs = Vec::new();
@@ -557,33 +579,18 @@ mod tests {
 
     #[test]
     fn min_friction_brackets_the_closure_threshold() {
-        let obj = Object::sphere(3.0).unwrap();
-        let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
+        let (obj, tip) = sphere_and_ball();
         // Offset fingers: the grasp line is oblique, so it needs friction.
         let poses = [side(10.0, 0.8), side(-10.0, -0.8)];
         for model in [Contact::SoftFinger, Contact::SetOfCones] {
-            let spec = BatchSpec {
-                model,
-                mu: 0.0,
-                edges: 8,
-                depth: 0.2,
-                layout: PatchLayout::new(2, 8).unwrap(),
-                epsilon: false,
-            };
+            let spec = spec(model, 8, (2, 8));
             let tol = 1e-4;
             let m = min_friction(&obj, &tip, &poses, &spec, 2.0, tol);
             assert!(m > 0.0 && m < 2.0, "{model:?} {m}");
             let at = |mu: f64| label(&obj, &tip, &poses, &BatchSpec { mu, ..spec }).force_closure;
             assert!(at(m) && !at(m - tol), "{model:?} {m}");
         }
-        let spec = BatchSpec {
-            model: Contact::Point,
-            mu: 0.0,
-            edges: 8,
-            depth: 0.2,
-            layout: PatchLayout::new(2, 8).unwrap(),
-            epsilon: false,
-        };
+        let spec = spec(Contact::Point, 8, (2, 8));
         // Two point contacts never close a 3-D grasp.
         assert_eq!(
             min_friction(&obj, &tip, &poses, &spec, 2.0, 1e-4),
@@ -617,17 +624,9 @@ mod tests {
             assert!(check_friction_search(2.0, bad).is_err(), "{bad}");
         }
         // The least tolerance ends in a bracket of adjacent floats, in at most 64 steps.
-        let obj = Object::sphere(3.0).unwrap();
-        let tip = Fingertip::ball(1.0, PressureProfile::Hertz).unwrap();
+        let (obj, tip) = sphere_and_ball();
         let poses = [side(10.0, 0.8), side(-10.0, -0.8)];
-        let spec = BatchSpec {
-            model: Contact::SetOfCones,
-            mu: 0.0,
-            edges: 8,
-            depth: 0.2,
-            layout: PatchLayout::new(1, 6).unwrap(),
-            epsilon: false,
-        };
+        let spec = spec(Contact::SetOfCones, 8, (1, 6));
         let m = min_friction(&obj, &tip, &poses, &spec, 2.0, 2.0 * MIN_FRICTION_REL_TOL);
         assert!(m > 0.0 && m < 2.0, "{m}");
         let at = |mu: f64| label(&obj, &tip, &poses, &BatchSpec { mu, ..spec }).force_closure;
