@@ -132,13 +132,21 @@ pub fn cone_edges_into(
     check_non_negative("mu", mu)?;
     check_cone_edge_count(m)?;
     check_unit_normal(normal)?;
-    let (t1, t2) = tangent_basis(normal);
     out.reserve(m);
-    for k in 0..m {
-        let (s, c) = (2.0 * std::f64::consts::PI * k as f64 / m as f64).sin_cos();
-        out.push(normal + (t1 * c + t2 * s) * mu);
-    }
+    out.extend(tangent_directions(tangent_basis(normal), m).map(|d| normal + d * mu));
     Ok(())
+}
+
+/// The `m` unit tangent directions `t1 cos φ_k + t2 sin φ_k`, `φ_k = 2πk/m`, of the tangent
+/// basis `(t1, t2)`: the directions of a linearised cone's `m` edges (`t1` the first).
+pub fn tangent_directions(
+    (t1, t2): (Vector3<f64>, Vector3<f64>),
+    m: usize,
+) -> impl Iterator<Item = Vector3<f64>> {
+    (0..m).map(move |k| {
+        let (s, c) = (2.0 * std::f64::consts::PI * k as f64 / m as f64).sin_cos();
+        t1 * c + t2 * s
+    })
 }
 
 /// The `m` edges of the linearised spatial Coulomb cone (see [`cone_edges_into`]).

@@ -22,9 +22,9 @@
 //!
 //! The set-of-cones model is a point with friction at every sample of a contact patch.
 
-use nalgebra::{Vector2, Vector3, Vector6};
+use nalgebra::{SVector, Vector2, Vector3, Vector6};
 
-use crate::cone::{check_cone_edge_count, planar_cone_edges, tangent_basis};
+use crate::cone::{check_cone_edge_count, planar_cone_edges, tangent_basis, tangent_directions};
 use crate::error::{Error, Result, check_angle, check_finite, check_non_negative, check_positive};
 use crate::model::{Cones, Contact, PLANAR_GRASP, POINT_CONTACT};
 use crate::patch::{
@@ -128,13 +128,48 @@ pub fn spatial_wrench(
     Vector6::new(force.x, force.y, force.z, t.x, t.y, t.z)
 }
 
-fn check_frame(mu: f64, torque_scale: f64, centre: &[f64]) -> Result<()> {
-    check_non_negative("mu", mu)?;
-    check_positive("torque_scale", torque_scale)?;
-    centre.iter().try_for_each(|&c| check_finite("centre", c))
+/// What a wrench's torque is taken about: the reference point `c` and the torque scale `L`
+/// it is divided by (see the module docs), in the plane (`V = Vector2`) or in space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TorqueFrame<V> {
+    /// Reference point `c`.
+    pub centre: V,
+    /// Torque scale `L` > 0.
+    pub scale: f64,
 }
 
-fn check_contact<const D: usize>(point: &[f64; D], normal: &[f64; D]) -> Result<()> {
+impl TorqueFrame<Vector2<f64>> {
+    /// The [`planar_wrench`] of `force` applied at `point`.
+    #[inline]
+    pub fn wrench(&self, point: &Vector2<f64>, force: &Vector2<f64>) -> Vector3<f64> {
+        planar_wrench(point, force, &self.centre, self.scale)
+    }
+}
+
+impl TorqueFrame<Vector3<f64>> {
+    /// The [`spatial_wrench`] of `force` applied at `point`.
+    #[inline]
+    pub fn wrench(&self, point: &Vector3<f64>, force: &Vector3<f64>) -> Vector6<f64> {
+        spatial_wrench(point, force, &self.centre, self.scale)
+    }
+}
+
+/// The torques' frame about `centre` at scale `torque_scale`, after checking them and μ ≥ 0.
+fn checked_frame<const D: usize>(
+    mu: f64,
+    centre: SVector<f64, D>,
+    torque_scale: f64,
+) -> Result<TorqueFrame<SVector<f64, D>>> {
+    check_non_negative("mu", mu)?;
+    check_positive("torque_scale", torque_scale)?;
+    centre.iter().try_for_each(|&c| check_finite("centre", c))?;
+    Ok(TorqueFrame {
+        centre,
+        scale: torque_scale,
+    })
+}
+
+fn check_contact(point: &[f64], normal: &[f64]) -> Result<()> {
     point.iter().try_for_each(|&c| check_finite("points", c))?;
     normal
         .iter()
@@ -154,17 +189,15 @@ fn check_contact<const D: usize>(point: &[f64; D], normal: &[f64; D]) -> Result<
 
 #[inline]
 fn push_planar_point(
-    p: &Vector2<f64>,
-    n: &Vector2<f64>,
+    (p, n): (&Vector2<f64>, &Vector2<f64>),
     kind: PointContact,
     mu: f64,
-    c: &Vector2<f64>,
-    l: f64,
+    at: &TorqueFrame<Vector2<f64>>,
     out: &mut Vec<Vector3<f64>>,
 ) {
     match kind.model {
-        Contact::Frictionless => out.push(planar_wrench(p, n, c, l)),
-        _ => push_planar_cone_point(p, n, mu, c, l, out),
+        Contact::Frictionless => out.push(at.wrench(p, n)),
+        _ => push_planar_cone_point(p, n, mu, at, out),
     }
 }
 
@@ -175,13 +208,30 @@ fn push_planar_cone_point(
     p: &Vector2<f64>,
     n: &Vector2<f64>,
     mu: f64,
-    c: &Vector2<f64>,
-    l: f64,
+    at: &TorqueFrame<Vector2<f64>>,
     out: &mut Vec<Vector3<f64>>,
 ) {
-    for f in planar_cone_edges(*n, mu) {
-        out.push(planar_wrench(p, &f, c, l));
+    out.extend(planar_cone_edges(*n, mu).map(|f| at.wrench(p, &f)));
+}
+
+/// Calls `visit` on every `(point, normal)` of a patch, after checking the pair (finite, unit
+/// normal); an error if `points` and `normals` differ in length.
+fn for_each_sample<const D: usize>(
+    points: &[SVector<f64, D>],
+    normals: &[SVector<f64, D>],
+    mut visit: impl FnMut(&SVector<f64, D>, &SVector<f64, D>),
+) -> Result<()> {
+    if points.len() != normals.len() {
+        return Err(Error::invalid(
+            "patches",
+            "points and normals differ in length",
+        ));
     }
+    for (p, n) in points.iter().zip(normals) {
+        check_contact(p.as_slice(), n.as_slice())?;
+        visit(p, n);
+    }
+    Ok(())
 }
 
 /// Appends the planar primitive wrenches of one contact of kind `kind` to `out`: 1 for a
@@ -203,10 +253,10 @@ pub fn contact_wrenches_planar(
     torque_scale: f64,
     out: &mut Vec<Vector3<f64>>,
 ) -> Result<()> {
-    check_frame(mu, torque_scale, centre.as_slice())?;
+    let at = checked_frame(mu, *centre, torque_scale)?;
     kind.check()?;
-    check_contact(&[point.x, point.y], &[normal.x, normal.y])?;
-    push_planar_point(point, normal, kind, mu, centre, torque_scale, out);
+    check_contact(point.as_slice(), normal.as_slice())?;
+    push_planar_point((point, normal), kind, mu, &at, out);
     Ok(())
 }
 
@@ -226,28 +276,32 @@ pub fn contact_wrenches_spatial(
     torque_scale: f64,
     out: &mut Vec<Vector6<f64>>,
 ) -> Result<()> {
-    check_spatial_contact(point, normal, kind, mu, m, centre, torque_scale)?;
-    push_spatial_point(point, normal, kind, mu, m, centre, torque_scale, out);
+    let law = check_spatial_contact((point, normal), kind, mu, m, (centre, torque_scale))?;
+    push_spatial_point((point, normal), tangent_basis(normal), &law, out);
     Ok(())
 }
 
-/// The checks of one spatial contact (see [`contact_wrenches_spatial`]).
-fn check_spatial_contact(
-    point: &Vector3<f64>,
-    normal: &Vector3<f64>,
+/// A spatial contact's law: its model, μ, the cone's `m` edges and the torques' frame.
+struct SpatialLaw {
     kind: PointContact,
     mu: f64,
     m: usize,
-    centre: &Vector3<f64>,
-    torque_scale: f64,
-) -> Result<()> {
-    check_frame(mu, torque_scale, centre.as_slice())?;
+    at: TorqueFrame<Vector3<f64>>,
+}
+
+/// The checks of one spatial contact (see [`contact_wrenches_spatial`]); its law.
+fn check_spatial_contact(
+    (point, normal): (&Vector3<f64>, &Vector3<f64>),
+    kind: PointContact,
+    mu: f64,
+    m: usize,
+    (centre, scale): (&Vector3<f64>, f64),
+) -> Result<SpatialLaw> {
+    let at = checked_frame(mu, *centre, scale)?;
     check_cone_edge_count(m)?;
     kind.check()?;
-    check_contact(
-        &[point.x, point.y, point.z],
-        &[normal.x, normal.y, normal.z],
-    )
+    check_contact(point.as_slice(), normal.as_slice())?;
+    Ok(SpatialLaw { kind, mu, m, at })
 }
 
 /// As [`contact_wrenches_spatial`], with the cone's first edge towards `tangent` (projected
@@ -270,7 +324,7 @@ pub fn contact_wrenches_spatial_along(
     torque_scale: f64,
     out: &mut Vec<Vector6<f64>>,
 ) -> Result<()> {
-    check_spatial_contact(point, normal, kind, mu, m, centre, torque_scale)?;
+    let law = check_spatial_contact((point, normal), kind, mu, m, (centre, torque_scale))?;
     tangent
         .iter()
         .try_for_each(|&x| check_finite("tangent", x))?;
@@ -281,46 +335,26 @@ pub fn contact_wrenches_spatial_along(
     } else {
         tangent_basis(normal)
     };
-    push_spatial_point_in(point, normal, basis, kind, mu, m, centre, torque_scale, out);
+    push_spatial_point((point, normal), basis, &law, out);
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
+/// Appends the primitive wrenches of one spatial contact at `p` with normal `n`, its cone's
+/// first edge along `basis.0` (see [`contact_wrenches_spatial`]).
 #[inline]
 fn push_spatial_point(
-    p: &Vector3<f64>,
-    n: &Vector3<f64>,
-    kind: PointContact,
-    mu: f64,
-    m: usize,
-    c: &Vector3<f64>,
-    l: f64,
-    out: &mut Vec<Vector6<f64>>,
-) {
-    push_spatial_point_in(p, n, tangent_basis(n), kind, mu, m, c, l, out);
-}
-
-#[allow(clippy::too_many_arguments)]
-#[inline]
-fn push_spatial_point_in(
-    p: &Vector3<f64>,
-    n: &Vector3<f64>,
-    (t1, t2): (Vector3<f64>, Vector3<f64>),
-    kind: PointContact,
-    mu: f64,
-    m: usize,
-    c: &Vector3<f64>,
-    l: f64,
+    (p, n): (&Vector3<f64>, &Vector3<f64>),
+    basis: (Vector3<f64>, Vector3<f64>),
+    &SpatialLaw { kind, mu, m, at }: &SpatialLaw,
     out: &mut Vec<Vector6<f64>>,
 ) {
     if kind.model == Contact::Frictionless {
-        out.push(spatial_wrench(p, n, c, l));
+        out.push(at.wrench(p, n));
         return;
     }
-    let torsion = |g: f64| Vector6::new(0.0, 0.0, 0.0, n.x, n.y, n.z) * (g / l);
-    for k in 0..m {
-        let (s, co) = (2.0 * std::f64::consts::PI * k as f64 / m as f64).sin_cos();
-        let w = spatial_wrench(p, &(n + (t1 * co + t2 * s) * mu), c, l);
+    let torsion = |g: f64| Vector6::new(0.0, 0.0, 0.0, n.x, n.y, n.z) * (g / at.scale);
+    for d in tangent_directions(basis, m) {
+        let w = at.wrench(p, &(n + d * mu));
         if kind.model == Contact::SoftFinger && kind.torsion > 0.0 {
             out.push(w + torsion(kind.torsion));
             out.push(w - torsion(kind.torsion));
@@ -361,19 +395,12 @@ pub fn set_of_cones_wrenches_planar(
     torque_scale: f64,
     out: &mut Vec<Vector3<f64>>,
 ) -> Result<()> {
-    check_frame(mu, torque_scale, centre.as_slice())?;
+    let at = checked_frame(mu, centre, torque_scale)?;
     out.reserve(patches.iter().map(|p| 2 * p.len()).sum());
     for patch in patches {
-        if patch.points.len() != patch.normals.len() {
-            return Err(Error::invalid(
-                "patches",
-                "points and normals differ in length",
-            ));
-        }
-        for (p, n) in patch.points.iter().zip(&patch.normals) {
-            check_contact(&[p.x, p.y], &[n.x, n.y])?;
-            push_planar_cone_point(p, n, mu, &centre, torque_scale, out);
-        }
+        for_each_sample(&patch.points, &patch.normals, |p, n| {
+            push_planar_cone_point(p, n, mu, &at, out)
+        })?;
     }
     Ok(())
 }
@@ -417,7 +444,7 @@ pub fn elastic_patch_wrenches_planar(
     torque_scale: f64,
     out: &mut Vec<Vector3<f64>>,
 ) -> Result<()> {
-    check_frame(mu, torque_scale, centre.as_slice())?;
+    let at = checked_frame(mu, centre, torque_scale)?;
     for patch in patches {
         let n = patch.len();
         if patch.normals.len() != n || patch.weights.len() != n {
@@ -430,11 +457,11 @@ pub fn elastic_patch_wrenches_planar(
         let mut base = Vector3::zeros();
         let mut gens = Vec::with_capacity(n);
         for ((p, nrm), &w) in patch.points.iter().zip(&patch.normals).zip(&patch.weights) {
-            check_contact(&[p.x, p.y], &[nrm.x, nrm.y])?;
+            check_contact(p.as_slice(), nrm.as_slice())?;
             check_non_negative("weights", w)?;
             let t = Vector2::new(-nrm.y, nrm.x);
-            base += planar_wrench(p, nrm, &centre, torque_scale) * w;
-            gens.push(planar_wrench(p, &t, &centre, torque_scale) * (mu * w));
+            base += at.wrench(p, nrm) * w;
+            gens.push(at.wrench(p, &t) * (mu * w));
         }
         out.reserve(4 * n * n.saturating_sub(1) + 2);
         let all: Vector3<f64> = gens.iter().sum();
@@ -478,7 +505,7 @@ pub fn set_of_cones_wrenches_spatial(
     torque_scale: f64,
     out: &mut Vec<Vector6<f64>>,
 ) -> Result<()> {
-    check_frame(mu, torque_scale, centre.as_slice())?;
+    let at = checked_frame(mu, centre, torque_scale)?;
     check_cone_edge_count(m)?;
     let kind = PointContact::soft_finger(torsion)?;
     let per_point = if torsion > 0.0 { 2 * m } else { m };
@@ -486,17 +513,11 @@ pub fn set_of_cones_wrenches_spatial(
         .iter()
         .fold(0usize, |n, p| n.saturating_add(p.len()));
     out.reserve(crate::cone::check_wrench_count(points, per_point)?);
+    let law = SpatialLaw { kind, mu, m, at };
     for patch in patches {
-        if patch.points.len() != patch.normals.len() {
-            return Err(Error::invalid(
-                "patches",
-                "points and normals differ in length",
-            ));
-        }
-        for (p, n) in patch.points.iter().zip(&patch.normals) {
-            check_contact(&[p.x, p.y, p.z], &[n.x, n.y, n.z])?;
-            push_spatial_point(p, n, kind, mu, m, &centre, torque_scale, out);
-        }
+        for_each_sample(&patch.points, &patch.normals, |p, n| {
+            push_spatial_point((p, n), tangent_basis(n), &law, out)
+        })?;
     }
     Ok(())
 }
@@ -535,17 +556,16 @@ pub fn symmetric_grasp_planar(
 ) -> Result<()> {
     check_angle("theta", theta)?;
     crate::patch::planar::check_n_points("n_points", n_points)?;
-    check_frame(mu, torque_scale, &[])?;
+    let at = checked_frame(mu, Vector2::zeros(), torque_scale)?;
     let beta = arc_half_angle(object_radius, arc_length)?;
     out.clear();
     out.reserve(4 * n_points);
-    let centre = Vector2::zeros();
     for mid in [theta, std::f64::consts::PI - theta] {
         for i in 0..n_points {
             let (s, c) = arc_sample_angle(mid, beta, i, n_points).sin_cos();
             let n = Vector2::new(-c, -s);
             let p = n * -object_radius;
-            push_planar_cone_point(&p, &n, mu, &centre, torque_scale, out);
+            push_planar_cone_point(&p, &n, mu, &at, out);
         }
     }
     Ok(())
@@ -621,18 +641,17 @@ pub fn grasp_wrenches_planar(
         return symmetric_grasp_planar(object_radius, theta, arc_length, n, mu, scale, out);
     }
     let beta = arc_half_angle(object_radius, arc_length)?;
-    check_frame(mu, scale, &[])?;
+    let at = checked_frame(mu, Vector2::zeros(), scale)?;
     let offset = match cones {
         Cones::Top => beta,
         Cones::Bottom => -beta,
         _ => 0.0,
     };
     out.clear();
-    let centre = Vector2::zeros();
     for angle in [theta + offset, std::f64::consts::PI - theta - offset] {
         let radial = Vector2::new(angle.cos(), angle.sin());
         let (p, n) = (radial * object_radius, -radial);
-        push_planar_point(&p, &n, kind, mu, &centre, scale, out);
+        push_planar_point((&p, &n), kind, mu, &at, out);
     }
     Ok(())
 }
@@ -682,7 +701,7 @@ pub fn default_torque_scale(points: &[f64], dim: usize, centre: &[f64]) -> Resul
 /// `μ ≥ 0` and that `normal` is a finite unit vector (to 1e-6).
 pub fn planar_cone_edges_checked(normal: Vector2<f64>, mu: f64) -> Result<[Vector2<f64>; 2]> {
     check_non_negative("mu", mu)?;
-    check_contact(&[0.0, 0.0], &[normal.x, normal.y])?;
+    check_contact(&[0.0, 0.0], normal.as_slice())?;
     Ok(planar_cone_edges(normal, mu))
 }
 

@@ -21,6 +21,7 @@ pub use crate::reason::{self, Reason};
 
 use nalgebra::{Vector3, Vector6};
 
+use crate::cone::tangent_directions;
 use crate::error::{Error, Result, check_finite, check_non_negative, check_positive};
 use crate::fingertip::Fingertip;
 use crate::lp::{LinearProgram, LpOutcome};
@@ -29,7 +30,7 @@ use crate::object::Object;
 use crate::patch::surface::check_depth;
 use crate::patch::{ObjectPatch, PatchLayout, object_patch};
 use crate::placement::{TipPose, first_touch};
-use crate::wrench::{PointContact, contact_wrenches_spatial_along};
+use crate::wrench::{PointContact, TorqueFrame, contact_wrenches_spatial_along};
 
 /// One grasp: an object, a fingertip shape shared by all fingers, their poses and depth.
 #[derive(Debug, Clone, Copy)]
@@ -167,6 +168,10 @@ pub fn contact_set_wrenches(
         None => object.length(),
     };
     let c = object.centre();
+    let at = TorqueFrame {
+        centre: c,
+        scale: l,
+    };
     crate::cone::check_cone_edge_count(edges)?;
     let mut n_wrenches = 0usize;
     for ((pts, &g), w) in contacts
@@ -195,7 +200,7 @@ pub fn contact_set_wrenches(
     {
         let start = out.len();
         if !w.is_empty() {
-            elastic_generators(pts, ns, w, t, mu, edges, &c, l, &mut out)?;
+            elastic_generators((pts, ns, w), t, mu, edges, &at, &mut out)?;
             ranges.push(start..out.len());
             continue;
         }
@@ -212,7 +217,8 @@ pub fn contact_set_wrenches(
 /// pressure is fixed by the fingertip's elasticity (the patch's weights `w_j`, summing to 1),
 /// so the contact's wrenches are one magnitude `λ ≥ 0` times the patch's *limit set*
 /// `{Σ_j w_j (n_j + μ u_j), Σ_j w_j r_j × (n_j + μ u_j) : u_j ⊥ n_j, |u_j| ≤ 1}` (per-point
-/// Coulomb discs of radius `μ w_j`; `r_j` about `c`, torques divided by `l`). Its exact support
+/// Coulomb discs of radius `μ w_j`; `r_j` about the frame's centre `c`, torques divided by its
+/// scale `L`; the samples `(points, normals, weights)` of the patch). Its exact support
 /// point in a wrench direction `(d_f, d_τ)` takes every `u_j` along the tangential part of
 /// `d_f + d_τ × r_j`. The generators are the support points of `edges` pure tangential-force
 /// directions (at angles `2πk/edges` from the fingertip's x axis `t`, in the plane normal to
@@ -220,16 +226,12 @@ pub fn contact_set_wrenches(
 /// set, so their cone is inside the exact one, and inside the set of cones' (each term lies in
 /// its point's cone). On a flat patch the tangential ones are the point cone at the pressure's
 /// centroid.
-#[allow(clippy::too_many_arguments)]
 pub fn elastic_generators(
-    points: &[Vector3<f64>],
-    normals: &[Vector3<f64>],
-    weights: &[f64],
+    (points, normals, weights): (&[Vector3<f64>], &[Vector3<f64>], &[f64]),
     t: &Vector3<f64>,
     mu: f64,
     edges: usize,
-    c: &Vector3<f64>,
-    l: f64,
+    at: &TorqueFrame<Vector3<f64>>,
     out: &mut Vec<Vector6<f64>>,
 ) -> Result<()> {
     let mean: Vector3<f64> = normals.iter().zip(weights).map(|(n, w)| n * *w).sum();
@@ -261,14 +263,12 @@ pub fn elastic_generators(
             };
             let fj = (n + u * mu) * *w;
             f += fj;
-            tau += (p - c).cross(&fj);
+            tau += (p - at.centre).cross(&fj);
         }
-        let tau = tau / l;
+        let tau = tau / at.scale;
         Vector6::new(f.x, f.y, f.z, tau.x, tau.y, tau.z)
     };
-    for k in 0..edges {
-        let (s, co) = (2.0 * std::f64::consts::PI * k as f64 / edges as f64).sin_cos();
-        let d = x * co + y * s;
+    for d in tangent_directions((x, y), edges) {
         out.push(support(&|_| d));
     }
     for sign in [1.0, -1.0] {

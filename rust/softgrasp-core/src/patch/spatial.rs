@@ -278,15 +278,7 @@ pub fn sphere_patch_from_depth(
     let areas = spread(&areas);
     normalise(&mut weights, profile, "rings", false, |i| areas[i])?;
     let area = 2.0 * PI * rr * rr * geo.one_minus_cos;
-    finite_patch(
-        SpatialPatch {
-            points,
-            normals,
-            weights,
-            area,
-        },
-        object_radius,
-    )
+    finite_patch(points, normals, weights, area, object_radius)
 }
 
 /// Cells per direction of the fine rule behind [`fit_first_moment`] on a cylinder patch
@@ -324,14 +316,26 @@ fn fit_first_moment(w: &mut [f64], g: &[f64], target: f64) {
 /// The patch computed for `R = 1`, scaled to `R = k`: points by `k`, the area by `k²`. The
 /// patches are scale-invariant, and parry's queries, tolerances and squared lengths are
 /// only reliable near unit scale (at `R = 1e-100` or `1e200` they fail).
-fn scaled(mut unit: SpatialPatch, k: f64) -> Result<SpatialPatch> {
-    unit.points.iter_mut().for_each(|p| *p *= k);
-    unit.area *= k * k;
-    finite_patch(unit, k)
+fn scaled(unit: SpatialPatch, k: f64) -> Result<SpatialPatch> {
+    let points = unit.points.iter().map(|p| p * k).collect();
+    finite_patch(points, unit.normals, unit.weights, unit.area * k * k, k)
 }
 
-/// `patch`, or the out-of-range error if a length overflowed or underflowed into NaN/∞.
-fn finite_patch(patch: SpatialPatch, object_radius: f64) -> Result<SpatialPatch> {
+/// The patch of these parts, or the out-of-range error (on an object of radius
+/// `object_radius`) if a length overflowed or underflowed into NaN/∞.
+fn finite_patch(
+    points: Vec<Vector3<f64>>,
+    normals: Vec<Vector3<f64>>,
+    weights: Vec<f64>,
+    area: f64,
+    object_radius: f64,
+) -> Result<SpatialPatch> {
+    let patch = SpatialPatch {
+        points,
+        normals,
+        weights,
+        area,
+    };
     let finite = |v: &Vector3<f64>| v.iter().all(|c| c.is_finite());
     let ok = patch.area.is_finite()
         && patch.points.iter().all(finite)
@@ -544,15 +548,7 @@ pub fn cylinder_patch_from_depth(
             FRAC_PI_2,
             AREA_SIMPSON,
         );
-    finite_patch(
-        SpatialPatch {
-            points,
-            normals,
-            weights,
-            area,
-        },
-        object_radius,
-    )
+    finite_patch(points, normals, weights, area, object_radius)
 }
 
 /// Closed-form extents of a ball fingertip's patch on a cylinder's side (see
