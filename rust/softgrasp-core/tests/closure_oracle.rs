@@ -29,6 +29,22 @@ fn vecs<const D: usize>(
     })
 }
 
+/// [`check`] of the kernel (`fc`, `eps`) on `w` and on `w` biased by `bias` along the first
+/// axis, as [`vecs`] biases its rows.
+fn check_as_is_and_biased<const D: usize>(
+    w: &[SVector<f64, D>],
+    bias: f64,
+    fc: fn(&[SVector<f64, D>]) -> bool,
+    eps: fn(&[SVector<f64, D>]) -> f64,
+) -> Result<(), TestCaseError> {
+    let mut biased = w.to_vec();
+    biased.iter_mut().for_each(|v| v[0] += bias);
+    for w in [w, &biased] {
+        check(w, fc(w), eps(w))?;
+    }
+    Ok(())
+}
+
 fn check<const D: usize>(w: &[SVector<f64, D>], fc: bool, eps: f64) -> Result<(), TestCaseError> {
     let m = brute_depth(&directions(w)).unwrap_or(f64::NEG_INFINITY);
     if (m - FC_TOL).abs() > BAND {
@@ -139,26 +155,12 @@ proptest! {
 
     #[test]
     fn planar_matches_facet_enumeration(w in vecs::<3>(3..11, 0.0)) {
-        let fc = force_closure_planar(&w);
-        check(&w, fc, epsilon_planar(&w))?;
-    }
-
-    #[test]
-    fn planar_biased_sets_match(w in vecs::<3>(4..11, 0.6)) {
-        let fc = force_closure_planar(&w);
-        check(&w, fc, epsilon_planar(&w))?;
+        check_as_is_and_biased(&w, 0.6, force_closure_planar, epsilon_planar)?;
     }
 
     #[test]
     fn spatial_matches_facet_enumeration(w in vecs::<6>(7..11, 0.0)) {
-        let fc = force_closure_spatial(&w);
-        check(&w, fc, epsilon_spatial(&w))?;
-    }
-
-    #[test]
-    fn spatial_biased_sets_match(w in vecs::<6>(7..11, 0.3)) {
-        let fc = force_closure_spatial(&w);
-        check(&w, fc, epsilon_spatial(&w))?;
+        check_as_is_and_biased(&w, 0.3, force_closure_spatial, epsilon_spatial)?;
     }
 }
 

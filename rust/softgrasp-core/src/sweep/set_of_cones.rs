@@ -107,25 +107,6 @@ impl SetOfCones {
         })
     }
 
-    /// Fills `buf` with the cell's wrenches (torque scale `R`); false if they cannot be built
-    /// (unreachable on a validated grid).
-    fn cell_wrenches(
-        &self,
-        theta: f64,
-        mu: f64,
-        arc_length: f64,
-        radius: f64,
-        buf: &mut Vec<Vector3<f64>>,
-    ) -> bool {
-        let (n, s, r) = (self.n_points, arc_length, radius);
-        if self.elastic {
-            let model = (Cones::Patch, Contact::ElasticPatch);
-            grasp_wrenches_planar(model, r, theta, s, n, mu, Some(r), buf).is_ok()
-        } else {
-            symmetric_grasp_planar(r, theta, s, n, mu, r, buf).is_ok()
-        }
-    }
-
     /// Cones per finger.
     pub fn n_points(&self) -> usize {
         self.n_points
@@ -145,7 +126,8 @@ impl SetOfCones {
     }
 
     /// [`Self::in_closure`] with closure decided by `m̂ > min_margin` (see
-    /// [`force_closure_planar_with_margin`]).
+    /// [`force_closure_planar_with_margin`]): `buf` filled with the cell's wrenches (torque
+    /// scale `R`), false if they cannot be built (unreachable on a validated grid).
     fn in_closure_margin(
         &self,
         theta: f64,
@@ -155,8 +137,14 @@ impl SetOfCones {
         min_margin: f64,
         buf: &mut Vec<Vector3<f64>>,
     ) -> bool {
-        self.cell_wrenches(theta, mu, arc_length, radius, buf)
-            && force_closure_planar_with_margin(buf, min_margin)
+        let (n, s, r) = (self.n_points, arc_length, radius);
+        let built = if self.elastic {
+            let model = (Cones::Patch, Contact::ElasticPatch);
+            grasp_wrenches_planar(model, r, theta, s, n, mu, Some(r), buf)
+        } else {
+            symmetric_grasp_planar(r, theta, s, n, mu, r, buf)
+        };
+        built.is_ok() && force_closure_planar_with_margin(buf, min_margin)
     }
 
     /// Cost estimate of one force-closure test in nanoseconds (chunk sizing only).
