@@ -81,7 +81,9 @@ impl PointContact {
     /// Parses `name` (one of [`POINT_CONTACT`]'s names) after checking `torsion` γ ≥ 0.
     pub fn from_name(name: &str, torsion: f64) -> Result<Self> {
         check_non_negative("torsion", torsion)?;
-        Self::new(POINT_CONTACT.parse(name)?, torsion)
+        // Every model of the table is a point contact: nothing left for `new` to check.
+        let model = POINT_CONTACT.parse(name)?;
+        Ok(Self { model, torsion })
     }
 
     fn check(self) -> Result<()> {
