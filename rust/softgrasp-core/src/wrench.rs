@@ -191,7 +191,8 @@ fn check_contact(point: &[f64], normal: &[f64]) -> Result<()> {
 
 #[inline]
 fn push_planar_point(
-    (p, n): (&Vector2<f64>, &Vector2<f64>),
+    p: &Vector2<f64>,
+    n: &Vector2<f64>,
     kind: PointContact,
     mu: f64,
     at: &TorqueFrame<Vector2<f64>>,
@@ -258,7 +259,7 @@ pub fn contact_wrenches_planar(
     let at = checked_frame(mu, *centre, torque_scale)?;
     kind.check()?;
     check_contact(point.as_slice(), normal.as_slice())?;
-    push_planar_point((point, normal), kind, mu, &at, out);
+    push_planar_point(point, normal, kind, mu, &at, out);
     Ok(())
 }
 
@@ -278,8 +279,8 @@ pub fn contact_wrenches_spatial(
     torque_scale: f64,
     out: &mut Vec<Vector6<f64>>,
 ) -> Result<()> {
-    let law = check_spatial_contact((point, normal), kind, mu, m, (centre, torque_scale))?;
-    push_spatial_point((point, normal), tangent_basis(normal), &law, out);
+    let law = check_spatial_contact(point, normal, kind, mu, m, centre, torque_scale)?;
+    push_spatial_point(point, normal, tangent_basis(normal), &law, out);
     Ok(())
 }
 
@@ -293,13 +294,15 @@ struct SpatialLaw {
 
 /// The checks of one spatial contact (see [`contact_wrenches_spatial`]); its law.
 fn check_spatial_contact(
-    (point, normal): (&Vector3<f64>, &Vector3<f64>),
+    point: &Vector3<f64>,
+    normal: &Vector3<f64>,
     kind: PointContact,
     mu: f64,
     m: usize,
-    (centre, scale): (&Vector3<f64>, f64),
+    centre: &Vector3<f64>,
+    torque_scale: f64,
 ) -> Result<SpatialLaw> {
-    let at = checked_frame(mu, *centre, scale)?;
+    let at = checked_frame(mu, *centre, torque_scale)?;
     check_cone_edge_count(m)?;
     kind.check()?;
     check_contact(point.as_slice(), normal.as_slice())?;
@@ -326,7 +329,7 @@ pub fn contact_wrenches_spatial_along(
     torque_scale: f64,
     out: &mut Vec<Vector6<f64>>,
 ) -> Result<()> {
-    let law = check_spatial_contact((point, normal), kind, mu, m, (centre, torque_scale))?;
+    let law = check_spatial_contact(point, normal, kind, mu, m, centre, torque_scale)?;
     tangent
         .iter()
         .try_for_each(|&x| check_finite("tangent", x))?;
@@ -337,7 +340,7 @@ pub fn contact_wrenches_spatial_along(
     } else {
         tangent_basis(normal)
     };
-    push_spatial_point((point, normal), basis, &law, out);
+    push_spatial_point(point, normal, basis, &law, out);
     Ok(())
 }
 
@@ -345,7 +348,8 @@ pub fn contact_wrenches_spatial_along(
 /// first edge along `basis.0` (see [`contact_wrenches_spatial`]).
 #[inline]
 fn push_spatial_point(
-    (p, n): (&Vector3<f64>, &Vector3<f64>),
+    p: &Vector3<f64>,
+    n: &Vector3<f64>,
     basis: (Vector3<f64>, Vector3<f64>),
     &SpatialLaw { kind, mu, m, at }: &SpatialLaw,
     out: &mut Vec<Vector6<f64>>,
@@ -518,7 +522,7 @@ pub fn set_of_cones_wrenches_spatial(
     let law = SpatialLaw { kind, mu, m, at };
     for patch in patches {
         for_each_sample(&patch.points, &patch.normals, |p, n| {
-            push_spatial_point((p, n), tangent_basis(n), &law, out)
+            push_spatial_point(p, n, tangent_basis(n), &law, out)
         })?;
     }
     Ok(())
@@ -653,7 +657,7 @@ pub fn grasp_wrenches_planar(
     for angle in [theta + offset, std::f64::consts::PI - theta - offset] {
         let radial = Vector2::new(angle.cos(), angle.sin());
         let (p, n) = (radial * object_radius, -radial);
-        push_planar_point((&p, &n), kind, mu, &at, out);
+        push_planar_point(&p, &n, kind, mu, &at, out);
     }
     Ok(())
 }

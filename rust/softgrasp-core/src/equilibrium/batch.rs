@@ -8,13 +8,9 @@ use rayon::prelude::*;
 use super::cylinder::{CylinderGrasp, ForceModel, min_normal_force, slip_angle};
 use crate::error::{Error, Result};
 
-/// Refuses `values` values of the argument `name` (`what` they are, plural) that are not one
-/// per grasp of `grasps`.
-fn check_one_per_grasp(
-    (name, what): (&'static str, &str),
-    values: usize,
-    grasps: usize,
-) -> Result<()> {
+/// Refuses `values` values of the argument `name` (`what` they are, plural) for `grasps`
+/// grasps unless there is one per grasp.
+fn check_one_per_grasp(name: &'static str, what: &str, values: usize, grasps: usize) -> Result<()> {
     if values != grasps {
         return Err(Error::invalid(
             name,
@@ -30,7 +26,7 @@ pub fn min_normal_force_batch(
     grasps: &[CylinderGrasp],
     thetas: &[f64],
 ) -> Result<Vec<f64>> {
-    check_one_per_grasp(("theta", "angles"), thetas.len(), grasps.len())?;
+    check_one_per_grasp("theta", "angles", thetas.len(), grasps.len())?;
     grasps
         .par_iter()
         .zip(thetas.par_iter())
