@@ -41,11 +41,7 @@ pub fn slip_angle_batch(
     grasps: &[CylinderGrasp],
     normal_forces: &[f64],
 ) -> Result<Vec<Option<f64>>> {
-    check_one_per_grasp(
-        ("normal_force", "forces"),
-        normal_forces.len(),
-        grasps.len(),
-    )?;
+    check_one_per_grasp("normal_force", "forces", normal_forces.len(), grasps.len())?;
     grasps
         .par_iter()
         .zip(normal_forces.par_iter())
