@@ -33,7 +33,7 @@ pub use limit_surface::{LimitSurface, limit_surface, limit_surface_with};
 pub use simulator::{MujocoFriction, mujoco_friction, mujoco_friction_with};
 pub use torsion::{Torsion, max_torsion, max_torsion_with};
 
-use nalgebra::Vector3;
+use nalgebra::{SVector, Vector3};
 
 use crate::cone::tangent_basis;
 use crate::error::{
@@ -140,6 +140,58 @@ pub(crate) fn check_scale(scale: f64, mu: f64, normal_force: f64) -> Result<()> 
     Ok(())
 }
 
+/// Checks that a patch has a sample point and as many normals and weights as points.
+pub(crate) fn check_patch_lengths(points: usize, normals: usize, weights: usize) -> Result<()> {
+    if points == 0 {
+        return Err(Error::invalid("patch", "has no sample point"));
+    }
+    if normals != points || weights != points {
+        return Err(Error::invalid(
+            "patch",
+            format!(
+                "points, normals and weights differ in length ({points}, {normals}, {weights})"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks that a patch's weights are finite and ≥ 0, with the offending value.
+pub(crate) fn check_weights(weights: &[f64]) -> Result<()> {
+    match weights.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
+        Some(w) => Err(Error::invalid(
+            "patch",
+            format!("weights must be finite and >= 0, got {}", fmt_num(*w)),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A checked patch's weights normalised to `Σ w = 1`, its centre of pressure `c = Σ w_i x_i`
+/// and its weighted normal `Σ w_i n_i` (not normalised: its length is the normal share), in
+/// the plane (`D = 2`) or in space (`D = 3`).
+///
+/// # Errors
+/// Weights that are all zero or whose sum overflows.
+pub(crate) fn pressure_centre<const D: usize>(
+    points: &[SVector<f64, D>],
+    normals: &[SVector<f64, D>],
+    weights: &[f64],
+) -> Result<(Vec<f64>, SVector<f64, D>, SVector<f64, D>)> {
+    let total: f64 = weights.iter().sum();
+    if !(total > 0.0 && total.is_finite()) {
+        return Err(Error::invalid("patch", "weights must not all be zero"));
+    }
+    let weights: Vec<f64> = weights.iter().map(|w| w / total).collect();
+    let weighted = |xs: &[SVector<f64, D>]| {
+        xs.iter()
+            .zip(&weights)
+            .fold(SVector::zeros(), |acc, (x, w)| acc + x * *w)
+    };
+    let (centre, mean) = (weighted(points), weighted(normals));
+    Ok((weights, centre, mean))
+}
+
 /// The frame in which a patch's friction loads are measured (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PatchFrame {
@@ -173,35 +225,13 @@ impl Discs {
     /// mismatched lengths, non-finite values, negative or all-zero weights, non-unit
     /// normals, or normals that cancel.
     pub(crate) fn new(patch: &SpatialPatch) -> Result<Self> {
-        let n = patch.points.len();
-        if n == 0 {
-            return Err(Error::invalid("patch", "has no sample point"));
-        }
-        if patch.normals.len() != n || patch.weights.len() != n {
-            return Err(Error::invalid(
-                "patch",
-                format!(
-                    "points, normals and weights differ in length ({n}, {}, {})",
-                    patch.normals.len(),
-                    patch.weights.len()
-                ),
-            ));
-        }
+        check_patch_lengths(patch.points.len(), patch.normals.len(), patch.weights.len())?;
         let finite = |v: &Vector3<f64>| v.iter().all(|c| c.is_finite());
         check_patch_points(patch.points.iter().map(|p| p.as_slice()))?;
         if !patch.normals.iter().all(finite) {
             return Err(Error::invalid("patch", "normals must be finite"));
         }
-        if let Some(w) = patch
-            .weights
-            .iter()
-            .find(|w| !(w.is_finite() && **w >= 0.0))
-        {
-            return Err(Error::invalid(
-                "patch",
-                format!("weights must be finite and >= 0, got {}", fmt_num(*w)),
-            ));
-        }
+        check_weights(&patch.weights)?;
         if let Some(m) = patch
             .normals
             .iter()
@@ -216,21 +246,8 @@ impl Discs {
                 ),
             ));
         }
-        let total: f64 = patch.weights.iter().sum();
-        if !(total > 0.0 && total.is_finite()) {
-            return Err(Error::invalid("patch", "weights must not all be zero"));
-        }
-        let weights: Vec<f64> = patch.weights.iter().map(|w| w / total).collect();
-        let centre = patch
-            .points
-            .iter()
-            .zip(&weights)
-            .fold(Vector3::zeros(), |acc, (x, w)| acc + x * *w);
-        let mean = patch
-            .normals
-            .iter()
-            .zip(&weights)
-            .fold(Vector3::zeros(), |acc, (v, w)| acc + v * *w);
+        let (weights, centre, mean) =
+            pressure_centre(&patch.points, &patch.normals, &patch.weights)?;
         let normal_share = mean.norm();
         if normal_share < 1e-9 {
             return Err(Error::invalid(
