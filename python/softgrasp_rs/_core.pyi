@@ -26,6 +26,7 @@ GRASP_MODELS: tuple[str, ...]
 CLOSED_FORM_MODELS: tuple[str, ...]
 FORCE_MODELS: tuple[str, ...]
 SWEEP_MODELS: tuple[str, ...]
+SWEEP_THESIS_MODELS: tuple[str, ...]
 FORCE_DEFAULT_N_POINTS: int
 DEFAULT_MAX_POINTS: int
 FORCE_MODEL_ALIASES: dict[str, str]

@@ -43,6 +43,7 @@ __all__ = [
     "DEFAULT_N_POINTS",
     "DEFAULT_TOL",
     "MODELS",
+    "THESIS_MODELS",
     "GridTooLargeError",
     "SweepResult",
     "TooLargeError",
@@ -54,8 +55,11 @@ __all__ = [
 
 #: contact models understood by :func:`sweep` and :func:`theta_max` (the kernel's)
 MODELS: tuple[str, ...] = _core.SWEEP_MODELS
+#: the thesis's own models (its tables and figures), the kernel's: the closed forms and the
+#: set of cones; :data:`MODELS` adds the elastic patch
+THESIS_MODELS: tuple[str, ...] = _core.SWEEP_THESIS_MODELS
 #: closed-form models (eq. 19, 21, 22)
-CLOSED_FORMS = MODELS[:3]
+CLOSED_FORMS: tuple[str, ...] = _core.CLOSED_FORM_MODELS
 #: patch points per finger of the set-of-cones model (arc ends included)
 DEFAULT_N_POINTS: int = _core.SWEEP_DEFAULT_N_POINTS
 #: smallest patch size of a sweep: both arc ends (one point would be the centre model)

@@ -146,6 +146,13 @@ def test_constants_are_the_kernels():
 
     assert sweep.MODELS == _core.SWEEP_MODELS
     assert sweep.MODELS == ("centre", "top", "bottom", "set_of_cones", "elastic_patch")
+    # the thesis's models and the closed forms come from the kernel's tables too (the CLI's
+    # default --models is the former)
+    from softgrasp_rs.cli import sweep as cli_sweep
+
+    assert sweep.THESIS_MODELS == _core.SWEEP_THESIS_MODELS == cli_sweep.DEFAULT_MODELS
+    assert sweep.THESIS_MODELS == ("centre", "top", "bottom", "set_of_cones")
+    assert sweep.CLOSED_FORMS == _core.CLOSED_FORM_MODELS == ("centre", "top", "bottom")
     assert (sweep.MIN_N_POINTS, sweep.MAX_N_POINTS) == (2, 4096)
     assert sweep.DEFAULT_N_POINTS == _core.SWEEP_DEFAULT_N_POINTS
     assert sweep.SET_OF_CONES_MU_MAX == _core.SET_OF_CONES_MU_MAX == 1e8

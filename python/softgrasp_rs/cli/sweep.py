@@ -31,14 +31,15 @@ from softgrasp_rs.plot import fingertip_arrays
 from softgrasp_rs.sweep import (
     DEFAULT_N_POINTS,
     MODELS,
+    THESIS_MODELS,
     check_size,
     sweep_partial,
     theta_max,
 )
 
-# The thesis's four models by default (its tables and figures); the elastic patch, whose θ_max
-# is eq. 19's, on request (``--models ...,elastic_patch``).
-DEFAULT_MODELS: tuple[str, ...] = tuple(m for m in MODELS if m != "elastic_patch")
+# The thesis's four models by default (its tables and figures; the kernel's table says which);
+# the elastic patch, whose θ_max is eq. 19's, on request (``--models ...,elastic_patch``).
+DEFAULT_MODELS: tuple[str, ...] = THESIS_MODELS
 
 
 def _axis_spec(text: str) -> tuple[float, float, int]:

@@ -187,6 +187,18 @@ pub const SWEEP: Names<(Cones, Contact)> = Names {
     aliases: &[CENTER],
 };
 
+/// The thesis's own models among [`SWEEP`]'s, in its order: rigid point cones at the arc's
+/// centre (eq. 19), top (eq. 21), bottom (eq. 22) or at every patch point (the set of cones).
+/// Its tables and figures use these; the elastic patch (issue 17) is this project's addition.
+pub fn thesis_sweep_models() -> Vec<&'static str> {
+    SWEEP
+        .entries
+        .iter()
+        .filter(|(_, (_, contact))| *contact == Contact::Point)
+        .map(|(name, _)| *name)
+        .collect()
+}
+
 /// The models of grasp-force analysis (`min_normal_force`, `slip_angle`, `contact_forces`).
 /// The thesis's prescribed-pressure set of cones (section 7.1, `set_of_cones[_<profile>]`)
 /// is the elastic patch, which these names therefore also accept as `elastic_patch[_<profile>]`;
@@ -231,5 +243,13 @@ mod tests {
         names.sort_unstable();
         names.dedup();
         assert_eq!(names.len(), Contact::ALL.len());
+    }
+
+    #[test]
+    fn the_thesis_sweeps_its_four_models_and_not_the_elastic_patch() {
+        let thesis = thesis_sweep_models();
+        assert_eq!(thesis, ["centre", "top", "bottom", "set_of_cones"]);
+        assert!(thesis.iter().all(|name| SWEEP.get(name).is_some()));
+        assert_eq!(SWEEP.names().len(), thesis.len() + 1);
     }
 }

@@ -101,6 +101,7 @@ mod _core {
             ("CLOSED_FORM_MODELS", model::CLOSED_FORM.names()),
             ("FORCE_MODELS", model::FORCE.names()),
             ("SWEEP_MODELS", model::SWEEP.names()),
+            ("SWEEP_THESIS_MODELS", model::thesis_sweep_models()),
             ("GRASP_CONTACT_MODELS", model::GRASP.names()),
             ("REASON_CODES", grasp::Reason::CODES.to_vec()),
         ];
