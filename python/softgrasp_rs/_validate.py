@@ -66,6 +66,16 @@ def real(name: str, value: object) -> float:
     return float(value)
 
 
+def integer(name: str, value: object, minimum: int) -> int:
+    """``value`` as a Python int (TypeError naming ``name`` unless an integer, bools refused;
+    ValueError if below ``minimum``)."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise ArgumentTypeError(f"{name} must be an integer, got {type(value).__name__}")
+    if value < minimum:
+        raise ArgumentError(f"{name} must be an integer >= {minimum}, got {value!r}")
+    return int(value)
+
+
 def broadcast(**arrays: ArrayLike) -> tuple[tuple[int, ...], list[NDArray[np.float64]]]:
     """The named arguments as float64 arrays (TypeError naming a non-number), broadcast
     together (ValueError if they do not): their shape, and each one flattened C-contiguous,

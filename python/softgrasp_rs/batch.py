@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
-from softgrasp_rs._validate import as_float_array, finite, real
+from softgrasp_rs._validate import as_float_array, finite, integer, real
 from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _layout, _poses
 from softgrasp_rs.objects import Fingertip, Object
@@ -367,8 +367,7 @@ def sample_antipodal(
         each fingertip ``distance`` (default ``obj.length``) outside its contact, approaching
         it along the grasp line (its +z), with a random roll about it.
     """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
-        raise ArgumentError(f"n must be an integer >= 1, got {n!r}")
+    n = integer("n", n, 1)
     if not (isinstance(mu, (int, float)) and mu > 0 and np.isfinite(mu)):
         raise ArgumentError(f"mu must be a finite number > 0, got {mu!r}")
     rng = np.random.default_rng(seed)

@@ -68,6 +68,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from softgrasp_rs._validate import real
 from softgrasp_rs.errors import ArgumentError, ArgumentTypeError, SoftgraspError
 from softgrasp_rs.objects import Fingertip, Object
 
@@ -162,9 +163,7 @@ def drake_version() -> str:
 
 
 def _positive(name: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise ArgumentTypeError(f"{name} must be a number, got {type(value).__name__}")
-    v = float(value)
+    v = real(name, value)
     if not (math.isfinite(v) and v > 0):
         raise ArgumentError(f"{name} must be a finite number > 0, got {value!r}")
     return v

@@ -32,6 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from softgrasp_rs import _core
+from softgrasp_rs._validate import real
 from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
 from softgrasp_rs.patch_law import PatchLawFit
 
@@ -140,12 +141,6 @@ def _arrays(patch: object) -> tuple[NDArray[np.float64], NDArray[np.float64], ND
     return points, normals, weights
 
 
-def _real(name: str, value: object) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ArgumentTypeError(f"{name} must be a real number, got {type(value).__name__}")
-    return float(value)
-
-
 def _frame(f: tuple) -> PatchFrame:
     c, n, e1, e2 = (np.array(v, dtype=np.float64) for v in f)
     return PatchFrame(c, n, e1, e2)
@@ -155,7 +150,7 @@ def torsion(patch: object, mu: float, normal_force: float = 1.0) -> Torsion:
     """The torsion a spatial patch resists (see :func:`max_torsion`), with γ and the frame."""
     p, n, w = _arrays(patch)
     tau, gamma, cor, frame = _core.max_torsion(
-        (p, n, w), _real("mu", mu), _real("normal_force", normal_force)
+        (p, n, w), real("mu", mu), real("normal_force", normal_force)
     )
     return Torsion(float(tau), float(gamma), np.array(cor), _frame(frame))
 
@@ -190,7 +185,7 @@ def limit_surface(
     relative radial error (errors as for :func:`max_torsion`)."""
     p, n, w = _arrays(patch)
     samples, f, t, err, tau, frame = _core.limit_surface(
-        (p, n, w), _real("mu", mu), _real("normal_force", normal_force), n_directions
+        (p, n, w), real("mu", mu), real("normal_force", normal_force), n_directions
     )
     samples.flags.writeable = False
     return LimitSurface(samples, float(f), float(t), float(err), float(tau), _frame(frame))
@@ -239,7 +234,7 @@ def limit_curve(
             "limit_surface for a spatial one"
         )
     samples, f, t, err, tau, c, nn = _core.limit_curve(
-        (p, n, w), _real("mu", mu), _real("normal_force", normal_force), n_directions
+        (p, n, w), real("mu", mu), real("normal_force", normal_force), n_directions
     )
     samples.flags.writeable = False
     return LimitCurve(
@@ -256,7 +251,7 @@ def mujoco_friction(patch: object, mu: float) -> tuple[float, float, float]:
     cones carries no rolling moment beyond its fixed normal loads' (MuJoCo clamps it to 1e-5).
     """
     p, n, w = _arrays(patch)
-    s, t, r = _core.mujoco_friction((p, n, w), _real("mu", mu))
+    s, t, r = _core.mujoco_friction((p, n, w), real("mu", mu))
     return float(s), float(t), float(r)
 
 

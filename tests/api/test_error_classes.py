@@ -117,6 +117,16 @@ BAD_CALLS = {
     ),
     "graspnet mu_list": (lambda: sg.graspnet_labels([0.5], mu_list=[]), ValueError),
     "antipodal n": (lambda: sg.sample_antipodal(_SPHERE, 0), ValueError),
+    # one integer check (_validate.integer): a non-integer count is a TypeError, bools refused
+    "antipodal n float": (lambda: sg.sample_antipodal(_SPHERE, 2.5), TypeError),
+    "reference fingers bool": (
+        lambda: sg.reference.forces.resultant_force(1.0, 0.5, 0.1, 0.1, 3.0, fingers=True),
+        TypeError,
+    ),
+    "reference fingers 0": (
+        lambda: sg.reference.forces.resultant_force(1.0, 0.5, 0.1, 0.1, 3.0, fingers=0),
+        ValueError,
+    ),
     "cast_rays obj type": (lambda: sg.cast_rays("sphere", np.zeros(3), np.ones(3)), TypeError),
     "batch progress type": (
         lambda: sg.evaluate_grasps(_SPHERE, _BALL, _DOWN[None, None], 0.2, 0.5, progress=3),

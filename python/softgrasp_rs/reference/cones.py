@@ -17,8 +17,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from softgrasp_rs._validate import as_float_array, finite
-from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
+from softgrasp_rs._validate import as_float_array, finite, integer
+from softgrasp_rs.errors import ArgumentError
 
 __all__ = [
     "CONTACT_MODELS",
@@ -194,12 +194,7 @@ def cone_edges_3d(normal: ArrayLike, mu: ArrayLike, m: int) -> NDArray[np.float6
     Returns:
         Array (..., m, 3).
     """
-    if isinstance(m, bool) or not isinstance(m, (int, np.integer)):
-        raise ArgumentTypeError(
-            f"m (number of cone edges) must be an integer, got {type(m).__name__}"
-        )
-    if m < 3:
-        raise ArgumentError(f"m (number of cone edges) must be >= 3, got {m}")
+    m = integer("m (number of cone edges)", m, 3)
     n = unit_vectors("normal", normal, 3)
     t1, t2 = tangent_basis(n)
     mu_a = check_mu(mu)[..., np.newaxis, np.newaxis]

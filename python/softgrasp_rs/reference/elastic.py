@@ -40,7 +40,7 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs._validate import as_float_array, finite, integer, non_negative, positive
 from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference.cones import friction_half_angle
 
@@ -102,8 +102,7 @@ def arc_profile(
     ``"winkler"``: 1 − u², u = φ/β (:data:`ELASTIC_PROFILES`)."""
     if profile not in ELASTIC_PROFILES:
         raise ArgumentError(f"unknown profile {profile!r}: expected one of {ELASTIC_PROFILES}")
-    if isinstance(n_points, bool) or not isinstance(n_points, (int, np.integer)) or n_points < 3:
-        raise ArgumentError(f"n_points must be an integer >= 3, got {n_points!r}")
+    n_points = integer("n_points", n_points, 3)
     beta = float(_half_angle(2.0 * float(half_angle), 1.0))
     u = np.linspace(-1.0, 1.0, int(n_points))
     raw = {"uniform": np.ones_like(u), "hertz": np.sqrt(np.clip(1 - u**2, 0, None))}.get(

@@ -23,7 +23,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
+from softgrasp_rs._validate import as_float_array, finite, integer, non_negative, positive
 from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference.cones import friction_half_angle
 from softgrasp_rs.reference.theta_max import theta_max_top
@@ -37,9 +37,7 @@ __all__ = [
 
 
 def _fingers(fingers: int) -> int:
-    if isinstance(fingers, bool) or not isinstance(fingers, (int, np.integer)) or fingers < 1:
-        raise ArgumentError(f"fingers must be a positive integer, got {fingers!r}")
-    return int(fingers)
+    return integer("fingers", fingers, 1)
 
 
 def resultant_force(

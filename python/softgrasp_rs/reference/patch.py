@@ -26,8 +26,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from softgrasp_rs._validate import as_float_array, finite, non_negative, positive
-from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
+from softgrasp_rs._validate import as_float_array, finite, integer, non_negative, positive
+from softgrasp_rs.errors import ArgumentError
 from softgrasp_rs.reference.cones import tangent_basis
 
 __all__ = [
@@ -108,11 +108,7 @@ class ContactPatch2D:
 
 
 def _count(n_points: int, minimum: int) -> int:
-    if isinstance(n_points, bool) or not isinstance(n_points, (int, np.integer)):
-        raise ArgumentTypeError(f"n_points must be an integer, got {type(n_points).__name__}")
-    if n_points < minimum:
-        raise ArgumentError(f"n_points must be >= {minimum}, got {n_points}")
-    return int(n_points)
+    return integer("n_points", n_points, minimum)
 
 
 def contact_patch_2d(
