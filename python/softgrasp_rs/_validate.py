@@ -66,13 +66,18 @@ def real(name: str, value: object) -> float:
     return float(value)
 
 
+class _NotAnInteger(ArgumentTypeError, ArgumentError):
+    """A count that is not an integer: an ArgumentTypeError, and an ArgumentError too, since
+    several counts refused it as a ValueError before they shared :func:`integer`."""
+
+
 def integer(name: str, value: object, minimum: int) -> int:
-    """``value`` as a Python int (TypeError naming ``name`` unless an integer, bools refused;
-    ValueError if below ``minimum``)."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
-        raise ArgumentTypeError(f"{name} must be an integer, got {type(value).__name__}")
+    """``value`` as a Python int: integers and NumPy integers (bools refused, as a TypeError
+    that is also a ValueError), ``minimum`` or more (ValueError)."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise _NotAnInteger(f"{name} must be an integer, got {type(value).__name__}")
     if value < minimum:
-        raise ArgumentError(f"{name} must be an integer >= {minimum}, got {value!r}")
+        raise ArgumentError(f"{name} must be an integer >= {minimum}, got {int(value)}")
     return int(value)
 
 

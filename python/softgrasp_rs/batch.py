@@ -15,6 +15,7 @@ Lengths in the object's unit, angles in radians.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -25,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, finite, integer, real
 from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
-from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _layout, _poses
+from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _grasp_group, _layout, _poses
 from softgrasp_rs.objects import Fingertip, Object
 
 __all__ = [
@@ -236,12 +237,10 @@ def min_friction(
             ``tol > mu_max`` or ``tol < mu_max × _core.MIN_FRICTION_REL_TOL`` (1e-15: finer
             than float64 resolves near ``mu_max``), an empty batch.
     """
-    _check(obj, tip)
+    grasp = _grasp_group(obj, tip, depth, model, edges, max_points)
     p = _batch_poses(poses)
-    rings, sectors = _layout(max_points)
     out = np.full(p.shape[0], np.nan)
     try:
-        grasp = (obj._core, tip._core, depth, model, edges, rings, sectors)
         _core.min_friction_into(out, grasp, p, mu_max, tol, n_threads, progress)
     except KeyboardInterrupt as e:
         e.partial = out  # type: ignore[attr-defined]
@@ -400,10 +399,7 @@ def sample_antipodal(
             roll = rng.uniform(0, 2 * np.pi)
             out.append(
                 np.stack(
-                    [
-                        approach_pose(q1, u, standoff=dist, roll=roll),
-                        approach_pose(q2, -u, standoff=dist, roll=roll),
-                    ]
+                    [_frame(q1 - dist * u, u, None, roll), _frame(q2 + dist * u, -u, None, roll)]
                 )
             )
             if len(out) == n:
@@ -423,10 +419,11 @@ def approach_pose(
     behind ``point`` along it: the fingertip starts there and moves along +z to reach
     ``point``.
 
-    The pose's y axis is ``up`` made perpendicular to the approach (default world x, or world
-    y when the approach lies within 25.8° of world x), x = y × z; ``roll`` (radians) then turns
-    x and y about the approach. Lengths in the object's unit. Linearised cones are attached
-    to the pose's x axis, so fix ``up`` (or ``roll``) to compare grasps edge for edge.
+    The pose's y axis is ``up`` made perpendicular to the approach (default the world x axis,
+    or the world y axis when the approach lies within 25.8° of ±x), x = y × z; ``roll``
+    (radians) then turns x and y about the approach. Lengths in the object's unit. Linearised
+    cones are attached to the pose's x axis, so fix ``up`` (or ``roll``) to compare grasps
+    edge for edge.
     """
     z = finite("approach", as_float_array("approach", approach))
     p = finite("point", as_float_array("point", point))
@@ -436,19 +433,35 @@ def approach_pose(
     if not norm > 0.0:
         raise ArgumentError("approach must be a non-zero direction")
     z = z / norm
-    if up is None:
-        a = np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0])
-    else:
+    a = None
+    if up is not None:
         a = finite("up", as_float_array("up", up))
-        if a.shape != (3,):
-            raise ArgumentError(f"up must be a 3-vector, got {a.shape}")
+        if a.shape != (3,) or not np.linalg.norm(a) > 0.0:
+            raise ArgumentError(f"up must be a non-zero 3-vector, got {up!r}")
+        if not np.linalg.norm(np.cross(a, z)) > 1e-9 * np.linalg.norm(a):
+            raise ArgumentError("up must not be parallel to approach")
+    standoff, roll = real("standoff", standoff), real("roll", roll)
+    if not (math.isfinite(standoff) and math.isfinite(roll)):
+        raise ArgumentError(f"standoff and roll must be finite, got {standoff} and {roll}")
+    return _frame(p - standoff * z, z, a, roll)
+
+
+def _frame(
+    origin: NDArray[np.float64],
+    z: NDArray[np.float64],
+    up: NDArray[np.float64] | None,
+    roll: float,
+) -> NDArray[np.float64]:
+    """The pose at ``origin`` with unit approach ``z`` (see :func:`approach_pose`; checked)."""
+    a = (
+        up
+        if up is not None
+        else (np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0]))
+    )
     x = np.cross(a, z)
-    if not np.linalg.norm(x) > 1e-9 * np.linalg.norm(a):
-        raise ArgumentError("up must not be parallel to approach")
     x /= np.linalg.norm(x)
     y = np.cross(z, x)
-    c, s = np.cos(real("roll", roll)), np.sin(real("roll", roll))
+    c, s = np.cos(roll), np.sin(roll)
     pose = np.eye(4)
-    pose[:3, 0], pose[:3, 1], pose[:3, 2] = c * x + s * y, -s * x + c * y, z
-    pose[:3, 3] = p - real("standoff", standoff) * z
+    pose[:3, 0], pose[:3, 1], pose[:3, 2], pose[:3, 3] = c * x + s * y, -s * x + c * y, z, origin
     return pose

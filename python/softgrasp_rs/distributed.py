@@ -36,8 +36,8 @@ def _aligned(axis: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.array(axis, dtype=np.float64, order="C", copy=True)
 
 
-#: a block's kernel call (it fills a fresh array in place) and that array's fill
-_INTO: dict[str, tuple[Callable[..., None], Any]] = {
+#: a block's kernel map (it fills a fresh array in place) and that array's initial value
+_KERNEL: dict[str, tuple[Callable[..., None], Any]] = {
     "sweep": (_core.sweep, False),
     "theta_max": (_core.theta_max_map, np.nan),
 }
@@ -47,10 +47,10 @@ def _block(kind: str, axes: tuple[NDArray[np.float64], ...], *rest: Any) -> NDAr
     """One block, run on a worker: the ``kind`` kernel call on the grid ``axes`` (aligned
     copies) with the other arguments ``rest`` (checked by the caller, and again by the
     kernel)."""
-    into, fill = _INTO[kind]
+    run, fill = _KERNEL[kind]
     axes = tuple(_aligned(a) for a in axes)
     out = np.full(tuple(a.size for a in axes), fill)
-    into(out, *axes, *rest)
+    run(out, *axes, *rest)
     return out
 
 

@@ -20,6 +20,7 @@ Lengths in the object's unit, forces in newtons, angles in radians.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -89,6 +90,16 @@ def _layout(max_points: int) -> tuple[int, int]:
     return _core.patch_layout(max_points)
 
 
+def _grasp_group(
+    obj: Object, tip: Fingertip, depth: float, model: str, edges: int, max_points: int
+) -> tuple[Any, ...]:
+    """The grasp bindings' argument group ``(obj, tip, depth, model, edges, rings, sectors)``
+    (the kernel's ``GraspArgs``), after the object and fingertip type checks."""
+    _check(obj, tip)
+    rings, sectors = _layout(max_points)
+    return (obj, tip, depth, model, edges, rings, sectors)
+
+
 def contact_patch(
     obj: Object,
     tip: Fingertip,
@@ -148,9 +159,7 @@ def grasp_wrenches(
         (M, 6) rows ``(f, (p − c) × f / L)``, fingertip by fingertip; feed them to
         :func:`softgrasp_rs.force_closure` / :func:`softgrasp_rs.epsilon_quality`.
     """
-    _check(obj, tip)
-    rings, sectors = _layout(max_points)
-    grasp = (obj, tip, depth, model, edges, rings, sectors)
+    grasp = _grasp_group(obj, tip, depth, model, edges, max_points)
     return _core.grasp_wrenches(grasp, poses, mu, torque_scale)
 
 
@@ -182,7 +191,7 @@ def squeeze_forces(
     Returns:
         :class:`SqueezeForces`, or None when no contact forces hold the load.
     """
-    _check(obj, tip)
+    grasp = _grasp_group(obj, tip, depth, model, edges, max_points)
     if load is None:
         g = np.asarray(gravity, dtype=np.float64)
         if g.shape != (3,) or not np.all(np.isfinite(g)) or not np.linalg.norm(g) > 0:
@@ -190,8 +199,6 @@ def squeeze_forces(
         ext = [*(float(weight) * g / np.linalg.norm(g)), 0.0, 0.0, 0.0]
     else:
         ext = [float(x) for x in np.asarray(load, dtype=np.float64).ravel()]
-    rings, sectors = _layout(max_points)
-    grasp = (obj, tip, depth, model, edges, rings, sectors)
     out = _core.grasp_squeeze(grasp, poses, mu, ext)
     if out is None:
         return None

@@ -273,7 +273,7 @@ def sweep_partial(
     """
     th, m, s = _axis("theta", theta), _axis("mu", mu), _axis("arc_length", arc_length)
     r = scalar("radius", radius)
-    _core.sweep(None, th, m, s, r, model, n_points, n_threads, progress, max_bytes, True)
+    _core.sweep(None, th, m, s, r, model, n_points, n_threads, progress, max_bytes, check_only=True)
     out = np.zeros((th.size, m.size, s.size), dtype=np.bool_)
     counter = _Counter(progress)
     try:

@@ -119,6 +119,17 @@ BAD_CALLS = {
     "antipodal n": (lambda: sg.sample_antipodal(_SPHERE, 0), ValueError),
     # one integer check (_validate.integer): a non-integer count is a TypeError, bools refused
     "antipodal n float": (lambda: sg.sample_antipodal(_SPHERE, 2.5), TypeError),
+    # (a non-integer count stays a ValueError too, as these counts raised it before)
+    "antipodal n float is a ValueError": (lambda: sg.sample_antipodal(_SPHERE, 2.5), ValueError),
+    "antipodal n numpy bool": (lambda: sg.sample_antipodal(_SPHERE, np.bool_(True)), TypeError),
+    "grasp model type": (
+        lambda: sg.grasp_wrenches(_SPHERE, _BALL, _DOWN, 0.2, 0.5, model=3),
+        TypeError,
+    ),
+    "batch model type": (
+        lambda: sg.min_friction(_SPHERE, _BALL, _DOWN[None, None], 0.2, model=None),
+        TypeError,
+    ),
     "reference fingers bool": (
         lambda: sg.reference.forces.resultant_force(1.0, 0.5, 0.1, 0.1, 3.0, fingers=True),
         TypeError,
@@ -230,3 +241,20 @@ def test_the_package_raises_no_bare_builtin_exception():
             if (rel, name) not in _BUILTIN_RAISES_ALLOWED:
                 found.append(f"{rel}:{node.lineno} raise {name}")
     assert not found, found
+
+
+def test_a_wrong_type_model_is_named():
+    with pytest.raises(errors.ArgumentTypeError, match="model must be a string, got int"):
+        sg.grasp_wrenches(_SPHERE, _BALL, _DOWN, 0.2, 0.5, model=3)
+
+
+def test_integer_counts_accept_numpy_integers_and_check_the_minimum():
+    from softgrasp_rs._validate import integer
+
+    assert integer("n", np.int64(3), 3) == 3 and type(integer("n", np.int64(3), 3)) is int
+    with pytest.raises(errors.ArgumentError, match=r"n must be an integer >= 4, got 3$"):
+        integer("n", np.int64(3), 4)
+    for bad in (True, np.bool_(False), 3.0, "3", None):
+        with pytest.raises(errors.ArgumentTypeError) as info:
+            integer("n", bad, 0)
+        assert isinstance(info.value, ValueError)  # (as these counts raised it before)

@@ -78,3 +78,38 @@ def test_the_default_up_is_world_x_or_y_near_it():
 def test_bad_input_is_refused_saying_what(kwargs, match):
     with pytest.raises(sg.SoftgraspError, match=match):
         sg.approach_pose([0.0, 0.0, 0.0], **kwargs)
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        {"standoff": float("nan")},
+        {"standoff": float("inf")},
+        {"roll": float("nan")},
+        {"up": [0.0, 0.0, 0.0]},
+    ],
+)
+def test_non_finite_standoff_roll_and_a_zero_up_are_refused(kwargs):
+    with pytest.raises(sg.SoftgraspError):
+        sg.approach_pose([0.0, 0.0, 0.0], [1.0, 0.0, 0.0], **kwargs)
+
+
+def test_sample_antipodal_frames_are_the_original_formula_bit_for_bit():
+    """sample_antipodal's poses come from ``batch._frame`` on its already-unit grasp line;
+    that frame is the formula the sampler always used (no renormalisation), so seeded
+    candidate sets stay bit-reproducible."""
+    from softgrasp_rs.batch import _frame
+
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        u = rng.normal(size=3)
+        u /= np.linalg.norm(u)
+        position, roll = rng.normal(size=3) * 10, rng.uniform(0, 2 * np.pi)
+        a = np.array([1.0, 0, 0]) if abs(u[0]) < 0.9 else np.array([0, 1.0, 0])
+        x = np.cross(a, u)
+        x /= np.linalg.norm(x)
+        y = np.cross(u, x)
+        c, s = np.cos(roll), np.sin(roll)
+        old = np.eye(4)
+        old[:3, 0], old[:3, 1], old[:3, 2], old[:3, 3] = c * x + s * y, -s * x + c * y, u, position
+        np.testing.assert_array_equal(_frame(position, u, None, roll), old)

@@ -155,7 +155,7 @@ impl Fingertip {
                 half_extents: [a, b, c],
             } => (a * a + b * b + c * c).sqrt(),
             // A ball's or capsule's farthest points lie on its footprint's rim.
-            _ => self.footprint_radius(),
+            TipShape::Ball { .. } | TipShape::Capsule { .. } => self.footprint_radius(),
         }
     }
 

@@ -1,8 +1,8 @@
 //! The argument group the grasp bindings share (`grasp_wrenches`, `grasp_squeeze`,
 //! `evaluate_grasps_into`, `min_friction_into`), passed as one tuple: the object, the
 //! fingertip pressed `depth` into it, how its contacts push and how its patches are sampled,
-//! converted once. The core
-//! checks every value; the poses, μ and each function's own options are converted beside it.
+//! converted once. The core checks every value; the poses, μ and each function's own options
+//! are converted beside it.
 
 use pyo3::prelude::*;
 use softgrasp_core::fingertip::Fingertip;
@@ -13,7 +13,7 @@ use softgrasp_core::object::Object;
 use softgrasp_core::patch::PatchLayout;
 use softgrasp_core::placement::TipPose;
 
-use crate::convert::{count, patch_layout, real};
+use crate::convert::{count, name_arg, patch_layout, real};
 use crate::grasp::{PyFingertip, PyObject3};
 use crate::models;
 
@@ -39,7 +39,7 @@ pub type GraspGroup<'py> = (
     Bound<'py, PyObject3>,
     Bound<'py, PyFingertip>,
     Bound<'py, PyAny>,
-    String,
+    Bound<'py, PyAny>,
     Bound<'py, PyAny>,
     Bound<'py, PyAny>,
     Bound<'py, PyAny>,
@@ -52,7 +52,7 @@ impl<'a> GraspArgs<'a> {
         Ok(Self {
             obj: obj.get().core(),
             tip: tip.get().core(),
-            model: models::grasp(model)?,
+            model: models::grasp(&name_arg(model, "model")?)?,
             edges: count(edges, "edges", 0)?,
             layout: patch_layout(rings, sectors)?,
             depth: real(depth, "depth")?,

@@ -280,16 +280,19 @@ pub fn patch_layout(rings: &Bound<'_, PyAny>, sectors: &Bound<'_, PyAny>) -> PyR
     PatchLayout::new(count(rings, "rings", 0)?, count(sectors, "sectors", 0)?).map_err(to_py_err)
 }
 
+/// A name argument (`model`, `profile`, ...): a string, or an `ArgumentTypeError` naming it.
+pub fn name_arg(ob: &Bound<'_, PyAny>, name: &str) -> PyResult<String> {
+    let text = ob
+        .cast::<PyString>()
+        .map_err(|_| type_error(format!("{name} must be a string, got {}", type_name(ob))))?;
+    Ok(text.to_str()?.to_owned())
+}
+
 /// A fingertip's `profile` argument: a name (`"uniform"`, `"hertz"`, `"winkler"`), or None for
 /// `"uniform"`; an `ArgumentTypeError` for a non-string.
 pub fn profile_arg(ob: Option<&Bound<'_, PyAny>>) -> PyResult<PressureProfile> {
     match ob {
-        Some(o) if !o.is_none() => {
-            let name = o.cast::<PyString>().map_err(|_| {
-                type_error(format!("profile must be a string, got {}", type_name(o)))
-            })?;
-            models::profile(name.to_str()?)
-        }
+        Some(o) if !o.is_none() => models::profile(&name_arg(o, "profile")?),
         _ => Ok(PressureProfile::Uniform),
     }
 }

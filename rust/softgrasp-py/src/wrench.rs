@@ -57,9 +57,9 @@ fn rows<const D: usize>((points, normals): &Contacts<'_>) -> PyResult<Rows<D>> {
     point_rows(points, normals, None)
 }
 
-/// Planar primitive wrenches `(f_x, f_y, τ/L)` of `contacts` `(points, normals)` with
-/// inward unit normals (both `(n, 2)`) under contact model `model` (`torque_scale` None: the largest
-/// `|p − c|`; `torsion` γ is checked, and does not enter planar wrenches).
+/// Planar primitive wrenches `(f_x, f_y, τ/L)` of `contacts`, the pair `(points, normals)`
+/// (both `(n, 2)`, normals inward and unit), under contact model `model` (`torque_scale`
+/// None: the largest `|p − c|`; `torsion` γ is checked, and does not enter planar wrenches).
 #[pyfunction]
 #[pyo3(signature = (contacts, mu, model, centre, torque_scale = None, torsion = 0.0))]
 pub fn contact_wrenches_2d<'py>(
@@ -92,8 +92,9 @@ pub fn contact_wrenches_2d<'py>(
     })
 }
 
-/// Spatial primitive wrenches `(f, τ/L)` of contacts at `points` with inward unit `normals`
-/// (both `(n, 3)`) under contact model `model` (`edges` cone edges, torsion coefficient γ).
+/// Spatial primitive wrenches `(f, τ/L)` of `contacts`, the pair `(points, normals)` (both
+/// `(n, 3)`, normals inward and unit), under contact model `model` (`edges` cone edges,
+/// torsion coefficient γ).
 #[pyfunction]
 #[pyo3(signature = (contacts, mu, model, torsion, edges, centre, torque_scale = None))]
 #[allow(clippy::too_many_arguments)]
