@@ -156,16 +156,26 @@ pub fn fmt_num(x: f64) -> String {
 }
 
 /// `Ok` if `ok`, else an [`Error::Argument`] naming `name` with the message `message()`
-/// (built only on failure): the one shape of the `check_*` functions below.
+/// (built only on failure): the one shape of the `check_*` functions below. Inlined, with
+/// them, so that a check in a hot loop (every patch sample's coordinates) costs a compare.
+#[inline(always)]
 fn ensure(name: &'static str, ok: bool, message: impl FnOnce() -> String) -> Result<()> {
     if ok {
         Ok(())
     } else {
-        Err(Error::argument(name, message()))
+        Err(failed(name, message))
     }
 }
 
+/// The error of a failed [`ensure`], out of line (the cold path).
+#[cold]
+#[inline(never)]
+fn failed(name: &'static str, message: impl FnOnce() -> String) -> Error {
+    Error::argument(name, message())
+}
+
 /// Checks that `value` is finite and `>= 0`.
+#[inline]
 pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
     check_finite(name, value)?;
     ensure(name, value >= 0.0, || {
@@ -174,6 +184,7 @@ pub fn check_non_negative(name: &'static str, value: f64) -> Result<()> {
 }
 
 /// Checks that `value` is finite and `> 0`.
+#[inline]
 pub fn check_positive(name: &'static str, value: f64) -> Result<()> {
     check_finite(name, value)?;
     ensure(name, value > 0.0, || {
@@ -188,6 +199,7 @@ pub const MAX_ANGLE: f64 = std::f64::consts::TAU;
 /// Checks that `value` is a finite angle in radians, `|value| <= 2π` ([`MAX_ANGLE`]); the
 /// message says "radians" (and what the value would be if it was meant in degrees). The one
 /// check of every angle argument (θ, ψ, ...) where it enters the API.
+#[inline]
 pub fn check_angle(name: &'static str, value: f64) -> Result<()> {
     check_finite(name, value)?;
     ensure(name, value.abs() <= MAX_ANGLE, || {
@@ -201,6 +213,7 @@ pub fn check_angle(name: &'static str, value: f64) -> Result<()> {
 }
 
 /// Checks that `value` is finite.
+#[inline]
 pub fn check_finite(name: &'static str, value: f64) -> Result<()> {
     ensure(name, value.is_finite(), || {
         format!("{name} must be finite, got {}", fmt_num(value))
@@ -218,6 +231,7 @@ pub const MAX_COORDINATE: f64 = 1e50;
 pub const MIN_LENGTH: f64 = 1e-50;
 
 /// Checks that `value` is finite and `|value| ≤` [`MAX_COORDINATE`].
+#[inline]
 pub fn check_coordinate(name: &'static str, value: f64) -> Result<()> {
     check_finite(name, value)?;
     ensure(name, value.abs() <= MAX_COORDINATE, || {
@@ -255,6 +269,7 @@ where
 }
 
 /// Checks that a size is finite and in `[`[`MIN_LENGTH`]`, `[`MAX_COORDINATE`]`]`.
+#[inline]
 pub fn check_length(name: &'static str, value: f64) -> Result<()> {
     check_positive(name, value)?;
     ensure(name, (MIN_LENGTH..=MAX_COORDINATE).contains(&value), || {

@@ -171,8 +171,14 @@ fn checked_frame<const D: usize>(
     })
 }
 
-fn check_contact(point: &[f64], normal: &[f64]) -> Result<()> {
-    point.iter().try_for_each(|&c| check_finite("points", c))?;
+#[inline]
+fn check_contact<const D: usize>(point: &SVector<f64, D>, normal: &SVector<f64, D>) -> Result<()> {
+    // (over slices: nalgebra's strided matrix iterator costs a third of a sweep's cell)
+    let normal = normal.as_slice();
+    point
+        .as_slice()
+        .iter()
+        .try_for_each(|&c| check_finite("points", c))?;
     normal
         .iter()
         .try_for_each(|&c| check_finite("normals", c))?;
@@ -231,7 +237,7 @@ fn for_each_sample<const D: usize>(
         ));
     }
     for (p, n) in points.iter().zip(normals) {
-        check_contact(p.as_slice(), n.as_slice())?;
+        check_contact(p, n)?;
         visit(p, n);
     }
     Ok(())
@@ -258,7 +264,7 @@ pub fn contact_wrenches_planar(
 ) -> Result<()> {
     let at = checked_frame(mu, *centre, torque_scale)?;
     kind.check()?;
-    check_contact(point.as_slice(), normal.as_slice())?;
+    check_contact(point, normal)?;
     push_planar_point(point, normal, kind, mu, &at, out);
     Ok(())
 }
@@ -305,7 +311,7 @@ fn check_spatial_contact(
     let at = checked_frame(mu, *centre, torque_scale)?;
     check_cone_edge_count(m)?;
     kind.check()?;
-    check_contact(point.as_slice(), normal.as_slice())?;
+    check_contact(point, normal)?;
     Ok(SpatialLaw { kind, mu, m, at })
 }
 
@@ -463,7 +469,7 @@ pub fn elastic_patch_wrenches_planar(
         let mut base = Vector3::zeros();
         let mut gens = Vec::with_capacity(n);
         for ((p, nrm), &w) in patch.points.iter().zip(&patch.normals).zip(&patch.weights) {
-            check_contact(p.as_slice(), nrm.as_slice())?;
+            check_contact(p, nrm)?;
             check_non_negative("weights", w)?;
             let t = Vector2::new(-nrm.y, nrm.x);
             base += at.wrench(p, nrm) * w;
@@ -707,7 +713,7 @@ pub fn default_torque_scale(points: &[f64], dim: usize, centre: &[f64]) -> Resul
 /// `μ ≥ 0` and that `normal` is a finite unit vector (to 1e-6).
 pub fn planar_cone_edges_checked(normal: Vector2<f64>, mu: f64) -> Result<[Vector2<f64>; 2]> {
     check_non_negative("mu", mu)?;
-    check_contact(&[0.0, 0.0], normal.as_slice())?;
+    check_contact(&Vector2::zeros(), &normal)?;
     Ok(planar_cone_edges(normal, mu))
 }
 

@@ -30,6 +30,7 @@ pub(crate) const MAX_FACES: usize = 32;
 
 /// The cost of a BVH node in a best-first ray search: the `t ≤ max_t` at which `ray` enters
 /// the node's box loosened by `margin` (solid: 0 from inside it), `f64::MAX` if it misses.
+#[inline]
 pub(crate) fn loosened_entry(node: &BvhNode, margin: f64, ray: &Ray, max_t: f64) -> f64 {
     node.aabb()
         .loosened(margin)

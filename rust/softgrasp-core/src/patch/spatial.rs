@@ -316,9 +316,15 @@ fn fit_first_moment(w: &mut [f64], g: &[f64], target: f64) {
 /// The patch computed for `R = 1`, scaled to `R = k`: points by `k`, the area by `k²`. The
 /// patches are scale-invariant, and parry's queries, tolerances and squared lengths are
 /// only reliable near unit scale (at `R = 1e-100` or `1e200` they fail).
-fn scaled(unit: SpatialPatch, k: f64) -> Result<SpatialPatch> {
-    let points = unit.points.iter().map(|p| p * k).collect();
-    finite_patch(points, unit.normals, unit.weights, unit.area * k * k, k)
+fn scaled(mut unit: SpatialPatch, k: f64) -> Result<SpatialPatch> {
+    unit.points.iter_mut().for_each(|p| *p *= k);
+    finite_patch(
+        unit.points,
+        unit.normals,
+        unit.weights,
+        unit.area * k * k,
+        k,
+    )
 }
 
 /// The patch of these parts, or the out-of-range error (on an object of radius
