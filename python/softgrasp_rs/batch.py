@@ -26,7 +26,7 @@ from numpy.typing import ArrayLike, NDArray
 from softgrasp_rs import _core
 from softgrasp_rs._validate import as_float_array, finite, integer, real
 from softgrasp_rs.errors import ArgumentError, ArgumentTypeError
-from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _check, _grasp_group, _layout, _poses
+from softgrasp_rs.grasp import DEFAULT_MAX_POINTS, _grasp_group, _poses
 from softgrasp_rs.objects import Fingertip, Object
 
 __all__ = [
@@ -145,10 +145,10 @@ def evaluate_grasps(
         KeyboardInterrupt: Ctrl-C (or raised by ``progress``) between chunks; it carries
             ``partial``, the :class:`GraspLabels` of the grasps finished so far.
     """
-    _check(obj, tip)
+    # the grasp group bar the object and fingertip, which a Dask block receives on their own
+    options = _grasp_group(obj, tip, depth, model, edges, max_points)[2:]
     p = _batch_poses(poses)
-    rings, sectors = _layout(max_points)
-    args = (depth, mu, model, edges, rings, sectors, epsilon, n_threads)
+    args = (options, mu, epsilon, n_threads)
     if scheduler is not None:
         _progress(progress)  # (the local path's kernel checks it)
         from softgrasp_rs._dask_batch import evaluate_on_cluster
@@ -192,11 +192,11 @@ def _run(
     progress: Callable[[int, int], object] | None,
     arrays: _Arrays,
 ) -> None:
-    """The kernel on checked poses ``p``; ``args`` = (depth, mu, model, edges, rings,
-    sectors, epsilon, n_threads)."""
-    depth, mu, model, edges, rings, sectors, epsilon, n_threads = args
+    """The kernel on checked poses ``p``; ``args`` = (the grasp group's options after
+    ``obj, tip``, mu, epsilon, n_threads)."""
+    options, mu, epsilon, n_threads = args
     valid, fc, eps, codes = arrays
-    grasp = (obj._core, tip._core, depth, model, edges, rings, sectors)
+    grasp = (obj, tip, *options)
     _core.evaluate_grasps_into(valid, fc, eps, grasp, p, mu, epsilon, n_threads, progress, codes)
 
 
@@ -453,12 +453,9 @@ def _frame(
     roll: float,
 ) -> NDArray[np.float64]:
     """The pose at ``origin`` with unit approach ``z`` (see :func:`approach_pose`; checked)."""
-    a = (
-        up
-        if up is not None
-        else (np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0]))
-    )
-    x = np.cross(a, z)
+    if up is None:
+        up = np.array([1.0, 0, 0]) if abs(z[0]) < 0.9 else np.array([0, 1.0, 0])
+    x = np.cross(up, z)
     x /= np.linalg.norm(x)
     y = np.cross(z, x)
     c, s = np.cos(roll), np.sin(roll)

@@ -56,6 +56,12 @@ def test_y_leans_to_up_and_the_pose_moves_with_the_frame(approach, up, roll, see
     moved = sg.approach_pose(q @ [1.0, 2.0, 3.0], q @ z, up=q @ u)
     np.testing.assert_allclose(moved[:3, :3], q @ pose[:3, :3], atol=1e-12)
     np.testing.assert_allclose(moved[:3, 3], q @ pose[:3, 3], atol=1e-12)
+    # units: lengths (point, stand-off) scaled by k scale the translation, not the rotation
+    for k in (1e-3, 10.0, 1e6):
+        scaled = sg.approach_pose(k * np.array([1.0, 2.0, 3.0]), approach, standoff=2.0 * k, up=up)
+        straight = sg.approach_pose([1.0, 2.0, 3.0], approach, standoff=2.0, up=up)
+        np.testing.assert_array_equal(scaled[:3, :3], straight[:3, :3])
+        np.testing.assert_allclose(scaled[:3, 3], k * straight[:3, 3], rtol=1e-12, atol=1e-12 * k)
 
 
 def test_the_default_up_is_world_x_or_y_near_it():
